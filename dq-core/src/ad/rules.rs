@@ -1,0 +1,112 @@
+//! The derivative rules: each elementary function's value and derivative, written once.
+//!
+//! Every rule calls [`DualVec::chain`] with `f(x)` and `f'(x)` computed on the value part,
+//! which is itself a [`Scalar`]; so nested duals (second derivatives) follow for free.
+//! The special functions (`sinc`, functions of a squared angle) need no rule: they are
+//! written in terms of these operations in [`crate::special`].
+
+use crate::{DualVec, Scalar};
+
+impl<T: Scalar, const N: usize> Scalar for DualVec<T, N> {
+    #[inline]
+    fn from_f64(value: f64) -> Self {
+        Self::constant(T::from_f64(value))
+    }
+    #[inline]
+    fn re(self) -> f64 {
+        self.re.re()
+    }
+    #[inline]
+    fn is_finite(self) -> bool {
+        self.re.is_finite() && self.eps.iter().all(|e| e.is_finite())
+    }
+    #[inline]
+    fn sin(self) -> Self {
+        let (s, c) = self.re.sin_cos();
+        self.chain(s, c)
+    }
+    #[inline]
+    fn cos(self) -> Self {
+        let (s, c) = self.re.sin_cos();
+        self.chain(c, -s)
+    }
+    #[inline]
+    fn sin_cos(self) -> (Self, Self) {
+        let (s, c) = self.re.sin_cos();
+        (self.chain(s, c), self.chain(c, -s))
+    }
+    #[inline]
+    fn tan(self) -> Self {
+        let t = self.re.tan();
+        self.chain(t, T::one() + t * t)
+    }
+    #[inline]
+    fn asin(self) -> Self {
+        let x = self.re;
+        self.chain(x.asin(), (T::one() - x * x).sqrt().recip())
+    }
+    #[inline]
+    fn acos(self) -> Self {
+        let x = self.re;
+        self.chain(x.acos(), -(T::one() - x * x).sqrt().recip())
+    }
+    #[inline]
+    fn atan(self) -> Self {
+        let x = self.re;
+        self.chain(x.atan(), (T::one() + x * x).recip())
+    }
+    #[inline]
+    fn atan2(self, x: Self) -> Self {
+        // d atan2(y, x) = (x dy - y dx) / (x^2 + y^2)
+        let (y0, x0) = (self.re, x.re);
+        let r2 = x0 * x0 + y0 * y0;
+        let (a, b) = (x0 / r2, -y0 / r2);
+        let mut eps = self.eps;
+        for (e, dx) in eps.iter_mut().zip(x.eps) {
+            *e = a * *e + b * dx;
+        }
+        Self { re: y0.atan2(x0), eps }
+    }
+    #[inline]
+    fn sqrt(self) -> Self {
+        let r = self.re.sqrt();
+        self.chain(r, (r + r).recip())
+    }
+    #[inline]
+    fn exp(self) -> Self {
+        let e = self.re.exp();
+        self.chain(e, e)
+    }
+    #[inline]
+    fn ln(self) -> Self {
+        self.chain(self.re.ln(), self.re.recip())
+    }
+    #[inline]
+    fn powi(self, n: i32) -> Self {
+        if n == 0 {
+            return <Self as num_traits::One>::one();
+        }
+        let p = self.re.powi(n - 1);
+        self.chain(p * self.re, T::from_f64(f64::from(n)) * p)
+    }
+    #[inline]
+    fn powf(self, n: Self) -> Self {
+        // x^n = exp(n ln x)
+        (n * self.ln()).exp()
+    }
+    #[inline]
+    fn abs(self) -> Self {
+        if self.re.re() < 0.0 { -self } else { self }
+    }
+    #[inline]
+    fn hypot(self, other: Self) -> Self {
+        // d hypot = (x dx + y dy) / hypot
+        let h = self.re.hypot(other.re);
+        let (a, b) = (self.re / h, other.re / h);
+        let mut eps = self.eps;
+        for (e, dy) in eps.iter_mut().zip(other.eps) {
+            *e = a * *e + b * dy;
+        }
+        Self { re: h, eps }
+    }
+}

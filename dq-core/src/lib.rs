@@ -1,0 +1,56 @@
+//! # dq-core
+//!
+//! Dual numbers, quaternions and dual quaternions, generic over the scalar type, with
+//! forward-mode automatic differentiation.
+//!
+//! - [`Scalar`]: one trait for `f32`, `f64` and the AD types, with the elementary functions
+//!   and the special functions of the kinematics ([`special`]), exact in value and
+//!   derivative at zero.
+//! - [`DualVec`] / [`Dual`]: forward-mode AD with `N` tangents on the stack; [`jacobian`].
+//! - [`Quaternion`], [`DualQuaternion`], [`Line`]: rigid motions of points and Pluecker
+//!   lines, exp/log/ScLERP that stay finite at the identity and at half turns, the 8x8
+//!   Hamilton matrices, and conversions to nalgebra.
+//!
+//! The dual unit of a dual quaternion and the tangent of forward-mode AD are the same
+//! algebra (`eps^2 = 0`): `f(a + eps b) = f(a) + eps f'(a) b`.
+//!
+//! ```
+//! use dq_core::prelude::*;
+//! // A rigid motion, and the exact derivative of a transformed point w.r.t. the angle.
+//! let (p, dp) = dq_core::derivative(
+//!     |angle: Dual<f64>| {
+//!         let c = |v: f64| Dual::from_f64(v);
+//!         let r = Quaternion::from_axis_angle([c(0.0), c(0.0), c(1.0)], angle);
+//!         DualQuaternion::from_rotation(r).transform_point([c(1.0), c(0.0), c(0.0)])[1]
+//!     },
+//!     0.0_f64,
+//! );
+//! assert_eq!((p, dp), (0.0, 1.0)); // y = sin(angle), dy/dangle = cos(0)
+//! ```
+
+#![warn(missing_docs)]
+
+pub mod ad;
+mod dual_quaternion;
+mod dual_quaternion_exp;
+mod error;
+mod hamilton;
+mod interop;
+mod line;
+pub mod prelude;
+mod quaternion;
+mod quaternion_exp;
+mod scalar;
+pub mod special;
+
+pub use ad::{Dual, DualVec, derivative, gradient, jacobian, variables};
+pub use dual_quaternion::DualQuaternion;
+pub use dual_quaternion_exp::UNIT_TOLERANCE;
+pub use error::DqError;
+pub use hamilton::{Matrix8, Vector8};
+pub use line::Line;
+pub use quaternion::Quaternion;
+pub use scalar::Scalar;
+
+/// A 3-vector as a plain array (no heap, any scalar).
+pub type Vector3<S> = [S; 3];

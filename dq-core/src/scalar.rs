@@ -1,0 +1,203 @@
+//! The one scalar trait of the project: `f32`, `f64` and the forward-mode AD types.
+
+use core::fmt::Debug;
+use core::ops::Neg;
+
+use num_traits::{Num, NumAssignOps};
+
+use crate::special;
+
+/// A number the kinematics can compute with: a real (`f32`, `f64`) or a dual number of
+/// forward-mode automatic differentiation ([`DualVec`](crate::DualVec)), nested to any depth.
+///
+/// Besides arithmetic (from `num-traits`) it provides the elementary functions and the
+/// special functions of the kinematics. The special functions ([`Scalar::sinc`],
+/// [`Scalar::cos_sqrt`], [`Scalar::sinc_sqrt`], ...) are exact in value *and* derivative at
+/// zero: near zero they are evaluated as power series in the squared argument, so no
+/// `sqrt` of zero is ever differentiated.
+///
+/// ```
+/// use dq_core::{Dual, Scalar};
+/// // d/dx sinc(x) at 0 is exactly 0, and the value is exactly 1.
+/// let x = Dual::variable(0.0_f64);
+/// let y = x.sinc();
+/// assert_eq!((y.re, y.eps[0]), (1.0, 0.0));
+/// ```
+pub trait Scalar: Copy + Debug + PartialEq + PartialOrd + Num + NumAssignOps + Neg<Output = Self> + 'static {
+    /// A constant of this type.
+    #[must_use]
+    fn from_f64(value: f64) -> Self;
+    /// The value part (the real number underneath every tangent), as `f64`.
+    #[must_use]
+    fn re(self) -> f64;
+    /// `true` when the value and every derivative are finite.
+    #[must_use]
+    fn is_finite(self) -> bool;
+
+    /// Sine.
+    #[must_use]
+    fn sin(self) -> Self;
+    /// Cosine.
+    #[must_use]
+    fn cos(self) -> Self;
+    /// Sine and cosine at once.
+    #[must_use]
+    fn sin_cos(self) -> (Self, Self) {
+        (self.sin(), self.cos())
+    }
+    /// Tangent.
+    #[must_use]
+    fn tan(self) -> Self;
+    /// Arc sine.
+    #[must_use]
+    fn asin(self) -> Self;
+    /// Arc cosine.
+    #[must_use]
+    fn acos(self) -> Self;
+    /// Arc tangent.
+    #[must_use]
+    fn atan(self) -> Self;
+    /// Four-quadrant arc tangent of `self / x` (`self` is `y`).
+    #[must_use]
+    fn atan2(self, x: Self) -> Self;
+    /// Square root (its derivative is infinite at 0: use the special functions there).
+    #[must_use]
+    fn sqrt(self) -> Self;
+    /// Exponential.
+    #[must_use]
+    fn exp(self) -> Self;
+    /// Natural logarithm.
+    #[must_use]
+    fn ln(self) -> Self;
+    /// Integer power.
+    #[must_use]
+    fn powi(self, n: i32) -> Self;
+    /// Real power.
+    #[must_use]
+    fn powf(self, n: Self) -> Self;
+    /// Absolute value (derivative `signum(x)`, taken as `+1` at `+0`).
+    #[must_use]
+    fn abs(self) -> Self;
+    /// `sqrt(self^2 + other^2)` without overflow.
+    #[must_use]
+    fn hypot(self, other: Self) -> Self;
+    /// `1 / self`.
+    #[must_use]
+    fn recip(self) -> Self {
+        Self::one() / self
+    }
+
+    /// `sin(x) / x`, with `sinc(0) = 1`; exact value and derivatives at 0.
+    #[must_use]
+    fn sinc(self) -> Self {
+        special::sinc(self)
+    }
+    /// `cos(sqrt(s))` as an analytic function of `s` (for `s >= 0`); exact at `s = 0`.
+    #[must_use]
+    fn cos_sqrt(self) -> Self {
+        special::cos_sqrt(self)
+    }
+    /// `sinc(sqrt(s))` as an analytic function of `s` (for `s >= 0`); exact at `s = 0`.
+    #[must_use]
+    fn sinc_sqrt(self) -> Self {
+        special::sinc_sqrt(self)
+    }
+    /// `cos(sqrt(s) / 2)`: the real part of a section's rotation as a function of
+    /// `s = u^2 + v^2 = phi^2`.
+    #[must_use]
+    fn cos_half_sqrt(self) -> Self {
+        special::cos_sqrt(self * Self::from_f64(0.25))
+    }
+    /// `sinc(sqrt(s) / 2)`: the section's rotation axis factor and translation as a function
+    /// of `s = u^2 + v^2 = phi^2`.
+    #[must_use]
+    fn sinc_half_sqrt(self) -> Self {
+        special::sinc_sqrt(self * Self::from_f64(0.25))
+    }
+}
+
+macro_rules! impl_real_scalar {
+    ($t:ty) => {
+        impl Scalar for $t {
+            #[inline]
+            fn from_f64(value: f64) -> Self {
+                value as $t
+            }
+            #[inline]
+            fn re(self) -> f64 {
+                f64::from(self)
+            }
+            #[inline]
+            fn is_finite(self) -> bool {
+                <$t>::is_finite(self)
+            }
+            #[inline]
+            fn sin(self) -> Self {
+                <$t>::sin(self)
+            }
+            #[inline]
+            fn cos(self) -> Self {
+                <$t>::cos(self)
+            }
+            #[inline]
+            fn sin_cos(self) -> (Self, Self) {
+                <$t>::sin_cos(self)
+            }
+            #[inline]
+            fn tan(self) -> Self {
+                <$t>::tan(self)
+            }
+            #[inline]
+            fn asin(self) -> Self {
+                <$t>::asin(self)
+            }
+            #[inline]
+            fn acos(self) -> Self {
+                <$t>::acos(self)
+            }
+            #[inline]
+            fn atan(self) -> Self {
+                <$t>::atan(self)
+            }
+            #[inline]
+            fn atan2(self, x: Self) -> Self {
+                <$t>::atan2(self, x)
+            }
+            #[inline]
+            fn sqrt(self) -> Self {
+                <$t>::sqrt(self)
+            }
+            #[inline]
+            fn exp(self) -> Self {
+                <$t>::exp(self)
+            }
+            #[inline]
+            fn ln(self) -> Self {
+                <$t>::ln(self)
+            }
+            #[inline]
+            fn powi(self, n: i32) -> Self {
+                <$t>::powi(self, n)
+            }
+            #[inline]
+            fn powf(self, n: Self) -> Self {
+                <$t>::powf(self, n)
+            }
+            #[inline]
+            fn abs(self) -> Self {
+                <$t>::abs(self)
+            }
+            #[inline]
+            fn hypot(self, other: Self) -> Self {
+                <$t>::hypot(self, other)
+            }
+            #[inline]
+            fn recip(self) -> Self {
+                <$t>::recip(self)
+            }
+        }
+    };
+}
+
+impl_real_scalar!(f32);
+impl_real_scalar!(f64);

@@ -1,0 +1,147 @@
+//! Special functions of the kinematics, exact in value and derivative at zero.
+//!
+//! Every function here is an even analytic function written in terms of the *squared*
+//! argument `s`. For small `s` it is evaluated as a truncated power series in `s` (Horner),
+//! using only `+` and `*` of the generic scalar, so that forward-mode AD differentiates the
+//! polynomial exactly; no square root of zero is ever formed. For larger `s` the closed form
+//! is used. The switch is at `s = 1/4` (argument `1/2`), where the series has converged to
+//! below 1e-19 relative and the closed form has lost no accuracy yet: the branch changes a
+//! result by no more than rounding.
+
+use crate::Scalar;
+
+/// Above this value of the squared argument the closed forms are used.
+pub const SERIES_LIMIT: f64 = 0.25;
+
+/// Number of series terms: the first omitted term at the limit is below 1e-22.
+const TERMS: usize = 10;
+
+/// `1 / (2k+1)!` for `k = 0..TERMS`, signs alternating: `sinc(x) = sum c_k x^(2k)`.
+const SINC: [f64; TERMS] = series(1);
+/// `1 / (2k)!` with alternating signs: `cos(x) = sum c_k x^(2k)`.
+const COS: [f64; TERMS] = series(0);
+
+/// Alternating series coefficients `(-1)^k / (2k + offset)!`.
+const fn series(offset: u64) -> [f64; TERMS] {
+    let mut c = [0.0; TERMS];
+    let mut k = 0;
+    while k < TERMS {
+        let mut fact = 1.0;
+        let mut i = 2;
+        while i <= 2 * k as u64 + offset {
+            fact *= i as f64;
+            i += 1;
+        }
+        c[k] = if k % 2 == 0 { 1.0 / fact } else { -1.0 / fact };
+        k += 1;
+    }
+    c
+}
+
+/// Horner evaluation of `sum c_k s^k`.
+#[inline]
+fn horner<S: Scalar>(coefficients: &[f64], s: S) -> S {
+    let mut acc = S::zero();
+    for &c in coefficients.iter().rev() {
+        acc = acc * s + S::from_f64(c);
+    }
+    acc
+}
+
+/// `sin(x) / x`, `1` at `x = 0`, exact in value and all derivatives there.
+///
+/// ```
+/// use dq_core::special::sinc;
+/// assert_eq!(sinc(0.0_f64), 1.0);
+/// assert!((sinc(0.5_f64) - 0.5_f64.sin() / 0.5).abs() < 1e-16);
+/// ```
+#[must_use]
+pub fn sinc<S: Scalar>(x: S) -> S {
+    let s = x * x;
+    if s.re() < SERIES_LIMIT { horner(&SINC, s) } else { x.sin() / x }
+}
+
+/// `cos(sqrt(s))`, an entire function of `s`; exact at `s = 0` with derivative `-1/2`.
+///
+/// ```
+/// use dq_core::special::cos_sqrt;
+/// assert_eq!(cos_sqrt(0.0_f64), 1.0);
+/// assert!((cos_sqrt(4.0_f64) - 2.0_f64.cos()).abs() < 1e-15);
+/// ```
+#[must_use]
+pub fn cos_sqrt<S: Scalar>(s: S) -> S {
+    if s.re() < SERIES_LIMIT { horner(&COS, s) } else { s.sqrt().cos() }
+}
+
+/// `sinc(sqrt(s)) = sin(sqrt(s)) / sqrt(s)`, entire in `s`; exact at `s = 0` (derivative `-1/6`).
+///
+/// ```
+/// use dq_core::special::sinc_sqrt;
+/// assert_eq!(sinc_sqrt(0.0_f64), 1.0);
+/// assert!((sinc_sqrt(1.0_f64) - 1.0_f64.sin()).abs() < 1e-15);
+/// ```
+#[must_use]
+pub fn sinc_sqrt<S: Scalar>(s: S) -> S {
+    if s.re() < SERIES_LIMIT {
+        horner(&SINC, s)
+    } else {
+        let x = s.sqrt();
+        x.sin() / x
+    }
+}
+
+/// `(cos(x) - sinc(x)) / x^2` at `x = sqrt(s)`: the factor of the differential of the
+/// quaternion exponential. Entire in `s`, `-1/3` at `s = 0`.
+///
+/// ```
+/// use dq_core::special::cos_minus_sinc_over_sq;
+/// assert!((cos_minus_sinc_over_sq(0.0_f64) + 1.0 / 3.0).abs() < 1e-16);
+/// let x = 1.2_f64;
+/// let closed = (x.cos() - x.sin() / x) / (x * x);
+/// assert!((cos_minus_sinc_over_sq(x * x) - closed).abs() < 1e-15);
+/// ```
+#[must_use]
+pub fn cos_minus_sinc_over_sq<S: Scalar>(s: S) -> S {
+    if s.re() < SERIES_LIMIT {
+        // sum_{k>=1} (-1)^k 2k s^(k-1) / (2k+1)!  =  sum_k (COS[k] - SINC[k]) s^(k-1)
+        let mut c = [0.0; TERMS - 1];
+        for (k, ck) in c.iter_mut().enumerate() {
+            *ck = COS[k + 1] - SINC[k + 1];
+        }
+        horner(&c, s)
+    } else {
+        let x = s.sqrt();
+        (x.cos() - x.sin() / x) / s
+    }
+}
+
+/// `atan2(sqrt(s), w) / sqrt(s)`: the angle-over-sine factor of the quaternion logarithm
+/// (`s` the squared norm of the vector part, `w` the scalar part). Analytic at `s = 0` for
+/// `w > 0`, where it equals `1 / w`. Returns `None` at `s = 0, w <= 0` (no unique axis).
+///
+/// ```
+/// use dq_core::special::atan2_sqrt_over_sqrt;
+/// assert_eq!(atan2_sqrt_over_sqrt(0.0_f64, 1.0), Some(1.0));
+/// let f = atan2_sqrt_over_sqrt(0.25_f64, 0.0).unwrap();
+/// assert!((f - std::f64::consts::FRAC_PI_2 / 0.5).abs() < 1e-15);
+/// assert_eq!(atan2_sqrt_over_sqrt(0.0_f64, -1.0), None);
+/// ```
+#[must_use]
+pub fn atan2_sqrt_over_sqrt<S: Scalar>(s: S, w: S) -> Option<S> {
+    let (sr, wr) = (s.re(), w.re());
+    if wr > 0.0 && sr < 0.01 * wr * wr {
+        // atan(z)/z = sum (-1)^k z^(2k) / (2k+1), z^2 = s / w^2 < 0.01: 10 terms < 1e-20.
+        let z2 = s / (w * w);
+        let mut c = [0.0; TERMS];
+        for (k, ck) in c.iter_mut().enumerate() {
+            let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+            *ck = sign / (2 * k + 1) as f64;
+        }
+        Some(horner(&c, z2) / w)
+    } else if sr > 0.0 {
+        let n = s.sqrt();
+        Some(n.atan2(w) / n)
+    } else {
+        None
+    }
+}
