@@ -270,6 +270,41 @@ impl<S: Scalar> Quaternion<S> {
         ]
     }
 
+    /// The unit quaternion of a rotation matrix (row-major), by Shepperd's method: the
+    /// largest of `w, x, y, z` is taken from the diagonal, so no square root of a number near
+    /// zero is formed (finite derivatives for AD); `w >= 0` when `w` is the largest.
+    ///
+    /// ```
+    /// use dq_core::Quaternion;
+    /// let q = Quaternion::from_axis_angle([0.0, 1.0, 0.0], 2.5_f64);
+    /// let back = Quaternion::from_rotation_matrix(q.to_rotation_matrix());
+    /// assert!((back.dot(q).abs() - 1.0).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn from_rotation_matrix(m: [[S; 3]; 3]) -> Self {
+        let one = S::one();
+        let (m00, m11, m22) = (m[0][0], m[1][1], m[2][2]);
+        let trace = m00 + m11 + m22;
+        let (t, d) = (trace.re(), [m00.re(), m11.re(), m22.re()]);
+        if t >= d[0] && t >= d[1] && t >= d[2] {
+            let r = (one + trace).sqrt(); // r = 2w
+            let k = S::from_f64(0.5) / r; // 1/(4w)
+            Self::new(r * S::from_f64(0.5), (m[2][1] - m[1][2]) * k, (m[0][2] - m[2][0]) * k, (m[1][0] - m[0][1]) * k)
+        } else if d[0] >= d[1] && d[0] >= d[2] {
+            let r = (one + m00 - m11 - m22).sqrt(); // 2x; k = 1/(4x)
+            let k = S::from_f64(0.5) / r;
+            Self::new((m[2][1] - m[1][2]) * k, r * S::from_f64(0.5), (m[0][1] + m[1][0]) * k, (m[0][2] + m[2][0]) * k)
+        } else if d[1] >= d[2] {
+            let r = (one + m11 - m00 - m22).sqrt(); // 2y
+            let k = S::from_f64(0.5) / r;
+            Self::new((m[0][2] - m[2][0]) * k, (m[0][1] + m[1][0]) * k, r * S::from_f64(0.5), (m[1][2] + m[2][1]) * k)
+        } else {
+            let r = (one + m22 - m00 - m11).sqrt(); // 2z
+            let k = S::from_f64(0.5) / r;
+            Self::new((m[1][0] - m[0][1]) * k, (m[0][2] + m[2][0]) * k, (m[1][2] + m[2][1]) * k, r * S::from_f64(0.5))
+        }
+    }
+
     /// Converts every component to another scalar type through `f`.
     ///
     /// ```

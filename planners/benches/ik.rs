@@ -1,1 +1,2 @@
+//! IK benches.
 fn main() {}

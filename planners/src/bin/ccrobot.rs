@@ -1,1 +1,2 @@
+//! The ccrobot CLI.
 fn main() {}

@@ -1,0 +1,146 @@
+//! Jacobians by forward-mode AD through the model's own `pose`: no second derivation.
+
+use dq_core::{DualQuaternion, DualVec, Quaternion};
+use nalgebra::SMatrix;
+
+use crate::{Kinematics, RobotError};
+
+/// Tangents per AD pass for runtime-sized robots.
+const CHUNK: usize = 4;
+/// Robots with up to this many coordinates are differentiated without heap allocation.
+const STACK_DOF: usize = 32;
+
+type D = DualVec<f64, CHUNK>;
+
+/// Runs `pass(start, tangents)` for each block of `CHUNK` coordinates, with those seeded.
+fn chunked<K: Kinematics, T>(
+    model: &K,
+    q: &[f64],
+    eval: impl Fn(&K, &[D]) -> Result<T, RobotError>,
+    mut pass: impl FnMut(usize, &T),
+) -> Result<(), RobotError> {
+    let n = q.len();
+    let mut stack = [D::constant(0.0); STACK_DOF];
+    let mut heap = Vec::new();
+    let buf: &mut [D] = if n <= STACK_DOF {
+        &mut stack[..n]
+    } else {
+        heap.resize(n, D::constant(0.0));
+        &mut heap
+    };
+    let mut start = 0;
+    loop {
+        for (i, (d, &x)) in buf.iter_mut().zip(q).enumerate() {
+            *d = if (start..start + CHUNK).contains(&i) { D::seeded(x, i - start) } else { D::constant(x) };
+        }
+        let out = eval(model, buf)?;
+        pass(start, &out);
+        start += CHUNK;
+        if start >= n {
+            return Ok(());
+        }
+    }
+}
+
+/// `2 qdot r*`'s vector part: the angular velocity in the base frame of the tangent `k`.
+#[inline]
+fn angular<const N: usize>(r: &Quaternion<DualVec<f64, N>>, r0: Quaternion<f64>, k: usize) -> [f64; 3] {
+    let dr = Quaternion::new(r.w.eps[k], r.x.eps[k], r.y.eps[k], r.z.eps[k]);
+    let w = dr * r0.conj();
+    [2.0 * w.x, 2.0 * w.y, 2.0 * w.z]
+}
+
+fn value<const N: usize>(x: &DualQuaternion<DualVec<f64, N>>) -> DualQuaternion<f64> {
+    DualQuaternion::from_array(x.to_array().map(|c| c.re))
+}
+
+pub(crate) fn geometric_into<K: Kinematics>(
+    model: &K,
+    q: &[f64],
+    columns: &mut [[f64; 6]],
+) -> Result<DualQuaternion<f64>, RobotError> {
+    check_columns(columns.len(), q.len())?;
+    let mut pose = DualQuaternion::identity();
+    chunked(
+        model,
+        q,
+        |m, d| m.pose(d),
+        |start, x| {
+            pose = value(x);
+            let p = x.translation();
+            for k in 0..CHUNK.min(q.len() - start) {
+                let w = angular(&x.real, pose.real, k);
+                columns[start + k] = [p[0].eps[k], p[1].eps[k], p[2].eps[k], w[0], w[1], w[2]];
+            }
+        },
+    )?;
+    Ok(pose)
+}
+
+pub(crate) fn position_into<K: Kinematics>(
+    model: &K,
+    q: &[f64],
+    columns: &mut [[f64; 3]],
+) -> Result<[f64; 3], RobotError> {
+    check_columns(columns.len(), q.len())?;
+    let mut position = [0.0; 3];
+    chunked(
+        model,
+        q,
+        |m, d| m.position(d),
+        |start, p| {
+            position = p.map(|c| c.re);
+            for k in 0..CHUNK.min(q.len() - start) {
+                columns[start + k] = [p[0].eps[k], p[1].eps[k], p[2].eps[k]];
+            }
+        },
+    )?;
+    Ok(position)
+}
+
+pub(crate) fn dual_quaternion_into<K: Kinematics>(
+    model: &K,
+    q: &[f64],
+    columns: &mut [[f64; 8]],
+) -> Result<DualQuaternion<f64>, RobotError> {
+    check_columns(columns.len(), q.len())?;
+    let mut pose = DualQuaternion::identity();
+    chunked(
+        model,
+        q,
+        |m, d| m.pose(d),
+        |start, x| {
+            pose = value(x);
+            let a = x.to_array();
+            for k in 0..CHUNK.min(q.len() - start) {
+                columns[start + k] = a.map(|c| c.eps[k]);
+            }
+        },
+    )?;
+    Ok(pose)
+}
+
+pub(crate) fn geometric_fixed<K: Kinematics, const N: usize>(
+    model: &K,
+    q: &[f64; N],
+) -> Result<(DualQuaternion<f64>, SMatrix<f64, 6, N>), RobotError> {
+    let x = model.pose(&dq_core::variables(*q))?;
+    let pose = value(&x);
+    let p = x.translation();
+    let mut j = SMatrix::<f64, 6, N>::zeros();
+    for k in 0..N {
+        let w = angular(&x.real, pose.real, k);
+        for (row, v) in [p[0].eps[k], p[1].eps[k], p[2].eps[k], w[0], w[1], w[2]].into_iter().enumerate() {
+            j[(row, k)] = v;
+        }
+    }
+    Ok((pose, j))
+}
+
+fn check_columns(columns: usize, dof: usize) -> Result<(), RobotError> {
+    if columns == dof {
+        Ok(())
+    } else {
+        Err(RobotError::invalid("jacobian output", format!("needs {dof} columns, got {columns}")))
+    }
+}

@@ -1,0 +1,60 @@
+//! Built-in robots.
+
+use crate::{Chain, Routing, Section, TendonLayout};
+
+/// Backbone length of each section of the paper's robot (mm).
+pub const PAPER_SECTION_LENGTH: f64 = 480.0;
+/// Tendon radius of the paper's robot (mm). The paper gives none; 10 mm is our choice, and it
+/// only matters for tendon maps and tendon limits, not for the kinematics.
+pub const PAPER_TENDON_RADIUS: f64 = 10.0;
+/// The paper's IK target P2 (mm).
+pub const PAPER_P2: [f64; 3] = [369.8146, 345.8315, 702.9017];
+/// The straight tip position P1 of the paper's robot (mm).
+pub const PAPER_P1: [f64; 3] = [0.0, 0.0, 960.0];
+
+/// The paper's robot: two sections of 480 mm, 4 tendons each at 90 degrees and radius 10 mm,
+/// routed per section (as the paper models them), limits `phi in [0, pi/2]`,
+/// `delta in [-pi, pi]`, coordinates `(phi1, delta1, phi2, delta2)`.
+///
+/// ```
+/// use cc_robot::{Kinematics, presets};
+/// let robot = presets::paper_robot();
+/// assert_eq!(robot.position(&[0.0; 4]).unwrap(), presets::PAPER_P1);
+/// ```
+#[must_use]
+pub fn paper_robot() -> Chain {
+    paper_robot_with(Routing::PerSection, "paper")
+}
+
+/// The paper's robot with its distal tendons running through the proximal section, as in a
+/// physical robot.
+///
+/// ```
+/// let robot = cc_robot::presets::paper_robot_through_routing();
+/// let dl = robot.tendon_shortening(&[0.5, 0.0, 0.0, 0.0]).unwrap();
+/// assert!((dl[1][0] - 5.0).abs() < 1e-12); // the distal tendon feels the proximal bend
+/// ```
+#[must_use]
+pub fn paper_robot_through_routing() -> Chain {
+    paper_robot_with(Routing::Through, "paper (through routing)")
+}
+
+fn paper_robot_with(routing: Routing, name: &str) -> Chain {
+    let section = |name: &str| Section {
+        name: name.to_owned(),
+        length: PAPER_SECTION_LENGTH,
+        coordinates: crate::Coordinates::PhiDelta,
+        max_bending: std::f64::consts::FRAC_PI_2,
+        delta_range: [-std::f64::consts::PI, std::f64::consts::PI],
+        extension: None,
+        twist: None,
+        tendons: TendonLayout {
+            angles: (0..4).map(|j| f64::from(j) * std::f64::consts::FRAC_PI_2).collect(),
+            radius: PAPER_TENDON_RADIUS,
+            routing,
+            max_travel: None,
+        },
+    };
+    // Valid constants (checked by the test `presets_are_valid`): no fallible build needed.
+    Chain::from_valid_sections(name, vec![section("proximal"), section("distal")])
+}

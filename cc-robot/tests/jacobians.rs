@@ -1,0 +1,123 @@
+//! AD Jacobians against central differences; rank at the straight configuration.
+
+mod common;
+
+use cc_robot::prelude::*;
+use cc_robot::presets;
+use common::Rng;
+use nalgebra::{DMatrix, Matrix6xX};
+use std::f64::consts::PI;
+
+/// Central-difference geometric Jacobian: linear velocity from the position, angular
+/// velocity from `2 rdot r*`.
+fn fd_jacobian<K: Kinematics>(model: &K, q: &[f64], h: f64) -> Matrix6xX<f64> {
+    let x0 = model.pose(q).unwrap();
+    Matrix6xX::from_fn(q.len(), |row, col| {
+        let (mut qp, mut qm) = (q.to_vec(), q.to_vec());
+        qp[col] += h;
+        qm[col] -= h;
+        let (xp, xm) = (model.pose(&qp).unwrap(), model.pose(&qm).unwrap());
+        if row < 3 {
+            (xp.translation()[row] - xm.translation()[row]) / (2.0 * h)
+        } else {
+            let dr = (xp.real - xm.real).scale(1.0 / (2.0 * h));
+            let w = dr * x0.real.conj();
+            2.0 * w.vector()[row - 3]
+        }
+    })
+}
+
+fn rank(m: &Matrix6xX<f64>) -> usize {
+    let d = DMatrix::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)]);
+    d.svd(false, false).singular_values.iter().filter(|s| **s > 1e-8).count()
+}
+
+#[test]
+fn ad_matches_central_differences_for_every_model() {
+    let robot = presets::paper_robot();
+    let uv = robot.with_coordinates(Coordinates::BendingVector);
+    let dh = DhModel::exact(&robot);
+    let taylor = DhModel::taylor(&robot, 6).unwrap();
+    let mut rng = Rng(5);
+    for _ in 0..50 {
+        let q = [rng.uniform(0.05, 1.5), rng.uniform(-PI, PI), rng.uniform(0.05, 1.5), rng.uniform(-PI, PI)];
+        let check = |name: &str, ad: Matrix6xX<f64>, fd: Matrix6xX<f64>| {
+            let scale = 1.0 + fd.abs().max();
+            assert!((ad - &fd).abs().max() < 1e-6 * scale, "{name} at {q:?}");
+        };
+        check("dq", robot.geometric_jacobian(&q).unwrap(), fd_jacobian(&robot, &q, 1e-6));
+        check("dh", dh.geometric_jacobian(&q).unwrap(), fd_jacobian(&dh, &q, 1e-6));
+        check("dh-taylor", taylor.geometric_jacobian(&q).unwrap(), fd_jacobian(&taylor, &q, 1e-6));
+        let quv = robot.convert_configuration(&q, Coordinates::BendingVector).unwrap();
+        check("uv", uv.geometric_jacobian(&quv).unwrap(), fd_jacobian(&uv, &quv, 1e-6));
+    }
+}
+
+#[test]
+fn fixed_chunked_and_position_jacobians_agree() {
+    let robot = presets::paper_robot();
+    let q = [0.3, 1.0, 0.8, -2.0];
+    let (pose, fixed) = robot.geometric_jacobian_fixed(&q).unwrap();
+    let dynamic = robot.geometric_jacobian(&q).unwrap();
+    assert!((fixed - dynamic).abs().max() < 1e-15);
+    assert_eq!(pose.to_array(), robot.pose(&q).unwrap().to_array());
+    let mut cols = [[0.0; 3]; 4];
+    robot.position_jacobian_into(&q, &mut cols).unwrap();
+    for (j, c) in cols.iter().enumerate() {
+        for i in 0..3 {
+            assert!((c[i] - fixed[(i, j)]).abs() < 1e-15);
+        }
+    }
+}
+
+#[test]
+fn dual_quaternion_jacobian_matches_central_differences() {
+    let robot = presets::paper_robot();
+    let q = [0.6, -0.4, 0.2, 2.5];
+    let mut cols = [[0.0; 8]; 4];
+    robot.dual_quaternion_jacobian_into(&q, &mut cols).unwrap();
+    for (j, col) in cols.iter().enumerate() {
+        let (mut qp, mut qm) = (q, q);
+        qp[j] += 1e-6;
+        qm[j] -= 1e-6;
+        let (a, b) = (robot.pose(&qp).unwrap().to_array(), robot.pose(&qm).unwrap().to_array());
+        for i in 0..8 {
+            let fd = (a[i] - b[i]) / 2e-6;
+            assert!((col[i] - fd).abs() < 1e-6 * (1.0 + fd.abs()), "row {i} col {j}");
+        }
+    }
+}
+
+#[test]
+fn uv_jacobian_keeps_full_rank_at_straight_while_phi_delta_loses_it() {
+    let robot = presets::paper_robot();
+    let uv = robot.with_coordinates(Coordinates::BendingVector);
+    let j_uv = uv.geometric_jacobian(&[0.0; 4]).unwrap();
+    assert!(j_uv.iter().all(|v| v.is_finite()));
+    assert_eq!(rank(&j_uv), 4);
+    let j_pd = robot.geometric_jacobian(&[0.0; 4]).unwrap();
+    assert_eq!(rank(&j_pd), 2);
+    for col in [1, 3] {
+        assert!(j_pd.column(col).iter().all(|v| *v == 0.0), "delta column {col} vanishes at straight");
+    }
+    // the straight uv Jacobian is exact: d p / d u1 = (L1/2 + L2) x, d w / d u1 = y
+    assert!((j_uv[(0, 0)] - 720.0).abs() < 1e-12 && (j_uv[(4, 0)] - 1.0).abs() < 1e-15);
+    assert!((j_uv[(0, 2)] - 240.0).abs() < 1e-12);
+}
+
+#[test]
+fn jacobian_near_straight_is_continuous_in_uv() {
+    let uv = presets::paper_robot().with_coordinates(Coordinates::BendingVector);
+    let j0 = uv.geometric_jacobian(&[0.0; 4]).unwrap();
+    for eps in [1e-12, 1e-9, 1e-6] {
+        let j = uv.geometric_jacobian(&[eps, -eps, eps, eps]).unwrap();
+        assert!((j - &j0).abs().max() < 1e3 * eps.max(1e-12), "eps {eps}");
+    }
+}
+
+#[test]
+fn jacobian_output_size_is_checked() {
+    let robot = presets::paper_robot();
+    let mut cols = [[0.0; 6]; 3];
+    assert!(robot.geometric_jacobian_into(&[0.0; 4], &mut cols).is_err());
+}
