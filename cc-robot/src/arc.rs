@@ -26,8 +26,7 @@ use dq_core::{DualQuaternion, Quaternion, Scalar};
 #[must_use]
 pub fn arc_pose_uv<S: Scalar>(u: S, v: S, length: S) -> DualQuaternion<S> {
     let s = u * u + v * v;
-    let c = s.cos_half_sqrt();
-    let k = s.sinc_half_sqrt();
+    let (c, k) = s.cos_sinc_half_sqrt();
     let half = S::from_f64(0.5);
     let zero = S::zero();
     DualQuaternion::new(
@@ -53,7 +52,7 @@ pub fn arc_pose_phi_delta<S: Scalar>(phi: S, delta: S, length: S) -> DualQuatern
     let zero = S::zero();
     DualQuaternion::new(
         Quaternion::new(ch, -(sd * sh), cd * sh, zero),
-        Quaternion::new(zero, zero, zero, length * S::from_f64(0.5) * half_phi.sinc()),
+        Quaternion::new(zero, zero, zero, length * S::from_f64(0.5) * dq_core::special::sinc_with_sin(half_phi, sh)),
     )
 }
 

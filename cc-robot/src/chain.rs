@@ -333,8 +333,27 @@ impl Chain {
     /// assert_eq!(uv, vec![2.0, 0.0, 0.0, 0.0]);
     /// ```
     pub fn convert_configuration(&self, q: &[f64], coordinates: Coordinates) -> Result<Vec<f64>, RobotError> {
+        self.convert_configuration_to(q, &self.with_coordinates(coordinates))
+    }
+
+    /// Converts a configuration of this chain into the coordinates of `target`, a chain of
+    /// the same sections in possibly other coordinates (section by section).
+    ///
+    /// ```
+    /// use cc_robot::{Coordinates, presets};
+    /// let robot = presets::paper_robot();
+    /// let uv = robot.with_coordinates(Coordinates::BendingVector);
+    /// let q = uv.convert_configuration_to(&[0.0, -1.0, 0.5, 0.0], &robot).unwrap();
+    /// assert!((q[0] - 1.0).abs() < 1e-15 && (q[2] - 0.5).abs() < 1e-15);
+    /// assert!(robot.convert_configuration_to(&[0.0; 4], &presets::paper_robot().with_coordinates(Coordinates::PhiDelta)).is_ok());
+    /// ```
+    pub fn convert_configuration_to(&self, q: &[f64], target: &Chain) -> Result<Vec<f64>, RobotError> {
         check_configuration(q, self.dof)?;
-        let target = self.with_coordinates(coordinates);
+        let same = self.sections().count() == target.sections().count()
+            && self.sections().zip(target.sections()).all(|(a, b)| a.dof() == b.dof() && a.length == b.length);
+        if !same {
+            return Err(RobotError::invalid("target chain", "must have the same sections as the source chain"));
+        }
         Ok(self
             .sections_with_offsets()
             .zip(target.sections())
@@ -404,24 +423,30 @@ impl Chain {
     }
 
     /// Evaluates the chain, calling `visit` with the frame after every link.
+    #[inline]
     pub(crate) fn fold_links<S: Scalar>(
         &self,
         q: &[S],
         mut visit: impl FnMut(&Link, &DualQuaternion<S>),
     ) -> DualQuaternion<S> {
+        let identity = DualQuaternion::identity();
         let mut x = self.base.map(S::from_f64);
+        let mut first = self.base == identity;
         let mut at = 0;
         for link in &self.links {
             match link {
                 Link::Section(s) => {
-                    x = x * s.pose(&q[at..at + s.dof()]);
+                    let pose = s.pose(&q[at..at + s.dof()]);
+                    // skip the product with an identity base (the usual case)
+                    x = if first { pose } else { x * pose };
                     at += s.dof();
                 }
                 Link::Offset(o) => x = x * o.map(S::from_f64),
             }
+            first = false;
             visit(link, &x);
         }
-        x * self.tool.map(S::from_f64)
+        if self.tool == identity { x } else { x * self.tool.map(S::from_f64) }
     }
 }
 
@@ -450,5 +475,9 @@ impl Kinematics for Chain {
 
     fn description(&self) -> Cow<'_, Chain> {
         Cow::Borrowed(self)
+    }
+
+    fn bending_vector_model(&self) -> Option<Chain> {
+        Some(self.with_coordinates(Coordinates::BendingVector))
     }
 }

@@ -47,6 +47,13 @@ pub trait Kinematics {
     /// The runtime description of the robot: sections, tendons, limits, coordinates.
     fn description(&self) -> Cow<'_, Chain>;
 
+    /// The same model in singularity-free bending-vector coordinates, if this model is the
+    /// dual-quaternion model of its description (solvers iterate there and convert back).
+    /// The DH baselines return `None`: they exist only in `(phi, delta)`.
+    fn bending_vector_model(&self) -> Option<Chain> {
+        None
+    }
+
     /// The geometric Jacobian `J = [J_v; J_w]` (6 x n, columns in the order of the
     /// coordinates): tip linear velocity over angular velocity, both in the base frame.
     /// Writes column `j` to `columns[j]` and returns the pose; no heap allocation for up to

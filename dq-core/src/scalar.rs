@@ -108,6 +108,11 @@ pub trait Scalar: Copy + Debug + PartialEq + PartialOrd + Num + NumAssignOps + N
     fn cos_half_sqrt(self) -> Self {
         special::cos_sqrt(self * Self::from_f64(0.25))
     }
+    /// `(cos(sqrt(s) / 2), sinc(sqrt(s) / 2))` at once (one square root, one `sin_cos`).
+    #[must_use]
+    fn cos_sinc_half_sqrt(self) -> (Self, Self) {
+        special::cos_sinc_sqrt(self * Self::from_f64(0.25))
+    }
     /// `sinc(sqrt(s) / 2)`: the section's rotation axis factor and translation as a function
     /// of `s = u^2 + v^2 = phi^2`.
     #[must_use]

@@ -61,6 +61,40 @@ pub fn sinc<S: Scalar>(x: S) -> S {
     if s.re() < SERIES_LIMIT { horner(&SINC, s) } else { x.sin() / x }
 }
 
+/// `sinc(x)` reusing an already computed `sin(x)` (saves a sine in the hot path); same
+/// branch and series as [`sinc`].
+///
+/// ```
+/// use dq_core::special::{sinc, sinc_with_sin};
+/// let x = 0.8_f64;
+/// assert_eq!(sinc_with_sin(x, x.sin()), sinc(x));
+/// ```
+#[inline]
+#[must_use]
+pub fn sinc_with_sin<S: Scalar>(x: S, sin_x: S) -> S {
+    let s = x * x;
+    if s.re() < SERIES_LIMIT { horner(&SINC, s) } else { sin_x / x }
+}
+
+/// `(cos(sqrt(s)), sinc(sqrt(s)))` with one square root and one `sin_cos`.
+///
+/// ```
+/// use dq_core::special::{cos_sinc_sqrt, cos_sqrt, sinc_sqrt};
+/// assert_eq!(cos_sinc_sqrt(2.0_f64), (cos_sqrt(2.0), sinc_sqrt(2.0)));
+/// assert_eq!(cos_sinc_sqrt(0.0_f64), (1.0, 1.0));
+/// ```
+#[inline]
+#[must_use]
+pub fn cos_sinc_sqrt<S: Scalar>(s: S) -> (S, S) {
+    if s.re() < SERIES_LIMIT {
+        (horner(&COS, s), horner(&SINC, s))
+    } else {
+        let x = s.sqrt();
+        let (sn, c) = x.sin_cos();
+        (c, sn / x)
+    }
+}
+
 /// `cos(sqrt(s))`, an entire function of `s`; exact at `s = 0` with derivative `-1/2`.
 ///
 /// ```

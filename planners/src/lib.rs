@@ -1,1 +1,23 @@
-//! Work in progress.
+//! # planners
+//!
+//! What users do with a continuum-robot model: inverse kinematics ([`solve`]), the paper's
+//! metaheuristic baselines, and quintic trajectory planning ([`trajectory`]). Every solver
+//! works on any [`cc_robot::Kinematics`] model: the dual-quaternion chain, macro-declared
+//! robots, and the DH and DH-Taylor baselines. The `ccrobot` command-line program lives here.
+//!
+//! ```
+//! use cc_robot::presets;
+//! use planners::{IkOptions, IkTarget, Solver, solve};
+//! let robot = presets::paper_robot();
+//! let r = solve(&robot, &IkTarget::position(presets::PAPER_P2), None, Solver::Qp, &IkOptions::default()).unwrap();
+//! assert!(r.converged);
+//! robot.check_limits(&r.q).unwrap();
+//! ```
+
+mod error;
+pub mod ik;
+mod rng;
+
+pub use error::PlanError;
+pub use ik::{IkOptions, IkResult, IkTarget, Solver, solve};
+pub use rng::Rng;

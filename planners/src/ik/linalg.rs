@@ -1,0 +1,112 @@
+//! The small dense solves of an IK step: `dq = J^T (J J^T + lambda^2 I)^+ e`, with `J J^T`
+//! of size 3x3 or 6x6 (nalgebra, on the stack) whatever the number of coordinates.
+
+use nalgebra::{SMatrix, SVector};
+
+/// Writes the minimum-norm (damped) step into `dq`. With `lambda2 = 0` this is the
+/// Moore-Penrose pseudo-inverse (the paper's Eq. 36 where `J J^T` is invertible),
+/// computed from the symmetric eigendecomposition of `J J^T` with eigenvalues below
+/// `1e-12 * max` treated as zero.
+pub(crate) fn min_norm_step(rows: usize, cols: &[[f64; 6]], e: &[f64; 6], lambda2: f64, dq: &mut [f64]) {
+    match rows {
+        3 => step::<3>(cols, e, lambda2, dq),
+        _ => step::<6>(cols, e, lambda2, dq),
+    }
+}
+
+macro_rules! pseudo_inverse_for {
+    ($name:ident, $m:literal) => {
+        fn $name(a: SMatrix<f64, $m, $m>, rhs: SVector<f64, $m>) -> SVector<f64, $m> {
+            let eig = a.symmetric_eigen();
+            let max = eig.eigenvalues.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            let mut y = SVector::<f64, $m>::zeros();
+            for k in 0..$m {
+                let lambda = eig.eigenvalues[k];
+                if lambda > 1e-12 * max && lambda > 0.0 {
+                    let v = eig.eigenvectors.column(k);
+                    y += v * (v.dot(&rhs) / lambda);
+                }
+            }
+            y
+        }
+    };
+}
+pseudo_inverse_for!(pseudo_inverse_3, 3);
+pseudo_inverse_for!(pseudo_inverse_6, 6);
+
+/// The Moore-Penrose solve `A^+ rhs` of a symmetric positive semi-definite 3x3 or 6x6 matrix.
+trait PseudoInverse<const M: usize> {
+    fn pseudo_solve(a: SMatrix<f64, M, M>, rhs: SVector<f64, M>) -> SVector<f64, M>;
+}
+struct Eigen;
+impl PseudoInverse<3> for Eigen {
+    fn pseudo_solve(a: SMatrix<f64, 3, 3>, rhs: SVector<f64, 3>) -> SVector<f64, 3> {
+        pseudo_inverse_3(a, rhs)
+    }
+}
+impl PseudoInverse<6> for Eigen {
+    fn pseudo_solve(a: SMatrix<f64, 6, 6>, rhs: SVector<f64, 6>) -> SVector<f64, 6> {
+        pseudo_inverse_6(a, rhs)
+    }
+}
+
+fn step<const M: usize>(cols: &[[f64; 6]], e: &[f64; 6], lambda2: f64, dq: &mut [f64])
+where
+    Eigen: PseudoInverse<M>,
+{
+    let mut a = SMatrix::<f64, M, M>::zeros();
+    for c in cols {
+        for i in 0..M {
+            for j in 0..M {
+                a[(i, j)] += c[i] * c[j];
+            }
+        }
+    }
+    let rhs = SVector::<f64, M>::from_fn(|i, _| e[i]);
+    let y = if lambda2 > 0.0 {
+        for i in 0..M {
+            a[(i, i)] += lambda2;
+        }
+        match a.cholesky() {
+            Some(ch) => ch.solve(&rhs),
+            None => Eigen::pseudo_solve(a, rhs),
+        }
+    } else {
+        Eigen::pseudo_solve(a, rhs)
+    };
+    for (d, c) in dq.iter_mut().zip(cols) {
+        *d = (0..M).map(|i| c[i] * y[i]).sum();
+    }
+}
+
+/// The mean of the diagonal of `J J^T` (sets the scale of the damping).
+pub(crate) fn mean_diagonal(rows: usize, cols: &[[f64; 6]]) -> f64 {
+    let total: f64 = cols.iter().map(|c| c[..rows].iter().map(|v| v * v).sum::<f64>()).sum();
+    (total / rows as f64).max(f64::MIN_POSITIVE)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pseudo_inverse_of_a_rank_deficient_jacobian_is_minimum_norm() {
+        // J = [[1, 0], [0, 0], [0, 0]]: only x is reachable; J+ e = (e_x, 0)
+        let cols = [[1.0, 0.0, 0.0, 0.0, 0.0, 0.0], [0.0; 6]];
+        let mut dq = [0.0; 2];
+        min_norm_step(3, &cols, &[2.0, 5.0, 0.0, 0.0, 0.0, 0.0], 0.0, &mut dq);
+        assert_eq!(dq, [2.0, 0.0]);
+    }
+
+    #[test]
+    fn full_rank_pseudo_inverse_solves_exactly() {
+        let cols = [[2.0, 0.0, 1.0, 0.0, 0.0, 0.0], [0.0, 3.0, 0.0, 0.0, 0.0, 0.0], [1.0, 1.0, 4.0, 0.0, 0.0, 0.0]];
+        let e = [1.0, 2.0, 3.0, 0.0, 0.0, 0.0];
+        let mut dq = [0.0; 3];
+        min_norm_step(3, &cols, &e, 0.0, &mut dq);
+        for i in 0..3 {
+            let jdq: f64 = (0..3).map(|j| cols[j][i] * dq[j]).sum();
+            assert!((jdq - e[i]).abs() < 1e-12);
+        }
+    }
+}

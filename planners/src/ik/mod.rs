@@ -1,0 +1,128 @@
+//! Inverse kinematics on any [`Kinematics`] model.
+//!
+//! | solver | method |
+//! |---|---|
+//! | [`Solver::Pinv`] | the paper's iteration `q += J+ e`, `J+ = J^T (J J^T)^-1` (Eq. 36) |
+//! | [`Solver::Dls`] | damped least squares / Levenberg-Marquardt with adaptive damping |
+//! | [`Solver::Qp`] | a clarabel QP per step under coordinate, bending-cone and tendon limits |
+//! | [`Solver::Ga`], [`Solver::Sa`], [`Solver::Pso`] | the paper's metaheuristic baselines, seeded |
+//!
+//! **The straight start.** In `(phi, delta)` the Jacobian is singular at the straight
+//! configuration (the paper's start): the `delta` columns vanish. For dual-quaternion models
+//! ([`Kinematics::bending_vector_model`]) the gradient solvers therefore iterate internally
+//! in the bending vector `(u, v)`, where the model is analytic and the Jacobian has full
+//! rank, and convert the result back. For the DH baselines, which exist only in
+//! `(phi, delta)`, the pseudo-inverse is the Moore-Penrose one (rank-revealing), which
+//! equals Eq. 36 wherever `J J^T` is invertible and stays defined where it is not.
+//!
+//! ```
+//! use cc_robot::presets;
+//! use planners::{IkOptions, IkTarget, Solver, solve};
+//! let robot = presets::paper_robot();
+//! let r = solve(&robot, &IkTarget::position(presets::PAPER_P2), None, Solver::Pinv, &IkOptions::default()).unwrap();
+//! assert!(r.converged && r.position_error < 1e-9);
+//! ```
+
+mod linalg;
+mod metaheuristics;
+mod newton;
+mod problem;
+mod qp;
+mod types;
+
+pub use types::{IkOptions, IkResult, IkTarget, Solver};
+
+use std::time::Instant;
+
+use cc_robot::{Coordinates, Kinematics};
+
+use crate::PlanError;
+use problem::Problem;
+
+/// Solves the inverse kinematics of `model` for `target`, from `q0` (default: straight).
+///
+/// Errors: a NaN or infinite target, a start outside the limits or of the wrong length,
+/// invalid options. An unreachable target is not an error: the result has
+/// `converged = false` and the closest configuration found.
+///
+/// ```
+/// use cc_robot::{DhModel, presets};
+/// use planners::{IkOptions, IkTarget, Solver, solve};
+/// let dh = DhModel::taylor(&presets::paper_robot(), 4).unwrap();
+/// let r = solve(&dh, &IkTarget::position([0.0, 0.0, 2000.0]), None, Solver::Dls, &IkOptions::default()).unwrap();
+/// assert!(!r.converged); // out of reach: the closest configuration is returned
+/// ```
+pub fn solve<K: Kinematics>(
+    model: &K,
+    target: &IkTarget,
+    q0: Option<&[f64]>,
+    solver: Solver,
+    options: &IkOptions,
+) -> Result<IkResult, PlanError> {
+    let started = Instant::now();
+    target.validate()?;
+    options.validate()?;
+    let description = model.description();
+    let start = match q0 {
+        Some(q) => q.to_vec(),
+        None => description.straight_configuration(),
+    };
+    description.check_limits(&start).map_err(|e| PlanError::StartOutsideLimits(e.to_string()))?;
+    let gradient = matches!(solver, Solver::Pinv | Solver::Dls | Solver::Qp);
+    let needs_uv = description.coordinate_kinds().iter().any(|k| matches!(k, cc_robot::CoordinateKind::Phi { .. }));
+    let full_circle = description
+        .sections()
+        .all(|s| s.delta_range[0] <= -std::f64::consts::PI && s.delta_range[1] >= std::f64::consts::PI);
+    let mut outcome = match model.bending_vector_model() {
+        Some(uv) if gradient && needs_uv && (solver != Solver::Qp || full_circle) => {
+            let q_uv = description.convert_configuration(&start, Coordinates::BendingVector)?;
+            let mut out = run(&uv, target, &q_uv, solver, options)?;
+            out.q = uv.convert_configuration_to(&out.q, &description)?;
+            out
+        }
+        _ => run(model, target, &start, solver, options)?,
+    };
+    description.canonicalize(&mut outcome.q);
+    // report the pose as the model itself computes it
+    let pose = model.pose(&outcome.q)?;
+    let (position_error, orientation_error) = target.errors(&pose);
+    let tol = options.tolerance_for(solver);
+    let converged = position_error <= tol && orientation_error <= options.orientation_tolerance_for(solver);
+    Ok(IkResult {
+        position: pose.translation(),
+        pose,
+        q: outcome.q,
+        position_error,
+        orientation_error,
+        iterations: outcome.iterations,
+        converged,
+        solver,
+        time: started.elapsed(),
+    })
+}
+
+/// What a solver core returns.
+pub(crate) struct Outcome {
+    pub q: Vec<f64>,
+    pub iterations: usize,
+}
+
+fn run<K: Kinematics>(
+    model: &K,
+    target: &IkTarget,
+    start: &[f64],
+    solver: Solver,
+    options: &IkOptions,
+) -> Result<Outcome, PlanError> {
+    let chain = model.description();
+    let problem =
+        Problem::new(model, &chain, target, options.tolerance_for(solver), options.orientation_tolerance_for(solver));
+    match solver {
+        Solver::Pinv => newton::pinv(&problem, start, options),
+        Solver::Dls => newton::dls(&problem, start, options),
+        Solver::Qp => qp::solve(&problem, start, options),
+        Solver::Ga => metaheuristics::genetic(&problem, start, options),
+        Solver::Sa => metaheuristics::annealing(&problem, start, options),
+        Solver::Pso => metaheuristics::swarm(&problem, start, options),
+    }
+}

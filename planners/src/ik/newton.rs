@@ -1,0 +1,94 @@
+//! The pseudo-inverse iteration (the paper's Eq. 36) and damped least squares.
+
+use super::linalg::{mean_diagonal, min_norm_step};
+use super::problem::Problem;
+use super::{IkOptions, Outcome, Solver};
+use crate::PlanError;
+use cc_robot::Kinematics;
+
+/// Working memory of a Newton-type solve, allocated once per solve (never per iteration).
+pub(crate) struct Workspace {
+    pub cols: Vec<[f64; 6]>,
+    pub scratch: Vec<[f64; 3]>,
+    pub dq: Vec<f64>,
+    pub trial: Vec<f64>,
+}
+
+impl Workspace {
+    pub fn new(n: usize) -> Self {
+        Self { cols: vec![[0.0; 6]; n], scratch: vec![[0.0; 3]; n], dq: vec![0.0; n], trial: vec![0.0; n] }
+    }
+}
+
+/// `q += J+ e` until converged. A step that would increase the error is halved (at most
+/// 30 times) before it is taken; steps that decrease it are the paper's iteration unchanged.
+pub(crate) fn pinv<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOptions) -> Result<Outcome, PlanError> {
+    let mut q = start.to_vec();
+    let mut w = Workspace::new(q.len());
+    let mut iterations = 0;
+    let mut e = p.residual(&q)?;
+    let mut cost = norm(&e);
+    while !p.converged(&e) && iterations < o.max_iterations_for(Solver::Pinv) {
+        p.jacobian(&q, &mut w.cols, &mut w.scratch)?;
+        min_norm_step(p.rows(), &w.cols, &e, 0.0, &mut w.dq);
+        let mut alpha = 1.0;
+        for _ in 0..30 {
+            trial(&q, &w.dq, alpha, &mut w.trial);
+            if p.cost(&w.trial) < cost {
+                break;
+            }
+            alpha *= 0.5;
+        }
+        iterations += 1;
+        if p.cost(&w.trial) >= cost {
+            break; // no descent along the pseudo-inverse direction: a local minimum
+        }
+        q.copy_from_slice(&w.trial);
+        e = p.residual(&q)?;
+        cost = norm(&e);
+    }
+    Ok(Outcome { q, iterations })
+}
+
+/// Levenberg-Marquardt: `dq = J^T (J J^T + mu d I)^-1 e`, `d` the mean of `diag(J J^T)`;
+/// `mu` shrinks by 3 after a successful step and grows by 4 after a failed one.
+pub(crate) fn dls<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOptions) -> Result<Outcome, PlanError> {
+    let mut q = start.to_vec();
+    let mut w = Workspace::new(q.len());
+    let mut iterations = 0;
+    let mut mu = o.damping;
+    let mut e = p.residual(&q)?;
+    let mut cost = norm(&e);
+    let mut fresh_jacobian = true;
+    while !p.converged(&e) && iterations < o.max_iterations_for(Solver::Dls) && mu < 1e12 {
+        if fresh_jacobian {
+            p.jacobian(&q, &mut w.cols, &mut w.scratch)?;
+        }
+        let scale = mean_diagonal(p.rows(), &w.cols);
+        min_norm_step(p.rows(), &w.cols, &e, mu * scale, &mut w.dq);
+        trial(&q, &w.dq, 1.0, &mut w.trial);
+        iterations += 1;
+        let c = p.cost(&w.trial);
+        if c < cost {
+            q.copy_from_slice(&w.trial);
+            e = p.residual(&q)?;
+            cost = c;
+            mu = (mu / 3.0).max(1e-15);
+            fresh_jacobian = true;
+        } else {
+            mu *= 4.0;
+            fresh_jacobian = false;
+        }
+    }
+    Ok(Outcome { q, iterations })
+}
+
+pub(crate) fn trial(q: &[f64], dq: &[f64], alpha: f64, out: &mut [f64]) {
+    for ((o, a), d) in out.iter_mut().zip(q).zip(dq) {
+        *o = a + alpha * d;
+    }
+}
+
+pub(crate) fn norm(e: &[f64; 6]) -> f64 {
+    e.iter().map(|v| v * v).sum::<f64>().sqrt()
+}

@@ -1,0 +1,155 @@
+//! The IK problem as the solvers see it: residual, Jacobian, cost, limits.
+
+use cc_robot::{Chain, CoordinateKind, Kinematics, RobotError};
+
+use super::IkTarget;
+
+/// A model, its description and a target.
+pub(crate) struct Problem<'a, K> {
+    pub model: &'a K,
+    pub chain: &'a Chain,
+    pub target: &'a IkTarget,
+    pub tolerance: f64,
+    pub orientation_tolerance: f64,
+    kinds: Vec<CoordinateKind>,
+    limits: Vec<[f64; 2]>,
+    /// Tendon rows with travel limits (only meaningful when every section is in `uv`).
+    tendon_rows: Vec<cc_robot::TendonRow>,
+}
+
+impl<'a, K: Kinematics> Problem<'a, K> {
+    pub fn new(
+        model: &'a K,
+        chain: &'a Chain,
+        target: &'a IkTarget,
+        tolerance: f64,
+        orientation_tolerance: f64,
+    ) -> Self {
+        Self {
+            model,
+            chain,
+            target,
+            tolerance,
+            orientation_tolerance,
+            kinds: chain.coordinate_kinds(),
+            limits: chain.limits(),
+            tendon_rows: chain.tendon_rows().into_iter().filter(|r| r.max_travel.is_some()).collect(),
+        }
+    }
+
+    /// Rows of the task: 3 (position) or 6 (pose).
+    pub fn rows(&self) -> usize {
+        if self.target.orientation.is_some() { 6 } else { 3 }
+    }
+
+    pub fn kinds(&self) -> &[CoordinateKind] {
+        &self.kinds
+    }
+
+    pub fn limits(&self) -> &[[f64; 2]] {
+        &self.limits
+    }
+
+    pub fn tendon_rows(&self) -> &[cc_robot::TendonRow] {
+        &self.tendon_rows
+    }
+
+    /// The task error `e = [p* - p; w * rotvec(r* r^-1)]` (only the first `rows()` used).
+    pub fn residual(&self, q: &[f64]) -> Result<[f64; 6], RobotError> {
+        let mut e = [0.0; 6];
+        match self.target.orientation {
+            None => {
+                let p = self.model.position(q)?;
+                for i in 0..3 {
+                    e[i] = self.target.position[i] - p[i];
+                }
+            }
+            Some(r) => {
+                let x = self.model.pose(q)?;
+                let p = x.translation();
+                let w = (r * x.real.conj()).rotation_vector();
+                for i in 0..3 {
+                    e[i] = self.target.position[i] - p[i];
+                    e[i + 3] = self.target.orientation_weight * w[i];
+                }
+            }
+        }
+        Ok(e)
+    }
+
+    /// The norm of the error, `+inf` where the model is undefined (NaN).
+    pub fn cost(&self, q: &[f64]) -> f64 {
+        match self.residual(q) {
+            Ok(e) => {
+                let c = e.iter().map(|v| v * v).sum::<f64>().sqrt();
+                if c.is_nan() { f64::INFINITY } else { c }
+            }
+            Err(_) => f64::INFINITY,
+        }
+    }
+
+    pub fn converged(&self, e: &[f64; 6]) -> bool {
+        let dp = (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).sqrt();
+        let dr = (e[3] * e[3] + e[4] * e[4] + e[5] * e[5]).sqrt() / self.target.orientation_weight;
+        dp <= self.tolerance && dr <= self.orientation_tolerance
+    }
+
+    /// The task Jacobian (orientation rows weighted), columns into `cols`.
+    pub fn jacobian(&self, q: &[f64], cols: &mut [[f64; 6]], scratch: &mut [[f64; 3]]) -> Result<(), RobotError> {
+        match self.target.orientation {
+            None => {
+                self.model.position_jacobian_into(q, scratch)?;
+                for (c, s) in cols.iter_mut().zip(scratch.iter()) {
+                    *c = [s[0], s[1], s[2], 0.0, 0.0, 0.0];
+                }
+            }
+            Some(_) => {
+                self.model.geometric_jacobian_into(q, cols)?;
+                let w = self.target.orientation_weight;
+                for c in cols.iter_mut() {
+                    for v in &mut c[3..] {
+                        *v *= w;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Clamps `q` into the box limits and the bending discs of `uv` sections.
+    pub fn project(&self, q: &mut [f64]) {
+        for (v, [lo, hi]) in q.iter_mut().zip(&self.limits) {
+            *v = v.clamp(*lo, *hi);
+        }
+        for (at, s) in self.chain.sections_with_offsets() {
+            if s.coordinates == cc_robot::Coordinates::BendingVector {
+                let phi = q[at].hypot(q[at + 1]);
+                if phi > s.max_bending {
+                    let k = s.max_bending / phi;
+                    q[at] *= k;
+                    q[at + 1] *= k;
+                }
+            }
+        }
+    }
+
+    /// How far the tendons exceed their travel limits (mm, 0 when within).
+    pub fn tendon_violation(&self, q: &[f64]) -> f64 {
+        if self.tendon_rows.is_empty() {
+            return 0.0;
+        }
+        match self.chain.tendon_shortening(q) {
+            Ok(dl) => self
+                .tendon_rows
+                .iter()
+                .map(|r| (dl[r.section][r.tendon].abs() - r.max_travel.unwrap_or(f64::INFINITY)).max(0.0))
+                .sum(),
+            Err(_) => f64::INFINITY,
+        }
+    }
+
+    /// `true` when `q` satisfies every limit (boxes, bending discs, tendon travel).
+    pub fn feasible(&self, q: &[f64]) -> bool {
+        self.chain.check_limits(q).is_ok() && self.tendon_violation(q) <= 1e-12
+    }
+}

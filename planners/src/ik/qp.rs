@@ -1,0 +1,173 @@
+//! Constrained IK: each step solves a QP with clarabel.
+//!
+//! ```text
+//! minimise   1/2 |J dq - e|^2 + 1/2 mu d |dq|^2
+//! subject to lo - q <= dq <= hi - q                    (boxes: phi, delta, L, tau)
+//!            |(u + du, v + dv)| <= phi_max             (second-order cone, per uv section)
+//!            |c + a . (x + dx)| <= max_travel          (tendons, linear in (u, v, L))
+//! ```
+//!
+//! The damping `mu` adapts as in Levenberg-Marquardt. When the unconstrained step already
+//! satisfies every limit, it is taken without calling clarabel (the QP's solution would be
+//! the same); otherwise clarabel solves the step, the result is projected onto the boxes and
+//! cones (clarabel is accurate to ~1e-8), and shortened if a tendon limit is still exceeded,
+//! so every iterate lies within the limits.
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+
+use super::linalg::{mean_diagonal, min_norm_step};
+use super::newton::{Workspace, norm, trial};
+use super::problem::Problem;
+use super::{IkOptions, Outcome, Solver};
+use crate::PlanError;
+use cc_robot::{CoordinateKind, Kinematics};
+
+pub(crate) fn solve<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOptions) -> Result<Outcome, PlanError> {
+    if p.tendon_violation(start) > 1e-12 {
+        return Err(PlanError::StartOutsideLimits(format!(
+            "a tendon exceeds its travel limit by {:.3e} mm",
+            p.tendon_violation(start)
+        )));
+    }
+    let mut q = start.to_vec();
+    let mut w = Workspace::new(q.len());
+    let mut iterations = 0;
+    let mut mu = o.damping;
+    let mut e = p.residual(&q)?;
+    let mut cost = norm(&e);
+    let mut fresh_jacobian = true;
+    while !p.converged(&e) && iterations < o.max_iterations_for(Solver::Qp) && mu < 1e12 {
+        if fresh_jacobian {
+            p.jacobian(&q, &mut w.cols, &mut w.scratch)?;
+        }
+        let lambda2 = mu * mean_diagonal(p.rows(), &w.cols);
+        min_norm_step(p.rows(), &w.cols, &e, lambda2, &mut w.dq);
+        trial(&q, &w.dq, 1.0, &mut w.trial);
+        if !p.feasible(&w.trial) {
+            // on a failed QP (e.g. the start sits exactly on a limit) fall back to the
+            // unconstrained step, projected and shortened below
+            let dq = qp_step(p, &q, &w.cols, &e, lambda2).unwrap_or_else(|_| w.dq.clone());
+            trial(&q, &dq, 1.0, &mut w.trial);
+            p.project(&mut w.trial);
+            let mut alpha = 1.0;
+            while !p.feasible(&w.trial) && alpha > 1e-12 {
+                alpha *= 0.5;
+                for ((t, a), d) in w.trial.iter_mut().zip(&q).zip(&dq) {
+                    *t = a + alpha * d;
+                }
+                p.project(&mut w.trial);
+            }
+            if !p.feasible(&w.trial) {
+                w.trial.copy_from_slice(&q);
+            }
+        }
+        iterations += 1;
+        let c = p.cost(&w.trial);
+        if c < cost {
+            q.copy_from_slice(&w.trial);
+            e = p.residual(&q)?;
+            cost = c;
+            mu = (mu / 3.0).max(1e-15);
+            fresh_jacobian = true;
+        } else {
+            mu *= 4.0;
+            fresh_jacobian = false;
+        }
+    }
+    Ok(Outcome { q, iterations })
+}
+
+/// Builds and solves the step QP. Constraints are tightened by a small margin so that
+/// clarabel's tolerance does not leave the true limits.
+fn qp_step<K: Kinematics>(
+    p: &Problem<'_, K>,
+    q: &[f64],
+    cols: &[[f64; 6]],
+    e: &[f64; 6],
+    lambda2: f64,
+) -> Result<Vec<f64>, PlanError> {
+    let n = q.len();
+    let m = p.rows();
+    let margin = 1e-9;
+    // P = J^T J + lambda2 I (upper triangle), c = -J^T e
+    let (mut pi, mut pj, mut pv) = (Vec::new(), Vec::new(), Vec::new());
+    for j in 0..n {
+        for i in 0..=j {
+            let mut v: f64 = (0..m).map(|r| cols[i][r] * cols[j][r]).sum();
+            if i == j {
+                v += lambda2;
+            }
+            pi.push(i);
+            pj.push(j);
+            pv.push(v);
+        }
+    }
+    let c: Vec<f64> = (0..n).map(|j| -(0..m).map(|r| cols[j][r] * e[r]).sum::<f64>()).collect();
+
+    // A dq + s = b: first the non-negative rows, then one 3-row cone per uv section
+    let (mut ai, mut aj, mut av, mut b) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut row = 0;
+    let mut push = |coeffs: &[(usize, f64)], rhs: f64, row: &mut usize| {
+        for &(j, v) in coeffs {
+            ai.push(*row);
+            aj.push(j);
+            av.push(v);
+        }
+        b.push(rhs);
+        *row += 1;
+    };
+    let kinds = p.kinds();
+    for (j, (kind, [lo, hi])) in kinds.iter().zip(p.limits()).enumerate() {
+        if matches!(kind, CoordinateKind::U { .. } | CoordinateKind::V { .. }) {
+            continue; // the cone below is the exact limit
+        }
+        push(&[(j, 1.0)], hi - q[j] - margin * (1.0 + hi.abs()), &mut row);
+        push(&[(j, -1.0)], q[j] - lo - margin * (1.0 + lo.abs()), &mut row);
+    }
+    let all_uv = kinds.iter().all(|k| !matches!(k, CoordinateKind::Phi { .. } | CoordinateKind::Delta { .. }));
+    if all_uv {
+        let starts: Vec<(usize, &cc_robot::Section)> = p.chain.sections_with_offsets().collect();
+        let dl = p.chain.tendon_shortening(q)?;
+        for r in p.tendon_rows() {
+            let max = r.max_travel.unwrap_or(f64::INFINITY) * (1.0 - margin);
+            let mut coeffs = Vec::new();
+            for (k, [cu, cv, cl]) in &r.terms {
+                let (at, s) = starts[*k];
+                coeffs.push((at, *cu));
+                coeffs.push((at + 1, *cv));
+                if s.extension.is_some() {
+                    coeffs.push((at + 2, *cl));
+                }
+            }
+            let now = dl[r.section][r.tendon];
+            push(&coeffs, max - now, &mut row);
+            let neg: Vec<(usize, f64)> = coeffs.iter().map(|&(j, v)| (j, -v)).collect();
+            push(&neg, max + now, &mut row);
+        }
+    }
+    let nonnegative = row;
+    let mut cones = vec![SupportedConeT::NonnegativeConeT(nonnegative)];
+    for (at, s) in p.chain.sections_with_offsets() {
+        if s.coordinates == cc_robot::Coordinates::BendingVector {
+            // s = (phi_max, u + du, v + dv) in the second-order cone
+            push(&[], s.max_bending * (1.0 - margin), &mut row);
+            push(&[(at, -1.0)], q[at], &mut row);
+            push(&[(at + 1, -1.0)], q[at + 1], &mut row);
+            cones.push(SupportedConeT::SecondOrderConeT(3));
+        }
+    }
+    if nonnegative == 0 {
+        cones.remove(0);
+    }
+    let pm = CscMatrix::new_from_triplets(n, n, pi, pj, pv);
+    let am = CscMatrix::new_from_triplets(row, n, ai, aj, av);
+    let settings = DefaultSettings { verbose: false, max_iter: 100, ..DefaultSettings::default() };
+    let mut solver =
+        DefaultSolver::new(&pm, &c, &am, &b, &cones, settings).map_err(|e| PlanError::Qp(format!("{e:?}")))?;
+    solver.solve();
+    match solver.solution.status {
+        SolverStatus::Solved | SolverStatus::AlmostSolved => Ok(solver.solution.x.clone()),
+        status => Err(PlanError::Qp(format!("clarabel stopped with status {status:?}"))),
+    }
+}

@@ -1,0 +1,131 @@
+//! Every solver on the paper's problem, on every model; limits; bad input.
+
+use cc_robot::prelude::*;
+use cc_robot::{DEFAULT_TAYLOR_ORDER, presets};
+use planners::{IkOptions, IkTarget, PlanError, Solver, solve};
+
+fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
+    (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt()
+}
+
+#[test]
+fn gradient_solvers_reach_p2_from_straight_on_dq_and_dh_taylor() {
+    let robot = presets::paper_robot();
+    let taylor = DhModel::taylor(&robot, DEFAULT_TAYLOR_ORDER).unwrap();
+    let target = IkTarget::position(presets::PAPER_P2);
+    for solver in [Solver::Pinv, Solver::Dls, Solver::Qp] {
+        let r = solve(&robot, &target, None, solver, &IkOptions::default()).unwrap();
+        assert!(r.converged && r.position_error < 1e-9, "dq {solver:?}: {r:?}");
+        assert!(distance(robot.position(&r.q).unwrap(), presets::PAPER_P2) < 1e-9);
+        robot.check_limits(&r.q).unwrap();
+        let t = solve(&taylor, &target, None, solver, &IkOptions::default()).unwrap();
+        assert!(t.converged && t.position_error < 1e-9, "dh-taylor {solver:?}: {t:?}");
+        assert!(distance(taylor.position(&t.q).unwrap(), presets::PAPER_P2) < 1e-9);
+    }
+}
+
+#[test]
+fn the_literal_dh_model_needs_a_bent_start() {
+    let robot = presets::paper_robot();
+    let dh = DhModel::exact(&robot);
+    let target = IkTarget::position(presets::PAPER_P2);
+    let bent = [1e-3, 0.0, 1e-3, 0.0];
+    for solver in [Solver::Pinv, Solver::Dls, Solver::Qp] {
+        let r = solve(&dh, &target, Some(&bent), solver, &IkOptions::default()).unwrap();
+        assert!(r.converged, "dh {solver:?}: {r:?}");
+    }
+}
+
+#[test]
+fn metaheuristics_reach_p2_within_a_hundredth_of_a_millimetre() {
+    let robot = presets::paper_robot();
+    let target = IkTarget::position(presets::PAPER_P2);
+    for solver in [Solver::Ga, Solver::Sa, Solver::Pso] {
+        let r = solve(&robot, &target, None, solver, &IkOptions::default()).unwrap();
+        assert!(r.converged && r.position_error <= 1e-2, "{solver:?}: {r:?}");
+        robot.check_limits(&r.q).unwrap();
+        let again = solve(&robot, &target, None, solver, &IkOptions::default()).unwrap();
+        assert_eq!(r.q, again.q, "{solver:?} is deterministic for a fixed seed");
+    }
+}
+
+#[test]
+fn random_reachable_targets_are_reached() {
+    let robot = presets::paper_robot();
+    let mut rng = planners::Rng::new(17);
+    for _ in 0..30 {
+        let q = [rng.range(0.0, 1.5), rng.range(-3.1, 3.1), rng.range(0.0, 1.5), rng.range(-3.1, 3.1)];
+        let target = IkTarget::position(robot.position(&q).unwrap());
+        for solver in [Solver::Dls, Solver::Qp] {
+            let r = solve(&robot, &target, None, solver, &IkOptions::default()).unwrap();
+            assert!(r.converged, "{solver:?} from straight to {:?}: {r:?}", target.position);
+            robot.check_limits(&r.q).unwrap();
+        }
+    }
+}
+
+#[test]
+fn full_pose_targets_are_reached() {
+    let robot = presets::paper_robot();
+    let q = [0.4, 0.3, 0.9, -1.0];
+    let target = IkTarget::pose(&robot.pose(&q).unwrap());
+    for solver in [Solver::Pinv, Solver::Dls, Solver::Qp] {
+        let r = solve(&robot, &target, None, solver, &IkOptions::default()).unwrap();
+        assert!(r.converged && r.orientation_error < 1e-9 && r.position_error < 1e-9, "{solver:?}: {r:?}");
+    }
+}
+
+#[test]
+fn qp_stays_inside_tighter_limits() {
+    // bending limited to 0.6 rad per section: P2 needs ~1.04 rad in section 2
+    let paper = presets::paper_robot();
+    let robot = Chain::builder("tight")
+        .section(paper.sections().next().unwrap().clone().with_max_bending(0.6).unwrap())
+        .section({
+            let mut s = paper.sections().nth(1).unwrap().clone().with_max_bending(0.6).unwrap();
+            s.tendons.max_travel = Some(5.0);
+            s
+        })
+        .build()
+        .unwrap();
+    let r = solve(&robot, &IkTarget::position(presets::PAPER_P2), None, Solver::Qp, &IkOptions::default()).unwrap();
+    assert!(!r.converged);
+    robot.check_limits(&r.q).unwrap();
+    let dl = robot.tendon_shortening(&r.q).unwrap();
+    assert!(dl[1].iter().all(|d| d.abs() <= 5.0 + 1e-9), "{dl:?}");
+    // it is the best the limits allow: on the boundary of the bending cone of section 1
+    assert!(r.q[0] > 0.6 - 1e-6, "{r:?}");
+    // the unconstrained solvers leave the limits (that is what the QP is for)
+    let free = solve(&robot, &IkTarget::position(presets::PAPER_P2), None, Solver::Dls, &IkOptions::default()).unwrap();
+    assert!(robot.check_limits(&free.q).is_err());
+}
+
+#[test]
+fn unreachable_targets_return_the_closest_configuration() {
+    let robot = presets::paper_robot();
+    let far = IkTarget::position([0.0, 0.0, 1500.0]);
+    for solver in [Solver::Pinv, Solver::Dls, Solver::Qp] {
+        let r = solve(&robot, &far, None, solver, &IkOptions::default()).unwrap();
+        assert!(!r.converged);
+        assert!((r.position_error - 540.0).abs() < 1e-6, "{solver:?}: {}", r.position_error);
+    }
+}
+
+#[test]
+fn bad_input_is_an_error_not_a_panic() {
+    let robot = presets::paper_robot();
+    let ok = IkTarget::position(presets::PAPER_P2);
+    let nan = IkTarget::position([f64::NAN, 0.0, 0.0]);
+    let inf = IkTarget::position([f64::INFINITY, 0.0, 0.0]);
+    for t in [nan, inf] {
+        assert!(matches!(solve(&robot, &t, None, Solver::Qp, &IkOptions::default()), Err(PlanError::InvalidTarget(_))));
+    }
+    let outside = [2.0, 0.0, 0.0, 0.0];
+    assert!(matches!(
+        solve(&robot, &ok, Some(&outside), Solver::Dls, &IkOptions::default()),
+        Err(PlanError::StartOutsideLimits(_))
+    ));
+    assert!(solve(&robot, &ok, Some(&[0.0, 0.0]), Solver::Dls, &IkOptions::default()).is_err());
+    let bad = IkOptions { tolerance: Some(0.0), ..Default::default() };
+    assert!(matches!(solve(&robot, &ok, None, Solver::Dls, &bad), Err(PlanError::InvalidOption { .. })));
+}
