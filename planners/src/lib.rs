@@ -17,6 +17,7 @@
 mod error;
 pub mod ik;
 mod rng;
+pub mod trajectory;
 
 pub use error::PlanError;
 pub use ik::{IkOptions, IkResult, IkTarget, Solver, solve};

@@ -32,6 +32,11 @@ mod types;
 
 pub use types::{IkOptions, IkResult, IkTarget, Solver};
 
+/// `J^T (J J^T)^+ v` for a 3- or 6-row Jacobian given by columns (Moore-Penrose).
+pub(crate) fn min_norm_step_public(rows: usize, cols: &[[f64; 6]], v: &[f64; 6], out: &mut [f64]) {
+    linalg::min_norm_step(rows, cols, v, 0.0, out);
+}
+
 use std::time::Instant;
 
 use cc_robot::{Coordinates, Kinematics};

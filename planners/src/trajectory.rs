@@ -1,0 +1,415 @@
+//! Quintic trajectory planning (the paper's Fig. 6).
+//!
+//! - [`quintic`]: the time scaling `s = 10 t^3 - 15 t^4 + 6 t^5` (zero velocity and
+//!   acceleration at both ends).
+//! - [`plan_joint_space`]: `q(t) = q0 + (q1 - q0) s(t/T)`, derivatives analytic.
+//! - [`plan_task_space`]: the tip follows the dual-quaternion screw path from the start pose
+//!   to the goal (ScLERP `x0 (x0* x1)^s`; for a position-only goal the straight line, which
+//!   is the ScLERP of the translations), time-scaled by the quintic; IK at every point, warm
+//!   started from the previous one. Joint velocities and accelerations are the exact
+//!   derivatives of the minimum-norm rate path: `qd = J+ xd`, `qdd = J+ (xdd - Jd qd)`, with
+//!   `xd, xdd` differentiated exactly through the ScLERP and `Jd qd` the second directional
+//!   derivative of the model along `qd` (nested dual numbers): no finite differences.
+
+use dq_core::{Dual, DualQuaternion, DualVec, Quaternion, Scalar};
+
+use cc_robot::{CoordinateKind, Kinematics};
+
+use crate::ik::{IkOptions, IkTarget, Solver, solve};
+use crate::{IkResult, PlanError};
+
+/// Quintic time scaling on `t in [0, 1]`: `(s, ds/dt, d2s/dt2)`.
+///
+/// ```
+/// let (s, v, a) = planners::trajectory::quintic(0.5);
+/// assert_eq!((s, v), (0.5, 1.875));
+/// assert_eq!(a, 0.0);
+/// assert_eq!(planners::trajectory::quintic(1.0), (1.0, 0.0, 0.0));
+/// ```
+#[must_use]
+pub fn quintic(t: f64) -> (f64, f64, f64) {
+    let t = t.clamp(0.0, 1.0);
+    let (t2, t3) = (t * t, t * t * t);
+    (t3 * (10.0 - 15.0 * t + 6.0 * t2), 30.0 * t2 * (1.0 - 2.0 * t + t2), 60.0 * t * (1.0 - 3.0 * t + 2.0 * t2))
+}
+
+/// Settings of a planned trajectory.
+///
+/// ```
+/// let o = planners::trajectory::PlanOptions::default();
+/// assert_eq!(o.steps, 50);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanOptions {
+    /// Number of trajectory points, both ends included (the paper: 50).
+    pub steps: usize,
+    /// Duration (s) of the motion.
+    pub duration: f64,
+    /// IK solver at every point.
+    pub solver: Solver,
+    /// IK settings.
+    pub ik: IkOptions,
+}
+
+impl Default for PlanOptions {
+    fn default() -> Self {
+        Self { steps: 50, duration: 1.0, solver: Solver::Dls, ik: IkOptions::default() }
+    }
+}
+
+/// One point of a trajectory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrajectoryPoint {
+    /// Time (s).
+    pub t: f64,
+    /// Coordinates.
+    pub q: Vec<f64>,
+    /// Coordinate velocities (per s).
+    pub qd: Vec<f64>,
+    /// Coordinate accelerations (per s^2).
+    pub qdd: Vec<f64>,
+    /// The planned tip position (mm).
+    pub planned: [f64; 3],
+    /// The tip position the configuration reaches (mm).
+    pub reached: [f64; 3],
+    /// `|planned - reached|` (mm).
+    pub error: f64,
+}
+
+/// A planned trajectory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory {
+    /// Coordinate labels (`phi1, delta1, ...`).
+    pub labels: Vec<String>,
+    /// The points, in time order.
+    pub points: Vec<TrajectoryPoint>,
+    /// Whether every IK solve converged.
+    pub converged: bool,
+}
+
+impl Trajectory {
+    /// The largest tracking error (mm).
+    ///
+    /// ```
+    /// use cc_robot::presets;
+    /// use planners::trajectory::{PlanOptions, plan_task_space};
+    /// let robot = presets::paper_robot();
+    /// let t = plan_task_space(&robot, None, &planners::IkTarget::position(presets::PAPER_P2), &PlanOptions::default()).unwrap();
+    /// assert!(t.max_error() < 1e-9);
+    /// ```
+    #[must_use]
+    pub fn max_error(&self) -> f64 {
+        self.points.iter().map(|p| p.error).fold(0.0, f64::max)
+    }
+
+    /// CSV text: `step,t,q1..qn,qd1..qdn,qdd1..qddn,planned_x,planned_y,planned_z,x,y,z,error_mm`.
+    ///
+    /// ```
+    /// use cc_robot::presets;
+    /// use planners::trajectory::{PlanOptions, plan_task_space};
+    /// let t = plan_task_space(&presets::paper_robot(), None, &planners::IkTarget::position(presets::PAPER_P2), &PlanOptions::default()).unwrap();
+    /// let csv = t.to_csv();
+    /// assert!(csv.starts_with("step,t,q1,q2,q3,q4,qd1"));
+    /// assert_eq!(csv.lines().count(), 51);
+    /// ```
+    #[must_use]
+    pub fn to_csv(&self) -> String {
+        let n = self.labels.len();
+        let mut header = vec!["step".to_owned(), "t".to_owned()];
+        for prefix in ["q", "qd", "qdd"] {
+            header.extend((1..=n).map(|i| format!("{prefix}{i}")));
+        }
+        header.extend(["planned_x", "planned_y", "planned_z", "x", "y", "z", "error_mm"].map(String::from));
+        let mut out = header.join(",");
+        out.push('\n');
+        for (k, p) in self.points.iter().enumerate() {
+            let mut row = vec![k.to_string(), format!("{}", p.t)];
+            row.extend(p.q.iter().chain(&p.qd).chain(&p.qdd).map(|v| format!("{v}")));
+            row.extend(p.planned.iter().chain(&p.reached).map(|v| format!("{v}")));
+            row.push(format!("{:e}", p.error));
+            out.push_str(&row.join(","));
+            out.push('\n');
+        }
+        out
+    }
+}
+
+fn check(options: &PlanOptions) -> Result<(), PlanError> {
+    if options.steps < 2 {
+        return Err(PlanError::InvalidOption {
+            name: "steps",
+            message: format!("needs at least 2 points, got {}", options.steps),
+        });
+    }
+    if !(options.duration.is_finite() && options.duration > 0.0) {
+        return Err(PlanError::InvalidOption {
+            name: "duration",
+            message: format!("must be positive seconds, got {}", options.duration),
+        });
+    }
+    Ok(())
+}
+
+/// A joint-space quintic from `q0` to `q1` (analytic derivatives).
+///
+/// ```
+/// use cc_robot::presets;
+/// use planners::trajectory::{PlanOptions, plan_joint_space};
+/// let robot = presets::paper_robot();
+/// let t = plan_joint_space(&robot, &[0.0; 4], &[0.5, 0.8, 1.0, 0.6], &PlanOptions::default()).unwrap();
+/// assert_eq!(t.points.len(), 50);
+/// assert_eq!(t.points[49].qd, vec![0.0; 4]);
+/// ```
+pub fn plan_joint_space<K: Kinematics>(
+    model: &K,
+    q0: &[f64],
+    q1: &[f64],
+    options: &PlanOptions,
+) -> Result<Trajectory, PlanError> {
+    check(options)?;
+    let n = model.dof();
+    let chain = model.description();
+    chain.check_limits(q0).map_err(|e| PlanError::StartOutsideLimits(e.to_string()))?;
+    chain.check_limits(q1)?;
+    let t_total = options.duration;
+    let mut points = Vec::with_capacity(options.steps);
+    for k in 0..options.steps {
+        let tau = k as f64 / (options.steps - 1) as f64;
+        let (s, sd, sdd) = quintic(tau);
+        let q: Vec<f64> = (0..n).map(|i| q0[i] + (q1[i] - q0[i]) * s).collect();
+        let qd = (0..n).map(|i| (q1[i] - q0[i]) * sd / t_total).collect();
+        let qdd = (0..n).map(|i| (q1[i] - q0[i]) * sdd / (t_total * t_total)).collect();
+        let reached = model.position(&q)?;
+        points.push(TrajectoryPoint { t: tau * t_total, q, qd, qdd, planned: reached, reached, error: 0.0 });
+    }
+    Ok(Trajectory { labels: chain.coordinate_labels(), points, converged: true })
+}
+
+/// The task-space quintic along the dual-quaternion screw path from the pose at `q0`
+/// (default: straight) to `target`, with IK at every point.
+///
+/// Dual-quaternion models are planned in their bending-vector coordinates (where the
+/// minimum-norm rate path is smooth through the straight configuration) and converted back,
+/// positions and their time derivatives exactly; each IK solve is warm-started from the
+/// second-order prediction `q + qd dt + qdd dt^2 / 2`, so the discrete IK path follows the
+/// rate path whose derivatives are reported. A `delta` at a straight section (undefined)
+/// is shown as the value it takes at the next point, with zero rates.
+///
+/// ```
+/// use cc_robot::presets;
+/// use planners::trajectory::{PlanOptions, plan_task_space};
+/// let robot = presets::paper_robot();
+/// let target = planners::IkTarget::position(presets::PAPER_P2);
+/// let t = plan_task_space(&robot, None, &target, &PlanOptions::default()).unwrap();
+/// let last = t.points.last().unwrap();
+/// assert!((last.reached[0] - presets::PAPER_P2[0]).abs() < 1e-9);
+/// assert!(last.qd.iter().chain(&last.qdd).all(|v| v.abs() < 1e-9));
+/// ```
+pub fn plan_task_space<K: Kinematics>(
+    model: &K,
+    q0: Option<&[f64]>,
+    target: &IkTarget,
+    options: &PlanOptions,
+) -> Result<Trajectory, PlanError> {
+    check(options)?;
+    target.validate()?;
+    let chain = model.description();
+    let start = q0.map_or_else(|| chain.straight_configuration(), <[f64]>::to_vec);
+    chain.check_limits(&start).map_err(|e| PlanError::StartOutsideLimits(e.to_string()))?;
+    let needs_uv = chain.coordinate_kinds().iter().any(|k| matches!(k, CoordinateKind::Phi { .. }));
+    let (mut points, converged) = match model.bending_vector_model() {
+        Some(uv) if needs_uv => {
+            let s_uv = chain.convert_configuration(&start, cc_robot::Coordinates::BendingVector)?;
+            let (pts, ok) = plan_points(&uv, &s_uv, target, options)?;
+            let mut converted = Vec::with_capacity(pts.len());
+            for p in pts {
+                converted.push(to_model_coordinates(&uv, &chain, p)?);
+            }
+            (converted, ok)
+        }
+        _ => plan_points(model, &start, target, options)?,
+    };
+    for p in &mut points {
+        p.reached = model.position(&p.q)?;
+        p.error = (0..3).map(|i| (p.planned[i] - p.reached[i]).powi(2)).sum::<f64>().sqrt();
+    }
+    // delta is undefined where a section is straight: show the value it takes next
+    for (i, kind) in chain.coordinate_kinds().iter().enumerate() {
+        if let CoordinateKind::Delta { .. } = kind {
+            for k in (0..points.len().saturating_sub(1)).rev() {
+                if points[k].q[i - 1] == 0.0 {
+                    points[k].q[i] = points[k + 1].q[i];
+                }
+            }
+        }
+    }
+    Ok(Trajectory { labels: chain.coordinate_labels(), points, converged })
+}
+
+/// The points of a task-space plan in the coordinates of `model`.
+fn plan_points<K: Kinematics>(
+    model: &K,
+    start: &[f64],
+    target: &IkTarget,
+    options: &PlanOptions,
+) -> Result<(Vec<TrajectoryPoint>, bool), PlanError> {
+    let x0 = model.pose(start)?;
+    let goal = match target.orientation {
+        Some(r) => DualQuaternion::from_rotation_translation(r, target.position),
+        None => DualQuaternion::from_rotation_translation(x0.real, target.position),
+    };
+    let path = ScrewPath::new(x0, goal)?;
+    let t_total = options.duration;
+    let dt = t_total / (options.steps - 1) as f64;
+    let rows = if target.orientation.is_some() { 6 } else { 3 };
+    let description = model.description();
+    let mut q = start.to_vec();
+    let (mut qd, mut qdd) = (vec![0.0; q.len()], vec![0.0; q.len()]);
+    let mut points = Vec::with_capacity(options.steps);
+    let mut converged = true;
+    for k in 0..options.steps {
+        let tau = k as f64 / (options.steps - 1) as f64;
+        let (s, sd, sdd) = quintic(tau);
+        let (x, dx, ddx) = path.at(s)?;
+        let planned = x.translation();
+        if k > 0 {
+            let point_target = IkTarget {
+                position: planned,
+                orientation: target.orientation.map(|_| x.real),
+                orientation_weight: target.orientation_weight,
+            };
+            let mut guess: Vec<f64> = (0..q.len()).map(|i| q[i] + qd[i] * dt + 0.5 * qdd[i] * dt * dt).collect();
+            if description.check_limits(&guess).is_err() {
+                guess.clone_from(&q);
+            }
+            let r: IkResult = solve(model, &point_target, Some(&guess), options.solver, &options.ik)?;
+            converged &= r.converged;
+            q = r.q;
+        }
+        // task velocity and acceleration in time: d/dt = sd/T d/ds
+        let xd: [f64; 6] = std::array::from_fn(|i| dx[i] * sd / t_total);
+        let xdd: [f64; 6] = std::array::from_fn(|i| (ddx[i] * sd * sd + dx[i] * sdd) / (t_total * t_total));
+        qd = rate(model, &q, rows, &xd)?;
+        let bias = second_directional(model, &q, &qd)?;
+        let corrected: [f64; 6] = std::array::from_fn(|i| xdd[i] - bias[i]);
+        qdd = rate(model, &q, rows, &corrected)?;
+        points.push(TrajectoryPoint {
+            t: tau * t_total,
+            q: q.clone(),
+            qd: qd.clone(),
+            qdd: qdd.clone(),
+            planned,
+            reached: planned,
+            error: 0.0,
+        });
+    }
+    Ok((points, converged))
+}
+
+/// Converts a point planned on the bending-vector chain `uv` to the coordinates of `chain`,
+/// with exact time derivatives (second-order nested duals through `hypot` and `atan2`).
+fn to_model_coordinates(
+    uv: &cc_robot::Chain,
+    chain: &cc_robot::Chain,
+    p: TrajectoryPoint,
+) -> Result<TrajectoryPoint, PlanError> {
+    let q = uv.convert_configuration_to(&p.q, chain)?;
+    let (mut qd, mut qdd) = (p.qd.clone(), p.qdd.clone());
+    for ((at, s), target) in uv.sections_with_offsets().zip(chain.sections()) {
+        if target.coordinates != cc_robot::Coordinates::PhiDelta {
+            continue;
+        }
+        let jet =
+            |i: usize| DualVec::new(Dual::new(p.q[at + i], [p.qd[at + i]]), [Dual::new(p.qd[at + i], [p.qdd[at + i]])]);
+        let (u, v): (D2, D2) = (jet(0), jet(1));
+        let moving = p.qd[at] != 0.0 || p.qd[at + 1] != 0.0 || p.qdd[at] != 0.0 || p.qdd[at + 1] != 0.0;
+        if p.q[at] == 0.0 && p.q[at + 1] == 0.0 && !moving {
+            // at rest and straight: delta is undefined, every rate is zero
+            for i in 0..2 {
+                qd[at + i] = 0.0;
+                qdd[at + i] = 0.0;
+            }
+            continue;
+        }
+        let phi = u.hypot(v);
+        let delta = v.atan2(u);
+        qd[at] = phi.re.eps[0];
+        qdd[at] = phi.eps[0].eps[0];
+        qd[at + 1] = delta.re.eps[0];
+        qdd[at + 1] = delta.eps[0].eps[0];
+        debug_assert!(s.dof() >= 2);
+    }
+    Ok(TrajectoryPoint { q, qd, qdd, ..p })
+}
+
+/// `J+ v` with the model's Jacobian at `q` (Moore-Penrose, position rows or all six).
+fn rate<K: Kinematics>(model: &K, q: &[f64], rows: usize, v: &[f64; 6]) -> Result<Vec<f64>, PlanError> {
+    let mut cols = vec![[0.0; 6]; q.len()];
+    if rows == 3 {
+        let mut p = vec![[0.0; 3]; q.len()];
+        model.position_jacobian_into(q, &mut p)?;
+        for (c, s) in cols.iter_mut().zip(&p) {
+            *c = [s[0], s[1], s[2], 0.0, 0.0, 0.0];
+        }
+    } else {
+        model.geometric_jacobian_into(q, &mut cols)?;
+    }
+    let mut out = vec![0.0; q.len()];
+    crate::ik::min_norm_step_public(rows, &cols, v, &mut out);
+    Ok(out)
+}
+
+type D2 = DualVec<Dual<f64>, 1>;
+
+/// `Jd qd`: the second derivative of the tip position, and the derivative of the angular
+/// velocity, along `qd` (nested duals: exact).
+fn second_directional<K: Kinematics>(model: &K, q: &[f64], v: &[f64]) -> Result<[f64; 6], PlanError> {
+    let qq: Vec<D2> = q.iter().zip(v).map(|(&a, &b)| DualVec::new(Dual::new(a, [b]), [Dual::new(b, [0.0])])).collect();
+    let x = model.pose(&qq)?;
+    let p = x.translation();
+    let comp = |c: D2| (c.re.re, c.re.eps[0], c.eps[0].eps[0]);
+    let r = x.real.to_array().map(comp);
+    let r0 = Quaternion::new(r[0].0, r[1].0, r[2].0, r[3].0);
+    let r1 = Quaternion::new(r[0].1, r[1].1, r[2].1, r[3].1);
+    let r2 = Quaternion::new(r[0].2, r[1].2, r[2].2, r[3].2);
+    let w = (r2 * r0.conj() + r1 * r1.conj()).vector();
+    Ok([comp(p[0]).2, comp(p[1]).2, comp(p[2]).2, 2.0 * w[0], 2.0 * w[1], 2.0 * w[2]])
+}
+
+/// The ScLERP screw path `x(s) = x0 (x0* x1)^s` with exact first and second derivatives in
+/// `s` of the position and the angular velocity `[p; w]` (nested duals through dq-core).
+struct ScrewPath {
+    x0: DualQuaternion<f64>,
+    x1: DualQuaternion<f64>,
+}
+
+impl ScrewPath {
+    fn new(x0: DualQuaternion<f64>, x1: DualQuaternion<f64>) -> Result<Self, PlanError> {
+        // validate once that the path exists
+        x0.sclerp(&x1, 0.5).map_err(|e| PlanError::InvalidTarget(e.to_string()))?;
+        Ok(Self { x0, x1 })
+    }
+
+    /// `(x(s), [p'; w] per unit s, [p''; w'] per unit s^2)`.
+    fn at(&self, s: f64) -> Result<(DualQuaternion<f64>, [f64; 6], [f64; 6]), PlanError> {
+        let ss = DualVec::new(Dual::new(s, [1.0]), [Dual::new(1.0, [0.0])]);
+        let c = |v: f64| D2::constant(Dual::constant(v));
+        let x0 = self.x0.map(c);
+        let x1 = self.x1.map(c);
+        let x = x0.sclerp(&x1, ss).map_err(|e| PlanError::InvalidTarget(e.to_string()))?;
+        let comp = |c: D2| (c.re.re, c.re.eps[0], c.eps[0].eps[0]);
+        let value = DualQuaternion::from_array(x.to_array().map(|v| v.re.re));
+        let p = x.translation().map(comp);
+        let r = x.real.to_array().map(comp);
+        let r0 = Quaternion::new(r[0].0, r[1].0, r[2].0, r[3].0);
+        let r1 = Quaternion::new(r[0].1, r[1].1, r[2].1, r[3].1);
+        let r2 = Quaternion::new(r[0].2, r[1].2, r[2].2, r[3].2);
+        let w = (r1 * r0.conj()).vector();
+        let wd = (r2 * r0.conj() + r1 * r1.conj()).vector();
+        Ok((
+            value,
+            [p[0].1, p[1].1, p[2].1, 2.0 * w[0], 2.0 * w[1], 2.0 * w[2]],
+            [p[0].2, p[1].2, p[2].2, 2.0 * wd[0], 2.0 * wd[1], 2.0 * wd[2]],
+        ))
+    }
+}

@@ -1,0 +1,116 @@
+//! The quintic task-space trajectory of the paper's Fig. 6.
+
+use cc_robot::prelude::*;
+use cc_robot::presets;
+use planners::IkTarget;
+use planners::trajectory::{PlanOptions, plan_joint_space, plan_task_space, quintic};
+
+#[test]
+fn quintic_has_zero_rate_at_both_ends_and_matches_finite_differences() {
+    assert_eq!(quintic(0.0), (0.0, 0.0, 0.0));
+    assert_eq!(quintic(1.0), (1.0, 0.0, 0.0));
+    for k in 1..20 {
+        let t = k as f64 / 20.0;
+        let h = 1e-6;
+        let (s, sd, sdd) = quintic(t);
+        let (sp, sdp, _) = quintic(t + h);
+        let (sm, sdm, _) = quintic(t - h);
+        assert!((sd - (sp - sm) / (2.0 * h)).abs() < 1e-7);
+        assert!((sdd - (sdp - sdm) / (2.0 * h)).abs() < 1e-6);
+        assert!((0.0..=1.0).contains(&s));
+    }
+}
+
+#[test]
+fn task_space_plan_from_p1_to_p2() {
+    let robot = presets::paper_robot();
+    let t = plan_task_space(&robot, None, &IkTarget::position(presets::PAPER_P2), &PlanOptions::default()).unwrap();
+    assert_eq!(t.points.len(), 50);
+    assert!(t.converged);
+    assert!(t.max_error() < 1e-9, "tracking error {}", t.max_error());
+    let (first, last) = (&t.points[0], &t.points[49]);
+    assert_eq!(first.reached, presets::PAPER_P1);
+    for i in 0..3 {
+        assert!((last.reached[i] - presets::PAPER_P2[i]).abs() < 1e-9);
+    }
+    for p in [first, last] {
+        assert!(p.qd.iter().chain(&p.qdd).all(|v| v.abs() < 1e-9), "{p:?}");
+    }
+    // the planned path is the straight line P1 -> P2
+    for p in &t.points {
+        let s = (p.planned[2] - 960.0) / (presets::PAPER_P2[2] - 960.0);
+        assert!((p.planned[0] - s * presets::PAPER_P2[0]).abs() < 1e-9);
+    }
+    // the exact rates agree with central differences of the IK path, away from the kink of
+    // (phi, delta) where section 1 passes through straight (phi1 -> 0, delta1 flips by pi)
+    assert_rates_match_differences(&t, |p| p.q[0] > 0.05 && p.q[2] > 0.05);
+    // in (u, v) the same path is smooth everywhere
+    let uv = robot.with_coordinates(Coordinates::BendingVector);
+    let t_uv = plan_task_space(&uv, None, &IkTarget::position(presets::PAPER_P2), &PlanOptions::default()).unwrap();
+    assert!(t_uv.max_error() < 1e-9);
+    assert_rates_match_differences(&t_uv, |_| true);
+}
+
+fn assert_rates_match_differences(
+    t: &planners::trajectory::Trajectory,
+    usable: impl Fn(&planners::trajectory::TrajectoryPoint) -> bool,
+) {
+    let dt = t.points[1].t - t.points[0].t;
+    let mut checked = 0;
+    for k in 2..t.points.len() - 2 {
+        if !(usable(&t.points[k - 1]) && usable(&t.points[k]) && usable(&t.points[k + 1])) {
+            continue;
+        }
+        for i in 0..t.labels.len() {
+            let fd = (t.points[k + 1].q[i] - t.points[k - 1].q[i]) / (2.0 * dt);
+            let fdd = (t.points[k + 1].q[i] - 2.0 * t.points[k].q[i] + t.points[k - 1].q[i]) / (dt * dt);
+            let (qd, qdd) = (t.points[k].qd[i], t.points[k].qdd[i]);
+            assert!((qd - fd).abs() < 2e-2 * (1.0 + qd.abs()), "step {k} {}: {qd} vs {fd}", t.labels[i]);
+            assert!((qdd - fdd).abs() < 5e-2 * (1.0 + qdd.abs()), "step {k} {}: {qdd} vs {fdd}", t.labels[i]);
+            checked += 1;
+        }
+    }
+    assert!(checked > 100, "only {checked} rates checked");
+}
+
+#[test]
+fn pose_plans_follow_the_screw_path() {
+    // six coordinates: the intermediate poses of the screw path are reachable
+    let paper = presets::paper_robot();
+    let section = paper.sections().next().unwrap().clone();
+    let mut third = section.clone();
+    third.name = "third".into();
+    let mut second = section.clone();
+    second.name = "second".into();
+    let robot = Chain::builder("three").section(section).section(second).section(third).build().unwrap();
+    // (from a bent start: at straight the Jacobian has rank 4, no z translation or twist)
+    let start = [0.3, 0.2, 0.4, 1.5, 0.3, -0.5];
+    let goal = robot.pose(&[0.4, 0.3, 0.5, 1.0, 0.3, 0.0]).unwrap();
+    let t =
+        plan_task_space(&robot, Some(&start), &IkTarget::pose(&goal), &PlanOptions { steps: 20, ..Default::default() })
+            .unwrap();
+    assert!(t.converged && t.max_error() < 1e-9, "converged {} error {}", t.converged, t.max_error());
+    assert!(t.points.iter().all(|p| p.qd.iter().all(|v| v.is_finite())));
+    let q = &t.points[19].q;
+    let reached = robot.pose(q).unwrap();
+    assert!((reached.real.dot(goal.real).abs() - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn joint_space_plan_is_analytic() {
+    let robot = presets::paper_robot();
+    let q1 = [0.5, 0.8, 1.0, 0.6];
+    let t = plan_joint_space(&robot, &[0.0; 4], &q1, &PlanOptions::default()).unwrap();
+    assert_eq!(t.points[49].q, q1.to_vec());
+    assert!(t.points[0].qd.iter().all(|v| *v == 0.0));
+}
+
+#[test]
+fn bad_plans_are_errors() {
+    let robot = presets::paper_robot();
+    let target = IkTarget::position(presets::PAPER_P2);
+    assert!(plan_task_space(&robot, None, &target, &PlanOptions { steps: 1, ..Default::default() }).is_err());
+    assert!(plan_task_space(&robot, None, &target, &PlanOptions { duration: 0.0, ..Default::default() }).is_err());
+    assert!(plan_task_space(&robot, None, &IkTarget::position([f64::NAN; 3]), &PlanOptions::default()).is_err());
+    assert!(plan_task_space(&robot, Some(&[3.0, 0.0, 0.0, 0.0]), &target, &PlanOptions::default()).is_err());
+}
