@@ -35,6 +35,7 @@ mod jacobian;
 mod kinematics;
 pub mod prelude;
 pub mod presets;
+pub mod reference;
 mod robot_file;
 mod section;
 mod tendon_map;

@@ -14,11 +14,16 @@
 //! robot.check_limits(&r.q).unwrap();
 //! ```
 
+pub mod cli;
 mod error;
 pub mod ik;
+mod model;
+pub mod plot;
+pub mod reproduce;
 mod rng;
 pub mod trajectory;
 
 pub use error::PlanError;
 pub use ik::{IkOptions, IkResult, IkTarget, Solver, solve};
+pub use model::{AnyModel, ModelKind};
 pub use rng::Rng;

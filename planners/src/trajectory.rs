@@ -376,6 +376,9 @@ fn second_directional<K: Kinematics>(model: &K, q: &[f64], v: &[f64]) -> Result<
     Ok([comp(p[0]).2, comp(p[1]).2, comp(p[2]).2, 2.0 * w[0], 2.0 * w[1], 2.0 * w[2]])
 }
 
+/// A pose on the path with its first and second derivatives `[p; w]` in the path parameter.
+type PathJet = (DualQuaternion<f64>, [f64; 6], [f64; 6]);
+
 /// The ScLERP screw path `x(s) = x0 (x0* x1)^s` with exact first and second derivatives in
 /// `s` of the position and the angular velocity `[p; w]` (nested duals through dq-core).
 struct ScrewPath {
@@ -391,7 +394,7 @@ impl ScrewPath {
     }
 
     /// `(x(s), [p'; w] per unit s, [p''; w'] per unit s^2)`.
-    fn at(&self, s: f64) -> Result<(DualQuaternion<f64>, [f64; 6], [f64; 6]), PlanError> {
+    fn at(&self, s: f64) -> Result<PathJet, PlanError> {
         let ss = DualVec::new(Dual::new(s, [1.0]), [Dual::new(1.0, [0.0])]);
         let c = |v: f64| D2::constant(Dual::constant(v));
         let x0 = self.x0.map(c);

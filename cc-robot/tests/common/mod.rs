@@ -1,27 +1,9 @@
-//! An independent homogeneous-matrix model of constant-curvature sections (nalgebra).
+//! Shared helpers: the independent matrix model (`cc_robot::reference`), a seeded RNG.
 #![allow(dead_code)]
 
-use nalgebra::{Matrix4, Rotation3, Vector3};
+use nalgebra::Matrix4;
 
-/// `Rz(delta) [Ry(phi), p] Rz(-delta)` with
-/// `p = (L/phi)(1 - cos phi)(cos delta, sin delta, 0) + (0, 0, (L/phi) sin phi)`,
-/// written with `1 - cos phi = 2 sin^2(phi/2)` so that tiny angles keep their accuracy.
-pub fn section_matrix(phi: f64, delta: f64, length: f64, twist: f64) -> Matrix4<f64> {
-    let rz = |a: f64| Rotation3::from_axis_angle(&Vector3::z_axis(), a);
-    let ry = Rotation3::from_axis_angle(&Vector3::y_axis(), phi);
-    let (radial, axial) = if phi == 0.0 {
-        (0.0, length)
-    } else {
-        let h = (phi / 2.0).sin();
-        (length / phi * 2.0 * h * h, length / phi * phi.sin())
-    };
-    let p = Vector3::new(radial * delta.cos(), radial * delta.sin(), axial);
-    let r = rz(delta) * ry * rz(-delta) * rz(twist);
-    let mut m = Matrix4::identity();
-    m.fixed_view_mut::<3, 3>(0, 0).copy_from(r.matrix());
-    m.fixed_view_mut::<3, 1>(0, 3).copy_from(&p);
-    m
-}
+pub use cc_robot::reference::section_matrix;
 
 /// The tip of a chain of (phi, delta, L) sections.
 pub fn chain_matrix(sections: &[(f64, f64, f64)]) -> Matrix4<f64> {

@@ -1,0 +1,68 @@
+//! An independent reference model for validation: each section as a 4x4 homogeneous matrix
+//! `Rz(delta) [Ry(phi), p] Rz(-delta) Rz(tau)` built with nalgebra rotations, with
+//! `p = (L/phi)(1 - cos phi)(cos delta, sin delta, 0) + (0, 0, (L/phi) sin phi)` written as
+//! `1 - cos phi = 2 sin^2(phi/2)` (so tiny angles keep full accuracy) and its limit at
+//! `phi = 0`. It shares no code with the dual-quaternion model; tests and the Fig. 5
+//! reproduction compare against it.
+//!
+//! ```
+//! use cc_robot::reference::section_matrix;
+//! let m = section_matrix(0.7, 0.4, 480.0, 0.0);
+//! assert!((m[(0, 3)] - 148.52207227).abs() < 1e-7);
+//! ```
+
+use nalgebra::{Matrix4, Rotation3, Vector3};
+
+use crate::{Chain, Kinematics, Link, RobotError};
+
+/// The section transform as a homogeneous matrix (mm, rad).
+///
+/// ```
+/// let m = cc_robot::reference::section_matrix(0.0, 1.0, 100.0, 0.0);
+/// assert_eq!(m[(2, 3)], 100.0);
+/// ```
+#[must_use]
+pub fn section_matrix(phi: f64, delta: f64, length: f64, twist: f64) -> Matrix4<f64> {
+    let rz = |a: f64| Rotation3::from_axis_angle(&Vector3::z_axis(), a);
+    let ry = Rotation3::from_axis_angle(&Vector3::y_axis(), phi);
+    let (radial, axial) = if phi == 0.0 {
+        (0.0, length)
+    } else {
+        let h = (phi / 2.0).sin();
+        (length / phi * 2.0 * h * h, length / phi * phi.sin())
+    };
+    let p = Vector3::new(radial * delta.cos(), radial * delta.sin(), axial);
+    let r = rz(delta) * ry * rz(-delta) * rz(twist);
+    let mut m = Matrix4::identity();
+    m.fixed_view_mut::<3, 3>(0, 0).copy_from(r.matrix());
+    m.fixed_view_mut::<3, 1>(0, 3).copy_from(&p);
+    m
+}
+
+/// The tip of `chain` at `q` (any coordinates), as a homogeneous matrix.
+///
+/// ```
+/// use cc_robot::{presets, reference};
+/// let m = reference::tip_matrix(&presets::paper_robot(), &[0.0; 4]).unwrap();
+/// assert_eq!(m[(2, 3)], 960.0);
+/// ```
+pub fn tip_matrix(chain: &Chain, q: &[f64]) -> Result<Matrix4<f64>, RobotError> {
+    if q.len() != chain.dof() {
+        return Err(RobotError::WrongDof { expected: chain.dof(), got: q.len() });
+    }
+    let mut m = chain.base().to_matrix4();
+    let mut at = 0;
+    for link in chain.links() {
+        match link {
+            Link::Section(s) => {
+                let qs = &q[at..at + s.dof()];
+                let (u, v, length) = s.bending_vector(qs);
+                let twist = if s.twist.is_some() { qs[s.dof() - 1] } else { 0.0 };
+                m *= section_matrix(u.hypot(v), v.atan2(u), length, twist);
+                at += s.dof();
+            }
+            Link::Offset(o) => m *= o.to_matrix4(),
+        }
+    }
+    Ok(m * chain.tool().to_matrix4())
+}

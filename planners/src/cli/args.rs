@@ -1,0 +1,83 @@
+//! Options shared by the commands, and parsing of number lists.
+
+use std::path::PathBuf;
+
+use cc_robot::{Chain, Coordinates, DEFAULT_TAYLOR_ORDER, presets};
+use clap::Args;
+
+use super::CliError;
+use crate::{AnyModel, ModelKind};
+
+/// Robot, coordinates, model and output format.
+#[derive(Debug, Clone, Args)]
+pub struct Common {
+    /// A TOML robot file (default: the paper's two-section robot).
+    #[arg(long, value_name = "FILE")]
+    pub robot: Option<PathBuf>,
+    /// Coordinates of --q and of the output: phi-delta or uv.
+    #[arg(long, default_value = "phi-delta", value_name = "phi-delta|uv")]
+    pub coords: String,
+    /// Kinematic model: dq, dh or dh-taylor.
+    #[arg(long, default_value = "dq", value_name = "dq|dh|dh-taylor")]
+    pub model: String,
+    /// Truncation order of the dh-taylor model (highest power of phi kept).
+    #[arg(long, default_value_t = DEFAULT_TAYLOR_ORDER)]
+    pub taylor_order: u32,
+    /// Print one JSON object on stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl Common {
+    /// The robot in the requested coordinates.
+    pub fn chain(&self) -> Result<Chain, CliError> {
+        let coords = Coordinates::parse(&self.coords)
+            .ok_or_else(|| CliError::Input(format!("--coords must be phi-delta or uv, got {:?}", self.coords)))?;
+        let chain = match &self.robot {
+            Some(path) => Chain::from_file(path)?,
+            None => presets::paper_robot(),
+        };
+        Ok(chain.with_coordinates(coords))
+    }
+
+    /// The requested model of the robot.
+    pub fn model(&self) -> Result<AnyModel, CliError> {
+        let kind = ModelKind::parse(&self.model)
+            .ok_or_else(|| CliError::Input(format!("--model must be dq, dh or dh-taylor, got {:?}", self.model)))?;
+        let chain = self.chain()?;
+        if kind != ModelKind::Dq
+            && chain.coordinate_kinds().iter().any(|k| matches!(k, cc_robot::CoordinateKind::U { .. }))
+        {
+            return Err(CliError::Input(
+                "the DH models exist only in phi-delta coordinates: use --coords phi-delta".into(),
+            ));
+        }
+        Ok(AnyModel::new(&chain, kind, self.taylor_order)?)
+    }
+}
+
+/// Parses `v1,v2,...` into finite numbers; `what` names the option in errors.
+pub fn numbers(text: &str, what: &str) -> Result<Vec<f64>, CliError> {
+    text.split(',')
+        .map(|t| {
+            let t = t.trim();
+            match t.parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                Ok(v) => Err(CliError::Input(format!("{what}: {v} is not finite"))),
+                Err(_) => {
+                    Err(CliError::Input(format!("{what}: {t:?} is not a number (expected comma-separated numbers)")))
+                }
+            }
+        })
+        .collect()
+}
+
+/// Parses exactly `n` numbers.
+pub fn exactly(text: &str, n: usize, what: &str) -> Result<Vec<f64>, CliError> {
+    let v = numbers(text, what)?;
+    if v.len() == n {
+        Ok(v)
+    } else {
+        Err(CliError::Input(format!("{what} needs {n} comma-separated numbers, got {}", v.len())))
+    }
+}

@@ -1,0 +1,134 @@
+//! `ccrobot bench`: in-process medians of the core operations on the paper's robot.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use cc_robot::{DEFAULT_TAYLOR_ORDER, DhModel, Kinematics, presets};
+use clap::Args;
+use serde_json::json;
+
+use super::CliError;
+use crate::trajectory::{PlanOptions, plan_task_space};
+use crate::{IkOptions, IkTarget, Solver, solve};
+
+/// `bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// Print one JSON object.
+    #[arg(long)]
+    json: bool,
+    /// Samples per operation (the median is reported).
+    #[arg(long, default_value_t = 31)]
+    samples: usize,
+}
+
+/// The configuration that reaches P2 (paper-notes).
+const Q: [f64; 4] = [0.50077283, 0.84570048, 1.037373, 0.63563323];
+
+/// Median time per call (ns) of `f`, over `samples` batches sized to take about 2 ms each.
+fn median_ns(samples: usize, mut f: impl FnMut()) -> f64 {
+    let start = Instant::now();
+    let mut calls = 0u64;
+    while start.elapsed().as_secs_f64() < 2e-3 || calls < 1 {
+        f();
+        calls += 1;
+    }
+    let batch = calls.max(1);
+    let mut times: Vec<f64> = (0..samples.max(1))
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..batch {
+                f();
+            }
+            t.elapsed().as_secs_f64() * 1e9 / batch as f64
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
+}
+
+/// Central-difference 3 x 4 position Jacobian (the `jacobian/fd` baseline).
+fn fd_jacobian<K: Kinematics>(m: &K, q: &[f64; 4]) -> [[f64; 3]; 4] {
+    let mut cols = [[0.0; 3]; 4];
+    for (j, c) in cols.iter_mut().enumerate() {
+        let (mut a, mut b) = (*q, *q);
+        a[j] += 1e-6;
+        b[j] -= 1e-6;
+        let (pa, pb) = (m.position(&a).unwrap_or_default(), m.position(&b).unwrap_or_default());
+        *c = std::array::from_fn(|i| (pa[i] - pb[i]) / 2e-6);
+    }
+    cols
+}
+
+/// `ccrobot bench`.
+pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
+    let robot = presets::paper_robot();
+    let dh = DhModel::exact(&robot);
+    let taylor = DhModel::taylor(&robot, DEFAULT_TAYLOR_ORDER)?;
+    let target = IkTarget::position(presets::PAPER_P2);
+    let ik = IkOptions::default();
+    let n = a.samples;
+    let mut cols = [[0.0; 3]; 4];
+    let mut results: Vec<(&str, f64)> = vec![
+        (
+            "fk/dq",
+            median_ns(n, || {
+                let _ = black_box(robot.pose(black_box(&Q)));
+            }),
+        ),
+        (
+            "fk/dh",
+            median_ns(n, || {
+                let _ = black_box(dh.tip_matrix(black_box(&Q)));
+            }),
+        ),
+        (
+            "fk/dh-taylor",
+            median_ns(n, || {
+                let _ = black_box(taylor.tip_matrix(black_box(&Q)));
+            }),
+        ),
+        (
+            "jacobian/ad",
+            median_ns(n, || {
+                let _ = black_box(robot.position_jacobian_into(black_box(&Q), &mut cols));
+            }),
+        ),
+        (
+            "jacobian/geometric-ad",
+            median_ns(n, || {
+                let _ = black_box(robot.geometric_jacobian_fixed(black_box(&Q)));
+            }),
+        ),
+        (
+            "jacobian/fd",
+            median_ns(n, || {
+                let _ = black_box(fd_jacobian(&robot, black_box(&Q)));
+            }),
+        ),
+    ];
+    for (name, s) in [("ik/pinv", Solver::Pinv), ("ik/dls", Solver::Dls), ("ik/qp", Solver::Qp)] {
+        results.push((name, median_ns(n, || drop(black_box(solve(&robot, &target, None, s, &ik))))));
+    }
+    results.push((
+        "plan/50",
+        median_ns(n.min(11), || drop(black_box(plan_task_space(&robot, None, &target, &PlanOptions::default())))),
+    ));
+    if a.json {
+        let list: Vec<_> = results.iter().map(|(k, v)| json!({"name": k, "median_ns": v})).collect();
+        println!("{}", json!({"results": list}));
+    } else {
+        println!("{:24} {:>14}", "operation", "median");
+        for (k, v) in &results {
+            let shown = if *v > 1e6 {
+                format!("{:.3} ms", v / 1e6)
+            } else if *v > 1e3 {
+                format!("{:.3} us", v / 1e3)
+            } else {
+                format!("{v:.1} ns")
+            };
+            println!("{k:24} {shown:>14}");
+        }
+    }
+    Ok(0)
+}

@@ -1,0 +1,325 @@
+//! The commands.
+
+use std::path::PathBuf;
+
+use cc_robot::Kinematics;
+use clap::Args;
+use dq_core::Quaternion;
+use serde_json::json;
+
+use super::CliError;
+use super::args::{Common, exactly, numbers};
+use crate::trajectory::{PlanOptions, plan_task_space};
+use crate::{IkOptions, IkTarget, Solver, solve};
+
+/// `fk` and `jacobian`.
+#[derive(Debug, Args)]
+pub struct FkArgs {
+    #[command(flatten)]
+    common: Common,
+    /// The configuration, comma-separated (phi1,delta1,phi2,delta2,... in rad; mm for lengths).
+    #[arg(long, allow_hyphen_values = true, value_name = "v1,v2,...")]
+    q: String,
+}
+
+fn configuration<K: Kinematics>(model: &K, text: &str) -> Result<Vec<f64>, CliError> {
+    exactly(text, model.dof(), "--q")
+}
+
+/// `ccrobot fk`.
+pub fn fk(a: &FkArgs) -> Result<i32, CliError> {
+    let model = a.common.model()?;
+    let q = configuration(&model, &a.q)?;
+    let x = model.pose(&q)?;
+    let p = x.translation();
+    let m = x.to_matrix4();
+    let rows: Vec<Vec<f64>> = (0..4).map(|i| (0..4).map(|j| m[(i, j)]).collect()).collect();
+    if !x.is_finite() {
+        eprintln!("ccrobot: warning: the {} model is undefined at this configuration (NaN)", model.model_name());
+    }
+    if a.common.json {
+        println!(
+            "{}",
+            json!({"position": p, "rotation": x.real.to_array(), "dual_quaternion": x.to_array(), "matrix": rows})
+        );
+    } else {
+        println!("model {}, q = {:?}", model.model_name(), q);
+        println!("position [mm]      {:>14.6} {:>14.6} {:>14.6}", p[0], p[1], p[2]);
+        let r = x.real;
+        println!("rotation [w x y z] {:>14.9} {:>14.9} {:>14.9} {:>14.9}", r.w, r.x, r.y, r.z);
+        println!("matrix");
+        for row in rows {
+            println!("  {:>12.6} {:>12.6} {:>12.6} {:>14.6}", row[0], row[1], row[2], row[3]);
+        }
+    }
+    Ok(0)
+}
+
+/// `ccrobot jacobian`.
+pub fn jacobian(a: &FkArgs) -> Result<i32, CliError> {
+    let model = a.common.model()?;
+    let q = configuration(&model, &a.q)?;
+    let j = model.geometric_jacobian(&q)?;
+    let rows: Vec<Vec<f64>> = (0..6).map(|i| (0..q.len()).map(|k| j[(i, k)]).collect()).collect();
+    if a.common.json {
+        println!("{}", json!({"jacobian": rows}));
+    } else {
+        let labels = model.description().coordinate_labels();
+        println!("geometric Jacobian [J_v (mm/rad); J_w (rad/rad)], model {}", model.model_name());
+        println!("    {}", labels.iter().map(|l| format!("{l:>13}")).collect::<String>());
+        for (name, row) in ["vx", "vy", "vz", "wx", "wy", "wz"].iter().zip(&rows) {
+            println!("{name:>3} {}", row.iter().map(|v| format!("{v:>13.6}")).collect::<String>());
+        }
+    }
+    Ok(0)
+}
+
+/// `tendons`.
+#[derive(Debug, Args)]
+pub struct TendonArgs {
+    #[command(flatten)]
+    common: Common,
+    /// A configuration: prints every tendon's shortening (mm, positive = shorter).
+    #[arg(long, allow_hyphen_values = true, value_name = "v1,v2,...", conflicts_with = "shortening")]
+    q: Option<String>,
+    /// Tendon shortenings (mm), sections separated by ';': prints the configuration.
+    #[arg(long, allow_hyphen_values = true, value_name = "a,b,c,d;e,f,g,h")]
+    shortening: Option<String>,
+}
+
+/// `ccrobot tendons`.
+pub fn tendons(a: &TendonArgs) -> Result<i32, CliError> {
+    let chain = a.common.chain()?;
+    match (&a.q, &a.shortening) {
+        (Some(q), None) => {
+            let q = exactly(q, chain.dof(), "--q")?;
+            let dl = chain.tendon_shortening(&q)?;
+            let radius: Vec<f64> = chain.sections().map(|s| s.tendons.radius).collect();
+            if a.common.json {
+                println!("{}", json!({"shortening": dl, "tendon_radius": radius}));
+            } else {
+                for (i, (d, r)) in dl.iter().zip(&radius).enumerate() {
+                    let values: Vec<String> = d.iter().map(|v| format!("{v:.6}")).collect();
+                    println!("section {} (R = {r} mm): shortening [mm] {}", i + 1, values.join(", "));
+                }
+            }
+        }
+        (None, Some(text)) => {
+            let groups: Result<Vec<Vec<f64>>, CliError> = text.split(';').map(|g| numbers(g, "--shortening")).collect();
+            let sol = chain.configuration_from_tendons(&groups?)?;
+            if a.common.json {
+                println!("{}", json!({"q": sol.q, "residual": sol.residual}));
+            } else {
+                let labels = chain.coordinate_labels();
+                for (l, v) in labels.iter().zip(&sol.q) {
+                    println!("{l:>8} = {v:.9}");
+                }
+                println!("residual = {:.3e} mm", sol.residual);
+            }
+        }
+        _ => return Err(CliError::Input("tendons needs --q=... or --shortening=\"a,b,c,d;e,f,g,h\"".into())),
+    }
+    Ok(0)
+}
+
+/// `ik`.
+#[derive(Debug, Args)]
+pub struct IkArgs {
+    #[command(flatten)]
+    common: Common,
+    /// Target tip position x,y,z (mm).
+    #[arg(long, allow_hyphen_values = true, value_name = "x,y,z")]
+    target: String,
+    /// Target orientation as a unit quaternion w,x,y,z.
+    #[arg(long, allow_hyphen_values = true, value_name = "w,x,y,z")]
+    orientation: Option<String>,
+    /// Solver: pinv, dls, qp, ga, sa or pso.
+    #[arg(long, default_value = "qp")]
+    solver: String,
+    /// Start configuration (default: straight).
+    #[arg(long, allow_hyphen_values = true, value_name = "v1,v2,...")]
+    q0: Option<String>,
+    /// Position tolerance (mm); default 1e-9 (gradient solvers) or 1e-2 (metaheuristics).
+    #[arg(long)]
+    tol: Option<f64>,
+    /// Iteration limit.
+    #[arg(long)]
+    max_iter: Option<usize>,
+    /// Seed of the metaheuristics.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+}
+
+fn target(position: &str, orientation: Option<&String>) -> Result<IkTarget, CliError> {
+    let p = exactly(position, 3, "--target")?;
+    let mut t = IkTarget::position([p[0], p[1], p[2]]);
+    if let Some(o) = orientation {
+        let r = exactly(o, 4, "--orientation")?;
+        t.orientation = Some(Quaternion::new(r[0], r[1], r[2], r[3]));
+    }
+    t.validate()?;
+    Ok(t)
+}
+
+fn solver(name: &str) -> Result<Solver, CliError> {
+    Solver::parse(name)
+        .ok_or_else(|| CliError::Input(format!("--solver must be pinv, dls, qp, ga, sa or pso, got {name:?}")))
+}
+
+/// `ccrobot ik`.
+pub fn ik(a: &IkArgs) -> Result<i32, CliError> {
+    let model = a.common.model()?;
+    let t = target(&a.target, a.orientation.as_ref())?;
+    let s = solver(&a.solver)?;
+    let q0 = a.q0.as_ref().map(|q| exactly(q, model.dof(), "--q0")).transpose()?;
+    let options = IkOptions { tolerance: a.tol, max_iterations: a.max_iter, seed: a.seed, ..IkOptions::default() };
+    let r = solve(&model, &t, q0.as_deref(), s, &options)?;
+    if a.common.json {
+        println!(
+            "{}",
+            json!({
+                "q": r.q, "position": r.position, "error": r.position_error,
+                "orientation_error": r.orientation_error, "iterations": r.iterations,
+                "converged": r.converged, "solver": s.name(), "model": model.model_name(),
+                "time_s": r.time.as_secs_f64(),
+            })
+        );
+    } else {
+        let labels = model.description().coordinate_labels();
+        println!(
+            "solver {}, model {}: {} after {} iterations in {:.3e} s",
+            s.name(),
+            model.model_name(),
+            if r.converged { "converged" } else { "NOT converged" },
+            r.iterations,
+            r.time.as_secs_f64()
+        );
+        for (l, v) in labels.iter().zip(&r.q) {
+            println!("{l:>8} = {v:.9}");
+        }
+        println!(
+            "position [mm] = [{:.6}, {:.6}, {:.6}], error {:.3e} mm",
+            r.position[0], r.position[1], r.position[2], r.position_error
+        );
+        if t.orientation.is_some() {
+            println!("orientation error {:.3e} rad", r.orientation_error);
+        }
+    }
+    Ok(if r.converged { 0 } else { 3 })
+}
+
+/// `plan`.
+#[derive(Debug, Args)]
+pub struct PlanArgs {
+    #[command(flatten)]
+    common: Common,
+    /// Target tip position x,y,z (mm).
+    #[arg(long, allow_hyphen_values = true, value_name = "x,y,z")]
+    target: String,
+    /// Target orientation as a unit quaternion w,x,y,z (a screw path is then planned).
+    #[arg(long, allow_hyphen_values = true, value_name = "w,x,y,z")]
+    orientation: Option<String>,
+    /// Number of trajectory points.
+    #[arg(long, default_value_t = 50)]
+    steps: usize,
+    /// Duration of the motion (s).
+    #[arg(long, default_value_t = 1.0)]
+    duration: f64,
+    /// Start configuration (default: straight).
+    #[arg(long, allow_hyphen_values = true, value_name = "v1,v2,...")]
+    q0: Option<String>,
+    /// IK solver at every point.
+    #[arg(long, default_value = "dls")]
+    solver: String,
+    /// Output folder for trajectory.csv and trajectory.png.
+    #[arg(long, default_value = "results")]
+    out: PathBuf,
+}
+
+/// `ccrobot plan`.
+pub fn plan(a: &PlanArgs) -> Result<i32, CliError> {
+    let model = a.common.model()?;
+    let t = target(&a.target, a.orientation.as_ref())?;
+    let q0 = a.q0.as_ref().map(|q| exactly(q, model.dof(), "--q0")).transpose()?;
+    let options =
+        PlanOptions { steps: a.steps, duration: a.duration, solver: solver(&a.solver)?, ..PlanOptions::default() };
+    let traj = plan_task_space(&model, q0.as_deref(), &t, &options)?;
+    std::fs::create_dir_all(&a.out).map_err(|e| CliError::Failed(format!("cannot create {}: {e}", a.out.display())))?;
+    let csv = a.out.join("trajectory.csv");
+    std::fs::write(&csv, traj.to_csv())
+        .map_err(|e| CliError::Failed(format!("cannot write {}: {e}", csv.display())))?;
+    let png = a.out.join("trajectory.png");
+    crate::reproduce::trajectory_figure(&traj, &png, "to target")?;
+    let last = traj.points.last().map(|p| p.reached).unwrap_or_default();
+    if a.common.json {
+        println!(
+            "{}",
+            json!({"points": traj.points.len(), "converged": traj.converged, "max_error_mm": traj.max_error(),
+                   "final_position": last, "csv": csv, "png": png})
+        );
+    } else {
+        println!(
+            "{} points, {}, max tracking error {:.3e} mm, final position [{:.6}, {:.6}, {:.6}] mm",
+            traj.points.len(),
+            if traj.converged { "every IK converged" } else { "some IK did NOT converge" },
+            traj.max_error(),
+            last[0],
+            last[1],
+            last[2]
+        );
+        println!("wrote {}\nwrote {}", csv.display(), png.display());
+    }
+    Ok(if traj.converged { 0 } else { 3 })
+}
+
+/// `reproduce`.
+#[derive(Debug, Args)]
+pub struct ReproduceArgs {
+    /// Output folder.
+    #[arg(long, default_value = "results")]
+    out: PathBuf,
+    /// Timed repetitions of each gradient solve (median reported).
+    #[arg(long, default_value_t = 51)]
+    repeats: usize,
+    /// Seed of the metaheuristics.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+}
+
+/// `ccrobot reproduce`.
+pub fn reproduce(a: &ReproduceArgs) -> Result<i32, CliError> {
+    use indicatif::{ProgressBar, ProgressStyle};
+    let options = crate::reproduce::ReproduceOptions {
+        out: a.out.clone(),
+        repeats: a.repeats.max(1),
+        seed: a.seed,
+        ..Default::default()
+    };
+    // indicatif draws only when stderr is a terminal
+    let bar = ProgressBar::new(17);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}").unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let report = crate::reproduce::run(&options, &mut |done, _, what| {
+        bar.set_position(done as u64);
+        bar.set_message(what.to_owned());
+    })?;
+    bar.finish_and_clear();
+    println!("Table 1 (P1 -> P2 on the paper's robot; error by the exact DQ model; median time):");
+    println!(
+        "{:10} {:10} {:>38} {:>11} {:>6} {:>11}",
+        "model", "solver", "reached [mm]", "error [mm]", "iter", "time [s]"
+    );
+    for r in &report.table {
+        println!(
+            "{:10} {:10} [{:>11.4}, {:>11.4}, {:>11.4}] {:>11.2e} {:>6} {:>11.2e}",
+            r.model, r.solver, r.position[0], r.position[1], r.position[2], r.error_mm, r.iterations, r.time_s
+        );
+    }
+    println!("Fig. 5: largest DQ disagreement with the matrix model {:.2e} mm", report.figure5_max_dq_error);
+    println!("Fig. 6: 50 points, largest tracking error {:.2e} mm", report.figure6_max_error);
+    for f in &report.files {
+        println!("wrote {}", f.display());
+    }
+    Ok(0)
+}

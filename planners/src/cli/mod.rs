@@ -1,0 +1,123 @@
+//! The `ccrobot` command-line program: `fk`, `jacobian`, `tendons`, `ik`, `plan`,
+//! `reproduce`, `bench`. Bad input exits with status 2 and one line on stderr.
+
+mod args;
+mod bench;
+mod commands;
+
+use std::ffi::OsString;
+
+use clap::{Parser, Subcommand};
+
+pub use args::Common;
+
+/// Exact, fast kinematics of tendon-driven continuum robots (mm, rad).
+#[derive(Debug, Parser)]
+#[command(
+    name = "ccrobot",
+    version,
+    about = "Exact, fast kinematics of tendon-driven continuum robots with dual quaternions (mm, rad)",
+    propagate_version = true
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Forward kinematics: the tip frame in the base frame.
+    Fk(commands::FkArgs),
+    /// The geometric Jacobian [J_v; J_w] (6 x n), rows vx, vy, vz, wx, wy, wz.
+    Jacobian(commands::FkArgs),
+    /// Tendon shortening from a configuration, or a configuration from tendon shortenings.
+    Tendons(commands::TendonArgs),
+    /// Inverse kinematics (exit status 3 when not converged).
+    Ik(commands::IkArgs),
+    /// A quintic task-space trajectory to a target: CSV, PNG and a summary.
+    Plan(commands::PlanArgs),
+    /// Reproduce the paper's Table 1, Fig. 5 and Fig. 6 (CSV, Markdown, PNG).
+    Reproduce(commands::ReproduceArgs),
+    /// Time the core operations in-process (median of repeated runs).
+    Bench(bench::BenchArgs),
+}
+
+/// A failure of a command: bad input (exit 2) or a failed operation (exit 1).
+#[derive(Debug)]
+pub enum CliError {
+    /// Bad input: exit status 2.
+    Input(String),
+    /// Something failed while running: exit status 1.
+    Failed(String),
+}
+
+impl From<cc_robot::RobotError> for CliError {
+    fn from(e: cc_robot::RobotError) -> Self {
+        Self::Input(e.to_string())
+    }
+}
+
+impl From<crate::PlanError> for CliError {
+    fn from(e: crate::PlanError) -> Self {
+        match e {
+            crate::PlanError::Output { .. } | crate::PlanError::Qp(_) => Self::Failed(e.to_string()),
+            other => Self::Input(other.to_string()),
+        }
+    }
+}
+
+/// Runs the program on `args` (the first is the program name) and returns the exit status.
+///
+/// ```
+/// let status = planners::cli::run(["ccrobot", "fk", "--q=0,0,0,0", "--json"]);
+/// assert_eq!(status, 0);
+/// assert_eq!(planners::cli::run(["ccrobot", "fk", "--q=1,2"]), 2);
+/// ```
+pub fn run<I, T>(args: I) -> i32
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            return match e.kind() {
+                ErrorKind::DisplayHelp
+                | ErrorKind::DisplayVersion
+                | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                    let _ = e.print();
+                    if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand { 2 } else { 0 }
+                }
+                _ => {
+                    // clap's first paragraph, on one line (it names the offending argument)
+                    let text = e.to_string();
+                    let first: Vec<&str> = text.lines().take_while(|l| !l.trim().is_empty()).map(str::trim).collect();
+                    let line = first.join(" ");
+                    eprintln!("ccrobot: {} (see 'ccrobot --help')", line.trim_start_matches("error: "));
+                    2
+                }
+            };
+        }
+    };
+    let outcome = match cli.command {
+        Command::Fk(a) => commands::fk(&a),
+        Command::Jacobian(a) => commands::jacobian(&a),
+        Command::Tendons(a) => commands::tendons(&a),
+        Command::Ik(a) => commands::ik(&a),
+        Command::Plan(a) => commands::plan(&a),
+        Command::Reproduce(a) => commands::reproduce(&a),
+        Command::Bench(a) => bench::bench(&a),
+    };
+    match outcome {
+        Ok(status) => status,
+        Err(CliError::Input(m)) => {
+            eprintln!("ccrobot: {}", m.replace('\n', " "));
+            2
+        }
+        Err(CliError::Failed(m)) => {
+            eprintln!("ccrobot: {}", m.replace('\n', " "));
+            1
+        }
+    }
+}

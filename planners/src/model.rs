@@ -1,0 +1,126 @@
+//! A kinematic model chosen at run time (the CLI's `--model`).
+
+use std::borrow::Cow;
+
+use cc_robot::{Chain, DhModel, Kinematics, RobotError};
+use dq_core::{DualQuaternion, Scalar};
+
+/// Which model the CLI evaluates.
+///
+/// ```
+/// assert_eq!(planners::ModelKind::parse("dh-taylor"), Some(planners::ModelKind::DhTaylor));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModelKind {
+    /// The dual-quaternion chain.
+    Dq,
+    /// The literal DH baseline.
+    Dh,
+    /// The Taylor-expanded DH baseline.
+    DhTaylor,
+}
+
+impl ModelKind {
+    /// Every model, in the order of the paper's Table 1.
+    pub const ALL: [ModelKind; 3] = [ModelKind::Dh, ModelKind::DhTaylor, ModelKind::Dq];
+
+    /// `dq`, `dh`, `dh-taylor`.
+    ///
+    /// ```
+    /// assert_eq!(planners::ModelKind::Dq.name(), "dq");
+    /// ```
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Dq => "dq",
+            Self::Dh => "dh",
+            Self::DhTaylor => "dh-taylor",
+        }
+    }
+
+    /// Parses a name.
+    ///
+    /// ```
+    /// assert_eq!(planners::ModelKind::parse("matrix"), None);
+    /// ```
+    #[must_use]
+    pub fn parse(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == name)
+    }
+}
+
+/// Any of the models, behind one [`Kinematics`] implementation.
+///
+/// ```
+/// use cc_robot::{Kinematics, presets};
+/// use planners::{AnyModel, ModelKind};
+/// let m = AnyModel::new(&presets::paper_robot(), ModelKind::Dh, 4).unwrap();
+/// assert_eq!(m.model_name(), "dh");
+/// ```
+#[derive(Debug, Clone)]
+pub enum AnyModel {
+    /// The dual-quaternion chain.
+    Dq(Chain),
+    /// A DH baseline.
+    Dh(DhModel),
+}
+
+impl AnyModel {
+    /// Builds the model of `chain` (`taylor_order` is used by `dh-taylor`).
+    ///
+    /// ```
+    /// use planners::{AnyModel, ModelKind};
+    /// assert!(AnyModel::new(&cc_robot::presets::paper_robot(), ModelKind::DhTaylor, 99).is_err());
+    /// ```
+    pub fn new(chain: &Chain, kind: ModelKind, taylor_order: u32) -> Result<Self, RobotError> {
+        Ok(match kind {
+            ModelKind::Dq => Self::Dq(chain.clone()),
+            ModelKind::Dh => Self::Dh(DhModel::exact(chain)),
+            ModelKind::DhTaylor => Self::Dh(DhModel::taylor(chain, taylor_order)?),
+        })
+    }
+}
+
+impl Kinematics for AnyModel {
+    fn dof(&self) -> usize {
+        match self {
+            Self::Dq(m) => m.dof(),
+            Self::Dh(m) => m.dof(),
+        }
+    }
+
+    fn model_name(&self) -> &str {
+        match self {
+            Self::Dq(m) => m.model_name(),
+            Self::Dh(m) => m.model_name(),
+        }
+    }
+
+    fn pose<S: Scalar>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
+        match self {
+            Self::Dq(m) => m.pose(q),
+            Self::Dh(m) => m.pose(q),
+        }
+    }
+
+    fn position<S: Scalar>(&self, q: &[S]) -> Result<[S; 3], RobotError> {
+        match self {
+            Self::Dq(m) => m.position(q),
+            Self::Dh(m) => m.position(q),
+        }
+    }
+
+    fn description(&self) -> Cow<'_, Chain> {
+        match self {
+            Self::Dq(m) => m.description(),
+            Self::Dh(m) => m.description(),
+        }
+    }
+
+    fn bending_vector_model(&self) -> Option<Chain> {
+        match self {
+            Self::Dq(m) => m.bending_vector_model(),
+            Self::Dh(m) => m.bending_vector_model(),
+        }
+    }
+}

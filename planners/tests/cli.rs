@@ -1,0 +1,121 @@
+//! The `ccrobot` binary: JSON shapes, exit statuses, one-line errors.
+
+use std::process::Command;
+
+fn ccrobot(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_ccrobot")).args(args).output().expect("run ccrobot");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn json(text: &str) -> serde_json::Value {
+    serde_json::from_str(text).unwrap_or_else(|e| panic!("not JSON ({e}): {text}"))
+}
+
+#[test]
+fn fk_prints_the_documented_json() {
+    let (code, out, _) = ccrobot(&["fk", "--q=0.50077283,0.84570048,1.037373,0.63563323", "--json"]);
+    assert_eq!(code, 0);
+    let v = json(&out);
+    let p: Vec<f64> = v["position"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    assert!((p[0] - 369.8146).abs() < 1e-3 && (p[2] - 702.9017).abs() < 1e-3);
+    assert_eq!(v["rotation"].as_array().unwrap().len(), 4);
+    assert_eq!(v["dual_quaternion"].as_array().unwrap().len(), 8);
+    assert_eq!(v["matrix"].as_array().unwrap().len(), 4);
+    // every model and coordinate system
+    for extra in [["--model", "dh"], ["--model", "dh-taylor"], ["--coords", "uv"]] {
+        let (code, out, _) = ccrobot(&["fk", "--q=0.5,-0.8,1.0,0.6", "--json", extra[0], extra[1]]);
+        assert_eq!(code, 0);
+        assert!(json(&out)["position"].is_array());
+    }
+}
+
+#[test]
+fn jacobian_has_six_rows() {
+    let (code, out, _) = ccrobot(&["jacobian", "--q=0.5,0.8,1.0,0.6", "--json"]);
+    assert_eq!(code, 0);
+    let rows = json(&out)["jacobian"].as_array().unwrap().clone();
+    assert_eq!(rows.len(), 6);
+    assert!(rows.iter().all(|r| r.as_array().unwrap().len() == 4));
+}
+
+#[test]
+fn tendons_both_ways() {
+    let (code, out, _) = ccrobot(&["tendons", "--q=0.5,0,0,0", "--json"]);
+    assert_eq!(code, 0);
+    let v = json(&out);
+    assert!((v["shortening"][0][0].as_f64().unwrap() - 5.0).abs() < 1e-12);
+    assert_eq!(v["tendon_radius"][0].as_f64().unwrap(), 10.0);
+    let (code, out, _) = ccrobot(&["tendons", "--shortening=5,0,-5,0;0,0,0,0", "--json"]);
+    assert_eq!(code, 0);
+    let v = json(&out);
+    assert!((v["q"][0].as_f64().unwrap() - 0.5).abs() < 1e-12);
+    assert!(v["residual"].as_f64().unwrap() < 1e-12);
+}
+
+#[test]
+fn ik_converges_and_reports_status() {
+    let (code, out, _) = ccrobot(&["ik", "--target=369.8146,345.8315,702.9017", "--json"]);
+    assert_eq!(code, 0);
+    let v = json(&out);
+    assert_eq!(v["converged"], true);
+    assert_eq!(v["solver"], "qp");
+    assert!(v["error"].as_f64().unwrap() < 1e-9);
+    for key in ["q", "position", "iterations", "model", "time_s"] {
+        assert!(!v[key].is_null(), "{key}");
+    }
+    let (code, out, _) = ccrobot(&["ik", "--target=0,0,2000", "--solver", "dls", "--json"]);
+    assert_eq!(code, 3, "unreachable: exit 3 with the JSON still printed");
+    assert_eq!(json(&out)["converged"], false);
+}
+
+#[test]
+fn bad_input_exits_2_with_one_line() {
+    let cases: &[&[&str]] = &[
+        &["fk", "--q=1,2"],
+        &["fk", "--q=a,b,c,d"],
+        &["fk", "--q=nan,0,0,0"],
+        &["fk", "--q=0,0,0,0", "--model", "matrix"],
+        &["fk", "--q=0,0,0,0", "--coords", "xyz"],
+        &["fk", "--q=0,0,0,0", "--coords", "uv", "--model", "dh"],
+        &["fk", "--q=0,0,0,0", "--robot", "/no/such.toml"],
+        &["ik", "--target=1,2"],
+        &["ik", "--target=1,2,3", "--solver", "newton"],
+        &["ik", "--target=1,2,3", "--q0=9,0,0,0"],
+        &["ik", "--target=1,2,3", "--tol=-1"],
+        &["tendons"],
+        &["tendons", "--shortening=1,2,3"],
+        &["plan", "--target=1,2,3", "--steps", "1"],
+        &["frobnicate"],
+        &["fk"],
+    ];
+    for args in cases {
+        let (code, out, err) = ccrobot(args);
+        assert_eq!(code, 2, "{args:?}: stdout {out} stderr {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("ccrobot: "), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn plan_writes_csv_and_png() {
+    let dir = std::env::temp_dir().join(format!("ccrobot-plan-{}", std::process::id()));
+    let (code, out, err) = ccrobot(&[
+        "plan",
+        "--target=369.8146,345.8315,702.9017",
+        "--steps",
+        "20",
+        "--json",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v = json(&out);
+    assert_eq!(v["points"], 20);
+    assert!(v["max_error_mm"].as_f64().unwrap() < 1e-9);
+    assert!(dir.join("trajectory.csv").exists() && dir.join("trajectory.png").exists());
+    let _ = std::fs::remove_dir_all(dir);
+}

@@ -1,0 +1,56 @@
+//! `ccrobot reproduce` writes the six files with the right structure and numbers.
+
+use std::process::Command;
+
+#[test]
+fn reproduce_writes_all_files() {
+    let dir = std::env::temp_dir().join(format!("ccrobot-reproduce-{}", std::process::id()));
+    let out = Command::new(env!("CARGO_BIN_EXE_ccrobot"))
+        .args(["reproduce", "--repeats", "3", "--out", dir.to_str().unwrap()])
+        .output()
+        .expect("run");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    for f in ["table1.csv", "table1.md", "figure5.csv", "figure5.png", "figure6.csv", "figure6.png"] {
+        assert!(dir.join(f).metadata().map(|m| m.len() > 100).unwrap_or(false), "{f}");
+    }
+    // Table 1: 3 models x 5 solvers; gradient solvers reach P2 (as the model computes it)
+    let table = std::fs::read_to_string(dir.join("table1.csv")).unwrap();
+    let mut lines = table.lines();
+    assert_eq!(lines.next(), Some("model,solver,x,y,z,error_mm,iterations,time_s"));
+    let rows: Vec<Vec<String>> = lines.map(|l| l.split(',').map(String::from).collect()).collect();
+    assert!(rows.len() >= 12);
+    let p2 = cc_robot::presets::PAPER_P2;
+    for r in &rows {
+        let xyz: Vec<f64> = r[2..5].iter().map(|v| v.parse().unwrap()).collect();
+        let d = (0..3).map(|i| (xyz[i] - p2[i]).powi(2)).sum::<f64>().sqrt();
+        let error_mm: f64 = r[5].parse().unwrap();
+        match r[1].as_str() {
+            "numerical" | "qp" => {
+                assert!(d < 1e-9, "{r:?}: {d}");
+                if r[0] != "dh-taylor" {
+                    assert!(error_mm < 1e-9, "{r:?}");
+                } else {
+                    assert!(error_mm > 1e-6, "the truncation of DH-Taylor shows in error_mm: {r:?}");
+                }
+            }
+            _ => assert!(d < 1.01e-2, "{r:?}"),
+        }
+    }
+    let md = std::fs::read_to_string(dir.join("table1.md")).unwrap();
+    assert!(md.contains("paper") && md.contains("0.45"));
+    // Fig. 6: 50 points, zero rates at both ends, tiny tracking error
+    let f6 = std::fs::read_to_string(dir.join("figure6.csv")).unwrap();
+    let header: Vec<&str> = f6.lines().next().unwrap().split(',').collect();
+    assert_eq!(header.len(), 2 + 12 + 7);
+    assert_eq!(header[header.len() - 1], "error_mm");
+    let data: Vec<Vec<f64>> = f6.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    assert_eq!(data.len(), 50);
+    for row in [&data[0], &data[49]] {
+        assert!(row[6..14].iter().all(|v| v.abs() < 1e-9), "rates at the ends: {row:?}");
+    }
+    assert!(data.iter().all(|r| r[r.len() - 1] < 1e-9));
+    let f5 = std::fs::read_to_string(dir.join("figure5.csv")).unwrap();
+    assert!(f5.starts_with("phi1,delta1,phi2,delta2,err_dq_mm,err_dh_mm,err_dh_taylor_mm"));
+    assert!(f5.lines().count() > 5000);
+    let _ = std::fs::remove_dir_all(dir);
+}
