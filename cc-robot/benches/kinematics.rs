@@ -29,6 +29,7 @@ fn benches(c: &mut Criterion) {
     let taylor = DhModel::taylor(&robot, DEFAULT_TAYLOR_ORDER).unwrap();
     let mut g = c.benchmark_group("fk");
     g.bench_function("dq", |b| b.iter(|| black_box(robot.pose(black_box(&Q)).unwrap())));
+    g.bench_function("macro", |b| b.iter(|| black_box(cc_robot::examples::PaperRobot.pose(black_box(&Q)).unwrap())));
     g.bench_function("dq-position", |b| b.iter(|| black_box(robot.position(black_box(&Q)).unwrap())));
     g.bench_function("dh", |b| b.iter(|| black_box(dh.tip_matrix(black_box(&Q)).unwrap())));
     g.bench_function("dh-taylor", |b| b.iter(|| black_box(taylor.tip_matrix(black_box(&Q)).unwrap())));

@@ -177,9 +177,19 @@ fn check_rigid(x: &DualQuaternion<f64>, field: &str) -> Result<(), RobotError> {
 impl Chain {
     /// A chain of already validated sections with identity base and tool (for presets).
     pub(crate) fn from_valid_sections(name: &str, sections: Vec<Section>) -> Self {
-        let dof = sections.iter().map(Section::dof).sum();
         let links = sections.into_iter().map(Link::Section).collect();
-        Self { name: name.to_owned(), base: DualQuaternion::identity(), links, tool: DualQuaternion::identity(), dof }
+        Self::from_validated_parts(name, DualQuaternion::identity(), links, DualQuaternion::identity())
+    }
+
+    /// A chain from validated parts (presets, macro expansions).
+    pub(crate) fn from_validated_parts(
+        name: &str,
+        base: DualQuaternion<f64>,
+        links: Vec<Link>,
+        tool: DualQuaternion<f64>,
+    ) -> Self {
+        let dof = links.iter().map(|l| if let Link::Section(s) = l { s.dof() } else { 0 }).sum();
+        Self { name: name.to_owned(), base, links, tool, dof }
     }
 
     /// Starts a chain with an identity base and tool.

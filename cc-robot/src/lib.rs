@@ -25,14 +25,19 @@
 
 #![warn(missing_docs)]
 
+// The macro expansion names `::cc_robot::...`; this makes it work inside this crate too.
+extern crate self as cc_robot;
+
 pub mod arc;
 mod chain;
 mod coordinates;
 mod dh;
 mod error;
+pub mod examples;
 mod geometry;
 mod jacobian;
 mod kinematics;
+pub mod macro_support;
 pub mod prelude;
 pub mod presets;
 pub mod reference;

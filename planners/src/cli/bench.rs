@@ -65,6 +65,7 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
     let robot = presets::paper_robot();
     let dh = DhModel::exact(&robot);
     let taylor = DhModel::taylor(&robot, DEFAULT_TAYLOR_ORDER)?;
+    let macro_robot = cc_robot::examples::PaperRobot;
     let target = IkTarget::position(presets::PAPER_P2);
     let ik = IkOptions::default();
     let n = a.samples;
@@ -86,6 +87,12 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
             "fk/dh-taylor",
             median_ns(n, || {
                 let _ = black_box(taylor.tip_matrix(black_box(&Q)));
+            }),
+        ),
+        (
+            "fk/macro",
+            median_ns(n, || {
+                let _ = black_box(macro_robot.pose(black_box(&Q)));
             }),
         ),
         (

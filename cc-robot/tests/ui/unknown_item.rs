@@ -1,0 +1,6 @@
+cc_robot::continuum_robot! {
+    pub struct Robot {
+        spring s { stiffness: 1.0 }
+    }
+}
+fn main() {}

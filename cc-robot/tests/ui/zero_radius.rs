@@ -1,0 +1,6 @@
+cc_robot::continuum_robot! {
+    pub struct Robot {
+        section a { length: 100.0, tendons: 4, radius: 0.0 }
+    }
+}
+fn main() {}
