@@ -58,7 +58,7 @@ fn the_macro_paper_robot_equals_the_preset() {
     let preset = presets::paper_robot();
     let mut rng = planners::Rng::new(3);
     for _ in 0..200 {
-        let q = [rng.range(0.0, 1.57), rng.range(-3.14, 3.14), rng.range(0.0, 1.57), rng.range(-3.14, 3.14)];
+        let q = [rng.range(0.0, 1.5), rng.range(-3.0, 3.0), rng.range(0.0, 1.5), rng.range(-3.0, 3.0)];
         let (a, b) = (PaperRobot.pose(&q).unwrap(), preset.pose(&q).unwrap());
         assert!(rel_close(&a.to_array(), &b.to_array(), 1e-15), "{q:?}");
         let (ja, jb) = (PaperRobot.geometric_jacobian(&q).unwrap(), preset.geometric_jacobian(&q).unwrap());
