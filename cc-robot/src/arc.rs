@@ -15,6 +15,102 @@
 
 use dq_core::{DualQuaternion, Quaternion, Scalar};
 
+/// The four non-zero numbers of an arc's dual quaternion: real part `(c, a, b, 0)`, dual part
+/// `(0, 0, 0, e)`. Products with it exploit the zeros (28 multiplications instead of 48).
+///
+/// ```
+/// use cc_robot::arc::{Arc, arc_pose_phi_delta};
+/// let arc = Arc::phi_delta(0.7_f64, 0.4, 480.0);
+/// assert_eq!(arc.pose(), arc_pose_phi_delta(0.7, 0.4, 480.0));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Arc<S> {
+    /// `cos(phi/2)`.
+    pub c: S,
+    /// `-sin(delta) sin(phi/2)`.
+    pub a: S,
+    /// `cos(delta) sin(phi/2)`.
+    pub b: S,
+    /// `(L/2) sinc(phi/2)`.
+    pub e: S,
+}
+
+impl<S: Scalar> Arc<S> {
+    /// In bending-vector coordinates (exact at `u = v = 0`).
+    ///
+    /// ```
+    /// let arc = cc_robot::arc::Arc::uv(0.0_f64, 0.0, 100.0);
+    /// assert_eq!((arc.c, arc.e), (1.0, 50.0));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn uv(u: S, v: S, length: S) -> Self {
+        let s = u * u + v * v;
+        let (c, k) = s.cos_sinc_half_sqrt();
+        let half = S::from_f64(0.5);
+        let hk = k * half;
+        Self { c, a: -(v * hk), b: u * hk, e: length * hk }
+    }
+
+    /// In the paper's `(phi, delta)` coordinates.
+    ///
+    /// ```
+    /// let arc = cc_robot::arc::Arc::phi_delta(0.0_f64, 2.0, 100.0);
+    /// assert_eq!((arc.c, arc.e), (1.0, 50.0));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn phi_delta(phi: S, delta: S, length: S) -> Self {
+        let half_phi = phi * S::from_f64(0.5);
+        let (sh, ch) = half_phi.sin_cos();
+        let (sd, cd) = delta.sin_cos();
+        let e = length * S::from_f64(0.5) * half_phi.sinc_given_sin(sh);
+        Self { c: ch, a: -(sd * sh), b: cd * sh, e }
+    }
+
+    /// As a dual quaternion.
+    ///
+    /// ```
+    /// let x = cc_robot::arc::Arc::uv(0.0_f64, 0.0, 100.0).pose();
+    /// assert_eq!(x.translation(), [0.0, 0.0, 100.0]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn pose(&self) -> DualQuaternion<S> {
+        let zero = S::zero();
+        DualQuaternion::new(Quaternion::new(self.c, self.a, self.b, zero), Quaternion::new(zero, zero, zero, self.e))
+    }
+
+    /// `x * self.pose()`, using the zeros of the arc.
+    ///
+    /// ```
+    /// use cc_robot::arc::Arc;
+    /// let x = Arc::phi_delta(0.3_f64, 1.0, 200.0).pose();
+    /// let arc = Arc::uv(0.2_f64, -0.4, 150.0);
+    /// let (a, b) = (arc.after(&x), x * arc.pose());
+    /// assert!(a.to_array().iter().zip(b.to_array()).all(|(p, q)| (p - q).abs() < 1e-12));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn after(&self, x: &DualQuaternion<S>) -> DualQuaternion<S> {
+        let (r, d) = (x.real, x.dual);
+        let (c, a, b, e) = (self.c, self.a, self.b, self.e);
+        // q (c, a, b, 0) for q = r and q = d
+        let mul = |q: Quaternion<S>| {
+            Quaternion::new(
+                q.w * c - q.x * a - q.y * b,
+                q.w * a + q.x * c - q.z * b,
+                q.w * b + q.y * c + q.z * a,
+                q.x * b - q.y * a + q.z * c,
+            )
+        };
+        let real = mul(r);
+        // r (0, 0, 0, e) = (-z e, y e, -x e, w e)
+        let re = Quaternion::new(-(r.z * e), r.y * e, -(r.x * e), r.w * e);
+        DualQuaternion::new(real, re + mul(d))
+    }
+}
+
 /// The arc pose in bending-vector coordinates: exact, and exactly differentiable, at `u = v = 0`.
 ///
 /// ```
@@ -25,14 +121,7 @@ use dq_core::{DualQuaternion, Quaternion, Scalar};
 #[inline]
 #[must_use]
 pub fn arc_pose_uv<S: Scalar>(u: S, v: S, length: S) -> DualQuaternion<S> {
-    let s = u * u + v * v;
-    let (c, k) = s.cos_sinc_half_sqrt();
-    let half = S::from_f64(0.5);
-    let zero = S::zero();
-    DualQuaternion::new(
-        Quaternion::new(c, -(v * k * half), u * k * half, zero),
-        Quaternion::new(zero, zero, zero, length * k * half),
-    )
+    Arc::uv(u, v, length).pose()
 }
 
 /// The arc pose in the paper's `(phi, delta)` coordinates (Eq. 10 with `rho sin(phi/2)`
@@ -46,14 +135,7 @@ pub fn arc_pose_uv<S: Scalar>(u: S, v: S, length: S) -> DualQuaternion<S> {
 #[inline]
 #[must_use]
 pub fn arc_pose_phi_delta<S: Scalar>(phi: S, delta: S, length: S) -> DualQuaternion<S> {
-    let half_phi = phi * S::from_f64(0.5);
-    let (sh, ch) = half_phi.sin_cos();
-    let (sd, cd) = delta.sin_cos();
-    let zero = S::zero();
-    DualQuaternion::new(
-        Quaternion::new(ch, -(sd * sh), cd * sh, zero),
-        Quaternion::new(zero, zero, zero, length * S::from_f64(0.5) * dq_core::special::sinc_with_sin(half_phi, sh)),
-    )
+    Arc::phi_delta(phi, delta, length).pose()
 }
 
 /// A rotation by `tau` about the local z axis (the section's twist, applied at its tip).

@@ -446,9 +446,9 @@ impl Chain {
         for link in &self.links {
             match link {
                 Link::Section(s) => {
-                    let pose = s.pose(&q[at..at + s.dof()]);
+                    let qs = &q[at..at + s.dof()];
                     // skip the product with an identity base (the usual case)
-                    x = if first { pose } else { x * pose };
+                    x = if first { s.pose(qs) } else { s.pose_after(&x, qs) };
                     at += s.dof();
                 }
                 Link::Offset(o) => x = x * o.map(S::from_f64),

@@ -12,22 +12,33 @@ const STACK_DOF: usize = 32;
 
 type D = DualVec<f64, CHUNK>;
 
-/// Runs `pass(start, tangents)` for each block of `CHUNK` coordinates, with those seeded.
+/// Runs `pass(start, tangents)` for each block of `CHUNK` coordinates, with those seeded,
+/// in a stack buffer sized to the robot (heap only beyond `STACK_DOF` coordinates).
 fn chunked<K: Kinematics, T>(
+    model: &K,
+    q: &[f64],
+    eval: impl Fn(&K, &[D]) -> Result<T, RobotError>,
+    pass: impl FnMut(usize, &T),
+) -> Result<(), RobotError> {
+    match q.len() {
+        0..=4 => chunked_in(&mut [D::constant(0.0); 4], model, q, eval, pass),
+        5..=8 => chunked_in(&mut [D::constant(0.0); 8], model, q, eval, pass),
+        9..=16 => chunked_in(&mut [D::constant(0.0); 16], model, q, eval, pass),
+        17..=STACK_DOF => chunked_in(&mut [D::constant(0.0); STACK_DOF], model, q, eval, pass),
+        n => chunked_in(&mut vec![D::constant(0.0); n], model, q, eval, pass),
+    }
+}
+
+#[inline]
+fn chunked_in<K: Kinematics, T>(
+    buffer: &mut [D],
     model: &K,
     q: &[f64],
     eval: impl Fn(&K, &[D]) -> Result<T, RobotError>,
     mut pass: impl FnMut(usize, &T),
 ) -> Result<(), RobotError> {
     let n = q.len();
-    let mut stack = [D::constant(0.0); STACK_DOF];
-    let mut heap = Vec::new();
-    let buf: &mut [D] = if n <= STACK_DOF {
-        &mut stack[..n]
-    } else {
-        heap.resize(n, D::constant(0.0));
-        &mut heap
-    };
+    let buf = &mut buffer[..n];
     let mut start = 0;
     loop {
         for (i, (d, &x)) in buf.iter_mut().zip(q).enumerate() {

@@ -6,7 +6,7 @@ pub use std::borrow::Cow;
 
 pub use dq_core::{DualQuaternion, Scalar};
 
-pub use crate::arc::{arc_pose_phi_delta, arc_pose_uv, twist_pose};
+pub use crate::arc::{Arc, arc_pose_phi_delta, arc_pose_uv, twist_pose};
 use crate::{Chain, Link, RobotError};
 
 /// Length and finiteness check of a configuration.

@@ -4,7 +4,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use dq_core::{DualQuaternion, Scalar};
 
-use crate::arc::{arc_pose_phi_delta, arc_pose_uv, twist_pose};
+use crate::arc::{Arc, twist_pose};
 use crate::{CoordinateKind, Coordinates, RobotError, TendonLayout};
 
 /// A constant-curvature section: an arc of rest length `length` (mm) bent by its tendons.
@@ -178,6 +178,36 @@ impl Section {
     #[inline]
     #[must_use]
     pub fn pose<S: Scalar>(&self, q: &[S]) -> DualQuaternion<S> {
+        let (arc, twist) = self.arc(q);
+        match twist {
+            Some(tau) => arc.pose() * twist_pose(tau),
+            None => arc.pose(),
+        }
+    }
+
+    /// `x * self.pose(q)`, exploiting the zeros of the arc's dual quaternion.
+    ///
+    /// ```
+    /// use cc_robot::presets;
+    /// let s = presets::paper_robot().sections().next().unwrap().clone();
+    /// let x = s.pose(&[0.3_f64, 1.0]);
+    /// let (a, b) = (s.pose_after(&x, &[0.5, -2.0]), x * s.pose(&[0.5, -2.0]));
+    /// assert!(a.to_array().iter().zip(b.to_array()).all(|(p, q)| (p - q).abs() < 1e-12));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn pose_after<S: Scalar>(&self, x: &DualQuaternion<S>, q: &[S]) -> DualQuaternion<S> {
+        let (arc, twist) = self.arc(q);
+        let y = arc.after(x);
+        match twist {
+            Some(tau) => y * twist_pose(tau),
+            None => y,
+        }
+    }
+
+    /// The arc of configuration `q` and the twist angle, if the section twists.
+    #[inline]
+    fn arc<S: Scalar>(&self, q: &[S]) -> (Arc<S>, Option<S>) {
         let at = |i: usize| q.get(i).copied().unwrap_or(S::zero());
         let mut next = 2;
         let length = match self.extension {
@@ -187,14 +217,11 @@ impl Section {
             }
             None => S::from_f64(self.length),
         };
-        let bend = match self.coordinates {
-            Coordinates::PhiDelta => arc_pose_phi_delta(at(0), at(1), length),
-            Coordinates::BendingVector => arc_pose_uv(at(0), at(1), length),
+        let arc = match self.coordinates {
+            Coordinates::PhiDelta => Arc::phi_delta(at(0), at(1), length),
+            Coordinates::BendingVector => Arc::uv(at(0), at(1), length),
         };
-        match self.twist {
-            Some(_) => bend * twist_pose(at(next)),
-            None => bend,
-        }
+        (arc, self.twist.map(|_| at(next)))
     }
 
     /// The part of the section from its base up to the fraction `s` of its length (for

@@ -92,6 +92,11 @@ pub trait Scalar: Copy + Debug + PartialEq + PartialOrd + Num + NumAssignOps + N
     fn sinc(self) -> Self {
         special::sinc(self)
     }
+    /// `sinc(x)` given `sin(x)` already computed (saves a sine); same value as [`sinc`](Self::sinc).
+    #[must_use]
+    fn sinc_given_sin(self, sin: Self) -> Self {
+        special::sinc_with_sin(self, sin)
+    }
     /// `cos(sqrt(s))` as an analytic function of `s` (for `s >= 0`); exact at `s = 0`.
     #[must_use]
     fn cos_sqrt(self) -> Self {
@@ -102,22 +107,27 @@ pub trait Scalar: Copy + Debug + PartialEq + PartialOrd + Num + NumAssignOps + N
     fn sinc_sqrt(self) -> Self {
         special::sinc_sqrt(self)
     }
+    /// `(cos(sqrt(s)), sinc(sqrt(s)))` at once (one square root, one `sin_cos`).
+    #[must_use]
+    fn cos_sinc_sqrt(self) -> (Self, Self) {
+        special::cos_sinc_sqrt(self)
+    }
     /// `cos(sqrt(s) / 2)`: the real part of a section's rotation as a function of
     /// `s = u^2 + v^2 = phi^2`.
     #[must_use]
     fn cos_half_sqrt(self) -> Self {
-        special::cos_sqrt(self * Self::from_f64(0.25))
-    }
-    /// `(cos(sqrt(s) / 2), sinc(sqrt(s) / 2))` at once (one square root, one `sin_cos`).
-    #[must_use]
-    fn cos_sinc_half_sqrt(self) -> (Self, Self) {
-        special::cos_sinc_sqrt(self * Self::from_f64(0.25))
+        (self * Self::from_f64(0.25)).cos_sqrt()
     }
     /// `sinc(sqrt(s) / 2)`: the section's rotation axis factor and translation as a function
     /// of `s = u^2 + v^2 = phi^2`.
     #[must_use]
     fn sinc_half_sqrt(self) -> Self {
-        special::sinc_sqrt(self * Self::from_f64(0.25))
+        (self * Self::from_f64(0.25)).sinc_sqrt()
+    }
+    /// `(cos(sqrt(s) / 2), sinc(sqrt(s) / 2))` at once.
+    #[must_use]
+    fn cos_sinc_half_sqrt(self) -> (Self, Self) {
+        (self * Self::from_f64(0.25)).cos_sinc_sqrt()
     }
 }
 

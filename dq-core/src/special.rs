@@ -4,22 +4,43 @@
 //! argument `s`. For small `s` it is evaluated as a truncated power series in `s` (Horner),
 //! using only `+` and `*` of the generic scalar, so that forward-mode AD differentiates the
 //! polynomial exactly; no square root of zero is ever formed. For larger `s` the closed form
-//! is used. The switch is at `s = 1/4` (argument `1/2`), where the series has converged to
-//! below 1e-19 relative and the closed form has lost no accuracy yet: the branch changes a
-//! result by no more than rounding.
+//! is used. The switch is at `s = 1/4` (argument `1/2`), where the first omitted term of
+//! each series is below 1e-18 (relative) and the closed form has lost no accuracy yet: the
+//! branch changes a result by no more than rounding.
 
 use crate::Scalar;
 
 /// Above this value of the squared argument the closed forms are used.
 pub const SERIES_LIMIT: f64 = 0.25;
 
-/// Number of series terms: the first omitted term at the limit is below 1e-22.
-const TERMS: usize = 10;
+/// Number of series terms: at the limit the first omitted term is `0.25^8 / 16! < 1e-18`
+/// (for `cos`; smaller for the others), also for the derivatives of the series.
+const TERMS: usize = 8;
 
 /// `1 / (2k+1)!` for `k = 0..TERMS`, signs alternating: `sinc(x) = sum c_k x^(2k)`.
 const SINC: [f64; TERMS] = series(1);
 /// `1 / (2k)!` with alternating signs: `cos(x) = sum c_k x^(2k)`.
 const COS: [f64; TERMS] = series(0);
+/// `(-1)^(k+1) 2(k+1) / (2k+3)!`: `(cos x - sinc x) / x^2 = sum g_k x^(2k)`, each coefficient
+/// computed directly (not as a difference) so that `g(0) = -1/3` is correctly rounded.
+const G: [f64; TERMS] = g_series();
+
+const fn g_series() -> [f64; TERMS] {
+    let mut c = [0.0; TERMS];
+    let mut k = 0;
+    while k < TERMS {
+        let mut fact = 1.0;
+        let mut i = 2;
+        while i <= 2 * k as u64 + 3 {
+            fact *= i as f64;
+            i += 1;
+        }
+        let v = 2.0 * (k as f64 + 1.0) / fact;
+        c[k] = if k % 2 == 0 { -v } else { v };
+        k += 1;
+    }
+    c
+}
 
 /// Alternating series coefficients `(-1)^k / (2k + offset)!`.
 const fn series(offset: u64) -> [f64; TERMS] {
@@ -137,12 +158,7 @@ pub fn sinc_sqrt<S: Scalar>(s: S) -> S {
 #[must_use]
 pub fn cos_minus_sinc_over_sq<S: Scalar>(s: S) -> S {
     if s.re() < SERIES_LIMIT {
-        // sum_{k>=1} (-1)^k 2k s^(k-1) / (2k+1)!  =  sum_k (COS[k] - SINC[k]) s^(k-1)
-        let mut c = [0.0; TERMS - 1];
-        for (k, ck) in c.iter_mut().enumerate() {
-            *ck = COS[k + 1] - SINC[k + 1];
-        }
-        horner(&c, s)
+        horner(&G, s)
     } else {
         let x = s.sqrt();
         (x.cos() - x.sin() / x) / s
@@ -164,7 +180,7 @@ pub fn cos_minus_sinc_over_sq<S: Scalar>(s: S) -> S {
 pub fn atan2_sqrt_over_sqrt<S: Scalar>(s: S, w: S) -> Option<S> {
     let (sr, wr) = (s.re(), w.re());
     if wr > 0.0 && sr < 0.01 * wr * wr {
-        // atan(z)/z = sum (-1)^k z^(2k) / (2k+1), z^2 = s / w^2 < 0.01: 10 terms < 1e-20.
+        // atan(z)/z = sum (-1)^k z^(2k) / (2k+1), z^2 = s / w^2 < 0.01: 8 terms, rest < 1e-17.
         let z2 = s / (w * w);
         let mut c = [0.0; TERMS];
         for (k, ck) in c.iter_mut().enumerate() {

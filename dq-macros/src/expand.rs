@@ -73,6 +73,7 @@ struct SectionCode {
     names: Vec<String>,
     limits: Vec<[f64; 2]>,
     pose: TokenStream,
+    after: TokenStream,
     description: TokenStream,
     straight: Vec<f64>,
 }
@@ -104,14 +105,18 @@ fn section_code(s: &Section, at: usize) -> SectionCode {
             quote!(S::from_f64(#l))
         }
     };
-    let arc = if s.uv { quote!(arc_pose_uv) } else { quote!(arc_pose_phi_delta) };
-    let mut pose = quote!(::cc_robot::macro_support::#arc(q[#i0], q[#i1], #length_expr));
+    let arc_fn = if s.uv { quote!(uv) } else { quote!(phi_delta) };
+    let arc = quote!(::cc_robot::macro_support::Arc::#arc_fn(q[#i0], q[#i1], #length_expr));
+    // `first`: the section starts the chain; otherwise it multiplies `x` (zeros exploited)
+    let mut pose = quote!(#arc.pose());
+    let mut after = quote!(#arc.after(&x));
     if let Some((r, _)) = s.twist {
         let i = next;
         names.push(format!("{name}_twist"));
         limits.push(r);
         straight.push(0.0);
         pose = quote!((#pose * ::cc_robot::macro_support::twist_pose(q[#i])));
+        after = quote!((#after * ::cc_robot::macro_support::twist_pose(q[#i])));
     }
     let angles = lits(&s.tendons.as_ref().map_or(Vec::new(), |t| t.0.clone()));
     let radius = lit(s.radius.map_or(1.0, |r| r.0));
@@ -150,7 +155,7 @@ fn section_code(s: &Section, at: usize) -> SectionCode {
             },
         })
     };
-    SectionCode { names, limits, pose, description, straight }
+    SectionCode { names, limits, pose, after, description, straight }
 }
 
 /// The robot type, its configuration type and its `Kinematics` implementation.
@@ -174,8 +179,8 @@ pub fn expand(d: &Declaration, robot: &Robot) -> TokenStream {
             Link::Section(s) => {
                 let code = section_code(s, at);
                 at += code.names.len();
-                let p = code.pose;
-                steps.push(if first { quote!(let x = #p;) } else { quote!(let x = x * #p;) });
+                let (p, a) = (code.pose, code.after);
+                steps.push(if first { quote!(let x = #p;) } else { quote!(let x = #a;) });
                 first = false;
                 names.extend(code.names);
                 limits.extend(code.limits);

@@ -1,1 +1,31 @@
-//! Work in progress.
+//! Cross-crate integration tests (in `tests/`) and the book's and README's code blocks,
+//! compiled and run as doctests: every Rust block of `book/src/*.md` is a test here.
+
+#[doc = include_str!("../../README.md")]
+mod readme {}
+
+/// The book's chapters.
+pub mod book {
+    #[doc = include_str!("../../book/src/introduction.md")]
+    pub mod introduction {}
+    #[doc = include_str!("../../book/src/dual-numbers.md")]
+    pub mod dual_numbers {}
+    #[doc = include_str!("../../book/src/quaternions.md")]
+    pub mod quaternions {}
+    #[doc = include_str!("../../book/src/section.md")]
+    pub mod section {}
+    #[doc = include_str!("../../book/src/tendons.md")]
+    pub mod tendons {}
+    #[doc = include_str!("../../book/src/chains-jacobians.md")]
+    pub mod chains_jacobians {}
+    #[doc = include_str!("../../book/src/inverse-kinematics.md")]
+    pub mod inverse_kinematics {}
+    #[doc = include_str!("../../book/src/trajectory.md")]
+    pub mod trajectory {}
+    #[doc = include_str!("../../book/src/reproducing.md")]
+    pub mod reproducing {}
+    #[doc = include_str!("../../book/src/errata.md")]
+    pub mod errata {}
+    #[doc = include_str!("../../book/src/tutorials.md")]
+    pub mod tutorials {}
+}

@@ -2,9 +2,16 @@
 //!
 //! Every rule calls [`DualVec::chain`] with `f(x)` and `f'(x)` computed on the value part,
 //! which is itself a [`Scalar`]; so nested duals (second derivatives) follow for free.
-//! The special functions (`sinc`, functions of a squared angle) need no rule: they are
-//! written in terms of these operations in [`crate::special`].
+//! The special functions have rules too, from exact identities (`g(s) = (cos x - sinc x)/x^2`
+//! at `x = sqrt(s)`, itself exact at 0, see [`crate::special`]):
+//!
+//! ```text
+//! sinc'(x) = x g(x^2)      d/ds cos(sqrt s) = -sinc(sqrt s) / 2      d/ds sinc(sqrt s) = g(s) / 2
+//! ```
+//!
+//! so a dual number pays one chain-rule step instead of a series evaluated on duals.
 
+use crate::special::cos_minus_sinc_over_sq;
 use crate::{DualVec, Scalar};
 
 impl<T: Scalar, const N: usize> Scalar for DualVec<T, N> {
@@ -97,6 +104,35 @@ impl<T: Scalar, const N: usize> Scalar for DualVec<T, N> {
     #[inline]
     fn abs(self) -> Self {
         if self.re.re() < 0.0 { -self } else { self }
+    }
+    #[inline]
+    fn sinc(self) -> Self {
+        let x = self.re;
+        self.chain(x.sinc(), x * cos_minus_sinc_over_sq(x * x))
+    }
+    #[inline]
+    fn sinc_given_sin(self, sin: Self) -> Self {
+        let x = self.re;
+        self.chain(x.sinc_given_sin(sin.re), x * cos_minus_sinc_over_sq(x * x))
+    }
+    #[inline]
+    fn cos_sqrt(self) -> Self {
+        let s = self.re;
+        self.chain(s.cos_sqrt(), -s.sinc_sqrt() * T::from_f64(0.5))
+    }
+    #[inline]
+    fn sinc_sqrt(self) -> Self {
+        let s = self.re;
+        self.chain(s.sinc_sqrt(), cos_minus_sinc_over_sq(s) * T::from_f64(0.5))
+    }
+    #[inline]
+    fn cos_sinc_sqrt(self) -> (Self, Self) {
+        let s = self.re;
+        let (c, k) = s.cos_sinc_sqrt();
+        let half = T::from_f64(0.5);
+        // g(s) = (c - k)/s away from 0 reuses (c, k); its series near 0
+        let g = if s.re() < crate::special::SERIES_LIMIT { cos_minus_sinc_over_sq(s) } else { (c - k) / s };
+        (self.chain(c, -k * half), self.chain(k, g * half))
     }
     #[inline]
     fn hypot(self, other: Self) -> Self {
