@@ -65,10 +65,13 @@ fn value<const N: usize>(x: &DualQuaternion<DualVec<f64, N>>) -> DualQuaternion<
     DualQuaternion::from_array(x.to_array().map(|c| c.re))
 }
 
-pub(crate) fn geometric_into<K: Kinematics>(
+/// Evaluates the pose chunk by chunk and fills column `j` with `column(x, pose, k)` for the
+/// tangent `k` of coordinate `j`; returns the pose.
+fn pose_columns<K: Kinematics, const R: usize>(
     model: &K,
     q: &[f64],
-    columns: &mut [[f64; 6]],
+    columns: &mut [[f64; R]],
+    column: impl Fn(&DualQuaternion<D>, &DualQuaternion<f64>, usize) -> [f64; R],
 ) -> Result<DualQuaternion<f64>, RobotError> {
     check_columns(columns.len(), q.len())?;
     let mut pose = DualQuaternion::identity();
@@ -78,14 +81,24 @@ pub(crate) fn geometric_into<K: Kinematics>(
         |m, d| m.pose(d),
         |start, x| {
             pose = value(x);
-            let p = x.translation();
             for k in 0..CHUNK.min(q.len() - start) {
-                let w = angular(&x.real, pose.real, k);
-                columns[start + k] = [p[0].eps[k], p[1].eps[k], p[2].eps[k], w[0], w[1], w[2]];
+                columns[start + k] = column(x, &pose, k);
             }
         },
     )?;
     Ok(pose)
+}
+
+pub(crate) fn geometric_into<K: Kinematics>(
+    model: &K,
+    q: &[f64],
+    columns: &mut [[f64; 6]],
+) -> Result<DualQuaternion<f64>, RobotError> {
+    pose_columns(model, q, columns, |x, pose, k| {
+        let p = x.translation();
+        let w = angular(&x.real, pose.real, k);
+        [p[0].eps[k], p[1].eps[k], p[2].eps[k], w[0], w[1], w[2]]
+    })
 }
 
 pub(crate) fn position_into<K: Kinematics>(
@@ -114,21 +127,7 @@ pub(crate) fn dual_quaternion_into<K: Kinematics>(
     q: &[f64],
     columns: &mut [[f64; 8]],
 ) -> Result<DualQuaternion<f64>, RobotError> {
-    check_columns(columns.len(), q.len())?;
-    let mut pose = DualQuaternion::identity();
-    chunked(
-        model,
-        q,
-        |m, d| m.pose(d),
-        |start, x| {
-            pose = value(x);
-            let a = x.to_array();
-            for k in 0..CHUNK.min(q.len() - start) {
-                columns[start + k] = a.map(|c| c.eps[k]);
-            }
-        },
-    )?;
-    Ok(pose)
+    pose_columns(model, q, columns, |x, _, k| x.to_array().map(|c| c.eps[k]))
 }
 
 pub(crate) fn geometric_fixed<K: Kinematics, const N: usize>(

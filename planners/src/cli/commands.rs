@@ -122,17 +122,24 @@ pub fn tendons(a: &TendonArgs) -> Result<i32, CliError> {
     Ok(0)
 }
 
+/// A target position and optional orientation.
+#[derive(Debug, Args)]
+pub struct TargetArgs {
+    /// Target tip position x,y,z (mm).
+    #[arg(long, allow_hyphen_values = true, value_name = "x,y,z")]
+    target: String,
+    /// Target orientation as a unit quaternion w,x,y,z (a plan then follows a screw path).
+    #[arg(long, allow_hyphen_values = true, value_name = "w,x,y,z")]
+    orientation: Option<String>,
+}
+
 /// `ik`.
 #[derive(Debug, Args)]
 pub struct IkArgs {
     #[command(flatten)]
     common: Common,
-    /// Target tip position x,y,z (mm).
-    #[arg(long, allow_hyphen_values = true, value_name = "x,y,z")]
-    target: String,
-    /// Target orientation as a unit quaternion w,x,y,z.
-    #[arg(long, allow_hyphen_values = true, value_name = "w,x,y,z")]
-    orientation: Option<String>,
+    #[command(flatten)]
+    goal: TargetArgs,
     /// Solver: pinv, dls, qp, ga, sa or pso.
     #[arg(long, default_value = "qp")]
     solver: String,
@@ -150,10 +157,10 @@ pub struct IkArgs {
     seed: u64,
 }
 
-fn target(position: &str, orientation: Option<&String>) -> Result<IkTarget, CliError> {
-    let p = exactly(position, 3, "--target")?;
+fn target(goal: &TargetArgs) -> Result<IkTarget, CliError> {
+    let p = exactly(&goal.target, 3, "--target")?;
     let mut t = IkTarget::position([p[0], p[1], p[2]]);
-    if let Some(o) = orientation {
+    if let Some(o) = &goal.orientation {
         let r = exactly(o, 4, "--orientation")?;
         t.orientation = Some(Quaternion::new(r[0], r[1], r[2], r[3]));
     }
@@ -169,7 +176,7 @@ fn solver(name: &str) -> Result<Solver, CliError> {
 /// `ccrobot ik`.
 pub fn ik(a: &IkArgs) -> Result<i32, CliError> {
     let model = a.common.model()?;
-    let t = target(&a.target, a.orientation.as_ref())?;
+    let t = target(&a.goal)?;
     let s = solver(&a.solver)?;
     let q0 = a.q0.as_ref().map(|q| exactly(q, model.dof(), "--q0")).transpose()?;
     let options = IkOptions { tolerance: a.tol, max_iterations: a.max_iter, seed: a.seed, ..IkOptions::default() };
@@ -213,12 +220,8 @@ pub fn ik(a: &IkArgs) -> Result<i32, CliError> {
 pub struct PlanArgs {
     #[command(flatten)]
     common: Common,
-    /// Target tip position x,y,z (mm).
-    #[arg(long, allow_hyphen_values = true, value_name = "x,y,z")]
-    target: String,
-    /// Target orientation as a unit quaternion w,x,y,z (a screw path is then planned).
-    #[arg(long, allow_hyphen_values = true, value_name = "w,x,y,z")]
-    orientation: Option<String>,
+    #[command(flatten)]
+    goal: TargetArgs,
     /// Number of trajectory points.
     #[arg(long, default_value_t = 50)]
     steps: usize,
@@ -239,7 +242,7 @@ pub struct PlanArgs {
 /// `ccrobot plan`.
 pub fn plan(a: &PlanArgs) -> Result<i32, CliError> {
     let model = a.common.model()?;
-    let t = target(&a.target, a.orientation.as_ref())?;
+    let t = target(&a.goal)?;
     let q0 = a.q0.as_ref().map(|q| exactly(q, model.dof(), "--q0")).transpose()?;
     let options =
         PlanOptions { steps: a.steps, duration: a.duration, solver: solver(&a.solver)?, ..PlanOptions::default() };

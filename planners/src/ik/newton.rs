@@ -53,6 +53,19 @@ pub(crate) fn pinv<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOptio
 /// Levenberg-Marquardt: `dq = J^T (J J^T + mu d I)^-1 e`, `d` the mean of `diag(J J^T)`;
 /// `mu` shrinks by 3 after a successful step and grows by 4 after a failed one.
 pub(crate) fn dls<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOptions) -> Result<Outcome, PlanError> {
+    damped(p, start, o, Solver::Dls, |_, _, _, _, _| Ok(()))
+}
+
+/// The damped iteration shared by [`dls`] and the QP solver: after the damped step is put
+/// in `w.trial`, `adjust(q, cols, e, lambda2, w)` may replace it (the QP does, to respect
+/// the limits); the step is accepted if it lowers the error, else the damping grows.
+pub(crate) fn damped<K: Kinematics>(
+    p: &Problem<'_, K>,
+    start: &[f64],
+    o: &IkOptions,
+    solver: Solver,
+    mut adjust: impl FnMut(&[f64], &[[f64; 6]], &[f64; 6], f64, &mut Workspace) -> Result<(), PlanError>,
+) -> Result<Outcome, PlanError> {
     let mut q = start.to_vec();
     let mut w = Workspace::new(q.len());
     let mut iterations = 0;
@@ -60,13 +73,16 @@ pub(crate) fn dls<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOption
     let mut e = p.residual(&q)?;
     let mut cost = norm(&e);
     let mut fresh_jacobian = true;
-    while !p.converged(&e) && iterations < o.max_iterations_for(Solver::Dls) && mu < 1e12 {
+    while !p.converged(&e) && iterations < o.max_iterations_for(solver) && mu < 1e12 {
         if fresh_jacobian {
             p.jacobian(&q, &mut w.cols, &mut w.scratch)?;
         }
-        let scale = mean_diagonal(p.rows(), &w.cols);
-        min_norm_step(p.rows(), &w.cols, &e, mu * scale, &mut w.dq);
+        let lambda2 = mu * mean_diagonal(p.rows(), &w.cols);
+        min_norm_step(p.rows(), &w.cols, &e, lambda2, &mut w.dq);
         trial(&q, &w.dq, 1.0, &mut w.trial);
+        let cols = std::mem::take(&mut w.cols);
+        adjust(&q, &cols, &e, lambda2, &mut w)?;
+        w.cols = cols;
         iterations += 1;
         let c = p.cost(&w.trial);
         if c < cost {

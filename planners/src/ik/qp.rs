@@ -16,8 +16,7 @@
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 
-use super::linalg::{mean_diagonal, min_norm_step};
-use super::newton::{Workspace, norm, trial};
+use super::newton::{damped, trial};
 use super::problem::Problem;
 use super::{IkOptions, Outcome, Solver};
 use crate::PlanError;
@@ -30,52 +29,26 @@ pub(crate) fn solve<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOpti
             p.tendon_violation(start)
         )));
     }
-    let mut q = start.to_vec();
-    let mut w = Workspace::new(q.len());
-    let mut iterations = 0;
-    let mut mu = o.damping;
-    let mut e = p.residual(&q)?;
-    let mut cost = norm(&e);
-    let mut fresh_jacobian = true;
-    while !p.converged(&e) && iterations < o.max_iterations_for(Solver::Qp) && mu < 1e12 {
-        if fresh_jacobian {
-            p.jacobian(&q, &mut w.cols, &mut w.scratch)?;
+    damped(p, start, o, Solver::Qp, |q, cols, e, lambda2, w| {
+        if p.feasible(&w.trial) {
+            return Ok(()); // the unconstrained step is the QP's solution
         }
-        let lambda2 = mu * mean_diagonal(p.rows(), &w.cols);
-        min_norm_step(p.rows(), &w.cols, &e, lambda2, &mut w.dq);
-        trial(&q, &w.dq, 1.0, &mut w.trial);
-        if !p.feasible(&w.trial) {
-            // on a failed QP (e.g. the start sits exactly on a limit) fall back to the
-            // unconstrained step, projected and shortened below
-            let dq = qp_step(p, &q, &w.cols, &e, lambda2).unwrap_or_else(|_| w.dq.clone());
-            trial(&q, &dq, 1.0, &mut w.trial);
+        // on a failed QP (e.g. the start sits exactly on a limit) fall back to the
+        // unconstrained step, projected and shortened below
+        let dq = qp_step(p, q, cols, e, lambda2).unwrap_or_else(|_| w.dq.clone());
+        trial(q, &dq, 1.0, &mut w.trial);
+        p.project(&mut w.trial);
+        let mut alpha = 1.0;
+        while !p.feasible(&w.trial) && alpha > 1e-12 {
+            alpha *= 0.5;
+            trial(q, &dq, alpha, &mut w.trial);
             p.project(&mut w.trial);
-            let mut alpha = 1.0;
-            while !p.feasible(&w.trial) && alpha > 1e-12 {
-                alpha *= 0.5;
-                for ((t, a), d) in w.trial.iter_mut().zip(&q).zip(&dq) {
-                    *t = a + alpha * d;
-                }
-                p.project(&mut w.trial);
-            }
-            if !p.feasible(&w.trial) {
-                w.trial.copy_from_slice(&q);
-            }
         }
-        iterations += 1;
-        let c = p.cost(&w.trial);
-        if c < cost {
-            q.copy_from_slice(&w.trial);
-            e = p.residual(&q)?;
-            cost = c;
-            mu = (mu / 3.0).max(1e-15);
-            fresh_jacobian = true;
-        } else {
-            mu *= 4.0;
-            fresh_jacobian = false;
+        if !p.feasible(&w.trial) {
+            w.trial.copy_from_slice(q);
         }
-    }
-    Ok(Outcome { q, iterations })
+        Ok(())
+    })
 }
 
 /// Builds and solves the step QP. Constraints are tightened by a small margin so that
