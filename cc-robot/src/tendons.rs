@@ -6,6 +6,10 @@
 //! extensible section shortens. The map is linear in `(u, v, L)`: its inverse is a linear
 //! least-squares problem (solved with faer), exact for consistent input and with a residual
 //! for inconsistent input.
+//!
+//! Limitation: a section's twist is not reflected in its tendon lengths (a twisted tendon
+//! becomes a helix, whose extra length is of second order in the twist); the tendon maps
+//! read and return zero twist.
 
 use serde::{Deserialize, Serialize};
 
