@@ -42,7 +42,7 @@ impl<S: Scalar> Arc<S> {
     /// let arc = cc_robot::arc::Arc::uv(0.0_f64, 0.0, 100.0);
     /// assert_eq!((arc.c, arc.e), (1.0, 50.0));
     /// ```
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn uv(u: S, v: S, length: S) -> Self {
         let s = u * u + v * v;
@@ -58,7 +58,7 @@ impl<S: Scalar> Arc<S> {
     /// let arc = cc_robot::arc::Arc::phi_delta(0.0_f64, 2.0, 100.0);
     /// assert_eq!((arc.c, arc.e), (1.0, 50.0));
     /// ```
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn phi_delta(phi: S, delta: S, length: S) -> Self {
         let half_phi = phi * S::from_f64(0.5);
@@ -74,7 +74,7 @@ impl<S: Scalar> Arc<S> {
     /// let x = cc_robot::arc::Arc::uv(0.0_f64, 0.0, 100.0).pose();
     /// assert_eq!(x.translation(), [0.0, 0.0, 100.0]);
     /// ```
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn pose(&self) -> DualQuaternion<S> {
         let zero = S::zero();
@@ -90,24 +90,26 @@ impl<S: Scalar> Arc<S> {
     /// let (a, b) = (arc.after(&x), x * arc.pose());
     /// assert!(a.to_array().iter().zip(b.to_array()).all(|(p, q)| (p - q).abs() < 1e-12));
     /// ```
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn after(&self, x: &DualQuaternion<S>) -> DualQuaternion<S> {
-        let (r, d) = (x.real, x.dual);
-        let (c, a, b, e) = (self.c, self.a, self.b, self.e);
-        // q (c, a, b, 0) for q = r and q = d
-        let mul = |q: Quaternion<S>| {
-            Quaternion::new(
-                q.w * c - q.x * a - q.y * b,
-                q.w * a + q.x * c - q.z * b,
-                q.w * b + q.y * c + q.z * a,
-                q.x * b - q.y * a + q.z * c,
-            )
-        };
-        let real = mul(r);
+        let (r, d) = (&x.real, &x.dual);
+        let e = self.e;
         // r (0, 0, 0, e) = (-z e, y e, -x e, w e)
         let re = Quaternion::new(-(r.z * e), r.y * e, -(r.x * e), r.w * e);
-        DualQuaternion::new(real, re + mul(d))
+        DualQuaternion::new(self.times(r), re + self.times(d))
+    }
+
+    /// `q (c, a, b, 0)`.
+    #[inline(always)]
+    fn times(&self, q: &Quaternion<S>) -> Quaternion<S> {
+        let (c, a, b) = (self.c, self.a, self.b);
+        Quaternion::new(
+            q.w * c - q.x * a - q.y * b,
+            q.w * a + q.x * c - q.z * b,
+            q.w * b + q.y * c + q.z * a,
+            q.x * b - q.y * a + q.z * c,
+        )
     }
 }
 
@@ -118,7 +120,7 @@ impl<S: Scalar> Arc<S> {
 /// let x = arc_pose_uv(0.0_f64, 0.0, 480.0);
 /// assert_eq!(x.translation(), [0.0, 0.0, 480.0]);
 /// ```
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn arc_pose_uv<S: Scalar>(u: S, v: S, length: S) -> DualQuaternion<S> {
     Arc::uv(u, v, length).pose()
@@ -132,7 +134,7 @@ pub fn arc_pose_uv<S: Scalar>(u: S, v: S, length: S) -> DualQuaternion<S> {
 /// let p = arc_pose_phi_delta(0.7_f64, 0.4, 480.0).translation();
 /// assert!((p[0] - 148.52207227).abs() < 1e-7);
 /// ```
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn arc_pose_phi_delta<S: Scalar>(phi: S, delta: S, length: S) -> DualQuaternion<S> {
     Arc::phi_delta(phi, delta, length).pose()
@@ -144,7 +146,7 @@ pub fn arc_pose_phi_delta<S: Scalar>(phi: S, delta: S, length: S) -> DualQuatern
 /// let x = cc_robot::arc::twist_pose(0.0_f64);
 /// assert_eq!(x, dq_core::DualQuaternion::identity());
 /// ```
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn twist_pose<S: Scalar>(tau: S) -> DualQuaternion<S> {
     let (s, c) = (tau * S::from_f64(0.5)).sin_cos();

@@ -175,7 +175,7 @@ impl Section {
     /// let p = s.pose(&[0.7_f64, 0.4]).translation();
     /// assert!((p[2] - 441.74927125).abs() < 1e-7);
     /// ```
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn pose<S: Scalar>(&self, q: &[S]) -> DualQuaternion<S> {
         let (arc, twist) = self.arc(q);
@@ -194,7 +194,7 @@ impl Section {
     /// let (a, b) = (s.pose_after(&x, &[0.5, -2.0]), x * s.pose(&[0.5, -2.0]));
     /// assert!(a.to_array().iter().zip(b.to_array()).all(|(p, q)| (p - q).abs() < 1e-12));
     /// ```
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn pose_after<S: Scalar>(&self, x: &DualQuaternion<S>, q: &[S]) -> DualQuaternion<S> {
         let (arc, twist) = self.arc(q);
@@ -206,7 +206,7 @@ impl Section {
     }
 
     /// The arc of configuration `q` and the twist angle, if the section twists.
-    #[inline]
+    #[inline(always)]
     fn arc<S: Scalar>(&self, q: &[S]) -> (Arc<S>, Option<S>) {
         let at = |i: usize| q.get(i).copied().unwrap_or(S::zero());
         let mut next = 2;

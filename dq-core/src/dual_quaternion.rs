@@ -131,6 +131,7 @@ impl<S: Scalar> DualQuaternion<S> {
     /// let x = dq_core::DualQuaternion::from_translation([1.0, -2.0, 0.5]);
     /// assert_eq!(x.translation(), [1.0, -2.0, 0.5]);
     /// ```
+    #[inline(always)]
     #[must_use]
     pub fn translation(self) -> Vector3<S> {
         let t = self.dual * self.real.conj();
@@ -333,7 +334,7 @@ impl<S: Scalar> DualQuaternion<S> {
 impl<S: Scalar> Mul for DualQuaternion<S> {
     type Output = Self;
     /// `(a_r + eps a_d)(b_r + eps b_d) = a_r b_r + eps (a_r b_d + a_d b_r)`.
-    #[inline]
+    #[inline(always)]
     fn mul(self, r: Self) -> Self {
         Self::new(self.real * r.real, self.real * r.dual + self.dual * r.real)
     }
@@ -341,7 +342,7 @@ impl<S: Scalar> Mul for DualQuaternion<S> {
 
 impl<S: Scalar> Add for DualQuaternion<S> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn add(self, r: Self) -> Self {
         Self::new(self.real + r.real, self.dual + r.dual)
     }
@@ -349,7 +350,7 @@ impl<S: Scalar> Add for DualQuaternion<S> {
 
 impl<S: Scalar> Sub for DualQuaternion<S> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn sub(self, r: Self) -> Self {
         Self::new(self.real - r.real, self.dual - r.dual)
     }
@@ -357,14 +358,14 @@ impl<S: Scalar> Sub for DualQuaternion<S> {
 
 impl<S: Scalar> Neg for DualQuaternion<S> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn neg(self) -> Self {
         Self::new(-self.real, -self.dual)
     }
 }
 
 /// `t x v` with the point-translation convention, used by lines.
-#[inline]
+#[inline(always)]
 pub(crate) fn moment_shift<S: Scalar>(m: Vector3<S>, t: Vector3<S>, l: Vector3<S>) -> Vector3<S> {
     add(m, cross(t, l))
 }

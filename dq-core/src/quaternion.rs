@@ -142,7 +142,7 @@ impl<S: Scalar> Quaternion<S> {
     /// let q = dq_core::Quaternion::new(1.0, 2.0, 3.0, 4.0);
     /// assert_eq!(q.conj().to_array(), [1.0, -2.0, -3.0, -4.0]);
     /// ```
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn conj(self) -> Self {
         Self::new(self.w, -self.x, -self.y, -self.z)
@@ -330,7 +330,7 @@ impl<S: Scalar> Quaternion<S> {
 
 impl<S: Scalar> Add for Quaternion<S> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn add(self, r: Self) -> Self {
         Self::new(self.w + r.w, self.x + r.x, self.y + r.y, self.z + r.z)
     }
@@ -338,7 +338,7 @@ impl<S: Scalar> Add for Quaternion<S> {
 
 impl<S: Scalar> Sub for Quaternion<S> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn sub(self, r: Self) -> Self {
         Self::new(self.w - r.w, self.x - r.x, self.y - r.y, self.z - r.z)
     }
@@ -346,7 +346,7 @@ impl<S: Scalar> Sub for Quaternion<S> {
 
 impl<S: Scalar> Neg for Quaternion<S> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn neg(self) -> Self {
         Self::new(-self.w, -self.x, -self.y, -self.z)
     }
@@ -355,7 +355,7 @@ impl<S: Scalar> Neg for Quaternion<S> {
 impl<S: Scalar> Mul for Quaternion<S> {
     type Output = Self;
     /// The Grassmann (Hamilton) product, the paper's Eq. 2.
-    #[inline]
+    #[inline(always)]
     fn mul(self, r: Self) -> Self {
         let (a, b) = (self, r);
         Self::new(
@@ -368,25 +368,25 @@ impl<S: Scalar> Mul for Quaternion<S> {
 }
 
 /// `a x b`.
-#[inline]
+#[inline(always)]
 pub(crate) fn cross<S: Scalar>(a: Vector3<S>, b: Vector3<S>) -> Vector3<S> {
     [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 
 /// `a . b`.
-#[inline]
+#[inline(always)]
 pub(crate) fn dot3<S: Scalar>(a: Vector3<S>, b: Vector3<S>) -> S {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// `a + b`.
-#[inline]
+#[inline(always)]
 pub(crate) fn add<S: Scalar>(a: Vector3<S>, b: Vector3<S>) -> Vector3<S> {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
 }
 
 /// `k a`.
-#[inline]
+#[inline(always)]
 pub(crate) fn scale<S: Scalar>(a: Vector3<S>, k: S) -> Vector3<S> {
     [a[0] * k, a[1] * k, a[2] * k]
 }

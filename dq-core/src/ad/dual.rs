@@ -45,7 +45,7 @@ impl<T: Scalar, const N: usize> DualVec<T, N> {
     /// let x = dq_core::DualVec::new(1.0_f64, [0.5, 2.0]);
     /// assert_eq!(x.eps[1], 2.0);
     /// ```
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub const fn new(re: T, eps: [T; N]) -> Self {
         Self { re, eps }
@@ -57,7 +57,7 @@ impl<T: Scalar, const N: usize> DualVec<T, N> {
     /// let c = dq_core::DualVec::<f64, 3>::constant(2.0);
     /// assert_eq!(c.eps, [0.0; 3]);
     /// ```
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn constant(re: T) -> Self {
         Self { re, eps: [T::zero(); N] }
@@ -70,7 +70,7 @@ impl<T: Scalar, const N: usize> DualVec<T, N> {
     /// let x = dq_core::DualVec::<f64, 2>::seeded(4.0, 1);
     /// assert_eq!(x.eps, [0.0, 1.0]);
     /// ```
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn seeded(re: T, i: usize) -> Self {
         let mut d = Self::constant(re);
@@ -89,7 +89,7 @@ impl<T: Scalar, const N: usize> DualVec<T, N> {
     /// let y = x.chain(x.re.exp(), x.re.exp()); // exp
     /// assert_eq!(y.eps[0], 0.3_f64.exp());
     /// ```
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn chain(self, value: T, derivative: T) -> Self {
         Self { re: value, eps: self.eps.map(|e| e * derivative) }
@@ -103,7 +103,7 @@ impl<T: Scalar> DualVec<T, 1> {
     /// let x = dq_core::Dual::variable(2.0_f64);
     /// assert_eq!(x.eps, [1.0]);
     /// ```
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn variable(x: T) -> Self {
         Self { re: x, eps: [T::one()] }
@@ -115,7 +115,7 @@ impl<T: Scalar> DualVec<T, 1> {
     /// use dq_core::{Dual, Scalar};
     /// assert_eq!(Dual::variable(1.0_f64).exp().tangent(), 1.0_f64.exp());
     /// ```
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn tangent(&self) -> T {
         self.eps[0]
@@ -123,25 +123,25 @@ impl<T: Scalar> DualVec<T, 1> {
 }
 
 impl<T: Scalar, const N: usize> PartialOrd for DualVec<T, N> {
-    #[inline]
+    #[inline(always)]
     fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
         self.re.partial_cmp(&other.re)
     }
 }
 
 impl<T: Scalar, const N: usize> Zero for DualVec<T, N> {
-    #[inline]
+    #[inline(always)]
     fn zero() -> Self {
         Self::constant(T::zero())
     }
-    #[inline]
+    #[inline(always)]
     fn is_zero(&self) -> bool {
         self.re.is_zero() && self.eps.iter().all(Zero::is_zero)
     }
 }
 
 impl<T: Scalar, const N: usize> One for DualVec<T, N> {
-    #[inline]
+    #[inline(always)]
     fn one() -> Self {
         Self::constant(T::one())
     }
@@ -156,7 +156,7 @@ impl<T: Scalar, const N: usize> Num for DualVec<T, N> {
 
 impl<T: Scalar, const N: usize> Neg for DualVec<T, N> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn neg(self) -> Self {
         Self { re: -self.re, eps: self.eps.map(|e| -e) }
     }
@@ -164,7 +164,7 @@ impl<T: Scalar, const N: usize> Neg for DualVec<T, N> {
 
 impl<T: Scalar, const N: usize> Add for DualVec<T, N> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn add(mut self, rhs: Self) -> Self {
         self.re += rhs.re;
         for (a, b) in self.eps.iter_mut().zip(rhs.eps) {
@@ -176,7 +176,7 @@ impl<T: Scalar, const N: usize> Add for DualVec<T, N> {
 
 impl<T: Scalar, const N: usize> Sub for DualVec<T, N> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn sub(mut self, rhs: Self) -> Self {
         self.re -= rhs.re;
         for (a, b) in self.eps.iter_mut().zip(rhs.eps) {
@@ -189,7 +189,7 @@ impl<T: Scalar, const N: usize> Sub for DualVec<T, N> {
 impl<T: Scalar, const N: usize> Mul for DualVec<T, N> {
     type Output = Self;
     /// Product rule: `(a b)' = a' b + a b'`.
-    #[inline]
+    #[inline(always)]
     fn mul(self, rhs: Self) -> Self {
         let mut eps = self.eps;
         for (e, b) in eps.iter_mut().zip(rhs.eps) {
@@ -202,7 +202,7 @@ impl<T: Scalar, const N: usize> Mul for DualVec<T, N> {
 impl<T: Scalar, const N: usize> Div for DualVec<T, N> {
     type Output = Self;
     /// Quotient rule: `(a / b)' = (a' - (a / b) b') / b`.
-    #[inline]
+    #[inline(always)]
     fn div(self, rhs: Self) -> Self {
         let re = self.re / rhs.re;
         let inv = T::one() / rhs.re;
@@ -217,7 +217,7 @@ impl<T: Scalar, const N: usize> Div for DualVec<T, N> {
 impl<T: Scalar, const N: usize> Rem for DualVec<T, N> {
     type Output = Self;
     /// `a mod b = a - b trunc(a / b)`; the integer part has derivative zero.
-    #[inline]
+    #[inline(always)]
     fn rem(self, rhs: Self) -> Self {
         let re = self.re % rhs.re;
         let k = (self.re - re) / rhs.re;
@@ -232,7 +232,7 @@ impl<T: Scalar, const N: usize> Rem for DualVec<T, N> {
 macro_rules! assign_ops {
     ($($tr:ident $method:ident $op:tt),*) => {$(
         impl<T: Scalar, const N: usize> $tr for DualVec<T, N> {
-            #[inline]
+            #[inline(always)]
             fn $method(&mut self, rhs: Self) {
                 *self = *self $op rhs;
             }

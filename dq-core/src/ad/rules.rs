@@ -15,54 +15,54 @@ use crate::special::cos_minus_sinc_over_sq;
 use crate::{DualVec, Scalar};
 
 impl<T: Scalar, const N: usize> Scalar for DualVec<T, N> {
-    #[inline]
+    #[inline(always)]
     fn from_f64(value: f64) -> Self {
         Self::constant(T::from_f64(value))
     }
-    #[inline]
+    #[inline(always)]
     fn re(self) -> f64 {
         self.re.re()
     }
-    #[inline]
+    #[inline(always)]
     fn is_finite(self) -> bool {
         self.re.is_finite() && self.eps.iter().all(|e| e.is_finite())
     }
-    #[inline]
+    #[inline(always)]
     fn sin(self) -> Self {
         let (s, c) = self.re.sin_cos();
         self.chain(s, c)
     }
-    #[inline]
+    #[inline(always)]
     fn cos(self) -> Self {
         let (s, c) = self.re.sin_cos();
         self.chain(c, -s)
     }
-    #[inline]
+    #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         let (s, c) = self.re.sin_cos();
         (self.chain(s, c), self.chain(c, -s))
     }
-    #[inline]
+    #[inline(always)]
     fn tan(self) -> Self {
         let t = self.re.tan();
         self.chain(t, T::one() + t * t)
     }
-    #[inline]
+    #[inline(always)]
     fn asin(self) -> Self {
         let x = self.re;
         self.chain(x.asin(), (T::one() - x * x).sqrt().recip())
     }
-    #[inline]
+    #[inline(always)]
     fn acos(self) -> Self {
         let x = self.re;
         self.chain(x.acos(), -(T::one() - x * x).sqrt().recip())
     }
-    #[inline]
+    #[inline(always)]
     fn atan(self) -> Self {
         let x = self.re;
         self.chain(x.atan(), (T::one() + x * x).recip())
     }
-    #[inline]
+    #[inline(always)]
     fn atan2(self, x: Self) -> Self {
         // d atan2(y, x) = (x dy - y dx) / (x^2 + y^2)
         let (y0, x0) = (self.re, x.re);
@@ -74,21 +74,21 @@ impl<T: Scalar, const N: usize> Scalar for DualVec<T, N> {
         }
         Self { re: y0.atan2(x0), eps }
     }
-    #[inline]
+    #[inline(always)]
     fn sqrt(self) -> Self {
         let r = self.re.sqrt();
         self.chain(r, (r + r).recip())
     }
-    #[inline]
+    #[inline(always)]
     fn exp(self) -> Self {
         let e = self.re.exp();
         self.chain(e, e)
     }
-    #[inline]
+    #[inline(always)]
     fn ln(self) -> Self {
         self.chain(self.re.ln(), self.re.recip())
     }
-    #[inline]
+    #[inline(always)]
     fn powi(self, n: i32) -> Self {
         if n == 0 {
             return <Self as num_traits::One>::one();
@@ -96,36 +96,36 @@ impl<T: Scalar, const N: usize> Scalar for DualVec<T, N> {
         let p = self.re.powi(n - 1);
         self.chain(p * self.re, T::from_f64(f64::from(n)) * p)
     }
-    #[inline]
+    #[inline(always)]
     fn powf(self, n: Self) -> Self {
         // x^n = exp(n ln x)
         (n * self.ln()).exp()
     }
-    #[inline]
+    #[inline(always)]
     fn abs(self) -> Self {
         if self.re.re() < 0.0 { -self } else { self }
     }
-    #[inline]
+    #[inline(always)]
     fn sinc(self) -> Self {
         let x = self.re;
         self.chain(x.sinc(), x * cos_minus_sinc_over_sq(x * x))
     }
-    #[inline]
+    #[inline(always)]
     fn sinc_given_sin(self, sin: Self) -> Self {
         let x = self.re;
         self.chain(x.sinc_given_sin(sin.re), x * cos_minus_sinc_over_sq(x * x))
     }
-    #[inline]
+    #[inline(always)]
     fn cos_sqrt(self) -> Self {
         let s = self.re;
         self.chain(s.cos_sqrt(), -s.sinc_sqrt() * T::from_f64(0.5))
     }
-    #[inline]
+    #[inline(always)]
     fn sinc_sqrt(self) -> Self {
         let s = self.re;
         self.chain(s.sinc_sqrt(), cos_minus_sinc_over_sq(s) * T::from_f64(0.5))
     }
-    #[inline]
+    #[inline(always)]
     fn cos_sinc_sqrt(self) -> (Self, Self) {
         let s = self.re;
         let (c, k) = s.cos_sinc_sqrt();
@@ -134,7 +134,7 @@ impl<T: Scalar, const N: usize> Scalar for DualVec<T, N> {
         let g = if s.re() < crate::special::SERIES_LIMIT { cos_minus_sinc_over_sq(s) } else { (c - k) / s };
         (self.chain(c, -k * half), self.chain(k, g * half))
     }
-    #[inline]
+    #[inline(always)]
     fn hypot(self, other: Self) -> Self {
         // d hypot = (x dx + y dy) / hypot
         let h = self.re.hypot(other.re);
