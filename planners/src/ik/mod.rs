@@ -73,13 +73,12 @@ pub fn solve<K: Kinematics>(
         None => description.straight_configuration(),
     };
     description.check_limits(&start).map_err(|e| PlanError::StartOutsideLimits(e.to_string()))?;
-    let gradient = matches!(solver, Solver::Pinv | Solver::Dls | Solver::Qp);
     let needs_uv = description.coordinate_kinds().iter().any(|k| matches!(k, cc_robot::CoordinateKind::Phi { .. }));
     let full_circle = description
         .sections()
         .all(|s| s.delta_range[0] <= -std::f64::consts::PI && s.delta_range[1] >= std::f64::consts::PI);
     let mut outcome = match model.bending_vector_model() {
-        Some(uv) if gradient && needs_uv && (solver != Solver::Qp || full_circle) => {
+        Some(uv) if solver.is_gradient_based() && needs_uv && (solver != Solver::Qp || full_circle) => {
             let q_uv = description.convert_configuration(&start, Coordinates::BendingVector)?;
             let mut out = run(&uv, target, &q_uv, solver, options)?;
             out.q = uv.convert_configuration_to(&out.q, &description)?;
