@@ -111,7 +111,8 @@ impl Chain {
     /// section as returned by [`tendon_shortening`](Self::tendon_shortening)), by linear
     /// least squares in `(u, v, L)` over all tendons at once (faer, column-pivoted QR).
     ///
-    /// Errors: wrong number of sections or tendons, non-finite values.
+    /// Errors: wrong number of sections or tendons, non-finite values, and a shortening that
+    /// would leave a tendon with no length (at least its rest length).
     ///
     /// ```
     /// let robot = cc_robot::presets::paper_robot();
@@ -153,6 +154,19 @@ impl Chain {
             }
         }
         let rows = self.tendon_rows();
+        for row in &rows {
+            // a tendon shortened by its whole rest length (or more) would have no length left
+            let rest: f64 = row.terms.iter().map(|(k, _)| sections[*k].length).sum();
+            let dl = shortening[row.section][row.tendon];
+            if dl >= rest {
+                return Err(RobotError::Tendons(format!(
+                    "tendon {} of section {} is shortened by {dl} mm, but its rest length is {rest} mm: its length would be {} mm (it must stay positive)",
+                    row.tendon + 1,
+                    row.section + 1,
+                    rest - dl
+                )));
+            }
+        }
         let mut a = Mat::<f64>::zeros(rows.len(), unknowns);
         let mut b = Mat::<f64>::zeros(rows.len(), 1);
         for (r, row) in rows.iter().enumerate() {

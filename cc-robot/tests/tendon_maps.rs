@@ -87,6 +87,12 @@ fn bad_tendon_input_is_an_error() {
     assert!(robot.configuration_from_tendons(&[vec![0.0; 3], vec![0.0; 4]]).is_err());
     let e = robot.configuration_from_tendons(&[vec![f64::NAN, 0.0, 0.0, 0.0], vec![0.0; 4]]).unwrap_err();
     assert!(e.to_string().contains("finite"));
+    // a tendon cannot be shortened by its whole length (480 mm here; 960 mm when routed through)
+    let too_short = robot.configuration_from_tendons(&[vec![480.0, 0.0, 0.0, 0.0], vec![0.0; 4]]).unwrap_err();
+    assert!(too_short.to_string().contains("must stay positive"), "{too_short}");
+    let through = presets::paper_robot_through_routing();
+    assert!(through.configuration_from_tendons(&[vec![0.0; 4], vec![500.0, 0.0, 0.0, 0.0]]).is_ok());
+    assert!(through.configuration_from_tendons(&[vec![0.0; 4], vec![960.0, 0.0, 0.0, 0.0]]).is_err());
     assert!(TendonLayout::evenly_spaced(2, 1.0).is_err());
     assert!(TendonLayout::evenly_spaced(4, 0.0).is_err());
     assert!(TendonLayout::evenly_spaced(4, f64::NAN).is_err());
