@@ -57,8 +57,7 @@ pub fn tip_matrix(chain: &Chain, q: &[f64]) -> Result<Matrix4<f64>, RobotError> 
             Link::Section(s) => {
                 let qs = &q[at..at + s.dof()];
                 let (u, v, length) = s.bending_vector(qs);
-                let twist = if s.twist.is_some() { qs[s.dof() - 1] } else { 0.0 };
-                m *= section_matrix(u.hypot(v), v.atan2(u), length, twist);
+                m *= section_matrix(u.hypot(v), v.atan2(u), length, s.twist_of(qs));
                 at += s.dof();
             }
             Link::Offset(o) => m *= o.to_matrix4(),

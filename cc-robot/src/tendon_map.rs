@@ -29,6 +29,28 @@ pub struct TendonRow {
     pub max_travel: Option<f64>,
 }
 
+impl TendonRow {
+    /// The tendon's shortening (mm) given each section's bending vector and arc length
+    /// `(u, v, L)` by section index. Allocation-free, for solvers' inner loops.
+    ///
+    /// ```
+    /// let rows = cc_robot::presets::paper_robot().tendon_rows();
+    /// assert!((rows[0].shortening(|_| (0.5, 0.0, 480.0)) - 5.0).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    pub fn shortening(&self, bending: impl Fn(usize) -> (f64, f64, f64)) -> f64 {
+        self.constant
+            + self
+                .terms
+                .iter()
+                .map(|&(k, [cu, cv, cl])| {
+                    let (u, v, l) = bending(k);
+                    cu * u + cv * v + cl * l
+                })
+                .sum::<f64>()
+    }
+}
+
 /// A configuration recovered from tendon shortenings.
 ///
 /// ```
@@ -96,12 +118,7 @@ impl Chain {
             self.sections_with_offsets().map(|(at, s)| s.bending_vector(&q[at..at + s.dof()])).collect();
         let mut out: Vec<Vec<f64>> = self.sections().map(|s| Vec::with_capacity(s.tendons.angles.len())).collect();
         for row in self.tendon_rows() {
-            let value = row.constant
-                + row
-                    .terms
-                    .iter()
-                    .map(|(k, [cu, cv, cl])| cu * uvl[*k].0 + cv * uvl[*k].1 + cl * uvl[*k].2)
-                    .sum::<f64>();
+            let value = row.shortening(|k| uvl[k]);
             out[row.section].push(value);
         }
         Ok(out)

@@ -361,19 +361,27 @@ fn rate<K: Kinematics>(model: &K, q: &[f64], rows: usize, v: &[f64; 6]) -> Resul
 
 type D2 = DualVec<Dual<f64>, 1>;
 
-/// `Jd qd`: the second derivative of the tip position, and the derivative of the angular
-/// velocity, along `qd` (nested duals: exact).
-fn second_directional<K: Kinematics>(model: &K, q: &[f64], v: &[f64]) -> Result<[f64; 6], PlanError> {
-    let qq: Vec<D2> = q.iter().zip(v).map(|(&a, &b)| DualVec::new(Dual::new(a, [b]), [Dual::new(b, [0.0])])).collect();
-    let x = model.pose(&qq)?;
-    let p = x.translation();
+/// First and second derivatives, along the nested tangent, of a pose computed on [`D2`]:
+/// `(p', p'', w, w')` with `w = 2 vec(r' r*)` the angular velocity in the base frame and
+/// `w' = 2 vec(r'' r* + r' r'*)` its derivative.
+fn pose_jets(x: &DualQuaternion<D2>) -> ([f64; 3], [f64; 3], [f64; 3], [f64; 3]) {
     let comp = |c: D2| (c.re.re, c.re.eps[0], c.eps[0].eps[0]);
+    let p = x.translation().map(comp);
     let r = x.real.to_array().map(comp);
     let r0 = Quaternion::new(r[0].0, r[1].0, r[2].0, r[3].0);
     let r1 = Quaternion::new(r[0].1, r[1].1, r[2].1, r[3].1);
     let r2 = Quaternion::new(r[0].2, r[1].2, r[2].2, r[3].2);
-    let w = (r2 * r0.conj() + r1 * r1.conj()).vector();
-    Ok([comp(p[0]).2, comp(p[1]).2, comp(p[2]).2, 2.0 * w[0], 2.0 * w[1], 2.0 * w[2]])
+    let w = (r1 * r0.conj()).vector().map(|v| 2.0 * v);
+    let wd = (r2 * r0.conj() + r1 * r1.conj()).vector().map(|v| 2.0 * v);
+    (p.map(|c| c.1), p.map(|c| c.2), w, wd)
+}
+
+/// `Jd qd`: the second derivative of the tip position, and the derivative of the angular
+/// velocity, along `qd` (nested duals: exact).
+fn second_directional<K: Kinematics>(model: &K, q: &[f64], v: &[f64]) -> Result<[f64; 6], PlanError> {
+    let qq: Vec<D2> = q.iter().zip(v).map(|(&a, &b)| DualVec::new(Dual::new(a, [b]), [Dual::new(b, [0.0])])).collect();
+    let (_, pdd, _, wd) = pose_jets(&model.pose(&qq)?);
+    Ok([pdd[0], pdd[1], pdd[2], wd[0], wd[1], wd[2]])
 }
 
 /// A pose on the path with its first and second derivatives `[p; w]` in the path parameter.
@@ -400,19 +408,8 @@ impl ScrewPath {
         let x0 = self.x0.map(c);
         let x1 = self.x1.map(c);
         let x = x0.sclerp(&x1, ss).map_err(|e| PlanError::InvalidTarget(e.to_string()))?;
-        let comp = |c: D2| (c.re.re, c.re.eps[0], c.eps[0].eps[0]);
         let value = DualQuaternion::from_array(x.to_array().map(|v| v.re.re));
-        let p = x.translation().map(comp);
-        let r = x.real.to_array().map(comp);
-        let r0 = Quaternion::new(r[0].0, r[1].0, r[2].0, r[3].0);
-        let r1 = Quaternion::new(r[0].1, r[1].1, r[2].1, r[3].1);
-        let r2 = Quaternion::new(r[0].2, r[1].2, r[2].2, r[3].2);
-        let w = (r1 * r0.conj()).vector();
-        let wd = (r2 * r0.conj() + r1 * r1.conj()).vector();
-        Ok((
-            value,
-            [p[0].1, p[1].1, p[2].1, 2.0 * w[0], 2.0 * w[1], 2.0 * w[2]],
-            [p[0].2, p[1].2, p[2].2, 2.0 * wd[0], 2.0 * wd[1], 2.0 * wd[2]],
-        ))
+        let (pd, pdd, w, wd) = pose_jets(&x);
+        Ok((value, [pd[0], pd[1], pd[2], w[0], w[1], w[2]], [pdd[0], pdd[1], pdd[2], wd[0], wd[1], wd[2]]))
     }
 }

@@ -7,12 +7,13 @@ use super::IkTarget;
 /// A model, its description and a target.
 pub(crate) struct Problem<'a, K> {
     pub model: &'a K,
-    pub chain: &'a Chain,
     pub target: &'a IkTarget,
     pub tolerance: f64,
     pub orientation_tolerance: f64,
     kinds: Vec<CoordinateKind>,
     limits: Vec<[f64; 2]>,
+    /// Every section with the index of its first coordinate.
+    sections: Vec<(usize, &'a cc_robot::Section)>,
     /// Tendon rows with travel limits (only meaningful when every section is in `uv`).
     tendon_rows: Vec<cc_robot::TendonRow>,
 }
@@ -27,12 +28,12 @@ impl<'a, K: Kinematics> Problem<'a, K> {
     ) -> Self {
         Self {
             model,
-            chain,
             target,
             tolerance,
             orientation_tolerance,
             kinds: chain.coordinate_kinds(),
             limits: chain.limits(),
+            sections: chain.sections_with_offsets().collect(),
             tendon_rows: chain.tendon_rows().into_iter().filter(|r| r.max_travel.is_some()).collect(),
         }
     }
@@ -48,6 +49,10 @@ impl<'a, K: Kinematics> Problem<'a, K> {
 
     pub fn limits(&self) -> &[[f64; 2]] {
         &self.limits
+    }
+
+    pub fn sections(&self) -> &[(usize, &'a cc_robot::Section)] {
+        &self.sections
     }
 
     pub fn tendon_rows(&self) -> &[cc_robot::TendonRow] {
@@ -121,7 +126,7 @@ impl<'a, K: Kinematics> Problem<'a, K> {
         for (v, [lo, hi]) in q.iter_mut().zip(&self.limits) {
             *v = v.clamp(*lo, *hi);
         }
-        for (at, s) in self.chain.sections_with_offsets() {
+        for &(at, s) in &self.sections {
             if s.coordinates == cc_robot::Coordinates::BendingVector {
                 let phi = q[at].hypot(q[at + 1]);
                 if phi > s.max_bending {
@@ -133,23 +138,33 @@ impl<'a, K: Kinematics> Problem<'a, K> {
         }
     }
 
-    /// How far the tendons exceed their travel limits (mm, 0 when within).
-    pub fn tendon_violation(&self, q: &[f64]) -> f64 {
-        if self.tendon_rows.is_empty() {
-            return 0.0;
-        }
-        match self.chain.tendon_shortening(q) {
-            Ok(dl) => self
-                .tendon_rows
-                .iter()
-                .map(|r| (dl[r.section][r.tendon].abs() - r.max_travel.unwrap_or(f64::INFINITY)).max(0.0))
-                .sum(),
-            Err(_) => f64::INFINITY,
-        }
+    /// The bending vector and arc length of section `k` at `q`.
+    pub fn bending(&self, q: &[f64], k: usize) -> (f64, f64, f64) {
+        let (at, s) = self.sections[k];
+        s.bending_vector(&q[at..at + s.dof()])
     }
 
-    /// `true` when `q` satisfies every limit (boxes, bending discs, tendon travel).
+    /// How far the tendons exceed their travel limits (mm, 0 when within). No allocation.
+    pub fn tendon_violation(&self, q: &[f64]) -> f64 {
+        self.tendon_rows
+            .iter()
+            .map(|r| {
+                let dl = r.shortening(|k| self.bending(q, k));
+                (dl.abs() - r.max_travel.unwrap_or(f64::INFINITY)).max(0.0)
+            })
+            .sum()
+    }
+
+    /// `true` when `q` satisfies every limit (boxes, bending discs, tendon travel), with the
+    /// tolerance of [`Chain::check_limits`](cc_robot::Chain::check_limits) (1e-12). No
+    /// allocation: it runs in every iteration of the QP solver.
     pub fn feasible(&self, q: &[f64]) -> bool {
-        self.chain.check_limits(q).is_ok() && self.tendon_violation(q) <= 1e-12
+        const TOL: f64 = 1e-12;
+        let boxes = q.iter().zip(&self.limits).all(|(v, [lo, hi])| *v >= lo - TOL && *v <= hi + TOL);
+        let discs = (0..self.sections.len()).all(|k| {
+            let (u, v, _) = self.bending(q, k);
+            u.hypot(v) <= self.sections[k].1.max_bending + TOL
+        });
+        boxes && discs && self.tendon_violation(q) <= TOL
     }
 }

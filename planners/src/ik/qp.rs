@@ -100,20 +100,18 @@ fn qp_step<K: Kinematics>(
     }
     let all_uv = kinds.iter().all(|k| !matches!(k, CoordinateKind::Phi { .. } | CoordinateKind::Delta { .. }));
     if all_uv {
-        let starts: Vec<(usize, &cc_robot::Section)> = p.chain.sections_with_offsets().collect();
-        let dl = p.chain.tendon_shortening(q)?;
         for r in p.tendon_rows() {
             let max = r.max_travel.unwrap_or(f64::INFINITY) * (1.0 - margin);
             let mut coeffs = Vec::new();
             for (k, [cu, cv, cl]) in &r.terms {
-                let (at, s) = starts[*k];
+                let (at, s) = p.sections()[*k];
                 coeffs.push((at, *cu));
                 coeffs.push((at + 1, *cv));
                 if s.extension.is_some() {
                     coeffs.push((at + 2, *cl));
                 }
             }
-            let now = dl[r.section][r.tendon];
+            let now = r.shortening(|k| p.bending(q, k));
             push(&coeffs, max - now, &mut row);
             let neg: Vec<(usize, f64)> = coeffs.iter().map(|&(j, v)| (j, -v)).collect();
             push(&neg, max + now, &mut row);
@@ -121,7 +119,7 @@ fn qp_step<K: Kinematics>(
     }
     let nonnegative = row;
     let mut cones = vec![SupportedConeT::NonnegativeConeT(nonnegative)];
-    for (at, s) in p.chain.sections_with_offsets() {
+    for &(at, s) in p.sections() {
         if s.coordinates == cc_robot::Coordinates::BendingVector {
             // s = (phi_max, u + du, v + dv) in the second-order cone
             push(&[], s.max_bending * (1.0 - margin), &mut row);
