@@ -1,0 +1,535 @@
+//! Interpret: raw items given meaning (known keys, value kinds, each key once, items in
+//! order), then validated; every error with its field path.
+
+use crate::expr::evaluate;
+use crate::vocabulary::{
+    ANGLE_KEYS, ITEMS, OLD_ROBOT_COORDINATES, OLD_TENDON_TABLE, POSE_KEYS, SECTION_KEYS, old_spelling, one_of,
+};
+use crate::{
+    Coordinates, DescriptionError, LinkSpec, MAX_TENDONS, PoseSpec, RawEntry, RawItem, RawRobot, RawValue, RobotSpec,
+    Routing, SectionSpec, TendonLayout, evenly_spaced_angles,
+};
+
+/// Where each field of a description was written: field path -> location.
+///
+/// ```
+/// use cc_description::{RawItem, RawRobot, interpret};
+/// let raw = RawRobot { name: Some(("r".into(), 0)), items: vec![RawItem::new("offset", 5, vec![])], extra: vec![] };
+/// let (_, locations) = interpret(&raw);
+/// assert_eq!(locations.locate("links[0].translation"), Some(&5)); // falls back to the item
+/// ```
+#[derive(Debug, Clone)]
+pub struct Locations<L> {
+    entries: Vec<(String, L)>,
+}
+
+impl<L> Locations<L> {
+    /// The location of `path`, or of the nearest enclosing field that has one.
+    ///
+    /// ```
+    /// let (_, l) = cc_description::interpret::<u8>(&cc_description::RawRobot { name: None, items: vec![], extra: vec![] });
+    /// assert_eq!(l.locate("name"), None);
+    /// ```
+    #[must_use]
+    pub fn locate(&self, path: &str) -> Option<&L> {
+        let mut p = path;
+        loop {
+            if let Some((_, l)) = self.entries.iter().find(|(q, _)| q == p) {
+                return Some(l);
+            }
+            let cut = p.rfind(['.', '['])?;
+            p = &p[..cut];
+        }
+    }
+}
+
+struct Context<L> {
+    errors: Vec<DescriptionError>,
+    locations: Vec<(String, L)>,
+}
+
+impl<L: Clone> Context<L> {
+    fn error(&mut self, path: impl Into<String>, message: impl Into<String>) {
+        self.errors.push(DescriptionError::new(path, message));
+    }
+
+    fn at(&mut self, path: &str, location: &L) {
+        self.locations.push((path.to_owned(), location.clone()));
+    }
+
+    fn number(&mut self, value: &RawValue<L>, path: &str, key: &str) -> Option<f64> {
+        self.at(path, value.location());
+        match value {
+            RawValue::Number(v, _) if v.is_finite() => Some(*v),
+            RawValue::Number(v, _) => {
+                self.error(path, format!("must be finite, got {v}"));
+                None
+            }
+            RawValue::Text(t, _) => match evaluate(t) {
+                Ok(q) if q.degrees && !ANGLE_KEYS.contains(&key) => {
+                    self.error(path, format!("`deg` applies only to angles; `{key}` is in mm"));
+                    None
+                }
+                Ok(q) => Some(q.value),
+                Err(e) => {
+                    self.error(path, e);
+                    None
+                }
+            },
+            _ => {
+                self.error(path, format!("`{key}` takes a number"));
+                None
+            }
+        }
+    }
+
+    fn list<const N: usize>(&mut self, value: &RawValue<L>, path: &str, key: &str) -> Option<[f64; N]> {
+        self.at(path, value.location());
+        match value {
+            RawValue::List(items, _) if items.len() == N => {
+                let mut out = [0.0; N];
+                let mut ok = true;
+                for (j, (o, item)) in out.iter_mut().zip(items).enumerate() {
+                    match self.number(item, &format!("{path}[{j}]"), key) {
+                        Some(v) => *o = v,
+                        None => ok = false,
+                    }
+                }
+                ok.then_some(out)
+            }
+            _ => {
+                self.error(path, format!("`{key}` takes a list of {N} numbers `[..]`"));
+                None
+            }
+        }
+    }
+
+    fn word(&mut self, value: &RawValue<L>, path: &str, key: &str, allowed: &[&str]) -> Option<String> {
+        self.at(path, value.location());
+        match value {
+            RawValue::Text(t, _) if allowed.contains(&t.as_str()) => Some(t.clone()),
+            RawValue::Text(t, _) if old_spelling(t).is_some() => {
+                self.error(path, old_spelling(t).unwrap_or_default());
+                None
+            }
+            _ => {
+                self.error(path, format!("`{key}` must be {}", one_of(allowed)));
+                None
+            }
+        }
+    }
+
+    fn tendons(&mut self, value: &RawValue<L>, path: &str) -> Option<Vec<f64>> {
+        self.at(path, value.location());
+        match value {
+            RawValue::Number(..) | RawValue::Text(..) => {
+                let n = self.number(value, path, "tendons")?;
+                if !(n >= 0.0 && n.fract() == 0.0) {
+                    self.error(path, format!("a tendon count must be a whole number, got {n}"));
+                    return None;
+                }
+                // the saturating cast keeps absurd counts absurd, and they are refused here
+                match evenly_spaced_angles(n as usize) {
+                    Ok(a) => Some(a),
+                    Err(e) => {
+                        self.error(path, e.message);
+                        None
+                    }
+                }
+            }
+            RawValue::List(items, _) if items.len() > MAX_TENDONS => {
+                self.error(path, format!("a section may have at most {MAX_TENDONS} tendons, got {}", items.len()));
+                None
+            }
+            RawValue::List(items, _) => {
+                let angles: Vec<Option<f64>> =
+                    items.iter().enumerate().map(|(j, v)| self.number(v, &format!("{path}[{j}]"), "tendons")).collect();
+                angles.into_iter().collect()
+            }
+            RawValue::Table(..) => {
+                self.error(path, OLD_TENDON_TABLE);
+                None
+            }
+            RawValue::Other(..) => {
+                self.error(path, "`tendons` takes a count (evenly spaced) or a list of angles (rad)");
+                None
+            }
+        }
+    }
+
+    /// Each key once; unknown keys (and old spellings) reported.
+    fn entries<'a>(&mut self, item: &'a RawItem<L>, path: &str, allowed: &[&str]) -> Vec<&'a RawEntry<L>> {
+        let mut seen: Vec<&'a RawEntry<L>> = Vec::new();
+        for e in &item.entries {
+            let p = format!("{path}.{}", e.key);
+            self.at(&p, e.value.location());
+            if !allowed.contains(&e.key.as_str()) {
+                match old_spelling(&e.key) {
+                    Some(m) => self.error(p, m),
+                    None => self.error(
+                        p,
+                        format!("unknown key `{}` in `{}`; allowed: {}", e.key, item.kind, allowed.join(", ")),
+                    ),
+                }
+            } else if seen.iter().any(|s| s.key == e.key) {
+                self.error(p, format!("`{}` is given twice", e.key));
+            } else {
+                seen.push(e);
+            }
+        }
+        seen
+    }
+
+    fn pose(&mut self, item: &RawItem<L>, path: &str) -> Option<PoseSpec> {
+        let (mut translation, mut rotation, mut axis, mut angle) = (Some([0.0; 3]), None, None, None);
+        let mut ok = true;
+        for e in self.entries(item, path, &POSE_KEYS) {
+            let p = format!("{path}.{}", e.key);
+            match e.key.as_str() {
+                "translation" => translation = self.list::<3>(&e.value, &p, &e.key),
+                "rotation" => {
+                    rotation = self.list::<4>(&e.value, &p, &e.key);
+                    ok &= rotation.is_some();
+                }
+                "axis" => {
+                    axis = self.list::<3>(&e.value, &p, &e.key);
+                    ok &= axis.is_some();
+                }
+                _ => {
+                    angle = self.number(&e.value, &p, &e.key);
+                    ok &= angle.is_some();
+                }
+            }
+        }
+        let translation = translation?;
+        if !ok {
+            return None;
+        }
+        let keys = |k: &str| item.entries.iter().any(|e| e.key == k);
+        let rotation = match (rotation, keys("axis") || keys("angle")) {
+            (Some(_), true) => {
+                self.error(format!("{path}.rotation"), "give either `rotation` or `axis` + `angle`, not both");
+                return None;
+            }
+            (Some(r), false) => {
+                let scale = r.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+                let n = scale * r.iter().map(|v| (v / scale).powi(2)).sum::<f64>().sqrt();
+                if !(scale > 0.0 && (n - 1.0).abs() <= 1e-6) {
+                    self.error(
+                        format!("{path}.rotation"),
+                        format!("must be a unit quaternion [w, x, y, z] (norm 1 to 1e-6), got norm {n}"),
+                    );
+                    return None;
+                }
+                r.map(|v| v / n)
+            }
+            (None, _) => match (axis, angle) {
+                (Some(a), Some(t)) => match PoseSpec::from_axis_angle(translation, a, t) {
+                    Ok(p) => p.rotation,
+                    Err(m) => {
+                        self.error(format!("{path}.axis"), m);
+                        return None;
+                    }
+                },
+                (Some(_), None) => {
+                    self.error(format!("{path}.axis"), "`axis` needs an `angle` (rad)");
+                    return None;
+                }
+                (None, Some(_)) => {
+                    self.error(format!("{path}.angle"), "`angle` needs an `axis`");
+                    return None;
+                }
+                (None, None) => [1.0, 0.0, 0.0, 0.0],
+            },
+        };
+        Some(PoseSpec { translation, rotation })
+    }
+
+    fn section(&mut self, item: &RawItem<L>, path: &str) -> Option<SectionSpec> {
+        let entries = self.entries(item, path, &SECTION_KEYS);
+        let get = |k: &str| entries.iter().find(|e| e.key == k).map(|e| &e.value);
+        let name = match get("name") {
+            Some(v) => self.word_free(v, &format!("{path}.name")),
+            None => {
+                self.error(path, "a section needs a `name`");
+                None
+            }
+        };
+        let label = name.clone().unwrap_or_default();
+        let mut required = |ctx: &mut Self, key: &str, what: &str| match get(key) {
+            Some(v) => ctx.number(v, &format!("{path}.{key}"), key),
+            None => {
+                ctx.error(path, format!("section `{label}` needs {what}"));
+                None
+            }
+        };
+        let length = required(self, "length", "a `length` (mm)");
+        let radius = required(self, "radius", "a tendon `radius` (mm)");
+        let tendons = match get("tendons") {
+            Some(v) => self.tendons(v, &format!("{path}.tendons")),
+            None => {
+                self.error(path, format!("section `{label}` needs `tendons` (a count >= 3 or a list of angles)"));
+                None
+            }
+        };
+        let mut spec = SectionSpec::new(name?, length?, TendonLayout {
+            angles: tendons?,
+            radius: radius?,
+            routing: Routing::PerSection,
+            max_travel: None,
+        });
+        let mut ok = true;
+        for e in &entries {
+            let p = format!("{path}.{}", e.key);
+            let v = &e.value;
+            match e.key.as_str() {
+                "routing" => match self.word(v, &p, "routing", &[Routing::PerSection.word(), Routing::Through.word()]) {
+                    Some(w) => spec.tendons.routing = Routing::parse(&w).unwrap_or_default(),
+                    None => ok = false,
+                },
+                "coordinates" => {
+                    let words = [Coordinates::PhiDelta.word(), Coordinates::BendingVector.word()];
+                    match self.word(v, &p, "coordinates", &words) {
+                        Some(w) => spec.coordinates = Coordinates::parse(&w).unwrap_or_default(),
+                        None => ok = false,
+                    }
+                }
+                "max_bending" => match self.number(v, &p, "max_bending") {
+                    Some(m) => spec.max_bending = m,
+                    None => ok = false,
+                },
+                "max_travel" => match self.number(v, &p, "max_travel") {
+                    Some(m) => spec.tendons.max_travel = Some(m),
+                    None => ok = false,
+                },
+                "delta" => match self.list::<2>(v, &p, "delta") {
+                    Some(d) => spec.delta = d,
+                    None => ok = false,
+                },
+                "extension" => match self.list::<2>(v, &p, "extension") {
+                    Some(r) => spec.extension = Some(r),
+                    None => ok = false,
+                },
+                "twist" => match self.list::<2>(v, &p, "twist") {
+                    Some(r) => spec.twist = Some(r),
+                    None => ok = false,
+                },
+                _ => {}
+            }
+        }
+        ok.then_some(spec)
+    }
+
+    /// Free text (a name).
+    fn word_free(&mut self, value: &RawValue<L>, path: &str) -> Option<String> {
+        self.at(path, value.location());
+        match value {
+            RawValue::Text(t, _) => Some(t.clone()),
+            _ => {
+                self.error(path, "`name` takes text");
+                None
+            }
+        }
+    }
+}
+
+/// Interprets and validates a raw robot: the description, or every error with its path;
+/// and where each field was written.
+///
+/// ```
+/// use cc_description::{RawEntry, RawItem, RawRobot, RawValue, interpret};
+/// let raw = RawRobot {
+///     name: Some(("r".into(), 0)),
+///     items: vec![RawItem::new("section", 1, vec![
+///         RawEntry::new("name", RawValue::Text("s".into(), 2)),
+///         RawEntry::new("length", RawValue::Number(-3.0, 3)),
+///         RawEntry::new("tendons", RawValue::Number(4.0, 4)),
+///         RawEntry::new("radius", RawValue::Number(5.0, 5)),
+///         RawEntry::new("delta_range", RawValue::Number(5.0, 6)),
+///     ])],
+///     extra: vec![],
+/// };
+/// let (spec, at) = interpret(&raw);
+/// let errors = spec.unwrap_err();
+/// assert!(errors[0].message.contains("is now `delta`"));
+/// assert_eq!(at.locate(&errors[0].path), Some(&6));
+/// ```
+pub fn interpret<L: Clone>(raw: &RawRobot<L>) -> (Result<RobotSpec, Vec<DescriptionError>>, Locations<L>) {
+    let mut cx = Context { errors: Vec::new(), locations: Vec::new() };
+    let name = match &raw.name {
+        Some((n, l)) => {
+            cx.at("name", l);
+            n.clone()
+        }
+        None => {
+            cx.error("name", "a robot needs a `name`");
+            String::new()
+        }
+    };
+    for e in &raw.extra {
+        cx.at(&e.key, e.value.location());
+        if e.key == "coordinates" {
+            cx.error(&e.key, OLD_ROBOT_COORDINATES);
+        } else {
+            cx.error(&e.key, format!("unknown key `{}`; allowed: name, base, tool, links", e.key));
+        }
+    }
+    let (mut base, mut tool) = (None, None);
+    let mut links = Vec::new();
+    let mut complete = true;
+    for item in &raw.items {
+        let index = links.len();
+        match item.kind.as_str() {
+            "base" => {
+                cx.at("base", &item.location);
+                if base.is_some() {
+                    cx.error("base", "`base` is given twice");
+                } else if !links.is_empty() || tool.is_some() {
+                    cx.error("base", "`base` must come first, before every section and offset");
+                }
+                base = Some(cx.pose(item, "base"));
+            }
+            "tool" => {
+                cx.at("tool", &item.location);
+                if tool.is_some() {
+                    cx.error("tool", "`tool` is given twice");
+                }
+                tool = Some(cx.pose(item, "tool"));
+            }
+            "section" | "offset" => {
+                let path = format!("links[{index}]");
+                cx.at(&path, &item.location);
+                if tool.is_some() {
+                    cx.error(&path, format!("`{}` comes after `tool`: `tool` must come last", item.kind));
+                }
+                let link = if item.kind == "section" {
+                    cx.section(item, &path).map(LinkSpec::Section)
+                } else {
+                    cx.pose(item, &path).map(LinkSpec::Offset)
+                };
+                match link {
+                    Some(l) => links.push(l),
+                    None => {
+                        complete = false;
+                        // keep the indices of later links right
+                        links.push(LinkSpec::Offset(PoseSpec::IDENTITY));
+                    }
+                }
+            }
+            other => {
+                cx.at(other, &item.location);
+                cx.error(other, format!("unknown item `{other}`; allowed: {}", one_of(&ITEMS)));
+            }
+        }
+    }
+    let pose = |p: Option<Option<PoseSpec>>, complete: &mut bool| match p {
+        Some(Some(p)) => p,
+        Some(None) => {
+            *complete = false;
+            PoseSpec::IDENTITY
+        }
+        None => PoseSpec::IDENTITY,
+    };
+    let base = pose(base, &mut complete);
+    let tool = pose(tool, &mut complete);
+    let locations = Locations { entries: cx.locations };
+    if !cx.errors.is_empty() || !complete {
+        return (Err(cx.errors), locations);
+    }
+    let spec = RobotSpec { name, base, links, tool };
+    let errors = spec.validate();
+    (if errors.is_empty() { Ok(spec) } else { Err(errors) }, locations)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn text(s: &str) -> RawValue<()> {
+        RawValue::Text(s.to_owned(), ())
+    }
+
+    fn section(extra: Vec<RawEntry<()>>) -> RawItem<()> {
+        let mut e = vec![
+            RawEntry::new("name", text("s")),
+            RawEntry::new("length", text("100")),
+            RawEntry::new("tendons", text("4")),
+            RawEntry::new("radius", text("5")),
+        ];
+        e.extend(extra);
+        RawItem::new("section", (), e)
+    }
+
+    fn robot(items: Vec<RawItem<()>>) -> Result<RobotSpec, Vec<DescriptionError>> {
+        interpret(&RawRobot { name: Some(("r".into(), ())), items, extra: vec![] }).0
+    }
+
+    fn message(items: Vec<RawItem<()>>) -> String {
+        robot(items).unwrap_err().iter().map(ToString::to_string).collect::<Vec<_>>().join("; ")
+    }
+
+    #[test]
+    fn values_and_units() {
+        let s = robot(vec![section(vec![
+            RawEntry::new("max_bending", text("60deg")),
+            RawEntry::new("delta", RawValue::List(vec![text("-pi"), text("pi / 2")], ())),
+            RawEntry::new("tendons", RawValue::List(vec![text("0"), text("2 * pi / 3"), text("4 * pi / 3")], ())),
+        ])]);
+        // tendons given twice: the second is reported
+        assert!(s.unwrap_err()[0].message.contains("given twice"));
+        let spec = robot(vec![section(vec![
+            RawEntry::new("max_bending", text("60deg")),
+            RawEntry::new("routing", text("through")),
+            RawEntry::new("coordinates", text("uv")),
+        ])])
+        .unwrap();
+        let s = spec.sections().next().unwrap();
+        assert!((s.max_bending - std::f64::consts::FRAC_PI_3).abs() < 1e-15);
+        assert_eq!(s.tendons.routing, Routing::Through);
+        assert_eq!(s.coordinates, Coordinates::BendingVector);
+    }
+
+    #[test]
+    fn old_spellings_name_the_new_word() {
+        assert!(message(vec![section(vec![RawEntry::new("routing", text("per-section"))])]).contains("per_section"));
+        assert!(message(vec![section(vec![RawEntry::new("coordinates", text("phi-delta"))])]).contains("phi_delta"));
+        let table = RawValue::Table(vec![], ());
+        let mut s = section(vec![]);
+        s.entries[2] = RawEntry::new("tendons", table);
+        assert!(message(vec![s]).contains("is now flat"));
+        let r = interpret(&RawRobot {
+            name: Some(("r".into(), ())),
+            items: vec![section(vec![])],
+            extra: vec![RawEntry::new("coordinates", text("uv"))],
+        });
+        assert!(r.0.unwrap_err()[0].message.contains("each section"));
+    }
+
+    #[test]
+    fn order_and_kinds() {
+        let base = RawItem::new("base", (), vec![]);
+        let tool = RawItem::new("tool", (), vec![]);
+        assert!(message(vec![section(vec![]), base.clone()]).contains("must come first"));
+        assert!(message(vec![tool.clone(), section(vec![])]).contains("must come last"));
+        assert!(message(vec![section(vec![]), RawItem::new("joint", (), vec![])]).contains("unknown item `joint`"));
+        assert!(robot(vec![base, section(vec![]), tool]).is_ok());
+        assert!(message(vec![section(vec![RawEntry::new("length2", text("1"))])]).contains("unknown key `length2`"));
+        assert!(message(vec![section(vec![RawEntry::new("max_travel", text("5 deg"))])]).contains("only to angles"));
+    }
+
+    #[test]
+    fn poses() {
+        let offset = |entries| RawItem::new("offset", (), entries);
+        let list = |v: &[&str]| RawValue::List(v.iter().map(|s| text(s)).collect(), ());
+        assert!(message(vec![section(vec![]), offset(vec![RawEntry::new("axis", list(&["1", "0", "0"]))])])
+            .contains("needs an `angle`"));
+        assert!(robot(vec![section(vec![]), offset(vec![RawEntry::new("axis", list(&["1e200", "0", "0"])), RawEntry::new("angle", text("1"))])])
+            .is_ok());
+        assert!(message(vec![section(vec![]), offset(vec![RawEntry::new("axis", list(&["0", "0", "0"])), RawEntry::new("angle", text("1"))])])
+            .contains("non-zero"));
+        assert!(message(vec![section(vec![]), offset(vec![RawEntry::new("rotation", list(&["2", "0", "0", "0"]))])])
+            .contains("unit quaternion"));
+        assert!(message(vec![section(vec![]), offset(vec![RawEntry::new("translation", list(&["1e400", "0", "0"]))])])
+            .contains("too large"));
+    }
+}

@@ -1,0 +1,228 @@
+//! Every rule of a description, written once. Each check returns all the errors it finds,
+//! with field paths.
+
+use std::f64::consts::PI;
+
+use crate::{DescriptionError, LinkSpec, PoseSpec, RobotSpec, Routing, SectionSpec, TendonLayout};
+
+/// Most tendons a section may have (a larger count is refused before anything is allocated).
+pub const MAX_TENDONS: usize = 1024;
+/// Most sections a robot may have.
+pub const MAX_SECTIONS: usize = 100_000;
+
+fn err(out: &mut Vec<DescriptionError>, path: impl Into<String>, message: impl Into<String>) {
+    out.push(DescriptionError::new(path, message));
+}
+
+pub(crate) fn check_tendon_count(count: usize, path: &str) -> Result<(), DescriptionError> {
+    if (3..=MAX_TENDONS).contains(&count) {
+        Ok(())
+    } else {
+        Err(DescriptionError::new(
+            path,
+            format!("a section needs 3 to {MAX_TENDONS} tendons to bend in any plane, got {count}"),
+        ))
+    }
+}
+
+fn range(out: &mut Vec<DescriptionError>, r: [f64; 2], path: String, unit: &str) -> bool {
+    if r[0].is_finite() && r[1].is_finite() && r[0] <= r[1] {
+        true
+    } else {
+        err(out, path, format!("must be a finite range [min, max] in {unit} with min <= max, got [{}, {}]", r[0], r[1]));
+        false
+    }
+}
+
+/// The tendon rules (paths under `path`: `.tendons`, `.radius`, `.max_travel`).
+pub(crate) fn tendons(t: &TendonLayout, path: &str) -> Vec<DescriptionError> {
+    let mut out = Vec::new();
+    if let Err(e) = check_tendon_count(t.angles.len(), &format!("{path}.tendons")) {
+        out.push(e);
+    }
+    if !(t.radius.is_finite() && t.radius > 0.0) {
+        err(&mut out, format!("{path}.radius"), format!("must be a positive number of mm, got {}", t.radius));
+    }
+    if let Some(i) = t.angles.iter().position(|a| !a.is_finite()) {
+        err(&mut out, format!("{path}.tendons[{i}]"), "must be a finite angle (rad)");
+    }
+    if let Some(m) = t.max_travel
+        && !(m.is_finite() && m > 0.0)
+    {
+        err(&mut out, format!("{path}.max_travel"), format!("must be a positive number of mm, got {m}"));
+    }
+    if out.is_empty() {
+        // the [cos, sin] columns must have rank 2: the 2x2 normal matrix is well conditioned
+        let (mut cc, mut ss, mut cs) = (0.0, 0.0, 0.0);
+        for a in &t.angles {
+            let (s, c) = a.sin_cos();
+            cc += c * c;
+            ss += s * s;
+            cs += c * s;
+        }
+        if cc * ss - cs * cs < 1e-6 * (cc + ss).powi(2) {
+            err(
+                &mut out,
+                format!("{path}.tendons"),
+                "the tendons all lie on one line through the backbone: bending across it is not actuated",
+            );
+        }
+    }
+    out
+}
+
+/// The section rules.
+pub(crate) fn section(s: &SectionSpec, path: &str) -> Vec<DescriptionError> {
+    let mut out = Vec::new();
+    if s.name.is_empty() {
+        err(&mut out, format!("{path}.name"), "must not be empty");
+    }
+    if !(s.length.is_finite() && s.length > 0.0) {
+        err(&mut out, format!("{path}.length"), format!("must be a positive number of mm, got {}", s.length));
+    }
+    if !(s.max_bending.is_finite() && s.max_bending > 0.0 && s.max_bending <= PI) {
+        err(&mut out, format!("{path}.max_bending"), format!("must be in (0, pi] rad, got {}", s.max_bending));
+    }
+    range(&mut out, s.delta, format!("{path}.delta"), "rad");
+    if let Some(r) = s.extension
+        && range(&mut out, r, format!("{path}.extension"), "mm")
+        && !(r[0] > 0.0 && r[0] <= s.length && s.length <= r[1])
+    {
+        err(
+            &mut out,
+            format!("{path}.extension"),
+            format!("the range [{}, {}] mm must be positive and contain the rest length {} mm", r[0], r[1], s.length),
+        );
+    }
+    if let Some(r) = s.twist {
+        range(&mut out, r, format!("{path}.twist"), "rad");
+    }
+    out.extend(tendons(&s.tendons, path));
+    out
+}
+
+/// A pose built by a front end or a builder: finite, with a unit rotation (to 1e-9).
+pub(crate) fn pose(p: &PoseSpec, path: &str) -> Vec<DescriptionError> {
+    let mut out = Vec::new();
+    if p.translation.iter().any(|v| !v.is_finite()) {
+        err(&mut out, format!("{path}.translation"), format!("must be finite (mm), got {:?}", p.translation));
+    }
+    let n = p.rotation.iter().map(|v| v * v).sum::<f64>().sqrt();
+    if !((n - 1.0).abs() <= 1e-9) {
+        err(
+            &mut out,
+            format!("{path}.rotation"),
+            format!("must be a unit quaternion [w, x, y, z] (norm 1 to 1e-9), got norm {n}"),
+        );
+    }
+    out
+}
+
+/// The robot rules.
+pub(crate) fn robot(r: &RobotSpec) -> Vec<DescriptionError> {
+    let mut out = Vec::new();
+    out.extend(pose(&r.base, "base"));
+    out.extend(pose(&r.tool, "tool"));
+    let sections = r.sections().count();
+    if sections == 0 {
+        err(&mut out, "links", "a robot needs at least one section");
+    }
+    if sections > MAX_SECTIONS {
+        err(&mut out, "links", format!("a robot may have at most {MAX_SECTIONS} sections, got {sections}"));
+        return out;
+    }
+    let mut names: Vec<&str> = Vec::new();
+    for (i, link) in r.links.iter().enumerate() {
+        let path = format!("links[{i}]");
+        match link {
+            LinkSpec::Offset(p) => out.extend(pose(p, &path)),
+            LinkSpec::Section(s) => {
+                out.extend(section(s, &path));
+                if names.contains(&s.name.as_str()) {
+                    err(&mut out, format!("{path}.name"), format!("section name {:?} is used twice; names must be unique", s.name));
+                }
+                names.push(&s.name);
+                if s.tendons.routing == Routing::Through {
+                    through_offsets(r, i, &mut out);
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Through-routed tendons of the section at link `at` cross every offset before it: each
+/// must be a turn about the backbone plus a shift along it, or the tendon map is undefined.
+fn through_offsets(r: &RobotSpec, at: usize, out: &mut Vec<DescriptionError>) {
+    let first_section = r.links.iter().position(|l| matches!(l, LinkSpec::Section(_))).unwrap_or(at);
+    for (k, link) in r.links.iter().enumerate().take(at).skip(first_section) {
+        if let LinkSpec::Offset(p) = link
+            && p.turn_about_backbone().is_none()
+        {
+            err(
+                out,
+                format!("links[{k}]"),
+                format!(
+                    "the through-routed tendons of links[{at}] cross this offset, which is not a turn about and a shift \
+                     along the backbone (z): a tendon cannot follow it; make it a rotation about z plus a translation \
+                     along z, or route those tendons per_section"
+                ),
+            );
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn section_spec() -> SectionSpec {
+        SectionSpec::new("s", 100.0, TendonLayout::evenly_spaced(4, 5.0).unwrap())
+    }
+
+    #[test]
+    fn every_rule_reports_its_path() {
+        let mut s = section_spec();
+        s.length = 0.0;
+        s.max_bending = 4.0;
+        s.delta = [1.0, 0.0];
+        s.extension = Some([10.0, 20.0]);
+        s.twist = Some([f64::NAN, 1.0]);
+        s.tendons.radius = -1.0;
+        s.tendons.max_travel = Some(0.0);
+        let paths: Vec<String> = section(&s, "links[3]").into_iter().map(|e| e.path).collect();
+        for p in ["length", "max_bending", "delta", "extension", "twist", "radius", "max_travel"] {
+            assert!(paths.contains(&format!("links[3].{p}")), "{p}: {paths:?}");
+        }
+    }
+
+    #[test]
+    fn through_routing_rejects_offsets_that_tendons_cannot_follow() {
+        let through = {
+            let mut s = section_spec();
+            s.name = "distal".into();
+            s.tendons.routing = Routing::Through;
+            s
+        };
+        let robot = |offset: PoseSpec| RobotSpec {
+            name: "r".into(),
+            base: PoseSpec::IDENTITY,
+            links: vec![LinkSpec::Section(section_spec()), LinkSpec::Offset(offset), LinkSpec::Section(through.clone())],
+            tool: PoseSpec::IDENTITY,
+        };
+        let turn = PoseSpec::from_axis_angle([0.0, 0.0, 20.0], [0.0, 0.0, 1.0], 0.5).unwrap();
+        assert!(robot(turn).validate().is_empty());
+        let tilt = PoseSpec::from_axis_angle([0.0, 0.0, 20.0], [1.0, 0.0, 0.0], 0.5).unwrap();
+        let e = robot(tilt).validate();
+        assert_eq!(e.len(), 1);
+        assert_eq!(e[0].path, "links[1]");
+        assert!(e[0].message.contains("through-routed"));
+        assert!(!robot(PoseSpec::translation([3.0, 0.0, 0.0])).validate().is_empty());
+    }
+
+    #[test]
+    fn counts_are_refused_before_allocation() {
+        assert!(crate::evenly_spaced_angles(usize::MAX).unwrap_err().message.contains("3 to 1024"));
+        assert!(crate::evenly_spaced_angles(0).is_err());
+    }
+}
