@@ -28,6 +28,6 @@ fn main() -> Result<(), RobotError> {
     let (_, jacobian) = Snake.geometric_jacobian_fixed(&q.to_array())?;
     println!("geometric Jacobian (6 x {}):\n{jacobian:.3}", Snake::DOF);
     // the same robot as a runtime chain, e.g. to save it as a robot file
-    println!("{}", RobotFile::from_chain(&Snake.to_chain()).to_toml()?);
+    print!("{}", Snake.to_chain().to_toml());
     Ok(())
 }

@@ -10,8 +10,8 @@
 //!
 //! In the bending vector `(u, v)`, `phi^2 = u^2 + v^2` and
 //! `r = (cos(phi/2), -(v/2) sinc(phi/2), (u/2) sinc(phi/2), 0)`: with `cos(phi/2)` and
-//! `sinc(phi/2)` evaluated as functions of `phi^2` ([`Scalar::cos_half_sqrt`],
-//! [`Scalar::sinc_half_sqrt`]) the pose is analytic in `(u, v, L)` everywhere.
+//! `sinc(phi/2)` evaluated as functions of `phi^2` ([`cos_sinc_half_sqrt`]) the pose is
+//! analytic in `(u, v, L)` everywhere.
 
 use dq_core::{DualQuaternion, Quaternion, Scalar};
 
@@ -19,12 +19,12 @@ use dq_core::{DualQuaternion, Quaternion, Scalar};
 /// `(0, 0, 0, e)`. Products with it exploit the zeros (28 multiplications instead of 48).
 ///
 /// ```
-/// use cc_robot::arc::{Arc, arc_pose_phi_delta};
-/// let arc = Arc::phi_delta(0.7_f64, 0.4, 480.0);
+/// use cc_robot::arc::{ArcPose, arc_pose_phi_delta};
+/// let arc = ArcPose::phi_delta(0.7_f64, 0.4, 480.0);
 /// assert_eq!(arc.pose(), arc_pose_phi_delta(0.7, 0.4, 480.0));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Arc<S> {
+pub struct ArcPose<S> {
     /// `cos(phi/2)`.
     pub c: S,
     /// `-sin(delta) sin(phi/2)`.
@@ -35,18 +35,17 @@ pub struct Arc<S> {
     pub e: S,
 }
 
-impl<S: Scalar> Arc<S> {
+impl<S: Scalar> ArcPose<S> {
     /// In bending-vector coordinates (exact at `u = v = 0`).
     ///
     /// ```
-    /// let arc = cc_robot::arc::Arc::uv(0.0_f64, 0.0, 100.0);
+    /// let arc = cc_robot::arc::ArcPose::uv(0.0_f64, 0.0, 100.0);
     /// assert_eq!((arc.c, arc.e), (1.0, 50.0));
     /// ```
     #[inline(always)]
     #[must_use]
     pub fn uv(u: S, v: S, length: S) -> Self {
-        let s = u * u + v * v;
-        let (c, k) = s.cos_sinc_half_sqrt();
+        let (c, k) = cos_sinc_half_sqrt(u * u + v * v);
         let half = S::from_f64(0.5);
         let hk = k * half;
         Self { c, a: -(v * hk), b: u * hk, e: length * hk }
@@ -55,7 +54,7 @@ impl<S: Scalar> Arc<S> {
     /// In the paper's `(phi, delta)` coordinates.
     ///
     /// ```
-    /// let arc = cc_robot::arc::Arc::phi_delta(0.0_f64, 2.0, 100.0);
+    /// let arc = cc_robot::arc::ArcPose::phi_delta(0.0_f64, 2.0, 100.0);
     /// assert_eq!((arc.c, arc.e), (1.0, 50.0));
     /// ```
     #[inline(always)]
@@ -71,7 +70,7 @@ impl<S: Scalar> Arc<S> {
     /// As a dual quaternion.
     ///
     /// ```
-    /// let x = cc_robot::arc::Arc::uv(0.0_f64, 0.0, 100.0).pose();
+    /// let x = cc_robot::arc::ArcPose::uv(0.0_f64, 0.0, 100.0).pose();
     /// assert_eq!(x.translation(), [0.0, 0.0, 100.0]);
     /// ```
     #[inline(always)]
@@ -84,9 +83,9 @@ impl<S: Scalar> Arc<S> {
     /// `x * self.pose()`, using the zeros of the arc.
     ///
     /// ```
-    /// use cc_robot::arc::Arc;
-    /// let x = Arc::phi_delta(0.3_f64, 1.0, 200.0).pose();
-    /// let arc = Arc::uv(0.2_f64, -0.4, 150.0);
+    /// use cc_robot::arc::ArcPose;
+    /// let x = ArcPose::phi_delta(0.3_f64, 1.0, 200.0).pose();
+    /// let arc = ArcPose::uv(0.2_f64, -0.4, 150.0);
     /// let (a, b) = (arc.after(&x), x * arc.pose());
     /// assert!(a.to_array().iter().zip(b.to_array()).all(|(p, q)| (p - q).abs() < 1e-12));
     /// ```
@@ -123,7 +122,7 @@ impl<S: Scalar> Arc<S> {
 #[inline(always)]
 #[must_use]
 pub fn arc_pose_uv<S: Scalar>(u: S, v: S, length: S) -> DualQuaternion<S> {
-    Arc::uv(u, v, length).pose()
+    ArcPose::uv(u, v, length).pose()
 }
 
 /// The arc pose in the paper's `(phi, delta)` coordinates (Eq. 10 with `rho sin(phi/2)`
@@ -137,7 +136,7 @@ pub fn arc_pose_uv<S: Scalar>(u: S, v: S, length: S) -> DualQuaternion<S> {
 #[inline(always)]
 #[must_use]
 pub fn arc_pose_phi_delta<S: Scalar>(phi: S, delta: S, length: S) -> DualQuaternion<S> {
-    Arc::phi_delta(phi, delta, length).pose()
+    ArcPose::phi_delta(phi, delta, length).pose()
 }
 
 /// A rotation by `tau` about the local z axis (the section's twist, applied at its tip).
@@ -151,4 +150,19 @@ pub fn arc_pose_phi_delta<S: Scalar>(phi: S, delta: S, length: S) -> DualQuatern
 pub fn twist_pose<S: Scalar>(tau: S) -> DualQuaternion<S> {
     let (s, c) = (tau * S::from_f64(0.5)).sin_cos();
     DualQuaternion::from_rotation(Quaternion::new(c, S::zero(), S::zero(), s))
+}
+
+/// `(cos(sqrt(s) / 2), sinc(sqrt(s) / 2))`: the real part of a section's rotation and its
+/// axis-and-translation factor as analytic functions of `s = u^2 + v^2 = phi^2`, exact in
+/// value and derivative at `s = 0`.
+///
+/// ```
+/// use dq_core::{Dual, Scalar};
+/// let (c, k) = cc_robot::arc::cos_sinc_half_sqrt(Dual::variable(0.0_f64));
+/// assert_eq!((c.re, c.eps[0], k.re), (1.0, -0.125, 1.0)); // d cos(sqrt(s)/2)/ds = -1/8 at 0
+/// ```
+#[inline(always)]
+#[must_use]
+pub fn cos_sinc_half_sqrt<S: Scalar>(s: S) -> (S, S) {
+    (s * S::from_f64(0.25)).cos_sinc_sqrt()
 }

@@ -1,11 +1,10 @@
 //! A chain: a base pose, sections and rigid offsets in order, and a tool pose.
 
-use std::borrow::Cow;
-
+use cc_description::{DescriptionError, LinkSpec, PoseSpec, RobotSpec};
 use dq_core::{DualQuaternion, Scalar};
 
 use crate::kinematics::check_configuration;
-use crate::{CoordinateKind, Coordinates, Kinematics, RobotError, Section};
+use crate::{ConfigurationSpace, Coordinates, Kinematics, RobotError, Section};
 
 /// One element of a chain.
 ///
@@ -25,8 +24,8 @@ pub enum Link {
 /// A continuum robot as a runtime chain: `x_tip = x_base x_1 x_2 ... x_n x_tool`.
 ///
 /// Implements [`Kinematics`] (the dual-quaternion model). Built with [`Chain::builder`],
-/// loaded from a TOML robot file ([`Chain::from_toml`]), or taken from
-/// [`presets`](crate::presets).
+/// from a description ([`Chain::from_spec`]), loaded from a TOML robot file
+/// ([`Chain::from_toml`]), or taken from [`presets`](crate::presets).
 ///
 /// ```
 /// use cc_robot::{Chain, Kinematics, Section, TendonLayout};
@@ -40,11 +39,13 @@ pub enum Link {
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Chain {
-    name: String,
+    spec: RobotSpec,
     base: DualQuaternion<f64>,
     links: Vec<Link>,
     tool: DualQuaternion<f64>,
-    dof: usize,
+    space: ConfigurationSpace,
+    base_is_identity: bool,
+    tool_is_identity: bool,
 }
 
 /// Builds a [`Chain`]; [`build`](ChainBuilder::build) validates it.
@@ -59,6 +60,18 @@ pub struct ChainBuilder {
     base: DualQuaternion<f64>,
     links: Vec<Link>,
     tool: DualQuaternion<f64>,
+}
+
+fn pose_spec(x: &DualQuaternion<f64>, path: &str) -> Result<PoseSpec, RobotError> {
+    if x.is_unit(1e-9) {
+        Ok(PoseSpec { translation: x.translation(), rotation: x.real.to_array() })
+    } else {
+        Err(DescriptionError::new(
+            path,
+            format!("must be a rigid motion (unit dual quaternion), deviation {:e}", x.unit_deviation()),
+        )
+        .into())
+    }
 }
 
 impl ChainBuilder {
@@ -126,70 +139,67 @@ impl ChainBuilder {
         self
     }
 
-    /// Validates and builds: at least one section, valid sections, unit base, offsets and
-    /// tool poses (to 1e-9), unique section names.
+    /// Validates and builds, with every rule of the description: at least one section,
+    /// unique section names, rigid base, offsets and tool (unit to 1e-9), and offsets that
+    /// through-routed tendons can follow.
     ///
     /// ```
     /// # use cc_robot::*;
     /// let s = Section::new("s", 100.0, TendonLayout::evenly_spaced(3, 5.0).unwrap()).unwrap();
     /// let e = Chain::builder("r").section(s.clone()).section(s).build().unwrap_err();
-    /// assert!(e.to_string().contains("name"));
+    /// assert!(e.to_string().contains("links[1].name"));
     /// ```
     pub fn build(self) -> Result<Chain, RobotError> {
-        let mut dof = 0;
-        let mut names: Vec<&str> = Vec::new();
-        check_rigid(&self.base, "base")?;
-        check_rigid(&self.tool, "tool")?;
+        let mut links = Vec::with_capacity(self.links.len());
         for (i, link) in self.links.iter().enumerate() {
-            match link {
-                Link::Section(s) => {
-                    s.validate(&format!("links[{i}]"))?;
-                    if names.contains(&s.name.as_str()) {
-                        return Err(RobotError::invalid(
-                            format!("links[{i}].name"),
-                            format!("section name {:?} is used twice; names must be unique", s.name),
-                        ));
-                    }
-                    names.push(&s.name);
-                    dof += s.dof();
-                }
-                Link::Offset(x) => check_rigid(x, &format!("links[{i}]"))?,
-            }
+            links.push(match link {
+                Link::Section(s) => LinkSpec::Section(s.spec().clone()),
+                Link::Offset(x) => LinkSpec::Offset(pose_spec(x, &format!("links[{i}]"))?),
+            });
         }
-        if dof == 0 {
-            return Err(RobotError::invalid("links", "a robot needs at least one section"));
-        }
-        Ok(Chain { name: self.name, base: self.base, links: self.links, tool: self.tool, dof })
-    }
-}
-
-fn check_rigid(x: &DualQuaternion<f64>, field: &str) -> Result<(), RobotError> {
-    if x.is_unit(1e-9) {
-        Ok(())
-    } else {
-        Err(RobotError::invalid(
-            field,
-            format!("must be a rigid motion (unit dual quaternion), deviation {:e}", x.unit_deviation()),
-        ))
+        Chain::from_spec(RobotSpec {
+            name: self.name,
+            base: pose_spec(&self.base, "base")?,
+            links,
+            tool: pose_spec(&self.tool, "tool")?,
+        })
     }
 }
 
 impl Chain {
-    /// A chain of already validated sections with identity base and tool (for presets).
-    pub(crate) fn from_valid_sections(name: &str, sections: Vec<Section>) -> Self {
-        let links = sections.into_iter().map(Link::Section).collect();
-        Self::from_validated_parts(name, DualQuaternion::identity(), links, DualQuaternion::identity())
+    /// A chain from a description, validated.
+    ///
+    /// ```
+    /// let spec = cc_robot::presets::paper_robot().spec().clone();
+    /// assert_eq!(cc_robot::Chain::from_spec(spec).unwrap(), cc_robot::presets::paper_robot());
+    /// ```
+    pub fn from_spec(spec: RobotSpec) -> Result<Self, RobotError> {
+        if let Some(e) = spec.validate().into_iter().next() {
+            return Err(e.into());
+        }
+        Ok(Self::from_valid_spec(spec))
     }
 
-    /// A chain from validated parts (presets, macro expansions).
-    pub(crate) fn from_validated_parts(
-        name: &str,
-        base: DualQuaternion<f64>,
-        links: Vec<Link>,
-        tool: DualQuaternion<f64>,
-    ) -> Self {
-        let dof = links.iter().map(|l| if let Link::Section(s) = l { s.dof() } else { 0 }).sum();
-        Self { name: name.to_owned(), base, links, tool, dof }
+    /// A chain from a description that passed validation (presets, macro expansions).
+    pub(crate) fn from_valid_spec(spec: RobotSpec) -> Self {
+        let pose = |p: &PoseSpec| DualQuaternion::from_array(p.components());
+        let links = spec
+            .links
+            .iter()
+            .map(|l| match l {
+                LinkSpec::Section(s) => Link::Section(Section::from_valid(s.clone())),
+                LinkSpec::Offset(p) => Link::Offset(pose(p)),
+            })
+            .collect();
+        Self {
+            base: pose(&spec.base),
+            tool: pose(&spec.tool),
+            base_is_identity: spec.base.is_identity(),
+            tool_is_identity: spec.tool.is_identity(),
+            links,
+            space: ConfigurationSpace::new(&spec),
+            spec,
+        }
     }
 
     /// Starts a chain with an identity base and tool.
@@ -215,7 +225,17 @@ impl Chain {
     /// ```
     #[must_use]
     pub fn name(&self) -> &str {
-        &self.name
+        &self.spec.name
+    }
+
+    /// The description the chain was built from.
+    ///
+    /// ```
+    /// assert_eq!(cc_robot::presets::paper_robot().spec().links.len(), 2);
+    /// ```
+    #[must_use]
+    pub fn spec(&self) -> &RobotSpec {
+        &self.spec
     }
 
     /// The base pose.
@@ -260,234 +280,88 @@ impl Chain {
         })
     }
 
-    /// Each section with the index of its first coordinate in `q`.
-    ///
-    /// ```
-    /// let starts: Vec<usize> = cc_robot::presets::paper_robot().sections_with_offsets().map(|(i, _)| i).collect();
-    /// assert_eq!(starts, [0, 2]);
-    /// ```
-    pub fn sections_with_offsets(&self) -> impl Iterator<Item = (usize, &Section)> + '_ {
-        let mut start = 0;
-        self.sections().map(move |s| {
-            let at = start;
-            start += s.dof();
-            (at, s)
-        })
-    }
-
     /// The same robot with every section in the given coordinates.
     ///
     /// ```
-    /// use cc_robot::{Coordinates, CoordinateKind, presets};
+    /// use cc_robot::{Coordinates, Kinematics, presets};
     /// let uv = presets::paper_robot().with_coordinates(Coordinates::BendingVector);
-    /// assert_eq!(uv.coordinate_kinds()[0], CoordinateKind::U { section: 0 });
+    /// assert_eq!(uv.space().labels()[0], "u1");
     /// ```
     #[must_use]
     pub fn with_coordinates(&self, coordinates: Coordinates) -> Self {
-        let mut c = self.clone();
-        for link in &mut c.links {
-            if let Link::Section(s) = link {
+        let mut spec = self.spec.clone();
+        for link in &mut spec.links {
+            if let LinkSpec::Section(s) = link {
                 s.coordinates = coordinates;
             }
         }
-        c
+        Self::from_valid_spec(spec)
     }
 
-    /// The meaning of every coordinate, in order.
-    ///
-    /// ```
-    /// assert_eq!(cc_robot::presets::paper_robot().coordinate_kinds().len(), 4);
-    /// ```
-    #[must_use]
-    pub fn coordinate_kinds(&self) -> Vec<CoordinateKind> {
-        self.sections().enumerate().flat_map(|(i, s)| s.coordinate_kinds(i)).collect()
-    }
-
-    /// Labels of the coordinates (`phi1, delta1, ...`).
-    ///
-    /// ```
-    /// assert_eq!(cc_robot::presets::paper_robot().coordinate_labels()[2], "phi2");
-    /// ```
-    #[must_use]
-    pub fn coordinate_labels(&self) -> Vec<String> {
-        self.coordinate_kinds().into_iter().map(CoordinateKind::label).collect()
-    }
-
-    /// Box limits of every coordinate (see [`Section::limits`]).
-    ///
-    /// ```
-    /// assert_eq!(cc_robot::presets::paper_robot().limits().len(), 4);
-    /// ```
-    #[must_use]
-    pub fn limits(&self) -> Vec<[f64; 2]> {
-        self.sections().flat_map(Section::limits).collect()
-    }
-
-    /// The straight configuration: no bending, no twist, rest lengths.
-    ///
-    /// ```
-    /// assert_eq!(cc_robot::presets::paper_robot().straight_configuration(), vec![0.0; 4]);
-    /// ```
-    #[must_use]
-    pub fn straight_configuration(&self) -> Vec<f64> {
-        self.sections().flat_map(|s| s.from_bending_vector(0.0, 0.0, s.length, 0.0)).collect()
-    }
-
-    /// Converts a configuration of this chain into the same configuration in `coordinates`
-    /// (the coordinates of `self.with_coordinates(coordinates)`).
+    /// Converts a configuration of this chain into the same configuration in `coordinates`.
     ///
     /// ```
     /// use cc_robot::{Coordinates, presets};
-    /// let robot = presets::paper_robot();
-    /// let uv = robot.convert_configuration(&[2.0, 0.0, 0.0, 0.0], Coordinates::BendingVector).unwrap();
+    /// let uv = presets::paper_robot().convert_configuration(&[2.0, 0.0, 0.0, 0.0], Coordinates::BendingVector).unwrap();
     /// assert_eq!(uv, vec![2.0, 0.0, 0.0, 0.0]);
     /// ```
     pub fn convert_configuration(&self, q: &[f64], coordinates: Coordinates) -> Result<Vec<f64>, RobotError> {
-        self.convert_configuration_to(q, &self.with_coordinates(coordinates))
+        self.space.convert(q, &self.space.in_coordinates(coordinates))
     }
 
-    /// Converts a configuration of this chain into the coordinates of `target`, a chain of
-    /// the same sections in possibly other coordinates (section by section).
-    ///
-    /// ```
-    /// use cc_robot::{Coordinates, presets};
-    /// let robot = presets::paper_robot();
-    /// let uv = robot.with_coordinates(Coordinates::BendingVector);
-    /// let q = uv.convert_configuration_to(&[0.0, -1.0, 0.5, 0.0], &robot).unwrap();
-    /// assert!((q[0] - 1.0).abs() < 1e-15 && (q[2] - 0.5).abs() < 1e-15);
-    /// assert!(robot.convert_configuration_to(&[0.0; 4], &presets::paper_robot().with_coordinates(Coordinates::PhiDelta)).is_ok());
-    /// ```
-    pub fn convert_configuration_to(&self, q: &[f64], target: &Chain) -> Result<Vec<f64>, RobotError> {
-        check_configuration(q, self.dof)?;
-        let same = self.sections().count() == target.sections().count()
-            && self.sections().zip(target.sections()).all(|(a, b)| a.dof() == b.dof() && a.length == b.length);
-        if !same {
-            return Err(RobotError::invalid("target chain", "must have the same sections as the source chain"));
-        }
-        Ok(self
-            .sections_with_offsets()
-            .zip(target.sections())
-            .flat_map(|((at, s), t)| {
-                let qs = &q[at..at + s.dof()];
-                let (u, v, length) = s.bending_vector(qs);
-                t.from_bending_vector(u, v, length, s.twist_of(qs))
-            })
-            .collect())
-    }
-
-    /// Brings `phi-delta` coordinates to their canonical range: `phi >= 0` (a negative
-    /// `phi` is the same arc as `(-phi, delta + pi)`) and `delta` in `(-pi, pi]`.
-    ///
-    /// ```
-    /// let robot = cc_robot::presets::paper_robot();
-    /// let mut q = [-0.5, 0.0, 0.2, 4.0];
-    /// robot.canonicalize(&mut q);
-    /// assert!((q[0] - 0.5).abs() < 1e-15 && (q[1] - std::f64::consts::PI).abs() < 1e-15);
-    /// assert!((q[3] - (4.0 - std::f64::consts::TAU)).abs() < 1e-15);
-    /// ```
-    pub fn canonicalize(&self, q: &mut [f64]) {
-        if q.len() != self.dof {
-            return;
-        }
-        for (at, s) in self.sections_with_offsets() {
-            if s.coordinates == Coordinates::PhiDelta {
-                if q[at] < 0.0 {
-                    q[at] = -q[at];
-                    q[at + 1] += std::f64::consts::PI;
-                }
-                q[at + 1] = wrap_angle(q[at + 1]);
-                if q[at] == 0.0 {
-                    q[at + 1] = 0.0;
-                }
-            }
-        }
-    }
-
-    /// Checks `q` against the limits (to 1e-12); the error names the first coordinate outside.
-    ///
-    /// ```
-    /// let robot = cc_robot::presets::paper_robot();
-    /// assert!(robot.check_limits(&[0.1, 0.0, 0.2, 0.0]).is_ok());
-    /// assert!(robot.check_limits(&[2.0, 0.0, 0.2, 0.0]).unwrap_err().to_string().contains("phi1"));
-    /// ```
-    pub fn check_limits(&self, q: &[f64]) -> Result<(), RobotError> {
-        check_configuration(q, self.dof)?;
-        let tol = 1e-12;
-        let labels = self.coordinate_labels();
-        for (i, (v, [lo, hi])) in q.iter().zip(self.limits()).enumerate() {
-            if *v < lo - tol || *v > hi + tol {
-                return Err(RobotError::invalid(labels[i].clone(), format!("{v} is outside its limits [{lo}, {hi}]")));
-            }
-        }
-        for (k, (at, s)) in self.sections_with_offsets().enumerate() {
-            let (u, v, _) = s.bending_vector(&q[at..]);
-            let phi = u.hypot(v);
-            if phi > s.max_bending + tol {
-                return Err(RobotError::invalid(
-                    format!("section {}", k + 1),
-                    format!("bending angle {phi} rad exceeds max_bending {} rad", s.max_bending),
-                ));
-            }
-        }
-        Ok(())
-    }
-
-    /// Evaluates the chain, calling `visit` with the frame after every link.
+    /// Evaluates the chain with every section read in `coordinates` (its own when `None`),
+    /// calling `visit` with the frame after every link. `q` has the right length.
     #[inline]
     pub(crate) fn fold_links<S: Scalar>(
         &self,
         q: &[S],
+        coordinates: Option<Coordinates>,
         mut visit: impl FnMut(&Link, &DualQuaternion<S>),
     ) -> DualQuaternion<S> {
-        let identity = DualQuaternion::identity();
         let mut x = self.base.map(S::from_f64);
-        let mut first = self.base == identity;
+        let mut first = self.base_is_identity;
         let mut at = 0;
         for link in &self.links {
             match link {
                 Link::Section(s) => {
-                    let qs = &q[at..at + s.dof()];
+                    let n = s.dof();
+                    let qs = &q[at..at + n];
+                    let c = coordinates.unwrap_or(s.coordinates);
                     // skip the product with an identity base (the usual case)
-                    x = if first { s.pose(qs) } else { s.pose_after(&x, qs) };
-                    at += s.dof();
+                    x = if first { s.pose_in(qs, c) } else { s.pose_after_in(&x, qs, c) };
+                    at += n;
                 }
                 Link::Offset(o) => x = x * o.map(S::from_f64),
             }
             first = false;
             visit(link, &x);
         }
-        if self.tool == identity { x } else { x * self.tool.map(S::from_f64) }
+        if self.tool_is_identity { x } else { x * self.tool.map(S::from_f64) }
     }
-}
-
-/// Wraps an angle into `(-pi, pi]`.
-#[must_use]
-pub(crate) fn wrap_angle(a: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    let w = a - TAU * ((a + PI) / TAU).floor();
-    if w <= -PI { w + TAU } else { w }
 }
 
 impl Kinematics for Chain {
-    fn dof(&self) -> usize {
-        self.dof
-    }
-
     fn model_name(&self) -> &str {
         "dq"
     }
 
+    fn space(&self) -> &ConfigurationSpace {
+        &self.space
+    }
+
     #[inline]
     fn pose<S: Scalar>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
-        check_configuration(q, self.dof)?;
-        Ok(self.fold_links(q, |_, _| {}))
+        check_configuration(q, self.space.dof())?;
+        Ok(self.fold_links(q, None, |_, _| {}))
     }
 
-    fn description(&self) -> Cow<'_, Chain> {
-        Cow::Borrowed(self)
+    fn has_bending_vector_form(&self) -> bool {
+        true
     }
 
-    fn bending_vector_model(&self) -> Option<Chain> {
-        Some(self.with_coordinates(Coordinates::BendingVector))
+    #[inline]
+    fn pose_bending_vector<S: Scalar>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
+        check_configuration(q, self.space.dof())?;
+        Ok(self.fold_links(q, Some(Coordinates::BendingVector), |_, _| {}))
     }
 }

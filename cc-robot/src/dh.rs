@@ -17,15 +17,13 @@
 //! and it is reported, not patched. The Taylor model replaces `2 rho sin(phi/2) = L sinc(phi/2)`
 //! by its Taylor polynomial of a chosen order in `phi`, finite everywhere but truncated.
 
-use std::borrow::Cow;
-
 use dq_core::{DualQuaternion, Quaternion, Scalar};
 
 use crate::kinematics::check_configuration;
-use crate::{Chain, Coordinates, Kinematics, Link, RobotError};
+use crate::{Chain, ConfigurationSpace, Coordinates, Kinematics, Link, RobotError};
 
-/// A homogeneous 4x4 matrix, row-major.
-pub type Matrix4<S> = [[S; 4]; 4];
+/// A homogeneous 4x4 matrix, row-major (named so as not to collide with nalgebra's `Matrix4`).
+pub type HomogeneousMatrix<S> = [[S; 4]; 4];
 
 /// Which DH model.
 ///
@@ -101,7 +99,11 @@ impl DhModel {
     /// ```
     pub fn taylor(chain: &Chain, order: u32) -> Result<Self, RobotError> {
         if order > 30 {
-            return Err(RobotError::invalid("taylor order", format!("must be at most 30, got {order}")));
+            return Err(cc_description::DescriptionError::new(
+                "taylor order",
+                format!("must be at most 30, got {order}"),
+            )
+            .into());
         }
         Ok(Self { chain: chain.with_coordinates(Coordinates::PhiDelta), variant: DhVariant::Taylor { order } })
     }
@@ -148,7 +150,7 @@ impl DhModel {
     /// let m = dh.tip_matrix(&[0.7, 0.4, 0.0001, 0.0]).unwrap();
     /// assert!((m[3][3] - 1.0_f64).abs() < 1e-15);
     /// ```
-    pub fn tip_matrix<S: Scalar>(&self, q: &[S]) -> Result<Matrix4<S>, RobotError> {
+    pub fn tip_matrix<S: Scalar>(&self, q: &[S]) -> Result<HomogeneousMatrix<S>, RobotError> {
         check_configuration(q, self.chain.dof())?;
         let (zero, one) = (S::zero(), S::one());
         let mut m = to_matrix(self.chain.base());
@@ -156,14 +158,9 @@ impl DhModel {
         for link in self.chain.links() {
             match link {
                 Link::Section(s) => {
+                    let layout = s.layout();
                     let (phi, delta) = (q[at], q[at + 1]);
-                    let mut next = at + 2;
-                    let length = if s.extension.is_some() {
-                        next += 1;
-                        q[at + 2]
-                    } else {
-                        S::from_f64(s.length)
-                    };
+                    let length = layout.length_index().map_or_else(|| S::from_f64(s.length), |i| q[at + i]);
                     let half = phi * S::from_f64(0.5);
                     // (theta, d, cos alpha, sin alpha); alpha in {0, +-pi/2}, exact constants
                     let rows = [
@@ -176,8 +173,8 @@ impl DhModel {
                     for (theta, d, ca, sa) in rows {
                         m = mul(&m, &dh_matrix(theta, d, ca, sa));
                     }
-                    if s.twist.is_some() {
-                        m = mul(&m, &dh_matrix(q[next], zero, one, zero));
+                    if let Some(i) = layout.twist_index() {
+                        m = mul(&m, &dh_matrix(q[at + i], zero, one, zero));
                     }
                     at += s.dof();
                 }
@@ -190,7 +187,7 @@ impl DhModel {
 
 /// `Rz(theta) Tz(d) Rx(alpha)` (a = 0) given `cos alpha`, `sin alpha`.
 #[inline]
-fn dh_matrix<S: Scalar>(theta: S, d: S, ca: S, sa: S) -> Matrix4<S> {
+fn dh_matrix<S: Scalar>(theta: S, d: S, ca: S, sa: S) -> HomogeneousMatrix<S> {
     let (st, ct) = theta.sin_cos();
     let (zero, one) = (S::zero(), S::one());
     [[ct, -st * ca, st * sa, zero], [st, ct * ca, -ct * sa, zero], [zero, sa, ca, d], [zero, zero, zero, one]]
@@ -198,7 +195,7 @@ fn dh_matrix<S: Scalar>(theta: S, d: S, ca: S, sa: S) -> Matrix4<S> {
 
 /// The full 4x4 product.
 #[inline]
-fn mul<S: Scalar>(a: &Matrix4<S>, b: &Matrix4<S>) -> Matrix4<S> {
+fn mul<S: Scalar>(a: &HomogeneousMatrix<S>, b: &HomogeneousMatrix<S>) -> HomogeneousMatrix<S> {
     let mut c = [[S::zero(); 4]; 4];
     for (i, row) in c.iter_mut().enumerate() {
         for (j, cij) in row.iter_mut().enumerate() {
@@ -208,7 +205,7 @@ fn mul<S: Scalar>(a: &Matrix4<S>, b: &Matrix4<S>) -> Matrix4<S> {
     c
 }
 
-fn to_matrix<S: Scalar>(x: &DualQuaternion<f64>) -> Matrix4<S> {
+fn to_matrix<S: Scalar>(x: &DualQuaternion<f64>) -> HomogeneousMatrix<S> {
     let r = x.real.to_rotation_matrix();
     let t = x.translation();
     let c = S::from_f64;
@@ -221,8 +218,8 @@ fn to_matrix<S: Scalar>(x: &DualQuaternion<f64>) -> Matrix4<S> {
 }
 
 impl Kinematics for DhModel {
-    fn dof(&self) -> usize {
-        self.chain.dof()
+    fn space(&self) -> &ConfigurationSpace {
+        self.chain.space()
     }
 
     fn model_name(&self) -> &str {
@@ -239,9 +236,5 @@ impl Kinematics for DhModel {
     fn position<S: Scalar>(&self, q: &[S]) -> Result<[S; 3], RobotError> {
         let m = self.tip_matrix(q)?;
         Ok([m[0][3], m[1][3], m[2][3]])
-    }
-
-    fn description(&self) -> Cow<'_, Chain> {
-        Cow::Borrowed(&self.chain)
     }
 }

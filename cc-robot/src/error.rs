@@ -1,6 +1,29 @@
-//! Errors of the robot model.
+//! Errors of the robot models.
 
+use cc_description::DescriptionError;
+use dq_core::DqError;
 use thiserror::Error;
+
+/// A value outside its limits: which quantity, its value and the allowed range.
+///
+/// ```
+/// let v = cc_robot::LimitViolation { quantity: "phi1".into(), value: 2.0, min: 0.0, max: 1.5, unit: "rad" };
+/// assert_eq!(v.to_string(), "phi1 = 2 rad is outside its limits [0, 1.5] rad");
+/// ```
+#[derive(Debug, Clone, PartialEq, Error)]
+#[error("{quantity} = {value} {unit} is outside its limits [{min}, {max}] {unit}")]
+pub struct LimitViolation {
+    /// The coordinate label (`phi1`, `L2`), `bending of section 1`, or `tendon 3 of section 2`.
+    pub quantity: String,
+    /// Its value.
+    pub value: f64,
+    /// The smallest allowed value.
+    pub min: f64,
+    /// The largest allowed value.
+    pub max: f64,
+    /// `rad` or `mm`.
+    pub unit: &'static str,
+}
 
 /// What can be wrong with a robot description or with the input to a model.
 ///
@@ -8,60 +31,117 @@ use thiserror::Error;
 /// use cc_robot::{Kinematics, RobotError, presets};
 /// let robot = presets::paper_robot();
 /// let err = robot.position(&[0.1, 0.2]).unwrap_err();
-/// assert_eq!(err, RobotError::WrongDof { expected: 4, got: 2 });
+/// assert!(matches!(err, RobotError::WrongDof { expected: 4, got: 2 }));
 /// assert!(err.to_string().contains("4 coordinates"));
 /// ```
-#[derive(Debug, Clone, PartialEq, Error)]
+#[derive(Debug, Error)]
+#[non_exhaustive]
 pub enum RobotError {
     /// A configuration vector of the wrong length.
     #[error("expected {expected} coordinates, got {got}")]
     WrongDof {
-        /// The robot's number of coordinates.
+        /// The number of coordinates the model or section has.
         expected: usize,
         /// The number given.
         got: usize,
     },
-    /// A NaN or infinite input.
-    #[error("{what} must be finite, got {value}")]
+    /// An output buffer of the wrong size (columns of a Jacobian).
+    #[error("the output needs {expected} columns, got {got}")]
+    OutputSize {
+        /// The size needed.
+        expected: usize,
+        /// The size given.
+        got: usize,
+    },
+    /// A NaN or infinite input (or a non-finite derivative part of an AD input).
+    #[error("{what} must be finite")]
     NonFinite {
-        /// Which input.
+        /// Which input, with its value where it has one (`q[2] = NaN`).
         what: String,
-        /// Its value.
-        value: f64,
     },
-    /// A description parameter outside its allowed range.
-    #[error("{field}: {message}")]
-    Invalid {
-        /// The offending field, as a path (`links[1].tendons.radius`).
-        field: String,
-        /// What was wrong and what is allowed.
-        message: String,
+    /// A description that breaks a rule (from the builders; files and the macro report
+    /// the same errors with a line or a span).
+    #[error(transparent)]
+    Description(#[from] DescriptionError),
+    /// A configuration outside the limits.
+    #[error("{0}")]
+    OutsideLimits(LimitViolation),
+    /// Tendon shortenings for the wrong number of sections.
+    #[error("expected tendon shortenings for {expected} sections, got {got}")]
+    TendonSections {
+        /// The robot's sections.
+        expected: usize,
+        /// The number given.
+        got: usize,
     },
-    /// A tendon vector that does not match the layout.
-    #[error("tendon input: {0}")]
-    Tendons(String),
-    /// A robot file that could not be read or parsed.
-    #[error("robot file: {0}")]
-    File(String),
+    /// The wrong number of tendon values for a section.
+    #[error("section {section} has {expected} tendons, got {got} values")]
+    TendonCount {
+        /// The section (from 1).
+        section: usize,
+        /// Its number of tendons.
+        expected: usize,
+        /// The number given.
+        got: usize,
+    },
+    /// A shortening that would leave a tendon with no length.
+    #[error(
+        "tendon {tendon} of section {section} is shortened by {shortening} mm, but its rest length is {rest_length} mm: its length must stay positive"
+    )]
+    TendonTooShort {
+        /// The section (from 1).
+        section: usize,
+        /// The tendon (from 1).
+        tendon: usize,
+        /// The shortening asked for (mm).
+        shortening: f64,
+        /// The tendon's rest length (mm).
+        rest_length: f64,
+    },
+    /// A robot file that breaks a rule of the description, at a line.
+    #[error("{file}:{line}: {error}")]
+    RobotFile {
+        /// The file (or `<text>` for a string).
+        file: String,
+        /// The line (from 1) of the offending value.
+        line: usize,
+        /// The rule that was broken.
+        #[source]
+        error: DescriptionError,
+    },
+    /// A robot file that is not valid TOML.
+    #[error("{file}: {source}")]
+    Toml {
+        /// The file (or `<text>`).
+        file: String,
+        /// The parser's error (with its line).
+        #[source]
+        source: toml::de::Error,
+    },
+    /// A robot file that cannot be read or written.
+    #[error("{path}: {source}")]
+    Io {
+        /// The path.
+        path: String,
+        /// The operating system's error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// An error of the algebra (a pose that is not a rigid motion, a zero quaternion).
+    #[error(transparent)]
+    Algebra(#[from] DqError),
+    /// The model has no bending-vector form (the DH baselines exist only in `(phi, delta)`).
+    #[error("the {model} model has no bending-vector (u, v) form")]
+    NoBendingVectorForm {
+        /// The model's name.
+        model: String,
+    },
 }
 
-impl RobotError {
-    /// Shorthand for [`RobotError::Invalid`].
-    ///
-    /// ```
-    /// let e = cc_robot::RobotError::invalid("length", "must be > 0 mm, got -1");
-    /// assert_eq!(e.to_string(), "length: must be > 0 mm, got -1");
-    /// ```
-    #[must_use]
-    pub fn invalid(field: impl Into<String>, message: impl Into<String>) -> Self {
-        Self::Invalid { field: field.into(), message: message.into() }
-    }
-}
-
-/// Checks that every coordinate is finite.
+/// Checks that every value is finite; `what` names the vector (`q`, `shortening of section 1`).
 pub(crate) fn check_finite(q: &[f64], what: &str) -> Result<(), RobotError> {
     match q.iter().position(|v| !v.is_finite()) {
-        Some(i) => Err(RobotError::NonFinite { what: format!("{what}[{i}]"), value: q[i] }),
+        Some(i) => Err(RobotError::NonFinite { what: format!("{what}[{i}] = {}", q[i]) }),
         None => Ok(()),
     }
 }

@@ -6,6 +6,9 @@ use dq_core::{DualQuaternion, Line};
 use crate::kinematics::check_configuration;
 use crate::{Chain, Kinematics, Link, RobotError};
 
+/// Most backbone points per section that [`Chain::backbone`] draws.
+pub const MAX_BACKBONE_POINTS: usize = 100_000;
+
 impl Chain {
     /// The tip frame of every section in the base frame (offsets included), base first.
     ///
@@ -17,7 +20,7 @@ impl Chain {
     pub fn section_frames(&self, q: &[f64]) -> Result<Vec<DualQuaternion<f64>>, RobotError> {
         check_configuration(q, self.dof())?;
         let mut frames = Vec::new();
-        self.fold_links(q, |link, x| {
+        self.fold_links(q, None, |link, x| {
             if matches!(link, Link::Section(_)) {
                 frames.push(*x);
             }
@@ -37,6 +40,12 @@ impl Chain {
     pub fn backbone(&self, q: &[f64], per_section: usize) -> Result<Vec<[f64; 3]>, RobotError> {
         check_configuration(q, self.dof())?;
         let n = per_section.max(1);
+        if n > MAX_BACKBONE_POINTS {
+            return Err(RobotError::Description(cc_description::DescriptionError::new(
+                "per_section",
+                format!("at most {MAX_BACKBONE_POINTS} points per section, got {n}"),
+            )));
+        }
         let mut x = *self.base();
         let mut points = vec![x.translation()];
         let mut at = 0;
@@ -45,9 +54,9 @@ impl Chain {
                 Link::Section(s) => {
                     let qs = &q[at..at + s.dof()];
                     for k in 1..=n {
-                        points.push((x * s.partial_pose(qs, k as f64 / n as f64)).translation());
+                        points.push((x * s.partial_pose(qs, k as f64 / n as f64)?).translation());
                     }
-                    x = x * s.pose(qs);
+                    x = x * s.pose(qs)?;
                     at += s.dof();
                 }
                 Link::Offset(o) => {

@@ -148,9 +148,5 @@ pub(crate) fn geometric_fixed<K: Kinematics, const N: usize>(
 }
 
 fn check_columns(columns: usize, dof: usize) -> Result<(), RobotError> {
-    if columns == dof {
-        Ok(())
-    } else {
-        Err(RobotError::invalid("jacobian output", format!("needs {dof} columns, got {columns}")))
-    }
+    if columns == dof { Ok(()) } else { Err(RobotError::OutputSize { expected: dof, got: columns }) }
 }

@@ -1,20 +1,21 @@
 //! The one trait every kinematic model implements, with exact AD Jacobians for free.
 
-use std::borrow::Cow;
-
 use dq_core::{DualQuaternion, Scalar};
 use nalgebra::{Matrix6xX, SMatrix};
 
 use crate::jacobian;
-use crate::{Chain, RobotError};
+use crate::{ConfigurationSpace, RobotError};
 
-/// A forward-kinematics model of a continuum robot: the dual-quaternion [`Chain`], robots
+/// A forward-kinematics model of a continuum robot: the dual-quaternion [`Chain`](crate::Chain), robots
 /// declared with [`continuum_robot!`](crate::continuum_robot), and the DH and DH-Taylor
 /// baselines ([`DhModel`](crate::DhModel)).
 ///
 /// Implementors write [`pose`](Self::pose) once, generic over the scalar; the same code
 /// then gives values (`f64`) and exact Jacobians (forward-mode AD), with no heap
-/// allocation for chains of up to 32 coordinates.
+/// allocation for chains of up to 32 coordinates. What a model has besides its pose (the
+/// meaning, labels and limits of its coordinates, its tendons) is its
+/// [`ConfigurationSpace`], built once and handed out by reference: solvers read it and
+/// evaluate the model only through its own `pose`.
 ///
 /// ```
 /// use cc_robot::{Kinematics, presets};
@@ -26,11 +27,16 @@ use crate::{Chain, RobotError};
 /// assert_eq!(j.shape(), (6, 4));
 /// ```
 pub trait Kinematics {
-    /// Number of coordinates.
-    fn dof(&self) -> usize;
-
     /// The model's name: `dq`, `dh`, `dh-taylor`, or a declared robot's type name.
     fn model_name(&self) -> &str;
+
+    /// The coordinates, their limits and the tendons.
+    fn space(&self) -> &ConfigurationSpace;
+
+    /// Number of coordinates.
+    fn dof(&self) -> usize {
+        self.space().dof()
+    }
 
     /// The tip frame in the base frame, for coordinates `q` (length [`dof`](Self::dof)).
     ///
@@ -44,14 +50,68 @@ pub trait Kinematics {
         Ok(self.pose(q)?.translation())
     }
 
-    /// The runtime description of the robot: sections, tendons, limits, coordinates.
-    fn description(&self) -> Cow<'_, Chain>;
+    /// The straight configuration: no bending, no twist, rest lengths.
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, examples::PaperRobot};
+    /// assert_eq!(PaperRobot.straight_configuration(), vec![0.0; 4]);
+    /// ```
+    fn straight_configuration(&self) -> Vec<f64> {
+        self.space().straight()
+    }
 
-    /// The same model in singularity-free bending-vector coordinates, if this model is the
-    /// dual-quaternion model of its description (solvers iterate there and convert back).
-    /// The DH baselines return `None`: they exist only in `(phi, delta)`.
-    fn bending_vector_model(&self) -> Option<Chain> {
-        None
+    /// Checks `q` against every limit (boxes, bending discs, tendon travel); see
+    /// [`ConfigurationSpace::check`].
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// assert!(presets::paper_robot().check_limits(&[2.0, 0.0, 0.0, 0.0]).is_err());
+    /// ```
+    fn check_limits(&self, q: &[f64]) -> Result<(), RobotError> {
+        self.space().check(q)
+    }
+
+    /// The shortening (mm) of every tendon, grouped by section; see
+    /// [`ConfigurationSpace::tendon_shortening`].
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// let dl = presets::paper_robot().tendon_shortening(&[0.5, 0.0, 0.0, 0.0]).unwrap();
+    /// assert!((dl[0][0] - 5.0).abs() < 1e-12);
+    /// ```
+    fn tendon_shortening(&self, q: &[f64]) -> Result<Vec<Vec<f64>>, RobotError> {
+        self.space().tendon_shortening(q)
+    }
+
+    /// The configuration that best matches tendon shortenings; see
+    /// [`ConfigurationSpace::configuration_from_tendons`].
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// let sol = presets::paper_robot().configuration_from_tendons(&[vec![5.0, 0.0, -5.0, 0.0], vec![0.0; 4]]).unwrap();
+    /// assert!((sol.q[0] - 0.5).abs() < 1e-12);
+    /// ```
+    fn configuration_from_tendons(&self, shortening: &[Vec<f64>]) -> Result<crate::TendonSolution, RobotError> {
+        self.space().configuration_from_tendons(shortening)
+    }
+
+    /// `true` when the model can be evaluated with every section in bending-vector
+    /// coordinates `(u, v)` ([`pose_bending_vector`](Self::pose_bending_vector)), where it
+    /// is analytic at the straight configuration. Solvers iterate there
+    /// ([`InBendingVector`](crate::InBendingVector)) and convert back. The DH baselines
+    /// exist only in `(phi, delta)`.
+    fn has_bending_vector_form(&self) -> bool {
+        false
+    }
+
+    /// The tip frame for coordinates `q` read with every section in `(u, v)` (the layout of
+    /// `space().in_coordinates(Coordinates::BendingVector)`).
+    ///
+    /// Errors: [`RobotError::NoBendingVectorForm`] unless
+    /// [`has_bending_vector_form`](Self::has_bending_vector_form), and the errors of `pose`.
+    fn pose_bending_vector<S: Scalar>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
+        let _ = q;
+        Err(RobotError::NoBendingVectorForm { model: self.model_name().to_owned() })
     }
 
     /// The geometric Jacobian `J = [J_v; J_w]` (6 x n, columns in the order of the
@@ -109,13 +169,16 @@ pub trait Kinematics {
     }
 }
 
-/// Checks the length and finiteness of a configuration.
+/// Checks the length and finiteness of a configuration (value and derivative parts).
 pub(crate) fn check_configuration<S: Scalar>(q: &[S], dof: usize) -> Result<(), RobotError> {
     if q.len() != dof {
         return Err(RobotError::WrongDof { expected: dof, got: q.len() });
     }
     match q.iter().position(|v| !v.is_finite()) {
-        Some(i) => Err(RobotError::NonFinite { what: format!("q[{i}]"), value: q[i].re() }),
+        Some(i) if q[i].re().is_finite() => {
+            Err(RobotError::NonFinite { what: format!("the derivative part of q[{i}]") })
+        }
+        Some(i) => Err(RobotError::NonFinite { what: format!("q[{i}] = {}", q[i].re()) }),
         None => Ok(()),
     }
 }

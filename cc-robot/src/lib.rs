@@ -2,12 +2,14 @@
 //!
 //! Tendon-driven constant-curvature continuum robots with dual quaternions.
 //!
-//! - [`Section`], [`TendonLayout`], [`Chain`]: the robot; [`presets::paper_robot`] is the
-//!   paper's two-section robot; [`RobotFile`] reads and writes TOML descriptions.
+//! - [`Section`], [`TendonLayout`], [`Chain`]: the robot, built from the one
+//!   [`description`] that robot files ([`robot_file`]) and [`continuum_robot!`] share;
+//!   [`presets::paper_robot`] is the paper's two-section robot.
 //! - [`Kinematics`]: the one trait of every model, generic over the scalar, with exact
-//!   Jacobians by forward-mode AD ([`Kinematics::geometric_jacobian`]).
+//!   Jacobians by forward-mode AD ([`Kinematics::geometric_jacobian`]); its
+//!   [`ConfigurationSpace`] holds the coordinates, limits and tendons.
+//! - [`InBendingVector`]: a model in singularity-free `(u, v)` coordinates.
 //! - [`DhModel`]: the paper's DH and DH-Taylor baselines.
-//! - [`continuum_robot!`]: declare a robot type at compile time.
 //!
 //! Units: mm and rad. The section pose (paper Eq. 10, see [`arc`]) is analytic in the
 //! bending vector `(u, v)`, so kinematics and Jacobians are exact at the straight
@@ -29,6 +31,7 @@
 extern crate self as cc_robot;
 
 pub mod arc;
+mod bending_vector;
 mod chain;
 mod coordinates;
 mod dh;
@@ -41,19 +44,25 @@ pub mod macro_support;
 pub mod prelude;
 pub mod presets;
 pub mod reference;
-mod robot_file;
+pub mod robot_file;
 mod section;
+mod space;
 mod tendon_map;
-mod tendons;
 
+/// The robot description shared by the macro, robot files and builders (the
+/// `cc-description` crate).
+pub use cc_description as description;
+pub use cc_description::{Routing, TendonLayout};
+
+pub use bending_vector::InBendingVector;
 pub use chain::{Chain, ChainBuilder, Link};
-pub use coordinates::{CoordinateKind, Coordinates};
-pub use dh::{DEFAULT_TAYLOR_ORDER, DhModel, DhVariant, Matrix4};
+pub use coordinates::{CoordinateKind, CoordinateRole, Coordinates, phi_delta_to_uv, uv_to_phi_delta};
+pub use dh::{DEFAULT_TAYLOR_ORDER, DhModel, DhVariant, HomogeneousMatrix};
 pub use dq_core;
 pub use dq_macros::continuum_robot;
-pub use error::RobotError;
+pub use error::{LimitViolation, RobotError};
+pub use geometry::MAX_BACKBONE_POINTS;
 pub use kinematics::Kinematics;
-pub use robot_file::{LinkSpec, PoseSpec, RobotFile, SectionSpec, TendonSpec};
 pub use section::Section;
+pub use space::{ConfigurationSpace, LIMIT_TOLERANCE};
 pub use tendon_map::{TendonRow, TendonSolution};
-pub use tendons::{Routing, TendonLayout};

@@ -2,12 +2,13 @@
 //! Not a stable API: use the generated types instead.
 #![doc(hidden)]
 
-pub use std::borrow::Cow;
+pub use std::sync::LazyLock;
 
+pub use cc_description::{Coordinates, LinkSpec, PoseSpec, RobotSpec, Routing, SectionSpec, TendonLayout};
 pub use dq_core::{DualQuaternion, Scalar};
 
-pub use crate::arc::{Arc, arc_pose_phi_delta, arc_pose_uv, twist_pose};
-use crate::{Chain, Link, RobotError};
+pub use crate::arc::{ArcPose, twist_pose};
+use crate::{Chain, ConfigurationSpace, RobotError};
 
 /// Length and finiteness check of a configuration.
 #[inline]
@@ -15,21 +16,36 @@ pub fn check_configuration<S: Scalar>(q: &[S], dof: usize) -> Result<(), RobotEr
     crate::kinematics::check_configuration(q, dof)
 }
 
-/// Builds a chain from parts the macro has validated at compile time (every check of
-/// [`ChainBuilder::build`](crate::ChainBuilder::build) was made there, with spans).
+/// The chain of a description that the macro validated at compile time (with the same
+/// rules of `cc-description`, reported with spans).
 #[must_use]
-pub fn chain_from_validated_parts(
-    name: &str,
-    base: DualQuaternion<f64>,
-    links: Vec<Link>,
-    tool: DualQuaternion<f64>,
-) -> Chain {
-    Chain::from_validated_parts(name, base, links, tool)
+pub fn chain_from_validated(spec: RobotSpec) -> Chain {
+    Chain::from_valid_spec(spec)
+}
+
+/// The configuration space of a description that the macro validated at compile time.
+#[must_use]
+pub fn space_from_validated(spec: &RobotSpec) -> ConfigurationSpace {
+    ConfigurationSpace::new(spec)
 }
 
 /// The error a declaration with compile errors would return (never runs: the crate does
 /// not compile).
 #[must_use]
 pub fn declaration_error() -> RobotError {
-    RobotError::invalid("continuum_robot!", "the declaration has errors")
+    cc_description::DescriptionError::new("continuum_robot!", "the declaration has errors").into()
+}
+
+/// The space of no coordinates (the type a declaration with errors still emits).
+#[must_use]
+pub fn empty_space() -> &'static ConfigurationSpace {
+    static EMPTY: LazyLock<ConfigurationSpace> = LazyLock::new(|| {
+        ConfigurationSpace::new(&RobotSpec {
+            name: String::new(),
+            base: PoseSpec::IDENTITY,
+            links: Vec::new(),
+            tool: PoseSpec::IDENTITY,
+        })
+    });
+    &EMPTY
 }

@@ -1,4 +1,5 @@
-//! `use cc_robot::prelude::*;` brings the model, the trait and the algebra into scope.
+//! `use cc_robot::prelude::*;` brings the model, the trait and the algebra into scope, with
+//! no name that collides with nalgebra's or std's.
 //!
 //! ```
 //! use cc_robot::prelude::*;
@@ -7,7 +8,7 @@
 //! ```
 
 pub use crate::{
-    Chain, CoordinateKind, Coordinates, DhModel, DhVariant, Kinematics, Link, RobotError, RobotFile, Routing, Section,
-    TendonLayout, presets,
+    Chain, ConfigurationSpace, CoordinateKind, CoordinateRole, Coordinates, DhModel, DhVariant, InBendingVector,
+    Kinematics, Link, RobotError, Routing, Section, TendonLayout, presets,
 };
 pub use dq_core::{Dual, DualQuaternion, DualVec, Line, Quaternion, Scalar};

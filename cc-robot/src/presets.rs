@@ -1,6 +1,8 @@
 //! Built-in robots.
 
-use crate::{Chain, Routing, Section, TendonLayout};
+use cc_description::{LinkSpec, PoseSpec, RobotSpec, SectionSpec};
+
+use crate::{Chain, Routing, TendonLayout};
 
 /// Backbone length of each section of the paper's robot (mm).
 pub const PAPER_SECTION_LENGTH: f64 = 480.0;
@@ -31,7 +33,7 @@ pub fn paper_robot() -> Chain {
 ///
 /// ```
 /// let robot = cc_robot::presets::paper_robot_through_routing();
-/// let dl = robot.tendon_shortening(&[0.5, 0.0, 0.0, 0.0]).unwrap();
+/// let dl = cc_robot::Kinematics::space(&robot).tendon_shortening(&[0.5, 0.0, 0.0, 0.0]).unwrap();
 /// assert!((dl[1][0] - 5.0).abs() < 1e-12); // the distal tendon feels the proximal bend
 /// ```
 #[must_use]
@@ -40,21 +42,25 @@ pub fn paper_robot_through_routing() -> Chain {
 }
 
 fn paper_robot_with(routing: Routing, name: &str) -> Chain {
-    let section = |name: &str| Section {
-        name: name.to_owned(),
-        length: PAPER_SECTION_LENGTH,
-        coordinates: crate::Coordinates::PhiDelta,
-        max_bending: std::f64::consts::FRAC_PI_2,
-        delta_range: [-std::f64::consts::PI, std::f64::consts::PI],
-        extension: None,
-        twist: None,
-        tendons: TendonLayout {
-            angles: (0..4).map(|j| f64::from(j) * std::f64::consts::FRAC_PI_2).collect(),
-            radius: PAPER_TENDON_RADIUS,
-            routing,
-            max_travel: None,
-        },
+    let section = |name: &str| {
+        let mut s = SectionSpec::new(
+            name,
+            PAPER_SECTION_LENGTH,
+            TendonLayout {
+                angles: (0..4).map(|j| f64::from(j) * std::f64::consts::FRAC_PI_2).collect(),
+                radius: PAPER_TENDON_RADIUS,
+                routing,
+                max_travel: None,
+            },
+        );
+        s.tendons.routing = routing;
+        LinkSpec::Section(s)
     };
     // Valid constants (checked by the test `presets_are_valid`): no fallible build needed.
-    Chain::from_valid_sections(name, vec![section("proximal"), section("distal")])
+    Chain::from_valid_spec(RobotSpec {
+        name: name.to_owned(),
+        base: PoseSpec::IDENTITY,
+        links: vec![section("proximal"), section("distal")],
+        tool: PoseSpec::IDENTITY,
+    })
 }

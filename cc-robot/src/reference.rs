@@ -11,7 +11,8 @@
 //! assert!((m[(0, 3)] - 148.52207227).abs() < 1e-7);
 //! ```
 
-use nalgebra::{Matrix4, Rotation3, Vector3};
+pub use nalgebra::Matrix4;
+use nalgebra::{Rotation3, Vector3};
 
 use crate::{Chain, Kinematics, Link, RobotError};
 
@@ -56,7 +57,7 @@ pub fn tip_matrix(chain: &Chain, q: &[f64]) -> Result<Matrix4<f64>, RobotError> 
         match link {
             Link::Section(s) => {
                 let qs = &q[at..at + s.dof()];
-                let (u, v, length) = s.bending_vector(qs);
+                let (u, v, length) = s.bending_vector(qs)?;
                 m *= section_matrix(u.hypot(v), v.atan2(u), length, s.twist_of(qs));
                 at += s.dof();
             }

@@ -1,66 +1,101 @@
-//! One constant-curvature section: its geometry, coordinates, limits and tendons.
+//! One constant-curvature section: a validated [`SectionSpec`] with its kinematics.
 
-use std::f64::consts::{FRAC_PI_2, PI};
+use std::ops::Deref;
 
+use cc_description::{CoordinateLayout, SectionSpec};
 use dq_core::{DualQuaternion, Scalar};
 
-use crate::arc::{Arc, twist_pose};
-use crate::{CoordinateKind, Coordinates, RobotError, TendonLayout};
+use crate::arc::{ArcPose, twist_pose};
+use crate::{CoordinateKind, Coordinates, RobotError, TendonLayout, phi_delta_to_uv, uv_to_phi_delta};
 
 /// A constant-curvature section: an arc of rest length `length` (mm) bent by its tendons.
 ///
-/// Its coordinates, in order: the bending pair (`phi, delta` or `u, v`), then the arc length
-/// `L` (mm) if it is extensible, then the twist `tau` (rad) if it twists.
+/// A `Section` is a [`SectionSpec`] that passed every rule of the description; its fields
+/// are read through `Deref` (`section.length`, `section.tendons.radius`) and changed only
+/// through the validating `with_*` methods. Its coordinates follow its
+/// [`CoordinateLayout`]: the bending pair (`phi, delta` or `u, v`), then the arc length `L`
+/// (mm) if it is extensible, then the twist `tau` (rad) if it twists.
 ///
 /// ```
 /// use cc_robot::{Section, TendonLayout};
 /// let s = Section::new("proximal", 480.0, TendonLayout::evenly_spaced(4, 10.0).unwrap()).unwrap()
 ///     .with_extension(400.0, 500.0).unwrap();
 /// assert_eq!(s.dof(), 3);
-/// let tip = s.pose(&[0.0_f64, 0.0, 450.0]).translation();
+/// let tip = s.pose(&[0.0_f64, 0.0, 450.0]).unwrap().translation();
 /// assert_eq!(tip, [0.0, 0.0, 450.0]);
+/// assert!(s.pose(&[0.0_f64, 0.0]).is_err()); // too few coordinates
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Section {
-    /// A name for messages and files.
-    pub name: String,
-    /// Rest arc length (mm).
-    pub length: f64,
-    /// How the bending is parametrised.
-    pub coordinates: Coordinates,
-    /// Largest bending angle `phi_max` (rad); `phi` is in `[0, phi_max]`.
-    pub max_bending: f64,
-    /// Allowed bending-plane angles `[min, max]` (rad), for `phi-delta` coordinates.
-    pub delta_range: [f64; 2],
-    /// Allowed arc lengths `[min, max]` (mm) when the section is extensible.
-    pub extension: Option<[f64; 2]>,
-    /// Allowed twist `[min, max]` (rad) when the section twists.
-    pub twist: Option<[f64; 2]>,
-    /// The tendons.
-    pub tendons: TendonLayout,
+    spec: SectionSpec,
+    layout: CoordinateLayout,
+}
+
+impl Deref for Section {
+    type Target = SectionSpec;
+
+    fn deref(&self) -> &SectionSpec {
+        &self.spec
+    }
 }
 
 impl Section {
-    /// A section with the paper's limits (`phi in [0, pi/2]`, `delta in [-pi, pi]`), in
-    /// `phi-delta` coordinates, neither extensible nor twisting.
+    /// A section with the defaults of the description (`phi_delta` coordinates,
+    /// `max_bending = pi/2`, `delta = [-pi, pi]`), neither extensible nor twisting.
     ///
     /// ```
     /// use cc_robot::{Section, TendonLayout};
     /// assert!(Section::new("s", 0.0, TendonLayout::evenly_spaced(4, 1.0).unwrap()).is_err());
     /// ```
     pub fn new(name: impl Into<String>, length: f64, tendons: TendonLayout) -> Result<Self, RobotError> {
-        let s = Self {
-            name: name.into(),
-            length,
-            coordinates: Coordinates::PhiDelta,
-            max_bending: FRAC_PI_2,
-            delta_range: [-PI, PI],
-            extension: None,
-            twist: None,
-            tendons,
-        };
-        s.validate("section")?;
-        Ok(s)
+        Self::from_spec(SectionSpec::new(name, length, tendons))
+    }
+
+    /// A section from a description, validated.
+    ///
+    /// ```
+    /// use cc_robot::{Section, TendonLayout};
+    /// use cc_robot::description::SectionSpec;
+    /// let mut spec = SectionSpec::new("s", 100.0, TendonLayout::evenly_spaced(3, 5.0).unwrap());
+    /// spec.delta = [1.0, -1.0];
+    /// assert!(Section::from_spec(spec).unwrap_err().to_string().contains("section.delta"));
+    /// ```
+    pub fn from_spec(spec: SectionSpec) -> Result<Self, RobotError> {
+        spec.validate("section")?;
+        Ok(Self::from_valid(spec))
+    }
+
+    pub(crate) fn from_valid(spec: SectionSpec) -> Self {
+        let layout = spec.layout();
+        Self { spec, layout }
+    }
+
+    fn changed(&self, change: impl FnOnce(&mut SectionSpec)) -> Result<Self, RobotError> {
+        let mut spec = self.spec.clone();
+        change(&mut spec);
+        Self::from_spec(spec)
+    }
+
+    /// The description.
+    ///
+    /// ```
+    /// let s = cc_robot::presets::paper_robot().sections().next().unwrap().clone();
+    /// assert_eq!(s.spec().length, 480.0);
+    /// ```
+    #[must_use]
+    pub fn spec(&self) -> &SectionSpec {
+        &self.spec
+    }
+
+    /// The coordinate layout.
+    ///
+    /// ```
+    /// let s = cc_robot::presets::paper_robot().sections().next().unwrap().clone();
+    /// assert_eq!(s.layout().dof(), 2);
+    /// ```
+    #[must_use]
+    pub fn layout(&self) -> CoordinateLayout {
+        self.layout
     }
 
     /// The same section in other coordinates.
@@ -71,9 +106,10 @@ impl Section {
     /// assert_eq!(s.with_coordinates(Coordinates::BendingVector).coordinates, Coordinates::BendingVector);
     /// ```
     #[must_use]
-    pub fn with_coordinates(mut self, coordinates: Coordinates) -> Self {
-        self.coordinates = coordinates;
-        self
+    pub fn with_coordinates(&self, coordinates: Coordinates) -> Self {
+        let mut spec = self.spec.clone();
+        spec.coordinates = coordinates;
+        Self::from_valid(spec)
     }
 
     /// Makes the arc length a coordinate in `[min, max]` mm (which must contain the rest length).
@@ -81,12 +117,10 @@ impl Section {
     /// ```
     /// use cc_robot::{Section, TendonLayout};
     /// let s = Section::new("s", 100.0, TendonLayout::evenly_spaced(3, 5.0).unwrap()).unwrap();
-    /// assert!(s.clone().with_extension(110.0, 120.0).is_err());
+    /// assert!(s.with_extension(110.0, 120.0).is_err());
     /// ```
-    pub fn with_extension(mut self, min: f64, max: f64) -> Result<Self, RobotError> {
-        self.extension = Some([min, max]);
-        self.validate("section")?;
-        Ok(self)
+    pub fn with_extension(&self, min: f64, max: f64) -> Result<Self, RobotError> {
+        self.changed(|s| s.extension = Some([min, max]))
     }
 
     /// Adds a twist coordinate about the backbone in `[min, max]` rad.
@@ -97,10 +131,8 @@ impl Section {
     ///     .with_twist(-0.5, 0.5).unwrap();
     /// assert_eq!(s.dof(), 3);
     /// ```
-    pub fn with_twist(mut self, min: f64, max: f64) -> Result<Self, RobotError> {
-        self.twist = Some([min, max]);
-        self.validate("section")?;
-        Ok(self)
+    pub fn with_twist(&self, min: f64, max: f64) -> Result<Self, RobotError> {
+        self.changed(|s| s.twist = Some([min, max]))
     }
 
     /// Sets the largest bending angle (rad), in `(0, pi]`.
@@ -110,50 +142,40 @@ impl Section {
     /// let s = Section::new("s", 100.0, TendonLayout::evenly_spaced(3, 5.0).unwrap()).unwrap();
     /// assert!(s.with_max_bending(4.0).is_err());
     /// ```
-    pub fn with_max_bending(mut self, phi_max: f64) -> Result<Self, RobotError> {
-        self.max_bending = phi_max;
-        self.validate("section")?;
-        Ok(self)
+    pub fn with_max_bending(&self, phi_max: f64) -> Result<Self, RobotError> {
+        self.changed(|s| s.max_bending = phi_max)
     }
 
-    /// Checks every parameter; `field` names the section in errors.
+    /// The same section under another name.
+    ///
+    /// ```
+    /// let s = cc_robot::presets::paper_robot().sections().next().unwrap().with_name("tip").unwrap();
+    /// assert_eq!(s.name, "tip");
+    /// ```
+    pub fn with_name(&self, name: impl Into<String>) -> Result<Self, RobotError> {
+        let name = name.into();
+        self.changed(|s| s.name = name)
+    }
+
+    /// Sets a travel limit (mm) on every tendon of the section.
+    ///
+    /// ```
+    /// let s = cc_robot::presets::paper_robot().sections().next().unwrap().with_max_travel(5.0).unwrap();
+    /// assert_eq!(s.tendons.max_travel, Some(5.0));
+    /// ```
+    pub fn with_max_travel(&self, max_travel: f64) -> Result<Self, RobotError> {
+        self.changed(|s| s.tendons.max_travel = Some(max_travel))
+    }
+
+    /// Sets the allowed bending-plane angles `[min, max]` (rad).
     ///
     /// ```
     /// use cc_robot::{Section, TendonLayout};
-    /// let mut s = Section::new("s", 100.0, TendonLayout::evenly_spaced(3, 5.0).unwrap()).unwrap();
-    /// s.delta_range = [1.0, -1.0];
-    /// assert!(s.validate("links[0]").unwrap_err().to_string().contains("delta_range"));
+    /// let s = Section::new("s", 100.0, TendonLayout::evenly_spaced(3, 5.0).unwrap()).unwrap();
+    /// assert_eq!(s.with_delta(-1.0, 1.0).unwrap().delta, [-1.0, 1.0]);
     /// ```
-    pub fn validate(&self, field: &str) -> Result<(), RobotError> {
-        if !(self.length.is_finite() && self.length > 0.0) {
-            return Err(RobotError::invalid(
-                format!("{field}.length"),
-                format!("must be a positive number of mm, got {}", self.length),
-            ));
-        }
-        if !(self.max_bending.is_finite() && self.max_bending > 0.0 && self.max_bending <= PI) {
-            return Err(RobotError::invalid(
-                format!("{field}.max_bending"),
-                format!("must be in (0, pi] rad, got {}", self.max_bending),
-            ));
-        }
-        check_range(self.delta_range, &format!("{field}.delta_range"), "rad")?;
-        if let Some(r) = self.extension {
-            check_range(r, &format!("{field}.extension"), "mm")?;
-            if r[0] <= 0.0 || !(r[0] <= self.length && self.length <= r[1]) {
-                return Err(RobotError::invalid(
-                    format!("{field}.extension"),
-                    format!(
-                        "the range [{}, {}] mm must be positive and contain the rest length {} mm",
-                        r[0], r[1], self.length
-                    ),
-                ));
-            }
-        }
-        if let Some(r) = self.twist {
-            check_range(r, &format!("{field}.twist"), "rad")?;
-        }
-        self.tendons.validate(&format!("{field}.tendons"))
+    pub fn with_delta(&self, min: f64, max: f64) -> Result<Self, RobotError> {
+        self.changed(|s| s.delta = [min, max])
     }
 
     /// Number of coordinates: 2, plus 1 if extensible, plus 1 if twisting.
@@ -163,41 +185,47 @@ impl Section {
     /// ```
     #[must_use]
     pub fn dof(&self) -> usize {
-        2 + usize::from(self.extension.is_some()) + usize::from(self.twist.is_some())
+        self.layout.dof()
     }
 
-    /// The tip frame in the base frame of the section for its coordinates `q` (of length
-    /// [`dof`](Self::dof); extra entries are ignored, missing ones read as zero).
+    fn check_len<S>(&self, q: &[S]) -> Result<(), RobotError> {
+        if q.len() == self.dof() { Ok(()) } else { Err(RobotError::WrongDof { expected: self.dof(), got: q.len() }) }
+    }
+
+    /// The tip frame in the base frame of the section for its coordinates `q` (exactly
+    /// [`dof`](Self::dof) of them).
     ///
     /// ```
     /// use cc_robot::presets;
     /// let s = presets::paper_robot().sections().next().unwrap().clone();
-    /// let p = s.pose(&[0.7_f64, 0.4]).translation();
+    /// let p = s.pose(&[0.7_f64, 0.4]).unwrap().translation();
     /// assert!((p[2] - 441.74927125).abs() < 1e-7);
     /// ```
+    pub fn pose<S: Scalar>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
+        self.check_len(q)?;
+        Ok(self.pose_in(q, self.coordinates))
+    }
+
+    /// The pose with `q` read in `coordinates` (`q.len() == dof()`, checked by the caller).
     #[inline(always)]
-    #[must_use]
-    pub fn pose<S: Scalar>(&self, q: &[S]) -> DualQuaternion<S> {
-        let (arc, twist) = self.arc(q);
+    pub(crate) fn pose_in<S: Scalar>(&self, q: &[S], coordinates: Coordinates) -> DualQuaternion<S> {
+        let (arc, twist) = self.arc(q, coordinates);
         match twist {
             Some(tau) => arc.pose() * twist_pose(tau),
             None => arc.pose(),
         }
     }
 
-    /// `x * self.pose(q)`, exploiting the zeros of the arc's dual quaternion.
-    ///
-    /// ```
-    /// use cc_robot::presets;
-    /// let s = presets::paper_robot().sections().next().unwrap().clone();
-    /// let x = s.pose(&[0.3_f64, 1.0]);
-    /// let (a, b) = (s.pose_after(&x, &[0.5, -2.0]), x * s.pose(&[0.5, -2.0]));
-    /// assert!(a.to_array().iter().zip(b.to_array()).all(|(p, q)| (p - q).abs() < 1e-12));
-    /// ```
+    /// `x * self.pose(q)` with `q` read in `coordinates`, exploiting the zeros of the arc
+    /// (`q.len() == dof()`, checked by the caller).
     #[inline(always)]
-    #[must_use]
-    pub fn pose_after<S: Scalar>(&self, x: &DualQuaternion<S>, q: &[S]) -> DualQuaternion<S> {
-        let (arc, twist) = self.arc(q);
+    pub(crate) fn pose_after_in<S: Scalar>(
+        &self,
+        x: &DualQuaternion<S>,
+        q: &[S],
+        coordinates: Coordinates,
+    ) -> DualQuaternion<S> {
+        let (arc, twist) = self.arc(q, coordinates);
         let y = arc.after(x);
         match twist {
             Some(tau) => y * twist_pose(tau),
@@ -207,54 +235,46 @@ impl Section {
 
     /// The arc of configuration `q` and the twist angle, if the section twists.
     #[inline(always)]
-    fn arc<S: Scalar>(&self, q: &[S]) -> (Arc<S>, Option<S>) {
-        let at = |i: usize| q.get(i).copied().unwrap_or(S::zero());
-        let mut next = 2;
-        let length = match self.extension {
-            Some(_) => {
-                next += 1;
-                at(2)
-            }
-            None => S::from_f64(self.length),
+    fn arc<S: Scalar>(&self, q: &[S], coordinates: Coordinates) -> (ArcPose<S>, Option<S>) {
+        let [a, b] = CoordinateLayout::BENDING.map(|i| q[i]);
+        let length = self.layout.length_index().map_or_else(|| S::from_f64(self.length), |i| q[i]);
+        let arc = match coordinates {
+            Coordinates::PhiDelta => ArcPose::phi_delta(a, b, length),
+            Coordinates::BendingVector => ArcPose::uv(a, b, length),
         };
-        let arc = match self.coordinates {
-            Coordinates::PhiDelta => Arc::phi_delta(at(0), at(1), length),
-            Coordinates::BendingVector => Arc::uv(at(0), at(1), length),
-        };
-        (arc, self.twist.map(|_| at(next)))
+        (arc, self.layout.twist_index().map(|i| q[i]))
     }
 
-    /// The part of the section from its base up to the fraction `s` of its length (for
-    /// drawing the backbone): the same arc with the bending and length scaled by `s`.
+    /// The part of the section from its base up to the fraction `s` in `[0, 1]` of its
+    /// length: the same arc with the bending, length and twist scaled by `s`.
     ///
     /// ```
     /// use cc_robot::presets;
     /// let sec = presets::paper_robot().sections().next().unwrap().clone();
-    /// let half = sec.partial_pose(&[0.0, 0.0], 0.5).translation();
+    /// let half = sec.partial_pose(&[0.0_f64, 0.0], 0.5).unwrap().translation();
     /// assert_eq!(half, [0.0, 0.0, 240.0]);
+    /// assert!(sec.partial_pose(&[0.0_f64, 0.0], 1.5).is_err());
     /// ```
-    #[must_use]
-    pub fn partial_pose(&self, q: &[f64], s: f64) -> DualQuaternion<f64> {
-        let mut scaled: Vec<f64> = q.to_vec();
-        match self.coordinates {
-            Coordinates::PhiDelta => scaled[0] *= s,
-            Coordinates::BendingVector => {
-                scaled[0] *= s;
-                scaled[1] *= s;
-            }
+    pub fn partial_pose<S: Scalar>(&self, q: &[S], s: S) -> Result<DualQuaternion<S>, RobotError> {
+        self.check_len(q)?;
+        if !(s.re() >= 0.0 && s.re() <= 1.0) {
+            return Err(RobotError::OutsideLimits(crate::LimitViolation {
+                quantity: "arc fraction s".into(),
+                value: s.re(),
+                min: 0.0,
+                max: 1.0,
+                unit: "",
+            }));
         }
-        let mut i = 2;
-        let mut section = self.clone();
-        if self.extension.is_some() {
-            scaled[i] *= s;
-            i += 1;
-        } else {
-            section.length *= s;
-        }
-        if self.twist.is_some() {
-            scaled[i] *= s;
-        }
-        section.pose(&scaled)
+        let length = self.layout.length_index().map_or_else(|| S::from_f64(self.length), |i| q[i]) * s;
+        let arc = match self.coordinates {
+            Coordinates::PhiDelta => ArcPose::phi_delta(q[0] * s, q[1], length),
+            Coordinates::BendingVector => ArcPose::uv(q[0] * s, q[1] * s, length),
+        };
+        Ok(match self.layout.twist_index() {
+            Some(i) => arc.pose() * twist_pose(q[i] * s),
+            None => arc.pose(),
+        })
     }
 
     /// The bending vector `(u, v)` and arc length `L` of configuration `q`.
@@ -262,100 +282,63 @@ impl Section {
     /// ```
     /// use cc_robot::presets;
     /// let s = presets::paper_robot().sections().next().unwrap().clone();
-    /// let (u, v, l) = s.bending_vector(&[1.0, 0.0]);
-    /// assert_eq!((u, v, l), (1.0, 0.0, 480.0));
+    /// assert_eq!(s.bending_vector(&[1.0, 0.0]).unwrap(), (1.0, 0.0, 480.0));
+    /// assert!(s.bending_vector(&[1.0]).is_err());
     /// ```
-    #[must_use]
-    pub fn bending_vector(&self, q: &[f64]) -> (f64, f64, f64) {
-        let (u, v) = match self.coordinates {
-            Coordinates::PhiDelta => Coordinates::phi_delta_to_uv(q[0], q[1]),
-            Coordinates::BendingVector => (q[0], q[1]),
-        };
-        let length = if self.extension.is_some() { q[2] } else { self.length };
-        (u, v, length)
+    pub fn bending_vector(&self, q: &[f64]) -> Result<(f64, f64, f64), RobotError> {
+        self.check_len(q)?;
+        Ok(self.bending_vector_of(q))
     }
 
-    /// The section's coordinates from a bending vector, length and twist.
+    /// [`bending_vector`](Self::bending_vector) for `q` of the right length (checked by the caller).
+    #[inline]
+    pub(crate) fn bending_vector_of(&self, q: &[f64]) -> (f64, f64, f64) {
+        let (u, v) = match self.coordinates {
+            Coordinates::PhiDelta => phi_delta_to_uv(q[0], q[1]),
+            Coordinates::BendingVector => (q[0], q[1]),
+        };
+        (u, v, self.layout.length_index().map_or(self.length, |i| q[i]))
+    }
+
+    /// The section's coordinates from a bending vector, length and twist (pushed to `out`).
     ///
     /// ```
     /// use cc_robot::presets;
     /// let s = presets::paper_robot().sections().next().unwrap().clone();
-    /// assert_eq!(s.from_bending_vector(0.0, 2.0, 480.0, 0.0)[0], 2.0);
+    /// let mut q = Vec::new();
+    /// s.push_from_bending_vector(0.0, 2.0, 480.0, 0.0, &mut q);
+    /// assert_eq!(q[0], 2.0);
     /// ```
-    #[must_use]
-    pub fn from_bending_vector(&self, u: f64, v: f64, length: f64, twist: f64) -> Vec<f64> {
-        let mut q = match self.coordinates {
+    pub fn push_from_bending_vector(&self, u: f64, v: f64, length: f64, twist: f64, out: &mut Vec<f64>) {
+        match self.coordinates {
             Coordinates::PhiDelta => {
-                let (phi, delta) = Coordinates::uv_to_phi_delta(u, v);
-                vec![phi, delta]
+                let (phi, delta) = uv_to_phi_delta(u, v);
+                out.extend([phi, delta]);
             }
-            Coordinates::BendingVector => vec![u, v],
-        };
-        if self.extension.is_some() {
-            q.push(length);
+            Coordinates::BendingVector => out.extend([u, v]),
         }
-        if self.twist.is_some() {
-            q.push(twist);
+        if self.layout.extensible {
+            out.push(length);
         }
-        q
+        if self.layout.twists {
+            out.push(twist);
+        }
     }
 
     /// The twist coordinate of `q` (0 if the section does not twist).
     #[must_use]
     pub(crate) fn twist_of(&self, q: &[f64]) -> f64 {
-        if self.twist.is_some() { q[self.dof() - 1] } else { 0.0 }
+        self.layout.twist_index().map_or(0.0, |i| q[i])
     }
 
     /// The meaning of each coordinate, for the section with index `index`.
     ///
     /// ```
-    /// use cc_robot::{CoordinateKind, presets};
+    /// use cc_robot::{CoordinateKind, CoordinateRole, presets};
     /// let s = presets::paper_robot().sections().next().unwrap().clone();
-    /// assert_eq!(s.coordinate_kinds(0)[1], CoordinateKind::Delta { section: 0 });
+    /// assert_eq!(s.coordinate_kinds(0).nth(1), Some(CoordinateKind { section: 0, role: CoordinateRole::Delta }));
     /// ```
-    #[must_use]
-    pub fn coordinate_kinds(&self, index: usize) -> Vec<CoordinateKind> {
-        let section = index;
-        let mut k = match self.coordinates {
-            Coordinates::PhiDelta => vec![CoordinateKind::Phi { section }, CoordinateKind::Delta { section }],
-            Coordinates::BendingVector => vec![CoordinateKind::U { section }, CoordinateKind::V { section }],
-        };
-        if self.extension.is_some() {
-            k.push(CoordinateKind::Length { section });
-        }
-        if self.twist.is_some() {
-            k.push(CoordinateKind::Twist { section });
-        }
-        k
+    pub fn coordinate_kinds(&self, index: usize) -> impl Iterator<Item = CoordinateKind> {
+        self.layout.roles().map(move |role| CoordinateKind { section: index, role })
     }
-
-    /// Box limits `[min, max]` of each coordinate. In `uv` coordinates the box is
-    /// `[-phi_max, phi_max]` per component; the exact limit is the disc `|(u, v)| <= phi_max`.
-    ///
-    /// ```
-    /// use cc_robot::presets;
-    /// let s = presets::paper_robot().sections().next().unwrap().clone();
-    /// assert_eq!(s.limits()[0], [0.0, std::f64::consts::FRAC_PI_2]);
-    /// ```
-    #[must_use]
-    pub fn limits(&self) -> Vec<[f64; 2]> {
-        let m = self.max_bending;
-        let mut l = match self.coordinates {
-            Coordinates::PhiDelta => vec![[0.0, m], self.delta_range],
-            Coordinates::BendingVector => vec![[-m, m], [-m, m]],
-        };
-        l.extend(self.extension);
-        l.extend(self.twist);
-        l
-    }
-}
-
-fn check_range(r: [f64; 2], field: &str, unit: &str) -> Result<(), RobotError> {
-    if !(r[0].is_finite() && r[1].is_finite()) || r[0] > r[1] {
-        return Err(RobotError::invalid(
-            field,
-            format!("must be a finite range [min, max] in {unit} with min <= max, got [{}, {}]", r[0], r[1]),
-        ));
-    }
-    Ok(())
 }

@@ -1,17 +1,31 @@
-//! The chain's tendon maps: configuration -> shortening of every tendon, and back.
+//! The tendon maps: configuration -> shortening of every tendon, and back.
+//!
+//! A tendon at angle `sigma` (from the section's x axis) and radius `R` shortens by
+//! `dl = R phi cos(delta - sigma) = R (u cos sigma + v sin sigma)` when its section bends
+//! (the paper's A9 with the sign of A10 and Eq. 10, paper-notes "Tendons"), and by
+//! `L0 - L` when an extensible section shortens. A through-routed tendon sums this over
+//! every section it passes, keeping its radius and its angle in the cross section; across
+//! an offset that turns about the backbone by `theta`, its angle in the proximal sections is
+//! `sigma + theta`. The map is linear in `(u, v, L)`: its inverse is a linear least-squares
+//! problem (faer, column-pivoted QR), exact for consistent input and with a residual
+//! otherwise.
+//!
+//! Limitation: a section's twist is not reflected in its tendon lengths (a twisted tendon
+//! becomes a helix, whose extra length is of second order in the twist); the tendon maps
+//! read and return zero twist.
 
 use faer::Mat;
 use faer::linalg::solvers::SolveLstsq;
 
 use crate::error::check_finite;
-use crate::kinematics::check_configuration;
-use crate::{Chain, Kinematics, RobotError, Routing};
+use crate::{ConfigurationSpace, RobotError, Routing, Section};
 
 /// One tendon's shortening as an affine function of the sections' `(u, v, L)`:
 /// `constant + sum over terms (cu u_k + cv v_k + cl L_k)`.
 ///
 /// ```
-/// let rows = cc_robot::presets::paper_robot().tendon_rows();
+/// use cc_robot::{Kinematics, presets};
+/// let rows = presets::paper_robot().space().tendon_rows().to_vec();
 /// assert_eq!(rows.len(), 8);
 /// assert_eq!(rows[0].terms[0].1, [10.0, 0.0, 0.0]); // R cos 0, R sin 0, no extension
 /// ```
@@ -34,7 +48,8 @@ impl TendonRow {
     /// `(u, v, L)` by section index. Allocation-free, for solvers' inner loops.
     ///
     /// ```
-    /// let rows = cc_robot::presets::paper_robot().tendon_rows();
+    /// use cc_robot::{Kinematics, presets};
+    /// let rows = presets::paper_robot().space().tendon_rows().to_vec();
     /// assert!((rows[0].shortening(|_| (0.5, 0.0, 480.0)) - 5.0).abs() < 1e-12);
     /// ```
     #[must_use]
@@ -51,75 +66,69 @@ impl TendonRow {
     }
 }
 
+/// The rows of every tendon; `turns[k]` is the turn about the backbone of the offsets
+/// before section `k`.
+pub(crate) fn rows(sections: &[(usize, Section)], turns: &[f64]) -> Vec<TendonRow> {
+    let mut rows = Vec::new();
+    for (i, (_, s)) in sections.iter().enumerate() {
+        let passed = match s.tendons.routing {
+            Routing::PerSection => i..=i,
+            Routing::Through => 0..=i,
+        };
+        for (j, sigma) in s.tendons.angles.iter().enumerate() {
+            let mut constant = 0.0;
+            let terms = passed
+                .clone()
+                .map(|k| {
+                    let (sin, cos) = (sigma + turns[i] - turns[k]).sin_cos();
+                    let proximal = &sections[k].1;
+                    let cl = if proximal.extension.is_some() {
+                        constant += proximal.length;
+                        -1.0
+                    } else {
+                        0.0
+                    };
+                    (k, [s.tendons.radius * cos, s.tendons.radius * sin, cl])
+                })
+                .collect();
+            rows.push(TendonRow { section: i, tendon: j, constant, terms, max_travel: s.tendons.max_travel });
+        }
+    }
+    rows
+}
+
 /// A configuration recovered from tendon shortenings.
 ///
 /// ```
-/// let robot = cc_robot::presets::paper_robot();
-/// let dl = robot.tendon_shortening(&[0.3, 0.2, 0.1, -1.0]).unwrap();
-/// let back = robot.configuration_from_tendons(&dl).unwrap();
+/// use cc_robot::{Kinematics, presets};
+/// let space = presets::paper_robot().space().clone();
+/// let dl = space.tendon_shortening(&[0.3, 0.2, 0.1, -1.0]).unwrap();
+/// let back = space.configuration_from_tendons(&dl).unwrap();
 /// assert!((back.q[0] - 0.3).abs() < 1e-12 && back.residual < 1e-9);
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct TendonSolution {
-    /// The least-squares configuration, in the chain's coordinates (twists read 0).
+    /// The least-squares configuration (twists read 0).
     pub q: Vec<f64>,
     /// Euclidean norm of the misfit (mm): 0 for consistent input.
     pub residual: f64,
 }
 
-impl Chain {
-    /// The affine map of every tendon, honouring each layout's routing.
-    ///
-    /// ```
-    /// use cc_robot::presets;
-    /// let rows = presets::paper_robot_through_routing().tendon_rows();
-    /// assert_eq!(rows[4].terms.len(), 2); // a distal tendon passes both sections
-    /// ```
-    #[must_use]
-    pub fn tendon_rows(&self) -> Vec<TendonRow> {
-        let sections: Vec<_> = self.sections().collect();
-        let mut rows = Vec::new();
-        for (i, s) in sections.iter().enumerate() {
-            let passed = match s.tendons.routing {
-                Routing::PerSection => i..=i,
-                Routing::Through => 0..=i,
-            };
-            for (j, (cu, cv)) in s.tendons.coefficients().enumerate() {
-                let mut constant = 0.0;
-                let terms = passed
-                    .clone()
-                    .map(|k| {
-                        let cl = if sections[k].extension.is_some() {
-                            constant += sections[k].length;
-                            -1.0
-                        } else {
-                            0.0
-                        };
-                        (k, [cu, cv, cl])
-                    })
-                    .collect();
-                rows.push(TendonRow { section: i, tendon: j, constant, terms, max_travel: s.tendons.max_travel });
-            }
-        }
-        rows
-    }
-
+impl ConfigurationSpace {
     /// The shortening (mm, positive = shorter) of every tendon, grouped by section.
     ///
     /// ```
-    /// let robot = cc_robot::presets::paper_robot();
-    /// let dl = robot.tendon_shortening(&[0.5, 0.0, 0.0, 0.0]).unwrap();
+    /// use cc_robot::{Kinematics, presets};
+    /// let dl = presets::paper_robot().space().tendon_shortening(&[0.5, 0.0, 0.0, 0.0]).unwrap();
     /// assert!((dl[0][0] - 5.0).abs() < 1e-12); // R phi = 10 mm x 0.5 rad
     /// assert_eq!(dl[1], vec![0.0; 4]);
     /// ```
     pub fn tendon_shortening(&self, q: &[f64]) -> Result<Vec<Vec<f64>>, RobotError> {
-        check_configuration(q, self.dof())?;
-        let uvl: Vec<(f64, f64, f64)> =
-            self.sections_with_offsets().map(|(at, s)| s.bending_vector(&q[at..at + s.dof()])).collect();
-        let mut out: Vec<Vec<f64>> = self.sections().map(|s| Vec::with_capacity(s.tendons.angles.len())).collect();
+        self.check_configuration(q)?;
+        let mut out: Vec<Vec<f64>> =
+            self.sections().iter().map(|(_, s)| Vec::with_capacity(s.tendons.angles.len())).collect();
         for row in self.tendon_rows() {
-            let value = row.shortening(|k| uvl[k]);
-            out[row.section].push(value);
+            out[row.section].push(row.shortening(|k| self.bending(q, k)));
         }
         Ok(out)
     }
@@ -132,56 +141,52 @@ impl Chain {
     /// would leave a tendon with no length (at least its rest length).
     ///
     /// ```
-    /// let robot = cc_robot::presets::paper_robot();
+    /// use cc_robot::{Kinematics, presets};
+    /// let space = presets::paper_robot().space().clone();
     /// // the paper's convention: tendon 1 (on +x) shortened, tendon 3 lengthened
-    /// let sol = robot.configuration_from_tendons(&[vec![5.0, 0.0, -5.0, 0.0], vec![0.0; 4]]).unwrap();
+    /// let sol = space.configuration_from_tendons(&[vec![5.0, 0.0, -5.0, 0.0], vec![0.0; 4]]).unwrap();
     /// assert!((sol.q[0] - 0.5).abs() < 1e-12 && sol.q[1].abs() < 1e-12);
     /// // inconsistent input (all shortened equally, section not extensible) leaves a residual
-    /// let bad = robot.configuration_from_tendons(&[vec![1.0; 4], vec![0.0; 4]]).unwrap();
+    /// let bad = space.configuration_from_tendons(&[vec![1.0; 4], vec![0.0; 4]]).unwrap();
     /// assert!((bad.residual - 2.0).abs() < 1e-12);
-    /// assert!(robot.configuration_from_tendons(&[vec![0.0; 3]]).is_err());
+    /// assert!(space.configuration_from_tendons(&[vec![0.0; 3]]).is_err());
     /// ```
     pub fn configuration_from_tendons(&self, shortening: &[Vec<f64>]) -> Result<TendonSolution, RobotError> {
-        let sections: Vec<_> = self.sections().collect();
+        let sections = self.sections();
         if shortening.len() != sections.len() {
-            return Err(RobotError::Tendons(format!(
-                "expected shortenings for {} sections, got {}",
-                sections.len(),
-                shortening.len()
-            )));
+            return Err(RobotError::TendonSections { expected: sections.len(), got: shortening.len() });
         }
-        for (i, (s, dl)) in sections.iter().zip(shortening).enumerate() {
+        for (i, ((_, s), dl)) in sections.iter().zip(shortening).enumerate() {
             if dl.len() != s.tendons.angles.len() {
-                return Err(RobotError::Tendons(format!(
-                    "section {} has {} tendons, got {} values",
-                    i + 1,
-                    s.tendons.angles.len(),
-                    dl.len()
-                )));
+                return Err(RobotError::TendonCount {
+                    section: i + 1,
+                    expected: s.tendons.angles.len(),
+                    got: dl.len(),
+                });
             }
             check_finite(dl, &format!("shortening of section {}", i + 1))?;
         }
         // unknowns: (u, v) of every section, then L of every extensible section
         let mut column_of_length = vec![None; sections.len()];
         let mut unknowns = 2 * sections.len();
-        for (k, s) in sections.iter().enumerate() {
+        for (k, (_, s)) in sections.iter().enumerate() {
             if s.extension.is_some() {
                 column_of_length[k] = Some(unknowns);
                 unknowns += 1;
             }
         }
         let rows = self.tendon_rows();
-        for row in &rows {
+        for row in rows {
             // a tendon shortened by its whole rest length (or more) would have no length left
-            let rest: f64 = row.terms.iter().map(|(k, _)| sections[*k].length).sum();
+            let rest: f64 = row.terms.iter().map(|(k, _)| sections[*k].1.length).sum();
             let dl = shortening[row.section][row.tendon];
             if dl >= rest {
-                return Err(RobotError::Tendons(format!(
-                    "tendon {} of section {} is shortened by {dl} mm, but its rest length is {rest} mm: its length would be {} mm (it must stay positive)",
-                    row.tendon + 1,
-                    row.section + 1,
-                    rest - dl
-                )));
+                return Err(RobotError::TendonTooShort {
+                    section: row.section + 1,
+                    tendon: row.tendon + 1,
+                    shortening: dl,
+                    rest_length: rest,
+                });
             }
         }
         let mut a = Mat::<f64>::zeros(rows.len(), unknowns);
@@ -200,14 +205,11 @@ impl Chain {
         a.col_piv_qr().solve_lstsq_in_place(&mut x);
         let fit = &a * x.get(..unknowns, ..);
         let residual = (0..rows.len()).map(|r| (fit[(r, 0)] - b[(r, 0)]).powi(2)).sum::<f64>().sqrt();
-        let q = sections
-            .iter()
-            .enumerate()
-            .flat_map(|(k, s)| {
-                let length = column_of_length[k].map_or(s.length, |c| x[(c, 0)]);
-                s.from_bending_vector(x[(2 * k, 0)], x[(2 * k + 1, 0)], length, 0.0)
-            })
-            .collect();
+        let mut q = Vec::with_capacity(self.dof());
+        for (k, (_, s)) in sections.iter().enumerate() {
+            let length = column_of_length[k].map_or(s.length, |c| x[(c, 0)]);
+            s.push_from_bending_vector(x[(2 * k, 0)], x[(2 * k + 1, 0)], length, 0.0, &mut q);
+        }
         Ok(TendonSolution { q, residual })
     }
 }

@@ -10,7 +10,7 @@ use std::f64::consts::PI;
 #[test]
 fn worked_value_single_section() {
     let s = presets::paper_robot().sections().next().unwrap().clone();
-    let p = s.pose(&[0.7, 0.4]).translation();
+    let p = s.pose(&[0.7, 0.4]).unwrap().translation();
     let expected = [148.52207227, 62.79412499, 441.74927125];
     for i in 0..3 {
         assert!((p[i] - expected[i]).abs() < 1e-8, "{p:?}");
@@ -74,7 +74,7 @@ fn extension_and_twist_match_matrices() {
             (rng.uniform(0.0, 1.5), rng.uniform(-PI, PI), rng.uniform(150.0, 250.0), rng.uniform(-1.0, 1.0));
         let (phi2, delta2, l2, tau2) =
             (rng.uniform(0.0, 1.5), rng.uniform(-PI, PI), rng.uniform(150.0, 250.0), rng.uniform(-1.0, 1.0));
-        let (u2, v2) = Coordinates::phi_delta_to_uv(phi2, delta2);
+        let (u2, v2) = cc_robot::phi_delta_to_uv(phi2, delta2);
         let q = [phi, delta, l, tau, u2, v2, l2, tau2];
         let reference = section_matrix(phi, delta, l, tau) * section_matrix(phi2, delta2, l2, tau2);
         let (pos, rot) = max_abs_diff(&robot.pose(&q).unwrap().to_matrix4(), &reference);
@@ -86,9 +86,10 @@ trait CloneNamed {
     fn clone_named(self, name: &str) -> Self;
 }
 impl CloneNamed for Section {
-    fn clone_named(mut self, name: &str) -> Self {
-        self.name = name.into();
-        self
+    fn clone_named(self, name: &str) -> Self {
+        let mut spec = self.spec().clone();
+        spec.name = name.into();
+        Section::from_spec(spec).unwrap()
     }
 }
 
@@ -151,7 +152,7 @@ fn dh_taylor_error_grows_with_bending_and_shrinks_with_order() {
 #[test]
 fn wrong_length_and_nan_are_errors() {
     let robot = presets::paper_robot();
-    assert_eq!(robot.pose(&[0.0_f64; 3]).unwrap_err(), RobotError::WrongDof { expected: 4, got: 3 });
+    assert!(matches!(robot.pose(&[0.0_f64; 3]), Err(RobotError::WrongDof { expected: 4, got: 3 })));
     assert!(matches!(robot.pose(&[f64::NAN, 0.0, 0.0, 0.0]), Err(RobotError::NonFinite { .. })));
     assert!(DhModel::exact(&robot).pose(&[0.0_f64; 5]).is_err());
 }

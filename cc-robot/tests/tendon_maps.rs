@@ -98,3 +98,95 @@ fn bad_tendon_input_is_an_error() {
     assert!(TendonLayout::evenly_spaced(4, f64::NAN).is_err());
     assert!(Section::new("s", -1.0, TendonLayout::evenly_spaced(4, 1.0).unwrap()).is_err());
 }
+
+/// The length of a tendon by walking its path: the point at radius `R` and the tendon's
+/// angle in every cross-section frame along the backbone (a fine polyline), independent of
+/// the affine tendon rows.
+fn walked_length(robot: &Chain, q: &[f64], section: usize, tendon: usize) -> f64 {
+    let steps = 4000;
+    let target = robot.sections().nth(section).unwrap();
+    let (radius, sigma) = (target.tendons.radius, target.tendons.angles[tendon]);
+    // the tendon's angle in each link's frame, walking back from its section
+    let mut angle_in = vec![0.0; robot.links().len()];
+    let mut angle = sigma;
+    let mut index = robot.links().iter().filter(|l| matches!(l, Link::Section(_))).count();
+    for (k, link) in robot.links().iter().enumerate().rev() {
+        match link {
+            Link::Section(_) => {
+                index -= 1;
+                angle_in[k] = angle;
+            }
+            Link::Offset(o) => {
+                if index <= section {
+                    let r = o.real;
+                    angle += 2.0 * r.z.atan2(r.w);
+                }
+            }
+        }
+    }
+    let mut x = *robot.base();
+    let mut at = 0;
+    let mut length = 0.0;
+    let mut previous: Option<[f64; 3]> = None;
+    let mut index = 0;
+    for (k, link) in robot.links().iter().enumerate() {
+        match link {
+            Link::Section(s) => {
+                let qs = &q[at..at + s.dof()];
+                if index <= section && (index == section || target.tendons.routing == Routing::Through) {
+                    let (sa, ca) = angle_in[k].sin_cos();
+                    for i in 0..=steps {
+                        let frame = x * s.partial_pose(qs, i as f64 / steps as f64).unwrap();
+                        let p = frame.transform_point([radius * ca, radius * sa, 0.0]);
+                        if let Some(prev) = previous {
+                            length += (0..3).map(|c| (p[c] - prev[c]).powi(2)).sum::<f64>().sqrt();
+                        }
+                        previous = Some(p);
+                    }
+                }
+                x = x * s.pose(qs).unwrap();
+                at += s.dof();
+                index += 1;
+            }
+            Link::Offset(o) => x = x * *o,
+        }
+    }
+    length
+}
+
+#[test]
+fn through_routing_across_a_turning_offset_matches_the_walked_tendon() {
+    let proximal = Section::new("proximal", 300.0, TendonLayout::evenly_spaced(4, 9.0).unwrap()).unwrap();
+    let distal = Section::new(
+        "distal",
+        120.0,
+        TendonLayout::new(vec![0.0, 2.0 * PI / 3.0, 4.0 * PI / 3.0], 6.0).unwrap().with_routing(Routing::Through),
+    )
+    .unwrap();
+    let turn =
+        DualQuaternion::from_rotation_translation(Quaternion::from_axis_angle([0.0, 0.0, 1.0], 0.5), [0.0, 0.0, 20.0]);
+    let robot = Chain::builder("turned").section(proximal).offset(turn).section(distal).build().unwrap();
+    let mut rng = Rng(4);
+    for _ in 0..5 {
+        let q = [rng.uniform(0.1, 1.5), rng.uniform(-PI, PI), rng.uniform(0.1, 1.5), rng.uniform(-PI, PI)];
+        let dl = robot.tendon_shortening(&q).unwrap();
+        for (section, rest) in [(0, 300.0), (1, 300.0 + 20.0 + 120.0)] {
+            for (tendon, shortening) in dl[section].iter().enumerate() {
+                let walked = rest - walked_length(&robot, &q, section, tendon);
+                assert!(
+                    (walked - shortening).abs() < 1e-4,
+                    "section {section} tendon {tendon}: {walked} vs {shortening}"
+                );
+            }
+        }
+        // ignoring the turn would be wrong by millimetres: the test can fail
+        let unturned = Chain::builder("unturned")
+            .section(robot.sections().next().unwrap().clone())
+            .offset(DualQuaternion::from_translation([0.0, 0.0, 20.0]))
+            .section(robot.sections().nth(1).unwrap().clone())
+            .build()
+            .unwrap();
+        let wrong = unturned.tendon_shortening(&q).unwrap();
+        assert!((0..3).any(|j| (wrong[1][j] - dl[1][j]).abs() > 0.1));
+    }
+}

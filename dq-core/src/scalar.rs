@@ -112,23 +112,6 @@ pub trait Scalar: Copy + Debug + PartialEq + PartialOrd + Num + NumAssignOps + N
     fn cos_sinc_sqrt(self) -> (Self, Self) {
         special::cos_sinc_sqrt(self)
     }
-    /// `cos(sqrt(s) / 2)`: the real part of a section's rotation as a function of
-    /// `s = u^2 + v^2 = phi^2`.
-    #[must_use]
-    fn cos_half_sqrt(self) -> Self {
-        (self * Self::from_f64(0.25)).cos_sqrt()
-    }
-    /// `sinc(sqrt(s) / 2)`: the section's rotation axis factor and translation as a function
-    /// of `s = u^2 + v^2 = phi^2`.
-    #[must_use]
-    fn sinc_half_sqrt(self) -> Self {
-        (self * Self::from_f64(0.25)).sinc_sqrt()
-    }
-    /// `(cos(sqrt(s) / 2), sinc(sqrt(s) / 2))` at once.
-    #[must_use]
-    fn cos_sinc_half_sqrt(self) -> (Self, Self) {
-        (self * Self::from_f64(0.25)).cos_sinc_sqrt()
-    }
 }
 
 macro_rules! impl_real_scalar {

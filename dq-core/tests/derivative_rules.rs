@@ -51,8 +51,8 @@ fn rules() -> Vec<(&'static str, fn(D) -> D, fn(f64) -> f64, fn(f64) -> f64)> {
         ),
         ("cos_sqrt", |x| (x * x).cos_sqrt(), |x| x.abs().cos(), |x| -x.abs().sin() * x.signum()),
         (
-            "sinc_half_sqrt",
-            |x| (x * x).sinc_half_sqrt(),
+            "sinc_sqrt of a quarter square",
+            |x| (x * x * D::from_f64(0.25)).sinc_sqrt(),
             |x| if x == 0.0 { 1.0 } else { (x / 2.0).sin() / (x / 2.0) },
             |x| {
                 if x == 0.0 {
@@ -121,9 +121,10 @@ fn special_functions_are_exact_at_zero() {
     let k = zero.sinc_sqrt();
     assert_eq!(k.re, 1.0);
     assert!((k.eps[0] + 1.0 / 6.0).abs() < 1e-17);
-    let ch = zero.cos_half_sqrt();
+    let quarter = zero * D::from_f64(0.25);
+    let ch = quarter.cos_sqrt();
     assert!((ch.eps[0] + 1.0 / 8.0).abs() < 1e-17);
-    let kh = zero.sinc_half_sqrt();
+    let kh = quarter.sinc_sqrt();
     assert!((kh.eps[0] + 1.0 / 24.0).abs() < 1e-17);
     assert!(s.is_finite() && c.is_finite() && k.is_finite());
 }
@@ -135,7 +136,7 @@ fn naive_sqrt_of_a_dual_is_not_finite_at_zero() {
     let phi = (u * u + v * v).sqrt();
     assert!(!phi.is_finite());
     // while the bending-vector form is exact there
-    let k = (u * u + v * v).sinc_half_sqrt();
+    let k = ((u * u + v * v) * dq_core::DualVec::from_f64(0.25)).sinc_sqrt();
     assert_eq!((k.re, k.eps), (1.0, [0.0, 0.0]));
 }
 

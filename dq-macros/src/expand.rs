@@ -1,23 +1,28 @@
-//! Expand: the validated model into a robot type. The expansion names only `::cc_robot`
-//! paths (re-exported there), so users depend on `cc-robot` alone.
+//! Expand: a validated description into a robot type. The expansion names only `::cc_robot`
+//! paths (re-exported there), so users depend on `cc-robot` alone. The coordinate layout,
+//! limits and straight configuration come from the description, as for runtime chains.
 
+use cc_description::{Coordinates, LinkSpec, PoseSpec, RobotSpec, SectionSpec};
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
-use crate::model::{Link, Pose, Robot, Section};
 use crate::parse::{Declaration, Header};
 
 /// A float literal, negatives parenthesised; the standard constants by name (so that
 /// users' `clippy::approx_constant` stays quiet on expanded code).
 fn lit(v: f64) -> TokenStream {
     use std::f64::consts as c;
-    let named: [(f64, &str); 6] = [
+    let named: [(f64, &str); 10] = [
         (c::PI, "PI"),
         (c::FRAC_PI_2, "FRAC_PI_2"),
         (c::FRAC_PI_3, "FRAC_PI_3"),
         (c::FRAC_PI_4, "FRAC_PI_4"),
         (c::FRAC_PI_6, "FRAC_PI_6"),
+        (c::FRAC_PI_8, "FRAC_PI_8"),
         (c::TAU, "TAU"),
+        (c::FRAC_1_SQRT_2, "FRAC_1_SQRT_2"),
+        (c::SQRT_2, "SQRT_2"),
+        (c::FRAC_2_PI, "FRAC_2_PI"),
     ];
     let magnitude = match named.iter().find(|(x, _)| *x == v.abs()) {
         Some((_, name)) => {
@@ -37,190 +42,163 @@ fn lits(v: &[f64]) -> TokenStream {
     quote!([#(#items),*])
 }
 
-/// The 8 components `[rw, rx, ry, rz, dw, dx, dy, dz]` of a pose, `x = r + eps t r / 2`.
-fn components(p: &Pose) -> [f64; 8] {
-    let (w, x, y, z) = match (p.rotation, p.axis, p.angle) {
-        (Some((r, _)), _, _) => {
-            let n = r.iter().map(|v| v * v).sum::<f64>().sqrt();
-            (r[0] / n, r[1] / n, r[2] / n, r[3] / n)
-        }
-        (None, Some((a, _)), Some((angle, _))) => {
-            let n = a.iter().map(|v| v * v).sum::<f64>().sqrt();
-            let (s, c) = (angle / 2.0).sin_cos();
-            (c, s * a[0] / n, s * a[1] / n, s * a[2] / n)
-        }
-        _ => (1.0, 0.0, 0.0, 0.0),
-    };
-    let t = p.translation.map_or([0.0; 3], |t| t.0);
-    // (0, t) (w, v) / 2 = (-t.v, w t + t x v) / 2
-    let v = [x, y, z];
-    let cross = [t[1] * v[2] - t[2] * v[1], t[2] * v[0] - t[0] * v[2], t[0] * v[1] - t[1] * v[0]];
-    let dot = t[0] * v[0] + t[1] * v[1] + t[2] * v[2];
-    [w, x, y, z, -dot / 2.0, (w * t[0] + cross[0]) / 2.0, (w * t[1] + cross[1]) / 2.0, (w * t[2] + cross[2]) / 2.0]
-}
-
-fn is_identity(p: &Pose) -> bool {
-    components(p) == [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-}
-
-fn pose_value(p: &Pose) -> TokenStream {
-    let c = lits(&components(p));
-    quote!(::cc_robot::macro_support::DualQuaternion::<f64>::from_array(#c))
-}
-
-/// Coordinate names, limits and the arc expression of one section starting at `at`.
-struct SectionCode {
-    names: Vec<String>,
-    limits: Vec<[f64; 2]>,
-    pose: TokenStream,
-    after: TokenStream,
-    description: TokenStream,
-    straight: Vec<f64>,
-}
-
-fn section_code(s: &Section, at: usize) -> SectionCode {
-    let name = s.name.to_string();
-    let length = s.length.map_or(1.0, |l| l.0);
-    let max_bending = s.max_bending.map_or(std::f64::consts::FRAC_PI_2, |m| m.0);
-    let delta = s.delta.map_or([-std::f64::consts::PI, std::f64::consts::PI], |d| d.0);
-    let (mut names, mut limits) = if s.uv {
-        (vec![format!("{name}_u"), format!("{name}_v")], vec![[-max_bending, max_bending]; 2])
-    } else {
-        (vec![format!("{name}_phi"), format!("{name}_delta")], vec![[0.0, max_bending], delta])
-    };
-    let mut straight = vec![0.0, 0.0];
-    let (i0, i1) = (at, at + 1);
-    let mut next = at + 2;
-    let length_expr = match s.extension {
-        Some((r, _)) => {
-            let i = next;
-            next += 1;
-            names.push(format!("{name}_length"));
-            limits.push(r);
-            straight.push(length);
-            quote!(q[#i])
-        }
-        None => {
-            let l = lit(length);
-            quote!(S::from_f64(#l))
-        }
-    };
-    let arc_fn = if s.uv { quote!(uv) } else { quote!(phi_delta) };
-    let arc = quote!(::cc_robot::macro_support::Arc::#arc_fn(q[#i0], q[#i1], #length_expr));
-    // `first`: the section starts the chain; otherwise it multiplies `x` (zeros exploited)
-    let mut pose = quote!(#arc.pose());
-    let mut after = quote!(#arc.after(&x));
-    if let Some((r, _)) = s.twist {
-        let i = next;
-        names.push(format!("{name}_twist"));
-        limits.push(r);
-        straight.push(0.0);
-        pose = quote!((#pose * ::cc_robot::macro_support::twist_pose(q[#i])));
-        after = quote!((#after * ::cc_robot::macro_support::twist_pose(q[#i])));
-    }
-    let angles = lits(&s.tendons.as_ref().map_or(Vec::new(), |t| t.0.clone()));
-    let radius = lit(s.radius.map_or(1.0, |r| r.0));
-    let routing = if s.routing_through { quote!(Through) } else { quote!(PerSection) };
-    let coordinates = if s.uv { quote!(BendingVector) } else { quote!(PhiDelta) };
-    let opt = |r: Option<([f64; 2], proc_macro2::Span)>| match r {
-        Some((v, _)) => {
+fn option(r: Option<[f64; 2]>) -> TokenStream {
+    match r {
+        Some(v) => {
             let v = lits(&v);
             quote!(::core::option::Option::Some(#v))
         }
         None => quote!(::core::option::Option::None),
+    }
+}
+
+fn pose_value(p: &PoseSpec) -> TokenStream {
+    let c = lits(&p.components());
+    quote!(::cc_robot::macro_support::DualQuaternion::<f64>::from_array(#c))
+}
+
+fn pose_spec(p: &PoseSpec) -> TokenStream {
+    let (t, r) = (lits(&p.translation), lits(&p.rotation));
+    quote!(::cc_robot::macro_support::PoseSpec { translation: #t, rotation: #r })
+}
+
+fn section_spec(s: &SectionSpec) -> TokenStream {
+    let name = &s.name;
+    let (length, max_bending, delta) = (lit(s.length), lit(s.max_bending), lits(&s.delta));
+    let coordinates = match s.coordinates {
+        Coordinates::PhiDelta => quote!(PhiDelta),
+        Coordinates::BendingVector => quote!(BendingVector),
     };
-    let (extension, twist) = (opt(s.extension), opt(s.twist));
-    let max_travel = match s.max_travel {
-        Some((m, _)) => {
+    let routing = match s.tendons.routing {
+        cc_description::Routing::PerSection => quote!(PerSection),
+        cc_description::Routing::Through => quote!(Through),
+    };
+    let (extension, twist) = (option(s.extension), option(s.twist));
+    let (angles, radius) = (lits(&s.tendons.angles), lit(s.tendons.radius));
+    let max_travel = match s.tendons.max_travel {
+        Some(m) => {
             let m = lit(m);
             quote!(::core::option::Option::Some(#m))
         }
         None => quote!(::core::option::Option::None),
     };
-    let (l, mb, d) = (lit(length), lit(max_bending), lits(&delta));
-    let description = quote! {
-        ::cc_robot::Link::Section(::cc_robot::Section {
+    quote! {
+        ::cc_robot::macro_support::LinkSpec::Section(::cc_robot::macro_support::SectionSpec {
             name: ::std::string::String::from(#name),
-            length: #l,
-            coordinates: ::cc_robot::Coordinates::#coordinates,
-            max_bending: #mb,
-            delta_range: #d,
+            length: #length,
+            coordinates: ::cc_robot::macro_support::Coordinates::#coordinates,
+            max_bending: #max_bending,
+            delta: #delta,
             extension: #extension,
             twist: #twist,
-            tendons: ::cc_robot::TendonLayout {
+            tendons: ::cc_robot::macro_support::TendonLayout {
                 angles: ::std::vec::Vec::from(#angles),
                 radius: #radius,
-                routing: ::cc_robot::Routing::#routing,
+                routing: ::cc_robot::macro_support::Routing::#routing,
                 max_travel: #max_travel,
             },
         })
-    };
-    SectionCode { names, limits, pose, after, description, straight }
+    }
 }
 
-/// The robot type, its configuration type and its `Kinematics` implementation.
-pub fn expand(d: &Declaration, robot: &Robot) -> TokenStream {
-    let (attrs, vis, name) = (&d.attrs, &d.vis, &d.name);
-    let config = format_ident!("{}Configuration", name);
-    let name_str = name.to_string();
-    let mut at = 0;
-    let mut names = Vec::new();
-    let mut limits = Vec::new();
-    let mut straight = Vec::new();
+/// The statements of the tip pose, with each section read in `coordinates` (its own when `None`).
+fn pose_steps(spec: &RobotSpec, coordinates: Option<Coordinates>) -> Vec<TokenStream> {
     let mut steps = Vec::new();
-    let mut links = Vec::new();
-    let mut first = is_identity(&robot.base);
+    let mut first = spec.base.is_identity();
     if !first {
-        let b = pose_value(&robot.base);
+        let b = pose_value(&spec.base);
         steps.push(quote!(let x = #b.map(S::from_f64);));
     }
-    for link in &robot.links {
+    let mut at = 0;
+    for link in &spec.links {
         match link {
-            Link::Section(s) => {
-                let code = section_code(s, at);
-                at += code.names.len();
-                let (p, a) = (code.pose, code.after);
-                steps.push(if first { quote!(let x = #p;) } else { quote!(let x = #a;) });
-                first = false;
-                names.extend(code.names);
-                limits.extend(code.limits);
-                straight.extend(code.straight);
-                links.push(code.description);
+            LinkSpec::Section(s) => {
+                let layout = s.layout();
+                let (i0, i1) = (at, at + 1);
+                let length = match layout.length_index() {
+                    Some(i) => {
+                        let i = at + i;
+                        quote!(q[#i])
+                    }
+                    None => {
+                        let l = lit(s.length);
+                        quote!(S::from_f64(#l))
+                    }
+                };
+                let arc_fn = match coordinates.unwrap_or(s.coordinates) {
+                    Coordinates::PhiDelta => quote!(phi_delta),
+                    Coordinates::BendingVector => quote!(uv),
+                };
+                let arc = quote!(::cc_robot::macro_support::ArcPose::#arc_fn(q[#i0], q[#i1], #length));
+                // the first section starts the chain; the others multiply `x` (zeros exploited)
+                let mut pose = if first { quote!(#arc.pose()) } else { quote!(#arc.after(&x)) };
+                if let Some(i) = layout.twist_index() {
+                    let i = at + i;
+                    pose = quote!((#pose * ::cc_robot::macro_support::twist_pose(q[#i])));
+                }
+                steps.push(quote!(let x = #pose;));
+                at += layout.dof();
             }
-            Link::Offset(o) => {
+            LinkSpec::Offset(o) => {
                 let v = pose_value(o);
                 steps.push(if first {
                     quote!(let x = #v.map(S::from_f64);)
                 } else {
                     quote!(let x = x * #v.map(S::from_f64);)
                 });
-                first = false;
-                links.push(quote!(::cc_robot::Link::Offset(#v)));
             }
         }
+        first = false;
     }
-    if !is_identity(&robot.tool) {
-        let t = pose_value(&robot.tool);
+    if !spec.tool.is_identity() {
+        let t = pose_value(&spec.tool);
         steps.push(quote!(let x = x * #t.map(S::from_f64);));
     }
-    let dof = at;
+    steps
+}
+
+/// The robot type, its configuration type and its `Kinematics` implementation.
+pub fn expand(d: &Declaration, spec: &RobotSpec) -> TokenStream {
+    let (attrs, vis, name) = (&d.attrs, &d.vis, &d.name);
+    let config = format_ident!("{}Configuration", name);
+    let name_str = name.to_string();
+    let mut names = Vec::new();
+    let mut units = Vec::new();
+    let mut limits = Vec::new();
+    let mut straight = Vec::new();
+    for s in spec.sections() {
+        for role in s.layout().roles() {
+            names.push(format!("{}_{}", s.name, role.word()));
+            units.push(role.unit());
+        }
+        limits.extend(s.limits());
+        straight.extend(s.straight());
+    }
+    let dof = names.len();
+    let own = pose_steps(spec, None);
+    let uv = pose_steps(spec, Some(Coordinates::BendingVector));
     let fields: Vec<_> = names.iter().map(|n| format_ident!("{}", n)).collect();
-    let field_docs: Vec<String> = names
-        .iter()
-        .map(|n| {
-            let unit = if n.ends_with("_length") { "mm" } else { "rad" };
-            format!("`{n}` ({unit}).")
-        })
-        .collect();
+    let field_docs: Vec<String> = names.iter().zip(&units).map(|(n, u)| format!("`{n}` ({u}).")).collect();
     let indices: Vec<usize> = (0..dof).collect();
     let limit_tokens = limits.iter().map(|l| lits(l));
     let straight_tokens = straight.iter().map(|v| lit(*v));
-    let (base, tool) = (pose_value(&robot.base), pose_value(&robot.tool));
-    let config_doc = format!("A configuration of [`{name_str}`], one named field per coordinate.");
+    let links = spec.links.iter().map(|l| match l {
+        LinkSpec::Section(s) => section_spec(s),
+        LinkSpec::Offset(p) => {
+            let p = pose_spec(p);
+            quote!(::cc_robot::macro_support::LinkSpec::Offset(#p))
+        }
+    });
+    let (base, tool) = (pose_spec(&spec.base), pose_spec(&spec.tool));
+    let config_doc = format!(
+        "A configuration of [`{name_str}`], one named field per coordinate; `Default` is the straight configuration at rest lengths."
+    );
     quote! {
         #(#attrs)*
         #vis struct #name;
 
+        // the literals are the declaration's numbers, exactly; some are close to std constants
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
         impl #name {
             /// Number of coordinates.
             pub const DOF: usize = #dof;
@@ -229,16 +207,21 @@ pub fn expand(d: &Declaration, robot: &Robot) -> TokenStream {
             /// Box limits `[min, max]` of every coordinate (rad; mm for lengths).
             pub const LIMITS: [[f64; 2]; #dof] = [#(#limit_tokens),*];
 
-            /// The same robot as a runtime [`Chain`](::cc_robot::Chain) (for robot files,
-            /// comparisons, and the solvers' limits and tendons).
+            /// The robot description (the same one a robot file of this robot gives).
+            #[must_use]
+            pub fn spec() -> ::cc_robot::macro_support::RobotSpec {
+                ::cc_robot::macro_support::RobotSpec {
+                    name: ::std::string::String::from(#name_str),
+                    base: #base,
+                    links: ::std::vec![#(#links),*],
+                    tool: #tool,
+                }
+            }
+
+            /// The same robot as a runtime [`Chain`](::cc_robot::Chain).
             #[must_use]
             pub fn to_chain(&self) -> ::cc_robot::Chain {
-                ::cc_robot::macro_support::chain_from_validated_parts(
-                    #name_str,
-                    #base,
-                    ::std::vec![#(#links),*],
-                    #tool,
-                )
+                ::cc_robot::macro_support::chain_from_validated(Self::spec())
             }
 
             /// The tip pose of a typed configuration.
@@ -252,15 +235,30 @@ pub fn expand(d: &Declaration, robot: &Robot) -> TokenStream {
             #[inline]
             #[must_use]
             pub fn fixed_pose<S: ::cc_robot::macro_support::Scalar>(&self, q: &[S; #dof]) -> ::cc_robot::macro_support::DualQuaternion<S> {
-                #(#steps)*
+                #(#own)*
+                x
+            }
+
+            /// The tip pose with every section's bending read as the bending vector `(u, v)`
+            /// (analytic at straight; the solvers iterate here).
+            #[inline]
+            #[must_use]
+            pub fn fixed_pose_bending_vector<S: ::cc_robot::macro_support::Scalar>(&self, q: &[S; #dof]) -> ::cc_robot::macro_support::DualQuaternion<S> {
+                #(#uv)*
                 x
             }
         }
 
         #[doc = #config_doc]
-        #[derive(Debug, Clone, Copy, PartialEq, Default)]
+        #[derive(Debug, Clone, Copy, PartialEq)]
         #vis struct #config {
             #(#[doc = #field_docs] pub #fields: f64,)*
+        }
+
+        impl ::core::default::Default for #config {
+            fn default() -> Self {
+                Self::straight()
+            }
         }
 
         impl #config {
@@ -282,26 +280,35 @@ pub fn expand(d: &Declaration, robot: &Robot) -> TokenStream {
         }
 
         impl ::cc_robot::Kinematics for #name {
-            fn dof(&self) -> usize {
-                #dof
-            }
             fn model_name(&self) -> &str {
                 #name_str
+            }
+            fn space(&self) -> &::cc_robot::ConfigurationSpace {
+                static SPACE: ::cc_robot::macro_support::LazyLock<::cc_robot::ConfigurationSpace> =
+                    ::cc_robot::macro_support::LazyLock::new(|| ::cc_robot::macro_support::space_from_validated(&#name::spec()));
+                &SPACE
+            }
+            fn dof(&self) -> usize {
+                #dof
             }
             #[inline]
             fn pose<S: ::cc_robot::macro_support::Scalar>(&self, q: &[S]) -> ::core::result::Result<::cc_robot::macro_support::DualQuaternion<S>, ::cc_robot::RobotError> {
                 ::cc_robot::macro_support::check_configuration(q, #dof)?;
-                let q: &[S; #dof] = match q.try_into() {
-                    ::core::result::Result::Ok(a) => a,
-                    ::core::result::Result::Err(_) => return ::core::result::Result::Err(::cc_robot::macro_support::declaration_error()),
-                };
-                ::core::result::Result::Ok(self.fixed_pose(q))
+                match q.try_into() {
+                    ::core::result::Result::Ok(a) => ::core::result::Result::Ok(self.fixed_pose(a)),
+                    ::core::result::Result::Err(_) => ::core::result::Result::Err(::cc_robot::macro_support::declaration_error()),
+                }
             }
-            fn description(&self) -> ::cc_robot::macro_support::Cow<'_, ::cc_robot::Chain> {
-                ::cc_robot::macro_support::Cow::Owned(self.to_chain())
+            fn has_bending_vector_form(&self) -> bool {
+                true
             }
-            fn bending_vector_model(&self) -> ::core::option::Option<::cc_robot::Chain> {
-                ::core::option::Option::Some(self.to_chain().with_coordinates(::cc_robot::Coordinates::BendingVector))
+            #[inline]
+            fn pose_bending_vector<S: ::cc_robot::macro_support::Scalar>(&self, q: &[S]) -> ::core::result::Result<::cc_robot::macro_support::DualQuaternion<S>, ::cc_robot::RobotError> {
+                ::cc_robot::macro_support::check_configuration(q, #dof)?;
+                match q.try_into() {
+                    ::core::result::Result::Ok(a) => ::core::result::Result::Ok(self.fixed_pose_bending_vector(a)),
+                    ::core::result::Result::Err(_) => ::core::result::Result::Err(::cc_robot::macro_support::declaration_error()),
+                }
             }
         }
     }
@@ -315,18 +322,12 @@ pub fn fallback(h: &Header) -> TokenStream {
         #(#attrs)*
         #vis struct #name;
         impl ::cc_robot::Kinematics for #name {
-            fn dof(&self) -> usize { 0 }
             fn model_name(&self) -> &str { #name_str }
+            fn space(&self) -> &::cc_robot::ConfigurationSpace {
+                ::cc_robot::macro_support::empty_space()
+            }
             fn pose<S: ::cc_robot::macro_support::Scalar>(&self, _q: &[S]) -> ::core::result::Result<::cc_robot::macro_support::DualQuaternion<S>, ::cc_robot::RobotError> {
                 ::core::result::Result::Err(::cc_robot::macro_support::declaration_error())
-            }
-            fn description(&self) -> ::cc_robot::macro_support::Cow<'_, ::cc_robot::Chain> {
-                ::cc_robot::macro_support::Cow::Owned(::cc_robot::macro_support::chain_from_validated_parts(
-                    #name_str,
-                    ::cc_robot::macro_support::DualQuaternion::identity(),
-                    ::std::vec::Vec::new(),
-                    ::cc_robot::macro_support::DualQuaternion::identity(),
-                ))
             }
         }
     }

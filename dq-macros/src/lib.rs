@@ -15,21 +15,24 @@
 //! }
 //! ```
 //!
-//! Items, in order from the base: `base { .. }`, `section NAME { .. }`, `offset { .. }`,
-//! `tool { .. }`. Section keys: `length` (mm, required), `tendons` (a count, evenly spaced,
-//! or a list of angles in rad; at least 3), `radius` (mm, required), `routing`
-//! (`per_section` | `through`), `coordinates` (`phi_delta` | `uv`), `max_bending` (rad,
-//! default pi/2), `delta: [min, max]`, `extension: [min, max]` (mm), `twist: [min, max]`,
-//! `max_travel` (mm). Pose keys: `translation: [x, y, z]`, `rotation: [w, x, y, z]` or
-//! `axis: [x, y, z], angle: a`. Numbers may be written `pi`, `pi / 2`, `-pi * 0.5`.
+//! The body is the robot description of `cc-description`, the same keys, words and values
+//! as a TOML robot file. Items, in order from the base: `base { .. }` (first),
+//! `section NAME { .. }` and `offset { .. }`, `tool { .. }` (last). Section keys: `length`
+//! (mm, required), `tendons` (a count, evenly spaced, or a list of angles; at least 3),
+//! `radius` (mm, required), `routing` (`per_section` | `through`), `coordinates`
+//! (`phi_delta` | `uv`), `max_bending` (rad, default pi/2), `delta: [min, max]` (default
+//! `[-pi, pi]`), `extension: [min, max]` (mm), `twist: [min, max]` (rad), `max_travel` (mm).
+//! Pose keys: `translation: [x, y, z]`, `rotation: [w, x, y, z]` or `axis: [x, y, z], angle: a`.
+//! Numbers are arithmetic of literals and `pi` (`2 * pi / 3`), and an angle may carry `deg`
+//! (`30 deg`, `30deg`); any other suffix is an error.
 //!
-//! The crate is laid out as parse -> model -> validate -> expand; every mistake is a
-//! `syn::Error` on the offending token, and after an error the type is still emitted.
+//! The crate is laid out as parse (tokens to the description's raw form) -> interpret and
+//! validate (`cc_description::interpret`, the rules robot files also use) -> expand; every
+//! mistake is a `syn::Error` spanning the offending value, and after an error the type is
+//! still emitted.
 
 mod expand;
-mod model;
 mod parse;
-mod validate;
 
 use proc_macro::TokenStream;
 
@@ -38,9 +41,25 @@ use proc_macro::TokenStream;
 pub fn continuum_robot(input: TokenStream) -> TokenStream {
     let header = syn::parse::<parse::Header>(input.clone());
     let result = syn::parse::<parse::Declaration>(input).and_then(|d| {
-        let robot = model::model(&d)?;
-        validate::validate(&robot, d.name.span())?;
-        Ok(expand::expand(&d, &robot))
+        let (spec, locations) = cc_description::interpret(&d.raw);
+        match spec {
+            Ok(spec) => Ok(expand::expand(&d, &spec)),
+            Err(errors) => {
+                let mut all: Option<syn::Error> = None;
+                for e in errors {
+                    let message = e.sentence();
+                    let error = match locations.of_error(&e) {
+                        Some(tokens) => syn::Error::new_spanned(tokens, message),
+                        None => syn::Error::new(d.name.span(), message),
+                    };
+                    match &mut all {
+                        Some(a) => a.combine(error),
+                        None => all = Some(error),
+                    }
+                }
+                Err(all.unwrap_or_else(|| syn::Error::new(d.name.span(), "invalid robot declaration")))
+            }
+        }
     });
     match result {
         Ok(tokens) => tokens.into(),

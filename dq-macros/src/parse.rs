@@ -1,14 +1,16 @@
-//! Parse: the declaration's tokens into a raw syntax tree (no meaning attached yet).
+//! Parse: the declaration's tokens into the description's raw form, each value keeping its
+//! tokens (so an error spans the whole offending value). No meaning is attached here: the
+//! keys, words, numbers and rules are `cc-description`'s, shared with robot files.
 //!
 //! ```text
 //! declaration := attribute* visibility 'struct' Ident '{' item* '}'
-//! item        := ('base' | 'tool' | 'offset') block | 'section' Ident block
-//! block       := '{' (key ':' value),* ','? '}'
-//! value       := number | '[' number,* ']' | Ident
-//! number      := '-'? (float | integer | 'pi' (('/' | '*') (float | integer))?)
+//! item        := Ident Ident? '{' (key ':' value),* ','? '}'     (section NAME, offset, base, tool)
+//! value       := '[' (tokens),* ']' | tokens                      (up to the next top-level ',')
 //! ```
 
-use proc_macro2::Span;
+use cc_description::{RawEntry, RawItem, RawRobot, RawValue};
+use proc_macro2::{TokenStream, TokenTree};
+use quote::ToTokens;
 use syn::parse::{Parse, ParseStream};
 use syn::{Attribute, Ident, Token, Visibility, braced, bracketed};
 
@@ -17,36 +19,7 @@ pub struct Declaration {
     pub attrs: Vec<Attribute>,
     pub vis: Visibility,
     pub name: Ident,
-    pub items: Vec<RawItem>,
-}
-
-/// `kind [name] { entries }`.
-pub struct RawItem {
-    pub kind: Ident,
-    pub name: Option<Ident>,
-    pub entries: Vec<Entry>,
-}
-
-/// `key: value`.
-pub struct Entry {
-    pub key: Ident,
-    pub value: Value,
-}
-
-/// A value.
-pub enum Value {
-    Number(f64, Span),
-    List(Vec<(f64, Span)>, Span),
-    Word(Ident),
-}
-
-impl Value {
-    pub fn span(&self) -> Span {
-        match self {
-            Value::Number(_, s) | Value::List(_, s) => *s,
-            Value::Word(i) => i.span(),
-        }
-    }
+    pub raw: RawRobot<TokenStream>,
 }
 
 /// Parses only the attributes, visibility and name (to emit a fallback type on errors).
@@ -62,7 +35,7 @@ impl Parse for Header {
         let vis: Visibility = input.parse()?;
         input.parse::<Token![struct]>()?;
         let name: Ident = input.parse()?;
-        let _rest: proc_macro2::TokenStream = input.parse()?;
+        let _rest: TokenStream = input.parse()?;
         Ok(Self { attrs, vis, name })
     }
 }
@@ -77,101 +50,75 @@ impl Parse for Declaration {
         braced!(body in input);
         let mut items = Vec::new();
         while !body.is_empty() {
-            items.push(body.parse()?);
+            items.push(item(&body)?);
             while body.peek(Token![;]) || body.peek(Token![,]) {
-                let _ = body.parse::<proc_macro2::TokenTree>()?;
+                let _ = body.parse::<TokenTree>()?;
             }
         }
         if !input.is_empty() {
             return Err(input.error("unexpected tokens after the robot declaration"));
         }
-        Ok(Self { attrs, vis, name, items })
+        let raw = RawRobot { name: Some((name.to_string(), name.to_token_stream())), items, extra: Vec::new() };
+        Ok(Self { attrs, vis, name, raw })
     }
 }
 
-impl Parse for RawItem {
-    fn parse(input: ParseStream) -> syn::Result<Self> {
-        let kind: Ident = input.parse()?;
-        if !["section", "offset", "base", "tool"].iter().any(|k| kind == k) {
-            return Err(syn::Error::new(
-                kind.span(),
-                format!(
-                    "unknown item `{kind}`; allowed: `section NAME {{ .. }}`, `offset {{ .. }}`, `base {{ .. }}`, `tool {{ .. }}`"
-                ),
-            ));
-        }
-        let name = if kind == "section" { Some(input.parse::<Ident>()?) } else { None };
-        if !input.peek(syn::token::Brace) {
-            return Err(input.error(format!("expected `{{ key: value, ... }}` after `{kind}`")));
-        }
-        let block;
-        braced!(block in input);
-        let mut entries = Vec::new();
-        while !block.is_empty() {
-            let key: Ident = block.parse()?;
-            block.parse::<Token![:]>()?;
-            let value = parse_value(&block)?;
-            entries.push(Entry { key, value });
-            if block.is_empty() {
-                break;
-            }
-            block.parse::<Token![,]>()?;
-        }
-        Ok(Self { kind, name, entries })
+fn item(input: ParseStream) -> syn::Result<RawItem<TokenStream>> {
+    let kind: Ident = input.parse()?;
+    let mut entries = Vec::new();
+    let mut location = kind.to_token_stream();
+    if input.peek(Ident) {
+        let name: Ident = input.parse()?;
+        location.extend(name.to_token_stream());
+        entries.push(RawEntry::new("name", RawValue::Text(name.to_string(), name.to_token_stream())));
     }
+    if !input.peek(syn::token::Brace) {
+        return Err(input.error(format!("expected `{{ key: value, ... }}` after `{kind}`")));
+    }
+    let block;
+    braced!(block in input);
+    while !block.is_empty() {
+        let key: Ident = block.parse()?;
+        block.parse::<Token![:]>()?;
+        entries.push(RawEntry::new(key.to_string(), value(&block)?).with_key_location(key.to_token_stream()));
+        if block.is_empty() {
+            break;
+        }
+        block.parse::<Token![,]>()?;
+    }
+    Ok(RawItem::new(kind.to_string(), location, entries))
 }
 
-fn parse_value(input: ParseStream) -> syn::Result<Value> {
+/// The tokens up to the next top-level `,` (or the end).
+fn tokens(input: ParseStream) -> syn::Result<TokenStream> {
+    let mut out = TokenStream::new();
+    while !input.is_empty() && !input.peek(Token![,]) {
+        out.extend([input.parse::<TokenTree>()?]);
+    }
+    if out.is_empty() {
+        return Err(input.error("expected a value"));
+    }
+    Ok(out)
+}
+
+fn text(tokens: TokenStream) -> RawValue<TokenStream> {
+    RawValue::Text(tokens.to_string(), tokens)
+}
+
+fn value(input: ParseStream) -> syn::Result<RawValue<TokenStream>> {
     if input.peek(syn::token::Bracket) {
-        let span = input.span();
+        let whole = input.fork().parse::<TokenTree>()?.to_token_stream();
         let list;
         bracketed!(list in input);
         let mut values = Vec::new();
         while !list.is_empty() {
-            let s = list.span();
-            values.push((parse_number(&list)?, s));
+            values.push(text(tokens(&list)?));
             if list.is_empty() {
                 break;
             }
             list.parse::<Token![,]>()?;
         }
-        return Ok(Value::List(values, span));
+        return Ok(RawValue::List(values, whole));
     }
-    if input.peek(Ident) && !input.peek(pi) {
-        return Ok(Value::Word(input.parse()?));
-    }
-    let span = input.span();
-    Ok(Value::Number(parse_number(input)?, span))
-}
-
-syn::custom_keyword!(pi);
-
-fn parse_number(input: ParseStream) -> syn::Result<f64> {
-    let negative = input.parse::<Option<Token![-]>>()?.is_some();
-    let magnitude = if input.peek(pi) {
-        input.parse::<pi>()?;
-        let mut v = std::f64::consts::PI;
-        if input.peek(Token![/]) {
-            input.parse::<Token![/]>()?;
-            v /= literal(input)?;
-        } else if input.peek(Token![*]) {
-            input.parse::<Token![*]>()?;
-            v *= literal(input)?;
-        }
-        v
-    } else {
-        literal(input)?
-    };
-    Ok(if negative { -magnitude } else { magnitude })
-}
-
-fn literal(input: ParseStream) -> syn::Result<f64> {
-    let lookahead = input.lookahead1();
-    if lookahead.peek(syn::LitFloat) {
-        input.parse::<syn::LitFloat>()?.base10_parse()
-    } else if lookahead.peek(syn::LitInt) {
-        input.parse::<syn::LitInt>()?.base10_parse::<f64>()
-    } else {
-        Err(syn::Error::new(input.span(), "expected a number (mm or rad), such as `480.0`, `-0.5` or `pi / 2`"))
-    }
+    Ok(text(tokens(input)?))
 }

@@ -1,6 +1,7 @@
 //! Errors of the solvers and planners.
 
-use cc_robot::RobotError;
+use cc_robot::{LimitViolation, RobotError};
+use dq_core::DqError;
 use thiserror::Error;
 
 /// What can go wrong when solving or planning. An unreachable target is *not* an error:
@@ -9,19 +10,28 @@ use thiserror::Error;
 /// ```
 /// use planners::{IkTarget, PlanError};
 /// let e = IkTarget::position([f64::NAN, 0.0, 0.0]).validate().unwrap_err();
-/// assert!(matches!(e, PlanError::InvalidTarget(_)));
+/// assert!(matches!(e, PlanError::InvalidTarget { .. }));
 /// ```
-#[derive(Debug, Clone, PartialEq, Error)]
+#[derive(Debug, Error)]
+#[non_exhaustive]
 pub enum PlanError {
-    /// The model rejected a configuration or description.
+    /// The model rejected a configuration (wrong length, non-finite) or a description.
     #[error(transparent)]
     Robot(#[from] RobotError),
+    /// An error of the algebra (a path between poses that cannot be interpolated).
+    #[error(transparent)]
+    Algebra(#[from] DqError),
     /// A NaN or infinite target, or a bad orientation or weight.
-    #[error("invalid target: {0}")]
-    InvalidTarget(String),
+    #[error("invalid target {field}: {message}")]
+    InvalidTarget {
+        /// The part of the target (`position`, `orientation`, `orientation weight`).
+        field: &'static str,
+        /// What was wrong and what is allowed.
+        message: String,
+    },
     /// The start configuration is outside the robot's limits.
-    #[error("start configuration outside the limits: {0}")]
-    StartOutsideLimits(String),
+    #[error("the start configuration is outside the limits: {0}")]
+    StartOutsideLimits(#[source] LimitViolation),
     /// An option outside its allowed range.
     #[error("invalid option {name}: {message}")]
     InvalidOption {
@@ -31,14 +41,9 @@ pub enum PlanError {
         message: String,
     },
     /// The QP solver failed on a step (numerical trouble, not infeasibility of the target).
-    #[error("the QP step failed: {0}")]
-    Qp(String),
-    /// Writing an output file failed.
-    #[error("cannot write {path}: {message}")]
-    Output {
-        /// The path.
-        path: String,
-        /// Why.
-        message: String,
+    #[error("the QP step failed: clarabel stopped with status {status}")]
+    Qp {
+        /// Clarabel's status or setup error.
+        status: String,
     },
 }

@@ -3,7 +3,8 @@
 //! What users do with a continuum-robot model: inverse kinematics ([`solve`]), the paper's
 //! metaheuristic baselines, and quintic trajectory planning ([`trajectory`]). Every solver
 //! works on any [`cc_robot::Kinematics`] model: the dual-quaternion chain, macro-declared
-//! robots, and the DH and DH-Taylor baselines. The `ccrobot` command-line program lives here.
+//! robots, and the DH and DH-Taylor baselines. The `ccrobot` command-line program is its own
+//! package (`planners/cli`), so this library stays lean.
 //!
 //! ```
 //! use cc_robot::presets;
@@ -11,15 +12,12 @@
 //! let robot = presets::paper_robot();
 //! let r = solve(&robot, &IkTarget::position(presets::PAPER_P2), None, Solver::Qp, &IkOptions::default()).unwrap();
 //! assert!(r.converged);
-//! robot.check_limits(&r.q).unwrap();
+//! cc_robot::Kinematics::check_limits(&robot, &r.q).unwrap();
 //! ```
 
-pub mod cli;
 mod error;
 pub mod ik;
 mod model;
-pub mod plot;
-pub mod reproduce;
 mod rng;
 pub mod trajectory;
 

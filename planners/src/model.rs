@@ -1,8 +1,6 @@
 //! A kinematic model chosen at run time (the CLI's `--model`).
 
-use std::borrow::Cow;
-
-use cc_robot::{Chain, DhModel, Kinematics, RobotError};
+use cc_robot::{Chain, ConfigurationSpace, DhModel, Kinematics, RobotError};
 use dq_core::{DualQuaternion, Scalar};
 
 /// Which model the CLI evaluates.
@@ -82,10 +80,10 @@ impl AnyModel {
 }
 
 impl Kinematics for AnyModel {
-    fn dof(&self) -> usize {
+    fn space(&self) -> &ConfigurationSpace {
         match self {
-            Self::Dq(m) => m.dof(),
-            Self::Dh(m) => m.dof(),
+            Self::Dq(m) => m.space(),
+            Self::Dh(m) => m.space(),
         }
     }
 
@@ -110,17 +108,17 @@ impl Kinematics for AnyModel {
         }
     }
 
-    fn description(&self) -> Cow<'_, Chain> {
+    fn has_bending_vector_form(&self) -> bool {
         match self {
-            Self::Dq(m) => m.description(),
-            Self::Dh(m) => m.description(),
+            Self::Dq(m) => m.has_bending_vector_form(),
+            Self::Dh(m) => m.has_bending_vector_form(),
         }
     }
 
-    fn bending_vector_model(&self) -> Option<Chain> {
+    fn pose_bending_vector<S: Scalar>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
         match self {
-            Self::Dq(m) => m.bending_vector_model(),
-            Self::Dh(m) => m.bending_vector_model(),
+            Self::Dq(m) => m.pose_bending_vector(q),
+            Self::Dh(m) => m.pose_bending_vector(q),
         }
     }
 }

@@ -13,7 +13,7 @@
 
 use dq_core::{Dual, DualQuaternion, DualVec, Quaternion, Scalar};
 
-use cc_robot::{CoordinateKind, Kinematics};
+use cc_robot::{CoordinateRole, InBendingVector, Kinematics};
 
 use crate::ik::{IkOptions, IkTarget, Solver, solve};
 use crate::{IkResult, PlanError};
@@ -168,9 +168,12 @@ pub fn plan_joint_space<K: Kinematics>(
 ) -> Result<Trajectory, PlanError> {
     check(options)?;
     let n = model.dof();
-    let chain = model.description();
-    chain.check_limits(q0).map_err(|e| PlanError::StartOutsideLimits(e.to_string()))?;
-    chain.check_limits(q1)?;
+    let space = model.space();
+    space.check_configuration(q0)?;
+    if let Some(v) = space.violation(q0) {
+        return Err(PlanError::StartOutsideLimits(v));
+    }
+    space.check(q1)?;
     let t_total = options.duration;
     let mut points = Vec::with_capacity(options.steps);
     for k in 0..options.steps {
@@ -182,7 +185,7 @@ pub fn plan_joint_space<K: Kinematics>(
         let reached = model.position(&q)?;
         points.push(TrajectoryPoint { t: tau * t_total, q, qd, qdd, planned: reached, reached, error: 0.0 });
     }
-    Ok(Trajectory { labels: chain.coordinate_labels(), points, converged: true })
+    Ok(Trajectory { labels: space.labels().to_vec(), points, converged: true })
 }
 
 /// The task-space quintic along the dual-quaternion screw path from the pose at `q0`
@@ -213,29 +216,30 @@ pub fn plan_task_space<K: Kinematics>(
 ) -> Result<Trajectory, PlanError> {
     check(options)?;
     target.validate()?;
-    let chain = model.description();
-    let start = q0.map_or_else(|| chain.straight_configuration(), <[f64]>::to_vec);
-    chain.check_limits(&start).map_err(|e| PlanError::StartOutsideLimits(e.to_string()))?;
-    let needs_uv = chain.coordinate_kinds().iter().any(|k| matches!(k, CoordinateKind::Phi { .. }));
-    let (mut points, converged) = match model.bending_vector_model() {
-        Some(uv) if needs_uv => {
-            let s_uv = chain.convert_configuration(&start, cc_robot::Coordinates::BendingVector)?;
-            let (pts, ok) = plan_points(&uv, &s_uv, target, options)?;
+    let space = model.space();
+    let start = q0.map_or_else(|| space.straight(), <[f64]>::to_vec);
+    space.check_configuration(&start)?;
+    if let Some(v) = space.violation(&start) {
+        return Err(PlanError::StartOutsideLimits(v));
+    }
+    let (mut points, converged) = match InBendingVector::new(model).filter(|_| space.has_phi_delta()) {
+        Some(uv) => {
+            let (pts, ok) = plan_points(&uv, &uv.from_model(&start)?, target, options)?;
             let mut converted = Vec::with_capacity(pts.len());
             for p in pts {
-                converted.push(to_model_coordinates(&uv, &chain, p)?);
+                converted.push(to_model_coordinates(&uv, p)?);
             }
             (converted, ok)
         }
-        _ => plan_points(model, &start, target, options)?,
+        None => plan_points(model, &start, target, options)?,
     };
     for p in &mut points {
         p.reached = model.position(&p.q)?;
         p.error = (0..3).map(|i| (p.planned[i] - p.reached[i]).powi(2)).sum::<f64>().sqrt();
     }
     // delta is undefined where a section is straight: show the value it takes next
-    for (i, kind) in chain.coordinate_kinds().iter().enumerate() {
-        if let CoordinateKind::Delta { .. } = kind {
+    for (i, kind) in space.kinds().iter().enumerate() {
+        if kind.role == CoordinateRole::Delta {
             for k in (0..points.len().saturating_sub(1)).rev() {
                 if points[k].q[i - 1] == 0.0 {
                     points[k].q[i] = points[k + 1].q[i];
@@ -243,7 +247,7 @@ pub fn plan_task_space<K: Kinematics>(
             }
         }
     }
-    Ok(Trajectory { labels: chain.coordinate_labels(), points, converged })
+    Ok(Trajectory { labels: space.labels().to_vec(), points, converged })
 }
 
 /// The points of a task-space plan in the coordinates of `model`.
@@ -262,7 +266,7 @@ fn plan_points<K: Kinematics>(
     let t_total = options.duration;
     let dt = t_total / (options.steps - 1) as f64;
     let rows = if target.orientation.is_some() { 6 } else { 3 };
-    let description = model.description();
+    let space = model.space();
     let mut q = start.to_vec();
     let (mut qd, mut qdd) = (vec![0.0; q.len()], vec![0.0; q.len()]);
     let mut points = Vec::with_capacity(options.steps);
@@ -279,7 +283,7 @@ fn plan_points<K: Kinematics>(
                 orientation_weight: target.orientation_weight,
             };
             let mut guess: Vec<f64> = (0..q.len()).map(|i| q[i] + qd[i] * dt + 0.5 * qdd[i] * dt * dt).collect();
-            if description.check_limits(&guess).is_err() {
+            if space.violation(&guess).is_some() {
                 guess.clone_from(&q);
             }
             let r: IkResult = solve(model, &point_target, Some(&guess), options.solver, &options.ik)?;
@@ -306,16 +310,16 @@ fn plan_points<K: Kinematics>(
     Ok((points, converged))
 }
 
-/// Converts a point planned on the bending-vector chain `uv` to the coordinates of `chain`,
+/// Converts a point planned in the bending-vector form `uv` to the model's coordinates,
 /// with exact time derivatives (second-order nested duals through `hypot` and `atan2`).
-fn to_model_coordinates(
-    uv: &cc_robot::Chain,
-    chain: &cc_robot::Chain,
+fn to_model_coordinates<K: Kinematics>(
+    uv: &InBendingVector<'_, K>,
     p: TrajectoryPoint,
 ) -> Result<TrajectoryPoint, PlanError> {
-    let q = uv.convert_configuration_to(&p.q, chain)?;
+    let q = uv.to_model(&p.q)?;
     let (mut qd, mut qdd) = (p.qd.clone(), p.qdd.clone());
-    for ((at, s), target) in uv.sections_with_offsets().zip(chain.sections()) {
+    for ((at, s), (_, target)) in uv.space().sections().iter().zip(uv.model().space().sections()) {
+        let at = *at;
         if target.coordinates != cc_robot::Coordinates::PhiDelta {
             continue;
         }
@@ -397,7 +401,7 @@ struct ScrewPath {
 impl ScrewPath {
     fn new(x0: DualQuaternion<f64>, x1: DualQuaternion<f64>) -> Result<Self, PlanError> {
         // validate once that the path exists
-        x0.sclerp(&x1, 0.5).map_err(|e| PlanError::InvalidTarget(e.to_string()))?;
+        x0.sclerp(&x1, 0.5)?;
         Ok(Self { x0, x1 })
     }
 
@@ -407,7 +411,7 @@ impl ScrewPath {
         let c = |v: f64| D2::constant(Dual::constant(v));
         let x0 = self.x0.map(c);
         let x1 = self.x1.map(c);
-        let x = x0.sclerp(&x1, ss).map_err(|e| PlanError::InvalidTarget(e.to_string()))?;
+        let x = x0.sclerp(&x1, ss)?;
         let value = DualQuaternion::from_array(x.to_array().map(|v| v.re.re));
         let (pd, pdd, w, wd) = pose_jets(&x);
         Ok((value, [pd[0], pd[1], pd[2], w[0], w[1], w[2]], [pdd[0], pdd[1], pdd[2], wd[0], wd[1], wd[2]]))

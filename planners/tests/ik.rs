@@ -81,11 +81,7 @@ fn qp_stays_inside_tighter_limits() {
     let paper = presets::paper_robot();
     let robot = Chain::builder("tight")
         .section(paper.sections().next().unwrap().clone().with_max_bending(0.6).unwrap())
-        .section({
-            let mut s = paper.sections().nth(1).unwrap().clone().with_max_bending(0.6).unwrap();
-            s.tendons.max_travel = Some(5.0);
-            s
-        })
+        .section(paper.sections().nth(1).unwrap().with_max_bending(0.6).unwrap().with_max_travel(5.0).unwrap())
         .build()
         .unwrap();
     let r = solve(&robot, &IkTarget::position(presets::PAPER_P2), None, Solver::Qp, &IkOptions::default()).unwrap();
@@ -118,7 +114,10 @@ fn bad_input_is_an_error_not_a_panic() {
     let nan = IkTarget::position([f64::NAN, 0.0, 0.0]);
     let inf = IkTarget::position([f64::INFINITY, 0.0, 0.0]);
     for t in [nan, inf] {
-        assert!(matches!(solve(&robot, &t, None, Solver::Qp, &IkOptions::default()), Err(PlanError::InvalidTarget(_))));
+        assert!(matches!(
+            solve(&robot, &t, None, Solver::Qp, &IkOptions::default()),
+            Err(PlanError::InvalidTarget { .. })
+        ));
     }
     let outside = [2.0, 0.0, 0.0, 0.0];
     assert!(matches!(

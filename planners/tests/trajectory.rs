@@ -78,10 +78,8 @@ fn pose_plans_follow_the_screw_path() {
     // six coordinates: the intermediate poses of the screw path are reachable
     let paper = presets::paper_robot();
     let section = paper.sections().next().unwrap().clone();
-    let mut third = section.clone();
-    third.name = "third".into();
-    let mut second = section.clone();
-    second.name = "second".into();
+    let third = section.with_name("third").unwrap();
+    let second = section.with_name("second").unwrap();
     let robot = Chain::builder("three").section(section).section(second).section(third).build().unwrap();
     // (from a bent start: at straight the Jacobian has rank 4, no z translation or twist)
     let start = [0.3, 0.2, 0.4, 1.5, 0.3, -0.5];

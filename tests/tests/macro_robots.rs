@@ -1,52 +1,26 @@
-//! Robots declared with `continuum_robot!` against the runtime chain and robot files.
+//! Robots declared with `continuum_robot!` against the runtime chain and robot files: one
+//! description, two front ends, the same robot.
+
+use std::cell::Cell;
 
 use cc_robot::examples::{PaperRobot, PaperRobotConfiguration};
 use cc_robot::prelude::*;
 use cc_robot::{continuum_robot, presets};
 
 continuum_robot! {
-    /// Three sections with a rigid spacer, an extensible distal section, 3 tendons each.
-    pub struct ThreeSections {
-        base { translation: [0.0, 0.0, 50.0] }
-        section proximal { length: 200.0, tendons: 3, radius: 8.0, routing: through, max_travel: 20.0 }
-        offset { translation: [0.0, 0.0, 15.0], axis: [0.0, 0.0, 1.0], angle: pi / 6 }
-        section middle { length: 150.0, tendons: [0.0, 2.0943951023931953, 4.1887902047863905], radius: 7.0, coordinates: uv, max_bending: 1.2 }
-        section distal { length: 100.0, tendons: 3, radius: 6.0, extension: [80.0, 120.0], twist: [-0.5, 0.5] }
-        tool { translation: [0.0, 0.0, 5.0] }
+    /// The Snake of `cc-robot/robots/snake.toml`.
+    pub struct Snake {
+        base { translation: [0.0, 0.0, 10.0] }
+        section proximal { length: 300.0, tendons: 4, radius: 9.0, max_bending: pi / 2, delta: [-pi, pi] }
+        offset { translation: [0.0, 0.0, 20.0], axis: [0.0, 0.0, 1.0], angle: 30 deg }
+        section distal { length: 120.0, tendons: [0.0, 2 * pi / 3, 4 * pi / 3], radius: 6.0,
+                         routing: through, coordinates: uv, extension: [100.0, 140.0], max_travel: 15.0 }
+        tool { translation: [0.0, 0.0, 15.0], axis: [1.0, 0.0, 0.0], angle: pi / 2 }
     }
 }
 
-const THREE_SECTIONS_TOML: &str = r#"
-name = "ThreeSections"
-[base]
-translation = [0.0, 0.0, 50.0]
-[[links]]
-kind = "section"
-name = "proximal"
-length = 200.0
-tendons = { count = 3, radius = 8.0, routing = "through", max_travel = 20.0 }
-[[links]]
-kind = "offset"
-translation = [0.0, 0.0, 15.0]
-axis = [0.0, 0.0, 1.0]
-angle = 0.5235987755982988
-[[links]]
-kind = "section"
-name = "middle"
-length = 150.0
-coordinates = "uv"
-max_bending = 1.2
-tendons = { angles = [0.0, 2.0943951023931953, 4.1887902047863905], radius = 7.0 }
-[[links]]
-kind = "section"
-name = "distal"
-length = 100.0
-extension = [80.0, 120.0]
-twist = [-0.5, 0.5]
-tendons = { count = 3, radius = 6.0 }
-[tool]
-translation = [0.0, 0.0, 5.0]
-"#;
+/// The robot file that describes `Snake`.
+const SNAKE_TOML: &str = include_str!("../../cc-robot/robots/snake.toml");
 
 fn rel_close(a: &[f64], b: &[f64], tol: f64) -> bool {
     let scale = a.iter().chain(b).fold(1.0_f64, |m, v| m.max(v.abs()));
@@ -64,7 +38,7 @@ fn the_macro_paper_robot_equals_the_preset() {
         let (ja, jb) = (PaperRobot.geometric_jacobian(&q).unwrap(), preset.geometric_jacobian(&q).unwrap());
         assert!(rel_close(ja.as_slice(), jb.as_slice(), 1e-15));
     }
-    assert_eq!(PaperRobot.to_chain().sections().count(), 2);
+    assert_eq!(PaperRobot.to_chain(), preset.with_name_of(&PaperRobot));
     assert_eq!(PaperRobot::COORDINATES, ["proximal_phi", "proximal_delta", "distal_phi", "distal_delta"]);
     assert_eq!(PaperRobot::LIMITS[0], [0.0, std::f64::consts::FRAC_PI_2]);
     let typed = PaperRobotConfiguration::from_array([0.1, 0.2, 0.3, 0.4]);
@@ -72,44 +46,98 @@ fn the_macro_paper_robot_equals_the_preset() {
     assert_eq!(PaperRobot.tip(&typed).to_array(), preset.pose(&typed.to_array()).unwrap().to_array());
 }
 
+/// The preset under the macro robot's name (the only field in which they differ).
+trait WithNameOf {
+    fn with_name_of(&self, k: &impl Kinematics) -> Chain;
+}
+impl WithNameOf for Chain {
+    fn with_name_of(&self, k: &impl Kinematics) -> Chain {
+        let mut spec = self.spec().clone();
+        spec.name = k.model_name().to_owned();
+        Chain::from_spec(spec).unwrap()
+    }
+}
+
 #[test]
-fn a_three_section_macro_robot_equals_its_robot_file() {
-    let file = Chain::from_toml(THREE_SECTIONS_TOML).unwrap();
-    assert_eq!(ThreeSections::DOF, 8);
-    assert_eq!(file.dof(), 8);
+fn the_snake_file_and_the_snake_macro_are_one_robot() {
+    let file = Chain::from_toml(SNAKE_TOML).unwrap();
+    // the same description, field for field (numbers evaluated the same way)
+    assert_eq!(file.spec(), &Snake::spec());
+    assert_eq!(file.space(), Snake.space());
+    assert_eq!(Snake::DOF, 5);
+    assert_eq!(Snake::COORDINATES, ["proximal_phi", "proximal_delta", "distal_u", "distal_v", "distal_length"]);
     let mut rng = planners::Rng::new(8);
     for _ in 0..100 {
         let q = [
             rng.range(0.0, 1.5),
             rng.range(-3.0, 3.0),
-            rng.range(-0.8, 0.8),
-            rng.range(-0.8, 0.8),
-            rng.range(0.0, 1.5),
-            rng.range(-3.0, 3.0),
-            rng.range(80.0, 120.0),
-            rng.range(-0.5, 0.5),
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+            rng.range(100.0, 140.0),
         ];
-        let (a, b) = (ThreeSections.pose(&q).unwrap(), file.pose(&q).unwrap());
-        assert!(rel_close(&a.to_array(), &b.to_array(), 1e-14), "{q:?}");
-        let (ja, jb) = (ThreeSections.geometric_jacobian(&q).unwrap(), file.geometric_jacobian(&q).unwrap());
-        assert!(rel_close(ja.as_slice(), jb.as_slice(), 1e-13));
-        // the macro's description is the same robot
-        assert_eq!(ThreeSections.to_chain().tendon_shortening(&q).unwrap(), file.tendon_shortening(&q).unwrap());
+        let (a, b) = (Snake.pose(&q).unwrap(), file.pose(&q).unwrap());
+        assert!(rel_close(&a.to_array(), &b.to_array(), 1e-15), "{q:?}");
+        let (ja, jb) = (Snake.geometric_jacobian(&q).unwrap(), file.geometric_jacobian(&q).unwrap());
+        assert!(rel_close(ja.as_slice(), jb.as_slice(), 1e-14));
+        assert_eq!(Snake.tendon_shortening(&q).unwrap(), file.tendon_shortening(&q).unwrap());
     }
-    assert_eq!(ThreeSections.to_chain().limits(), file.limits());
-    assert_eq!(ThreeSectionsConfiguration::straight().distal_length, 100.0);
+    // the through-routed distal tendons feel the proximal bend, turned by the 30 deg offset
+    let dl = file.tendon_shortening(&[0.5, 0.0, 0.0, 0.0, 120.0]).unwrap();
+    let turned = 6.0 * 0.5 * (std::f64::consts::PI / 6.0).cos();
+    assert!((dl[1][0] - turned).abs() < 1e-12, "{dl:?}");
 }
 
 #[test]
-fn solvers_take_macro_robots() {
-    let r = planners::solve(
-        &PaperRobot,
-        &planners::IkTarget::position(presets::PAPER_P2),
-        None,
-        planners::Solver::Qp,
-        &Default::default(),
-    )
-    .unwrap();
-    assert!(r.converged && r.position_error < 1e-9);
+fn the_default_configuration_is_straight_at_rest_lengths() {
+    let q = SnakeConfiguration::default();
+    assert_eq!(q, SnakeConfiguration::straight());
+    assert_eq!(q.distal_length, 120.0);
+    assert_eq!(q.to_array().to_vec(), Snake.straight_configuration());
+}
+
+/// A model that counts how often the solvers evaluate it: it delegates to the macro robot.
+struct Counted<'a> {
+    robot: &'a Snake,
+    poses: Cell<usize>,
+    bending_vector_poses: Cell<usize>,
+}
+
+impl Kinematics for Counted<'_> {
+    fn model_name(&self) -> &str {
+        "counted"
+    }
+    fn space(&self) -> &ConfigurationSpace {
+        self.robot.space()
+    }
+    fn pose<S: Scalar>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
+        self.poses.set(self.poses.get() + 1);
+        self.robot.pose(q)
+    }
+    fn has_bending_vector_form(&self) -> bool {
+        true
+    }
+    fn pose_bending_vector<S: Scalar>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
+        self.bending_vector_poses.set(self.bending_vector_poses.get() + 1);
+        self.robot.pose_bending_vector(q)
+    }
+}
+
+#[test]
+fn solvers_and_plans_evaluate_the_generated_code() {
+    let target_q = [0.4, 0.3, 0.2, -0.1, 125.0];
+    let target = planners::IkTarget::position(Snake.position(&target_q).unwrap());
+    for solver in [planners::Solver::Pinv, planners::Solver::Dls, planners::Solver::Qp] {
+        let counted = Counted { robot: &Snake, poses: Cell::new(0), bending_vector_poses: Cell::new(0) };
+        let r = planners::solve(&counted, &target, None, solver, &Default::default()).unwrap();
+        // (the plain pseudo-inverse has no step control for this redundant robot; issue 11)
+        assert!(r.converged || solver == planners::Solver::Pinv, "{solver:?}: {r:?}");
+        // iterated in (u, v) on the macro's generated `fixed_pose_bending_vector`
+        assert!(counted.bending_vector_poses.get() > 0, "{solver:?}");
+        assert!(counted.poses.get() > 0, "{solver:?}: the result is checked on the model's own pose");
+    }
+    let counted = Counted { robot: &Snake, poses: Cell::new(0), bending_vector_poses: Cell::new(0) };
+    let plan = planners::trajectory::plan_task_space(&counted, None, &target, &Default::default()).unwrap();
+    assert!(plan.converged);
+    assert!(counted.bending_vector_poses.get() > 0 && counted.poses.get() > 0);
     assert!(PaperRobot.pose(&[0.0; 3]).is_err());
 }

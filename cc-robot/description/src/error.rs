@@ -32,4 +32,24 @@ impl DescriptionError {
     pub fn new(path: impl Into<String>, message: impl Into<String>) -> Self {
         Self { path: path.into(), message: message.into() }
     }
+
+    /// The message as a sentence that names the field's key where the message does not
+    /// (for front ends that point at the field instead of printing its path).
+    ///
+    /// ```
+    /// let e = cc_description::DescriptionError::new("links[0].radius", "must be positive (mm), got 0");
+    /// assert_eq!(e.sentence(), "`radius` must be positive (mm), got 0");
+    /// let e = cc_description::DescriptionError::new("links[0].tendons[1]", "must be a finite angle (rad)");
+    /// assert_eq!(e.sentence(), "`tendons` must be a finite angle (rad)");
+    /// ```
+    #[must_use]
+    pub fn sentence(&self) -> String {
+        if self.message.starts_with("must") {
+            let key = self.path.rsplit('.').next().unwrap_or(&self.path);
+            let key = key.split('[').next().unwrap_or(key);
+            format!("`{key}` {}", self.message)
+        } else {
+            self.message.clone()
+        }
+    }
 }

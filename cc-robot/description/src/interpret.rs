@@ -21,9 +21,25 @@ use crate::{
 #[derive(Debug, Clone)]
 pub struct Locations<L> {
     entries: Vec<(String, L)>,
+    explicit: Vec<(DescriptionError, L)>,
 }
 
 impl<L> Locations<L> {
+    /// The location of an error: where the interpreter saw it (a key given twice points at
+    /// its second occurrence), else the location of its path.
+    ///
+    /// ```
+    /// let (e, l) = cc_description::interpret::<u8>(&cc_description::RawRobot { name: None, items: vec![], extra: vec![] });
+    /// assert_eq!(l.of_error(&e.unwrap_err()[0]), None);
+    /// ```
+    #[must_use]
+    pub fn of_error(&self, error: &DescriptionError) -> Option<&L> {
+        match self.explicit.iter().find(|(e, _)| e == error) {
+            Some((_, l)) => Some(l),
+            None => self.locate(&error.path),
+        }
+    }
+
     /// The location of `path`, or of the nearest enclosing field that has one.
     ///
     /// ```
@@ -46,11 +62,18 @@ impl<L> Locations<L> {
 struct Context<L> {
     errors: Vec<DescriptionError>,
     locations: Vec<(String, L)>,
+    explicit: Vec<(DescriptionError, L)>,
 }
 
 impl<L: Clone> Context<L> {
     fn error(&mut self, path: impl Into<String>, message: impl Into<String>) {
         self.errors.push(DescriptionError::new(path, message));
+    }
+
+    fn error_at(&mut self, path: impl Into<String>, message: impl Into<String>, location: &L) {
+        let e = DescriptionError::new(path, message);
+        self.explicit.push((e.clone(), location.clone()));
+        self.errors.push(e);
     }
 
     fn at(&mut self, path: &str, location: &L) {
@@ -163,16 +186,18 @@ impl<L: Clone> Context<L> {
         for e in &item.entries {
             let p = format!("{path}.{}", e.key);
             self.at(&p, e.value.location());
+            let key_at = e.key_location.as_ref().unwrap_or(e.value.location());
             if !allowed.contains(&e.key.as_str()) {
                 match old_spelling(&e.key) {
-                    Some(m) => self.error(p, m),
-                    None => self.error(
+                    Some(m) => self.error_at(p, m, key_at),
+                    None => self.error_at(
                         p,
                         format!("unknown key `{}` in `{}`; allowed: {}", e.key, item.kind, allowed.join(", ")),
+                        key_at,
                     ),
                 }
             } else if seen.iter().any(|s| s.key == e.key) {
-                self.error(p, format!("`{}` is given twice", e.key));
+                self.error_at(p, format!("`{}` is given twice", e.key), key_at);
             } else {
                 seen.push(e);
             }
@@ -256,7 +281,7 @@ impl<L: Clone> Context<L> {
             }
         };
         let label = name.clone().unwrap_or_default();
-        let mut required = |ctx: &mut Self, key: &str, what: &str| match get(key) {
+        let required = |ctx: &mut Self, key: &str, what: &str| match get(key) {
             Some(v) => ctx.number(v, &format!("{path}.{key}"), key),
             None => {
                 ctx.error(path, format!("section `{label}` needs {what}"));
@@ -272,21 +297,23 @@ impl<L: Clone> Context<L> {
                 None
             }
         };
-        let mut spec = SectionSpec::new(name?, length?, TendonLayout {
-            angles: tendons?,
-            radius: radius?,
-            routing: Routing::PerSection,
-            max_travel: None,
-        });
+        // the optional keys are read even when a required one failed, to report every error
+        let mut spec = SectionSpec::new(
+            label.clone(),
+            1.0,
+            TendonLayout { angles: Vec::new(), radius: 1.0, routing: Routing::PerSection, max_travel: None },
+        );
         let mut ok = true;
         for e in &entries {
             let p = format!("{path}.{}", e.key);
             let v = &e.value;
             match e.key.as_str() {
-                "routing" => match self.word(v, &p, "routing", &[Routing::PerSection.word(), Routing::Through.word()]) {
-                    Some(w) => spec.tendons.routing = Routing::parse(&w).unwrap_or_default(),
-                    None => ok = false,
-                },
+                "routing" => {
+                    match self.word(v, &p, "routing", &[Routing::PerSection.word(), Routing::Through.word()]) {
+                        Some(w) => spec.tendons.routing = Routing::parse(&w).unwrap_or_default(),
+                        None => ok = false,
+                    }
+                }
                 "coordinates" => {
                     let words = [Coordinates::PhiDelta.word(), Coordinates::BendingVector.word()];
                     match self.word(v, &p, "coordinates", &words) {
@@ -317,6 +344,10 @@ impl<L: Clone> Context<L> {
                 _ => {}
             }
         }
+        spec.name = name?;
+        spec.length = length?;
+        spec.tendons.angles = tendons?;
+        spec.tendons.radius = radius?;
         ok.then_some(spec)
     }
 
@@ -355,7 +386,7 @@ impl<L: Clone> Context<L> {
 /// assert_eq!(at.locate(&errors[0].path), Some(&6));
 /// ```
 pub fn interpret<L: Clone>(raw: &RawRobot<L>) -> (Result<RobotSpec, Vec<DescriptionError>>, Locations<L>) {
-    let mut cx = Context { errors: Vec::new(), locations: Vec::new() };
+    let mut cx = Context { errors: Vec::new(), locations: Vec::new(), explicit: Vec::new() };
     let name = match &raw.name {
         Some((n, l)) => {
             cx.at("name", l);
@@ -417,8 +448,11 @@ pub fn interpret<L: Clone>(raw: &RawRobot<L>) -> (Result<RobotSpec, Vec<Descript
                 }
             }
             other => {
-                cx.at(other, &item.location);
-                cx.error(other, format!("unknown item `{other}`; allowed: {}", one_of(&ITEMS)));
+                let path = format!("links[{index}]");
+                cx.at(&path, &item.location);
+                cx.error(&path, format!("unknown item `{other}`; allowed: {}", one_of(&ITEMS)));
+                complete = false;
+                links.push(LinkSpec::Offset(PoseSpec::IDENTITY));
             }
         }
     }
@@ -432,8 +466,11 @@ pub fn interpret<L: Clone>(raw: &RawRobot<L>) -> (Result<RobotSpec, Vec<Descript
     };
     let base = pose(base, &mut complete);
     let tool = pose(tool, &mut complete);
-    let locations = Locations { entries: cx.locations };
+    let locations = Locations { entries: cx.locations, explicit: cx.explicit };
     if !cx.errors.is_empty() || !complete {
+        if cx.errors.is_empty() {
+            cx.errors.push(DescriptionError::new("links", "the description is incomplete"));
+        }
         return (Err(cx.errors), locations);
     }
     let spec = RobotSpec { name, base, links, tool };
@@ -521,15 +558,31 @@ mod tests {
     fn poses() {
         let offset = |entries| RawItem::new("offset", (), entries);
         let list = |v: &[&str]| RawValue::List(v.iter().map(|s| text(s)).collect(), ());
-        assert!(message(vec![section(vec![]), offset(vec![RawEntry::new("axis", list(&["1", "0", "0"]))])])
-            .contains("needs an `angle`"));
-        assert!(robot(vec![section(vec![]), offset(vec![RawEntry::new("axis", list(&["1e200", "0", "0"])), RawEntry::new("angle", text("1"))])])
-            .is_ok());
-        assert!(message(vec![section(vec![]), offset(vec![RawEntry::new("axis", list(&["0", "0", "0"])), RawEntry::new("angle", text("1"))])])
-            .contains("non-zero"));
-        assert!(message(vec![section(vec![]), offset(vec![RawEntry::new("rotation", list(&["2", "0", "0", "0"]))])])
-            .contains("unit quaternion"));
-        assert!(message(vec![section(vec![]), offset(vec![RawEntry::new("translation", list(&["1e400", "0", "0"]))])])
-            .contains("too large"));
+        assert!(
+            message(vec![section(vec![]), offset(vec![RawEntry::new("axis", list(&["1", "0", "0"]))])])
+                .contains("needs an `angle`")
+        );
+        assert!(
+            robot(vec![
+                section(vec![]),
+                offset(vec![RawEntry::new("axis", list(&["1e200", "0", "0"])), RawEntry::new("angle", text("1"))])
+            ])
+            .is_ok()
+        );
+        assert!(
+            message(vec![
+                section(vec![]),
+                offset(vec![RawEntry::new("axis", list(&["0", "0", "0"])), RawEntry::new("angle", text("1"))])
+            ])
+            .contains("non-zero")
+        );
+        assert!(
+            message(vec![section(vec![]), offset(vec![RawEntry::new("rotation", list(&["2", "0", "0", "0"]))])])
+                .contains("unit quaternion")
+        );
+        assert!(
+            message(vec![section(vec![]), offset(vec![RawEntry::new("translation", list(&["1e400", "0", "0"]))])])
+                .contains("too large")
+        );
     }
 }

@@ -45,6 +45,8 @@ impl<L> RawValue<L> {
 pub struct RawEntry<L> {
     /// The key.
     pub key: String,
+    /// Where the key was written, if the front end knows (errors about the key point there).
+    pub key_location: Option<L>,
     /// The value.
     pub value: RawValue<L>,
 }
@@ -57,7 +59,19 @@ impl<L> RawEntry<L> {
     /// assert_eq!(e.key, "radius");
     /// ```
     pub fn new(key: impl Into<String>, value: RawValue<L>) -> Self {
-        Self { key: key.into(), value }
+        Self { key: key.into(), key_location: None, value }
+    }
+
+    /// The same entry with the location of its key.
+    ///
+    /// ```
+    /// let e = cc_description::RawEntry::new("radius", cc_description::RawValue::Number(9.0, 2)).with_key_location(1);
+    /// assert_eq!(e.key_location, Some(1));
+    /// ```
+    #[must_use]
+    pub fn with_key_location(mut self, location: L) -> Self {
+        self.key_location = Some(location);
+        self
     }
 }
 

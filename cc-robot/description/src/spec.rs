@@ -267,7 +267,41 @@ impl SectionSpec {
     /// ```
     #[must_use]
     pub fn layout(&self) -> CoordinateLayout {
-        CoordinateLayout { coordinates: self.coordinates, extensible: self.extension.is_some(), twists: self.twist.is_some() }
+        CoordinateLayout {
+            coordinates: self.coordinates,
+            extensible: self.extension.is_some(),
+            twists: self.twist.is_some(),
+        }
+    }
+
+    /// Box limits `[min, max]` of each coordinate, in layout order. In `uv` coordinates the
+    /// box is `[-phi_max, phi_max]` per component; the exact limit is the disc
+    /// `|(u, v)| <= phi_max`.
+    ///
+    /// ```
+    /// use cc_description::{SectionSpec, TendonLayout};
+    /// let s = SectionSpec::new("s", 100.0, TendonLayout::evenly_spaced(3, 5.0).unwrap());
+    /// assert_eq!(s.limits().next(), Some([0.0, std::f64::consts::FRAC_PI_2]));
+    /// ```
+    pub fn limits(&self) -> impl Iterator<Item = [f64; 2]> + '_ {
+        let m = self.max_bending;
+        let pair = match self.coordinates {
+            Coordinates::PhiDelta => [[0.0, m], self.delta],
+            Coordinates::BendingVector => [[-m, m], [-m, m]],
+        };
+        pair.into_iter().chain(self.extension).chain(self.twist)
+    }
+
+    /// The straight configuration of the section: no bending, no twist, the rest length.
+    ///
+    /// ```
+    /// use cc_description::{SectionSpec, TendonLayout};
+    /// let mut s = SectionSpec::new("s", 100.0, TendonLayout::evenly_spaced(3, 5.0).unwrap());
+    /// s.extension = Some([90.0, 110.0]);
+    /// assert_eq!(s.straight().collect::<Vec<_>>(), [0.0, 0.0, 100.0]);
+    /// ```
+    pub fn straight(&self) -> impl Iterator<Item = f64> + '_ {
+        [0.0, 0.0].into_iter().chain(self.extension.map(|_| self.length)).chain(self.twist.map(|_| 0.0))
     }
 
     /// Checks every rule; `path` prefixes the field paths (`links[1]`).
@@ -380,8 +414,7 @@ impl PoseSpec {
     pub fn turn_about_backbone(&self) -> Option<f64> {
         let [w, x, y, z] = self.rotation;
         let [tx, ty, _] = self.translation;
-        (x.abs() <= 1e-12 && y.abs() <= 1e-12 && tx.abs() <= 1e-9 && ty.abs() <= 1e-9)
-            .then(|| 2.0 * z.atan2(w))
+        (x.abs() <= 1e-12 && y.abs() <= 1e-12 && tx.abs() <= 1e-9 && ty.abs() <= 1e-9).then(|| 2.0 * z.atan2(w))
     }
 }
 

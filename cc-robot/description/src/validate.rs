@@ -29,7 +29,11 @@ fn range(out: &mut Vec<DescriptionError>, r: [f64; 2], path: String, unit: &str)
     if r[0].is_finite() && r[1].is_finite() && r[0] <= r[1] {
         true
     } else {
-        err(out, path, format!("must be a finite range [min, max] in {unit} with min <= max, got [{}, {}]", r[0], r[1]));
+        err(
+            out,
+            path,
+            format!("must be a finite range [min, max] in {unit} with min <= max, got [{}, {}]", r[0], r[1]),
+        );
         false
     }
 }
@@ -108,7 +112,7 @@ pub(crate) fn pose(p: &PoseSpec, path: &str) -> Vec<DescriptionError> {
         err(&mut out, format!("{path}.translation"), format!("must be finite (mm), got {:?}", p.translation));
     }
     let n = p.rotation.iter().map(|v| v * v).sum::<f64>().sqrt();
-    if !((n - 1.0).abs() <= 1e-9) {
+    if (n - 1.0).abs() > 1e-9 || n.is_nan() {
         err(
             &mut out,
             format!("{path}.rotation"),
@@ -139,7 +143,11 @@ pub(crate) fn robot(r: &RobotSpec) -> Vec<DescriptionError> {
             LinkSpec::Section(s) => {
                 out.extend(section(s, &path));
                 if names.contains(&s.name.as_str()) {
-                    err(&mut out, format!("{path}.name"), format!("section name {:?} is used twice; names must be unique", s.name));
+                    err(
+                        &mut out,
+                        format!("{path}.name"),
+                        format!("section name {:?} is used twice; names must be unique", s.name),
+                    );
                 }
                 names.push(&s.name);
                 if s.tendons.routing == Routing::Through {
@@ -207,7 +215,11 @@ mod tests {
         let robot = |offset: PoseSpec| RobotSpec {
             name: "r".into(),
             base: PoseSpec::IDENTITY,
-            links: vec![LinkSpec::Section(section_spec()), LinkSpec::Offset(offset), LinkSpec::Section(through.clone())],
+            links: vec![
+                LinkSpec::Section(section_spec()),
+                LinkSpec::Offset(offset),
+                LinkSpec::Section(through.clone()),
+            ],
             tool: PoseSpec::IDENTITY,
         };
         let turn = PoseSpec::from_axis_angle([0.0, 0.0, 20.0], [0.0, 0.0, 1.0], 0.5).unwrap();

@@ -8,10 +8,11 @@
 //! | [`Solver::Ga`], [`Solver::Sa`], [`Solver::Pso`] | the paper's metaheuristic baselines, seeded |
 //!
 //! **The straight start.** In `(phi, delta)` the Jacobian is singular at the straight
-//! configuration (the paper's start): the `delta` columns vanish. For dual-quaternion models
-//! ([`Kinematics::bending_vector_model`]) the gradient solvers therefore iterate internally
-//! in the bending vector `(u, v)`, where the model is analytic and the Jacobian has full
-//! rank, and convert the result back. For the DH baselines, which exist only in
+//! configuration (the paper's start): the `delta` columns vanish. For models with a
+//! bending-vector form ([`Kinematics::has_bending_vector_form`]: chains and macro robots)
+//! the gradient solvers therefore iterate internally in the bending vector `(u, v)`
+//! ([`cc_robot::InBendingVector`], evaluating the model's own code), where the model is
+//! analytic and the `delta` columns do not vanish, and convert the result back. For the DH baselines, which exist only in
 //! `(phi, delta)`, the pseudo-inverse is the Moore-Penrose one (rank-revealing), which
 //! equals Eq. 36 wherever `J J^T` is invertible and stays defined where it is not.
 //!
@@ -39,16 +40,17 @@ pub(crate) fn min_norm_step_public(rows: usize, cols: &[[f64; 6]], v: &[f64; 6],
 
 use std::time::Instant;
 
-use cc_robot::{Coordinates, Kinematics};
+use cc_robot::{InBendingVector, Kinematics};
 
 use crate::PlanError;
 use problem::Problem;
 
 /// Solves the inverse kinematics of `model` for `target`, from `q0` (default: straight).
 ///
-/// Errors: a NaN or infinite target, a start outside the limits or of the wrong length,
-/// invalid options. An unreachable target is not an error: the result has
-/// `converged = false` and the closest configuration found.
+/// Errors: a NaN or infinite target, a start of the wrong length
+/// ([`RobotError::WrongDof`](cc_robot::RobotError::WrongDof)) or outside the limits
+/// ([`PlanError::StartOutsideLimits`]), invalid options. An unreachable target is not an
+/// error: the result has `converged = false` and the closest configuration found.
 ///
 /// ```
 /// use cc_robot::{DhModel, presets};
@@ -67,26 +69,27 @@ pub fn solve<K: Kinematics>(
     let started = Instant::now();
     target.validate()?;
     options.validate()?;
-    let description = model.description();
+    let space = model.space();
     let start = match q0 {
         Some(q) => q.to_vec(),
-        None => description.straight_configuration(),
+        None => space.straight(),
     };
-    description.check_limits(&start).map_err(|e| PlanError::StartOutsideLimits(e.to_string()))?;
-    let needs_uv = description.coordinate_kinds().iter().any(|k| matches!(k, cc_robot::CoordinateKind::Phi { .. }));
-    let full_circle = description
-        .sections()
-        .all(|s| s.delta_range[0] <= -std::f64::consts::PI && s.delta_range[1] >= std::f64::consts::PI);
-    let mut outcome = match model.bending_vector_model() {
-        Some(uv) if solver.is_gradient_based() && needs_uv && (solver != Solver::Qp || full_circle) => {
-            let q_uv = description.convert_configuration(&start, Coordinates::BendingVector)?;
-            let mut out = run(&uv, target, &q_uv, solver, options)?;
-            out.q = uv.convert_configuration_to(&out.q, &description)?;
+    space.check_configuration(&start)?;
+    if let Some(v) = space.violation(&start) {
+        return Err(PlanError::StartOutsideLimits(v));
+    }
+    let full_circle =
+        space.sections().iter().all(|(_, s)| s.delta[0] <= -std::f64::consts::PI && s.delta[1] >= std::f64::consts::PI);
+    let wanted = solver.is_gradient_based() && space.has_phi_delta() && (solver != Solver::Qp || full_circle);
+    let mut outcome = match InBendingVector::new(model).filter(|_| wanted) {
+        Some(uv) => {
+            let mut out = run(&uv, target, &uv.from_model(&start)?, solver, options)?;
+            out.q = uv.to_model(&out.q)?;
             out
         }
-        _ => run(model, target, &start, solver, options)?,
+        None => run(model, target, &start, solver, options)?,
     };
-    description.canonicalize(&mut outcome.q);
+    space.canonicalize(&mut outcome.q);
     // report the pose as the model itself computes it
     let pose = model.pose(&outcome.q)?;
     let (position_error, orientation_error) = target.errors(&pose);
@@ -118,9 +121,7 @@ fn run<K: Kinematics>(
     solver: Solver,
     options: &IkOptions,
 ) -> Result<Outcome, PlanError> {
-    let chain = model.description();
-    let problem =
-        Problem::new(model, &chain, target, options.tolerance_for(solver), options.orientation_tolerance_for(solver));
+    let problem = Problem::new(model, target, options.tolerance_for(solver), options.orientation_tolerance_for(solver));
     match solver {
         Solver::Pinv => newton::pinv(&problem, start, options),
         Solver::Dls => newton::dls(&problem, start, options),

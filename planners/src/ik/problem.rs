@@ -1,41 +1,21 @@
 //! The IK problem as the solvers see it: residual, Jacobian, cost, limits.
 
-use cc_robot::{Chain, CoordinateKind, Kinematics, RobotError};
+use cc_robot::{ConfigurationSpace, CoordinateKind, Kinematics, RobotError, Section, TendonRow};
 
 use super::IkTarget;
 
-/// A model, its description and a target.
+/// A model, its configuration space and a target.
 pub(crate) struct Problem<'a, K> {
     pub model: &'a K,
     pub target: &'a IkTarget,
     pub tolerance: f64,
     pub orientation_tolerance: f64,
-    kinds: Vec<CoordinateKind>,
-    limits: Vec<[f64; 2]>,
-    /// Every section with the index of its first coordinate.
-    sections: Vec<(usize, &'a cc_robot::Section)>,
-    /// Tendon rows with travel limits (only meaningful when every section is in `uv`).
-    tendon_rows: Vec<cc_robot::TendonRow>,
+    space: &'a ConfigurationSpace,
 }
 
 impl<'a, K: Kinematics> Problem<'a, K> {
-    pub fn new(
-        model: &'a K,
-        chain: &'a Chain,
-        target: &'a IkTarget,
-        tolerance: f64,
-        orientation_tolerance: f64,
-    ) -> Self {
-        Self {
-            model,
-            target,
-            tolerance,
-            orientation_tolerance,
-            kinds: chain.coordinate_kinds(),
-            limits: chain.limits(),
-            sections: chain.sections_with_offsets().collect(),
-            tendon_rows: chain.tendon_rows().into_iter().filter(|r| r.max_travel.is_some()).collect(),
-        }
+    pub fn new(model: &'a K, target: &'a IkTarget, tolerance: f64, orientation_tolerance: f64) -> Self {
+        Self { model, target, tolerance, orientation_tolerance, space: model.space() }
     }
 
     /// Rows of the task: 3 (position) or 6 (pose).
@@ -44,19 +24,20 @@ impl<'a, K: Kinematics> Problem<'a, K> {
     }
 
     pub fn kinds(&self) -> &[CoordinateKind] {
-        &self.kinds
+        self.space.kinds()
     }
 
     pub fn limits(&self) -> &[[f64; 2]] {
-        &self.limits
+        self.space.limits()
     }
 
-    pub fn sections(&self) -> &[(usize, &'a cc_robot::Section)] {
-        &self.sections
+    pub fn sections(&self) -> &[(usize, Section)] {
+        self.space.sections()
     }
 
-    pub fn tendon_rows(&self) -> &[cc_robot::TendonRow] {
-        &self.tendon_rows
+    /// The tendons with a travel limit.
+    pub fn tendon_rows(&self) -> impl Iterator<Item = &TendonRow> + '_ {
+        self.space.tendon_rows().iter().filter(|r| r.max_travel.is_some())
     }
 
     /// The task error `e = [p* - p; w * rotvec(r* r^-1)]` (only the first `rows()` used).
@@ -123,10 +104,11 @@ impl<'a, K: Kinematics> Problem<'a, K> {
 
     /// Clamps `q` into the box limits and the bending discs of `uv` sections.
     pub fn project(&self, q: &mut [f64]) {
-        for (v, [lo, hi]) in q.iter_mut().zip(&self.limits) {
+        for (v, [lo, hi]) in q.iter_mut().zip(self.limits()) {
             *v = v.clamp(*lo, *hi);
         }
-        for &(at, s) in &self.sections {
+        for (at, s) in self.sections() {
+            let at = *at;
             if s.coordinates == cc_robot::Coordinates::BendingVector {
                 let phi = q[at].hypot(q[at + 1]);
                 if phi > s.max_bending {
@@ -140,14 +122,13 @@ impl<'a, K: Kinematics> Problem<'a, K> {
 
     /// The bending vector and arc length of section `k` at `q`.
     pub fn bending(&self, q: &[f64], k: usize) -> (f64, f64, f64) {
-        let (at, s) = self.sections[k];
-        s.bending_vector(&q[at..at + s.dof()])
+        let (at, s) = &self.sections()[k];
+        s.bending_vector(&q[*at..at + s.dof()]).unwrap_or((0.0, 0.0, s.length))
     }
 
     /// How far the tendons exceed their travel limits (mm, 0 when within). No allocation.
     pub fn tendon_violation(&self, q: &[f64]) -> f64 {
-        self.tendon_rows
-            .iter()
+        self.tendon_rows()
             .map(|r| {
                 let dl = r.shortening(|k| self.bending(q, k));
                 (dl.abs() - r.max_travel.unwrap_or(f64::INFINITY)).max(0.0)
@@ -156,14 +137,14 @@ impl<'a, K: Kinematics> Problem<'a, K> {
     }
 
     /// `true` when `q` satisfies every limit (boxes, bending discs, tendon travel), with the
-    /// tolerance of [`Chain::check_limits`](cc_robot::Chain::check_limits) (1e-12). No
-    /// allocation: it runs in every iteration of the QP solver.
+    /// tolerance of [`ConfigurationSpace::check`] (1e-12). No allocation: it runs in every
+    /// iteration of the QP solver.
     pub fn feasible(&self, q: &[f64]) -> bool {
-        const TOL: f64 = 1e-12;
-        let boxes = q.iter().zip(&self.limits).all(|(v, [lo, hi])| *v >= lo - TOL && *v <= hi + TOL);
-        let discs = (0..self.sections.len()).all(|k| {
+        const TOL: f64 = cc_robot::LIMIT_TOLERANCE;
+        let boxes = q.iter().zip(self.limits()).all(|(v, [lo, hi])| *v >= lo - TOL && *v <= hi + TOL);
+        let discs = (0..self.sections().len()).all(|k| {
             let (u, v, _) = self.bending(q, k);
-            u.hypot(v) <= self.sections[k].1.max_bending + TOL
+            u.hypot(v) <= self.sections()[k].1.max_bending + TOL
         });
         boxes && discs && self.tendon_violation(q) <= TOL
     }

@@ -20,15 +20,9 @@ use super::newton::{damped, trial};
 use super::problem::Problem;
 use super::{IkOptions, Outcome, Solver};
 use crate::PlanError;
-use cc_robot::{CoordinateKind, Kinematics};
+use cc_robot::{CoordinateRole, Kinematics};
 
 pub(crate) fn solve<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOptions) -> Result<Outcome, PlanError> {
-    if p.tendon_violation(start) > 1e-12 {
-        return Err(PlanError::StartOutsideLimits(format!(
-            "a tendon exceeds its travel limit by {:.3e} mm",
-            p.tendon_violation(start)
-        )));
-    }
     damped(p, start, o, Solver::Qp, |q, cols, e, lambda2, w| {
         if p.feasible(&w.trial) {
             return Ok(()); // the unconstrained step is the QP's solution
@@ -92,23 +86,23 @@ fn qp_step<K: Kinematics>(
     };
     let kinds = p.kinds();
     for (j, (kind, [lo, hi])) in kinds.iter().zip(p.limits()).enumerate() {
-        if matches!(kind, CoordinateKind::U { .. } | CoordinateKind::V { .. }) {
+        if matches!(kind.role, CoordinateRole::U | CoordinateRole::V) {
             continue; // the cone below is the exact limit
         }
         push(&[(j, 1.0)], hi - q[j] - margin * (1.0 + hi.abs()), &mut row);
         push(&[(j, -1.0)], q[j] - lo - margin * (1.0 + lo.abs()), &mut row);
     }
-    let all_uv = kinds.iter().all(|k| !matches!(k, CoordinateKind::Phi { .. } | CoordinateKind::Delta { .. }));
+    let all_uv = kinds.iter().all(|k| !matches!(k.role, CoordinateRole::Phi | CoordinateRole::Delta));
     if all_uv {
         for r in p.tendon_rows() {
             let max = r.max_travel.unwrap_or(f64::INFINITY) * (1.0 - margin);
             let mut coeffs = Vec::new();
             for (k, [cu, cv, cl]) in &r.terms {
-                let (at, s) = p.sections()[*k];
-                coeffs.push((at, *cu));
+                let (at, s) = &p.sections()[*k];
+                coeffs.push((*at, *cu));
                 coeffs.push((at + 1, *cv));
-                if s.extension.is_some() {
-                    coeffs.push((at + 2, *cl));
+                if let Some(i) = s.layout().length_index() {
+                    coeffs.push((at + i, *cl));
                 }
             }
             let now = r.shortening(|k| p.bending(q, k));
@@ -119,7 +113,8 @@ fn qp_step<K: Kinematics>(
     }
     let nonnegative = row;
     let mut cones = vec![SupportedConeT::NonnegativeConeT(nonnegative)];
-    for &(at, s) in p.sections() {
+    for (at, s) in p.sections() {
+        let at = *at;
         if s.coordinates == cc_robot::Coordinates::BendingVector {
             // s = (phi_max, u + du, v + dv) in the second-order cone
             push(&[], s.max_bending * (1.0 - margin), &mut row);
@@ -134,11 +129,11 @@ fn qp_step<K: Kinematics>(
     let pm = CscMatrix::new_from_triplets(n, n, pi, pj, pv);
     let am = CscMatrix::new_from_triplets(row, n, ai, aj, av);
     let settings = DefaultSettings { verbose: false, max_iter: 100, ..DefaultSettings::default() };
-    let mut solver =
-        DefaultSolver::new(&pm, &c, &am, &b, &cones, settings).map_err(|e| PlanError::Qp(format!("{e:?}")))?;
+    let mut solver = DefaultSolver::new(&pm, &c, &am, &b, &cones, settings)
+        .map_err(|e| PlanError::Qp { status: format!("{e:?}") })?;
     solver.solve();
     match solver.solution.status {
         SolverStatus::Solved | SolverStatus::AlmostSolved => Ok(solver.solution.x.clone()),
-        status => Err(PlanError::Qp(format!("clarabel stopped with status {status:?}"))),
+        status => Err(PlanError::Qp { status: format!("{status:?}") }),
     }
 }

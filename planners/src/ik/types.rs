@@ -56,19 +56,24 @@ impl IkTarget {
     /// ```
     pub fn validate(&self) -> Result<(), PlanError> {
         if self.position.iter().any(|v| !v.is_finite()) {
-            return Err(PlanError::InvalidTarget(format!("position must be finite mm, got {:?}", self.position)));
+            return Err(PlanError::InvalidTarget {
+                field: "position",
+                message: format!("must be finite mm, got {:?}", self.position),
+            });
         }
         if let Some(r) = self.orientation
             && (!r.is_finite() || (r.norm() - 1.0).abs() > 1e-6)
         {
-            return Err(PlanError::InvalidTarget(format!(
-                "orientation must be a unit quaternion [w, x, y, z], got {:?} (norm {})",
-                r.to_array(),
-                r.norm()
-            )));
+            return Err(PlanError::InvalidTarget {
+                field: "orientation",
+                message: format!("must be a unit quaternion [w, x, y, z], got {:?} (norm {})", r.to_array(), r.norm()),
+            });
         }
         if !(self.orientation_weight.is_finite() && self.orientation_weight > 0.0) {
-            return Err(PlanError::InvalidTarget("orientation weight must be positive (mm per rad)".into()));
+            return Err(PlanError::InvalidTarget {
+                field: "orientation weight",
+                message: format!("must be positive (mm per rad), got {}", self.orientation_weight),
+            });
         }
         Ok(())
     }

@@ -9,8 +9,8 @@ use serde_json::json;
 
 use super::CliError;
 use super::args::{Common, exactly, numbers};
-use crate::trajectory::{PlanOptions, plan_task_space};
-use crate::{IkOptions, IkTarget, Solver, solve};
+use planners::trajectory::{PlanOptions, plan_task_space};
+use planners::{IkOptions, IkTarget, Solver, solve};
 
 /// `fk` and `jacobian`.
 #[derive(Debug, Args)]
@@ -64,7 +64,7 @@ pub fn jacobian(a: &FkArgs) -> Result<i32, CliError> {
     if a.common.json {
         println!("{}", json!({"jacobian": rows}));
     } else {
-        let labels = model.description().coordinate_labels();
+        let labels = model.space().labels().to_vec();
         println!("geometric Jacobian [J_v (mm/rad); J_w (rad/rad)], model {}", model.model_name());
         println!("    {}", labels.iter().map(|l| format!("{l:>13}")).collect::<String>());
         for (name, row) in ["vx", "vy", "vz", "wx", "wy", "wz"].iter().zip(&rows) {
@@ -110,7 +110,7 @@ pub fn tendons(a: &TendonArgs) -> Result<i32, CliError> {
             if a.common.json {
                 println!("{}", json!({"q": sol.q, "residual": sol.residual}));
             } else {
-                let labels = chain.coordinate_labels();
+                let labels = chain.space().labels().to_vec();
                 for (l, v) in labels.iter().zip(&sol.q) {
                     println!("{l:>8} = {v:.9}");
                 }
@@ -192,7 +192,7 @@ pub fn ik(a: &IkArgs) -> Result<i32, CliError> {
             })
         );
     } else {
-        let labels = model.description().coordinate_labels();
+        let labels = model.space().labels().to_vec();
         println!(
             "solver {}, model {}: {} after {} iterations in {:.3e} s",
             s.name(),

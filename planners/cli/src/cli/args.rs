@@ -2,11 +2,11 @@
 
 use std::path::PathBuf;
 
-use cc_robot::{Chain, Coordinates, DEFAULT_TAYLOR_ORDER, presets};
+use cc_robot::{Chain, CoordinateRole, Coordinates, DEFAULT_TAYLOR_ORDER, presets};
 use clap::Args;
 
 use super::CliError;
-use crate::{AnyModel, ModelKind};
+use planners::{AnyModel, ModelKind};
 
 /// Robot, coordinates, model and output format.
 #[derive(Debug, Clone, Args)]
@@ -14,9 +14,10 @@ pub struct Common {
     /// A TOML robot file (default: the paper's two-section robot).
     #[arg(long, value_name = "FILE")]
     pub robot: Option<PathBuf>,
-    /// Coordinates of --q and of the output: phi-delta or uv.
-    #[arg(long, default_value = "phi-delta", value_name = "phi-delta|uv")]
-    pub coords: String,
+    /// Coordinates of --q and of the output, for every section: phi-delta or uv (default: the
+    /// robot file's, per section; phi-delta for the built-in robot).
+    #[arg(long, value_name = "phi-delta|uv")]
+    pub coords: Option<String>,
     /// Kinematic model: dq, dh or dh-taylor.
     #[arg(long, default_value = "dq", value_name = "dq|dh|dh-taylor")]
     pub model: String,
@@ -29,15 +30,23 @@ pub struct Common {
 }
 
 impl Common {
-    /// The robot in the requested coordinates.
+    /// The robot, in the requested coordinates if `--coords` is given (else its own).
     pub fn chain(&self) -> Result<Chain, CliError> {
-        let coords = Coordinates::parse(&self.coords)
-            .ok_or_else(|| CliError::Input(format!("--coords must be phi-delta or uv, got {:?}", self.coords)))?;
+        let coords = match self.coords.as_deref() {
+            None => None,
+            // the command line keeps its hyphenated spelling; the file word is accepted too
+            Some("phi-delta" | "phi_delta") => Some(Coordinates::PhiDelta),
+            Some("uv") => Some(Coordinates::BendingVector),
+            Some(other) => return Err(CliError::Input(format!("--coords must be phi-delta or uv, got {other:?}"))),
+        };
         let chain = match &self.robot {
             Some(path) => Chain::from_file(path)?,
             None => presets::paper_robot(),
         };
-        Ok(chain.with_coordinates(coords))
+        Ok(match coords {
+            Some(c) => chain.with_coordinates(c),
+            None => chain,
+        })
     }
 
     /// The requested model of the robot.
@@ -46,7 +55,7 @@ impl Common {
             .ok_or_else(|| CliError::Input(format!("--model must be dq, dh or dh-taylor, got {:?}", self.model)))?;
         let chain = self.chain()?;
         if kind != ModelKind::Dq
-            && chain.coordinate_kinds().iter().any(|k| matches!(k, cc_robot::CoordinateKind::U { .. }))
+            && cc_robot::Kinematics::space(&chain).kinds().iter().any(|k| k.role == CoordinateRole::U)
         {
             return Err(CliError::Input(
                 "the DH models exist only in phi-delta coordinates: use --coords phi-delta".into(),

@@ -57,11 +57,21 @@ impl From<cc_robot::RobotError> for CliError {
     }
 }
 
-impl From<crate::PlanError> for CliError {
-    fn from(e: crate::PlanError) -> Self {
+impl From<planners::PlanError> for CliError {
+    fn from(e: planners::PlanError) -> Self {
         match e {
-            crate::PlanError::Output { .. } | crate::PlanError::Qp(_) => Self::Failed(e.to_string()),
+            planners::PlanError::Qp { .. } => Self::Failed(e.to_string()),
             other => Self::Input(other.to_string()),
+        }
+    }
+}
+
+impl From<crate::AppError> for CliError {
+    fn from(e: crate::AppError) -> Self {
+        match e {
+            crate::AppError::Plan(p) => p.into(),
+            crate::AppError::Robot(r) => r.into(),
+            other => Self::Failed(other.to_string()),
         }
     }
 }
@@ -69,9 +79,9 @@ impl From<crate::PlanError> for CliError {
 /// Runs the program on `args` (the first is the program name) and returns the exit status.
 ///
 /// ```
-/// let status = planners::cli::run(["ccrobot", "fk", "--q=0,0,0,0", "--json"]);
+/// let status = ccrobot::cli::run(["ccrobot", "fk", "--q=0,0,0,0", "--json"]);
 /// assert_eq!(status, 0);
-/// assert_eq!(planners::cli::run(["ccrobot", "fk", "--q=1,2"]), 2);
+/// assert_eq!(ccrobot::cli::run(["ccrobot", "fk", "--q=1,2"]), 2);
 /// ```
 pub fn run<I, T>(args: I) -> i32
 where

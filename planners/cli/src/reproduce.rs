@@ -7,8 +7,10 @@ use std::time::Duration;
 use cc_robot::{Chain, DEFAULT_TAYLOR_ORDER, DhModel, Kinematics, presets, reference};
 
 use crate::plot::{HeatMap, Panel, Series, heat_maps, line_charts};
-use crate::trajectory::{PlanOptions, Trajectory, plan_task_space};
-use crate::{AnyModel, IkOptions, IkTarget, ModelKind, PlanError, Solver, solve};
+use planners::trajectory::{PlanOptions, Trajectory, plan_task_space};
+use planners::{AnyModel, IkOptions, IkTarget, ModelKind, Solver, solve};
+
+use crate::AppError;
 
 /// Where the DH model starts: it is 0/0 at the straight configuration, so (as the paper
 /// must have) we start it at a tiny bend of 1e-3 rad in both sections.
@@ -33,7 +35,7 @@ pub const PAPER_TABLE1: [(&str, &str, [f64; 3], usize, f64); 12] = [
 /// Settings of the reproduction.
 ///
 /// ```
-/// let o = planners::reproduce::ReproduceOptions::default();
+/// let o = ccrobot::reproduce::ReproduceOptions::default();
 /// assert_eq!(o.out, std::path::PathBuf::from("results"));
 /// ```
 #[derive(Debug, Clone)]
@@ -86,9 +88,9 @@ pub struct Report {
     pub figure5_max_dq_error: f64,
 }
 
-fn write(path: &Path, text: &str) -> Result<(), PlanError> {
+fn write(path: &Path, text: &str) -> Result<(), AppError> {
     std::fs::write(path, text)
-        .map_err(|e| PlanError::Output { path: path.display().to_string(), message: e.to_string() })
+        .map_err(|e| AppError::Output { path: path.display().to_string(), message: e.to_string() })
 }
 
 fn median(mut v: Vec<Duration>) -> f64 {
@@ -100,12 +102,12 @@ fn median(mut v: Vec<Duration>) -> f64 {
 /// is called as work proceeds.
 ///
 /// ```no_run
-/// let report = planners::reproduce::run(&Default::default(), &mut |_, _, _| {}).unwrap();
+/// let report = ccrobot::reproduce::run(&Default::default(), &mut |_, _, _| {}).unwrap();
 /// assert_eq!(report.files.len(), 6);
 /// ```
-pub fn run(options: &ReproduceOptions, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Report, PlanError> {
+pub fn run(options: &ReproduceOptions, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Report, AppError> {
     std::fs::create_dir_all(&options.out)
-        .map_err(|e| PlanError::Output { path: options.out.display().to_string(), message: e.to_string() })?;
+        .map_err(|e| AppError::Output { path: options.out.display().to_string(), message: e.to_string() })?;
     let robot = presets::paper_robot();
     let total = 15 + 2;
     let table = table1(&robot, options, &mut |done, what| progress(done, total, what))?;
@@ -130,7 +132,7 @@ fn table1(
     robot: &Chain,
     options: &ReproduceOptions,
     progress: &mut dyn FnMut(usize, &str),
-) -> Result<Vec<Table1Row>, PlanError> {
+) -> Result<Vec<Table1Row>, AppError> {
     let target = IkTarget::position(presets::PAPER_P2);
     let ik = IkOptions { seed: options.seed, ..IkOptions::default() };
     let mut rows = Vec::new();
@@ -228,7 +230,7 @@ fn table1_markdown(rows: &[Table1Row]) -> String {
     s
 }
 
-fn distance(a: [f64; 3], m: &nalgebra::Matrix4<f64>) -> f64 {
+fn distance(a: [f64; 3], m: &cc_robot::reference::Matrix4<f64>) -> f64 {
     ((a[0] - m[(0, 3)]).powi(2) + (a[1] - m[(1, 3)]).powi(2) + (a[2] - m[(2, 3)]).powi(2)).sqrt()
 }
 
@@ -238,7 +240,7 @@ fn distance(a: [f64; 3], m: &nalgebra::Matrix4<f64>) -> f64 {
 /// with `delta2 = 0.5` and `phi2 = 0` (the caption's straight distal section, where the
 /// literal DH model is 0/0 everywhere) and `phi2 = 0.5`; and the error against
 /// `phi = phi1 = phi2` from 1e-12 to pi/2 on a log axis.
-fn figure5(robot: &Chain, out: &Path) -> Result<(PathBuf, PathBuf, f64), PlanError> {
+fn figure5(robot: &Chain, out: &Path) -> Result<(PathBuf, PathBuf, f64), AppError> {
     let dh = DhModel::exact(robot);
     let taylor = DhModel::taylor(robot, DEFAULT_TAYLOR_ORDER)?;
     let phis: Vec<f64> = (0..=45).map(|i| i as f64 / 45.0 * std::f64::consts::FRAC_PI_2).collect();
@@ -328,7 +330,7 @@ fn figure5(robot: &Chain, out: &Path) -> Result<(PathBuf, PathBuf, f64), PlanErr
 }
 
 /// Fig. 6: the 50-point quintic task-space trajectory from P1 to P2.
-fn figure6(robot: &Chain, out: &Path) -> Result<(PathBuf, PathBuf, f64), PlanError> {
+fn figure6(robot: &Chain, out: &Path) -> Result<(PathBuf, PathBuf, f64), AppError> {
     let t: Trajectory = plan_task_space(robot, None, &IkTarget::position(presets::PAPER_P2), &PlanOptions::default())?;
     let csv = out.join("figure6.csv");
     write(&csv, &t.to_csv())?;
@@ -338,11 +340,11 @@ fn figure6(robot: &Chain, out: &Path) -> Result<(PathBuf, PathBuf, f64), PlanErr
 }
 
 /// Draws a trajectory: path projections, tracking error, coordinates, rates.
-pub fn trajectory_figure(t: &Trajectory, png: &Path, name: &str) -> Result<(), PlanError> {
-    let steps = |f: &dyn Fn(&crate::trajectory::TrajectoryPoint) -> f64| -> Vec<(f64, f64)> {
+pub fn trajectory_figure(t: &Trajectory, png: &Path, name: &str) -> Result<(), AppError> {
+    let steps = |f: &dyn Fn(&planners::trajectory::TrajectoryPoint) -> f64| -> Vec<(f64, f64)> {
         t.points.iter().enumerate().map(|(k, p)| (k as f64, f(p))).collect()
     };
-    let per_coordinate = |pick: &dyn Fn(&crate::trajectory::TrajectoryPoint, usize) -> f64| -> Vec<Series> {
+    let per_coordinate = |pick: &dyn Fn(&planners::trajectory::TrajectoryPoint, usize) -> f64| -> Vec<Series> {
         t.labels.iter().enumerate().map(|(i, l)| Series { name: l.clone(), points: steps(&|p| pick(p, i)) }).collect()
     };
     let path = |a: usize, b: usize| -> Vec<Series> {

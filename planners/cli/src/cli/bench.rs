@@ -8,8 +8,8 @@ use clap::Args;
 use serde_json::json;
 
 use super::CliError;
-use crate::trajectory::{PlanOptions, plan_task_space};
-use crate::{IkOptions, IkTarget, Solver, solve};
+use planners::trajectory::{PlanOptions, plan_task_space};
+use planners::{IkOptions, IkTarget, Solver, solve};
 
 /// `bench`.
 #[derive(Debug, Args)]

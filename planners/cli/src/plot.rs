@@ -6,7 +6,7 @@ use std::sync::Once;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 
-use crate::PlanError;
+use crate::AppError;
 
 static FONT: Once = Once::new();
 
@@ -44,8 +44,8 @@ pub struct Panel {
     pub log_x: bool,
 }
 
-fn out_err(path: &Path, e: impl std::fmt::Display) -> PlanError {
-    PlanError::Output { path: path.display().to_string(), message: e.to_string() }
+fn out_err(path: &Path, e: impl std::fmt::Display) -> AppError {
+    AppError::Output { path: path.display().to_string(), message: e.to_string() }
 }
 
 const COLORS: [RGBColor; 6] = [
@@ -92,7 +92,7 @@ fn tick(v: f64, log: bool) -> String {
 }
 
 /// Draws `panels` in a grid of `columns` into a PNG of `width x height` pixels.
-pub fn line_charts(path: &Path, panels: &[Panel], columns: usize, size: (u32, u32)) -> Result<(), PlanError> {
+pub fn line_charts(path: &Path, panels: &[Panel], columns: usize, size: (u32, u32)) -> Result<(), AppError> {
     register_font();
     let root = BitMapBackend::new(path, size).into_drawing_area();
     root.fill(&WHITE).map_err(|e| out_err(path, e))?;
@@ -182,7 +182,7 @@ pub struct HeatMap {
 }
 
 /// Draws heat maps side by side with a shared log10 colour scale, plus line panels below.
-pub fn heat_maps(path: &Path, maps: &[HeatMap], lines: &[Panel], size: (u32, u32)) -> Result<(), PlanError> {
+pub fn heat_maps(path: &Path, maps: &[HeatMap], lines: &[Panel], size: (u32, u32)) -> Result<(), AppError> {
     register_font();
     let root = BitMapBackend::new(path, size).into_drawing_area();
     root.fill(&WHITE).map_err(|e| out_err(path, e))?;

@@ -1,0 +1,93 @@
+//! A model seen in bending-vector coordinates, where it is analytic at straight.
+
+use dq_core::{DualQuaternion, Scalar};
+
+use crate::{ConfigurationSpace, Coordinates, Kinematics, RobotError};
+
+/// A model with every section read in `(u, v)`, evaluated by the model's own
+/// [`pose_bending_vector`](Kinematics::pose_bending_vector) (a macro robot's generated code,
+/// a chain's own fold). The gradient solvers iterate here: in `(phi, delta)` the Jacobian
+/// loses the `delta` columns at the straight configuration, in `(u, v)` it does not.
+///
+/// ```
+/// use cc_robot::{InBendingVector, Kinematics, presets};
+/// let robot = presets::paper_robot();
+/// let uv = InBendingVector::new(&robot).unwrap();
+/// assert_eq!(uv.space().labels()[0], "u1");
+/// let q = uv.from_model(&[0.5, 0.0, 0.0, 0.0]).unwrap();
+/// assert_eq!(uv.pose(&q).unwrap(), robot.pose(&[0.5, 0.0, 0.0, 0.0]).unwrap());
+/// assert!(InBendingVector::new(&cc_robot::DhModel::exact(&robot)).is_none());
+/// ```
+#[derive(Debug, Clone)]
+pub struct InBendingVector<'a, K> {
+    model: &'a K,
+    space: ConfigurationSpace,
+}
+
+impl<'a, K: Kinematics> InBendingVector<'a, K> {
+    /// The model in `(u, v)`, if it has that form.
+    #[must_use]
+    pub fn new(model: &'a K) -> Option<Self> {
+        model
+            .has_bending_vector_form()
+            .then(|| Self { model, space: model.space().in_coordinates(Coordinates::BendingVector) })
+    }
+
+    /// The wrapped model.
+    ///
+    /// ```
+    /// let robot = cc_robot::presets::paper_robot();
+    /// assert_eq!(cc_robot::InBendingVector::new(&robot).unwrap().model(), &robot);
+    /// ```
+    #[must_use]
+    pub fn model(&self) -> &'a K {
+        self.model
+    }
+
+    /// A configuration of the model in `(u, v)` coordinates.
+    ///
+    /// ```
+    /// let robot = cc_robot::presets::paper_robot();
+    /// let uv = cc_robot::InBendingVector::new(&robot).unwrap();
+    /// assert_eq!(uv.from_model(&[2.0, 0.0, 0.0, 0.0]).unwrap(), vec![2.0, 0.0, 0.0, 0.0]);
+    /// ```
+    pub fn from_model(&self, q: &[f64]) -> Result<Vec<f64>, RobotError> {
+        self.model.space().convert(q, &self.space)
+    }
+
+    /// A `(u, v)` configuration in the model's own coordinates.
+    ///
+    /// ```
+    /// let robot = cc_robot::presets::paper_robot();
+    /// let uv = cc_robot::InBendingVector::new(&robot).unwrap();
+    /// let q = uv.to_model(&[0.0, 2.0, 0.0, 0.0]).unwrap();
+    /// assert!((q[0] - 2.0).abs() < 1e-15 && (q[1] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    /// ```
+    pub fn to_model(&self, q: &[f64]) -> Result<Vec<f64>, RobotError> {
+        self.space.convert(q, self.model.space())
+    }
+}
+
+impl<K: Kinematics> Kinematics for InBendingVector<'_, K> {
+    fn model_name(&self) -> &str {
+        self.model.model_name()
+    }
+
+    fn space(&self) -> &ConfigurationSpace {
+        &self.space
+    }
+
+    #[inline]
+    fn pose<S: Scalar>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
+        self.model.pose_bending_vector(q)
+    }
+
+    fn has_bending_vector_form(&self) -> bool {
+        true
+    }
+
+    #[inline]
+    fn pose_bending_vector<S: Scalar>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
+        self.model.pose_bending_vector(q)
+    }
+}

@@ -1,0 +1,324 @@
+//! What every model has besides its pose: the coordinates, their meaning and limits, and
+//! the tendons. Built once from a robot description; models hand it out by reference.
+
+use cc_description::{LinkSpec, RobotSpec};
+
+use crate::error::check_finite;
+use crate::{CoordinateKind, Coordinates, LimitViolation, RobotError, Section, TendonRow};
+
+/// Tolerance of the limit checks (rad or mm).
+pub const LIMIT_TOLERANCE: f64 = 1e-12;
+
+/// The configuration space of a robot: its sections with the index of their first
+/// coordinate, the meaning, label and box limits of every coordinate, and every tendon as
+/// an affine function of the bending (see [`TendonRow`]).
+///
+/// Every [`Kinematics`](crate::Kinematics) model returns one from
+/// [`space`](crate::Kinematics::space); solvers read limits and tendons from it and
+/// evaluate the model only through its own `pose`.
+///
+/// ```
+/// use cc_robot::{Kinematics, presets};
+/// let space = presets::paper_robot().space().clone();
+/// assert_eq!(space.labels(), ["phi1", "delta1", "phi2", "delta2"]);
+/// assert!(space.check(&[0.1, 0.0, 0.2, 0.0]).is_ok());
+/// assert!(space.check(&[2.0, 0.0, 0.2, 0.0]).unwrap_err().to_string().contains("phi1"));
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConfigurationSpace {
+    sections: Vec<(usize, Section)>,
+    kinds: Vec<CoordinateKind>,
+    labels: Vec<String>,
+    limits: Vec<[f64; 2]>,
+    tendon_rows: Vec<TendonRow>,
+}
+
+impl ConfigurationSpace {
+    /// The space of a validated description.
+    pub(crate) fn new(spec: &RobotSpec) -> Self {
+        let mut sections = Vec::new();
+        let mut start = 0;
+        // the turn about the backbone accumulated by offsets before each section
+        let mut turn = 0.0;
+        let mut turns = Vec::new();
+        for link in &spec.links {
+            match link {
+                LinkSpec::Section(s) => {
+                    let section = Section::from_valid(s.clone());
+                    let dof = section.dof();
+                    sections.push((start, section));
+                    turns.push(turn);
+                    start += dof;
+                }
+                LinkSpec::Offset(p) => turn += p.turn_about_backbone().unwrap_or(0.0),
+            }
+        }
+        let kinds: Vec<CoordinateKind> =
+            sections.iter().enumerate().flat_map(|(i, (_, s))| s.coordinate_kinds(i)).collect();
+        let labels = kinds.iter().map(|k| k.label()).collect();
+        let limits = sections.iter().flat_map(|(_, s)| s.limits()).collect();
+        let tendon_rows = crate::tendon_map::rows(&sections, &turns);
+        Self { sections, kinds, labels, limits, tendon_rows }
+    }
+
+    /// Number of coordinates.
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// assert_eq!(presets::paper_robot().space().dof(), 4);
+    /// ```
+    #[must_use]
+    pub fn dof(&self) -> usize {
+        self.kinds.len()
+    }
+
+    /// Every section with the index of its first coordinate, base first.
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// let starts: Vec<usize> = presets::paper_robot().space().sections().iter().map(|(i, _)| *i).collect();
+    /// assert_eq!(starts, [0, 2]);
+    /// ```
+    #[must_use]
+    pub fn sections(&self) -> &[(usize, Section)] {
+        &self.sections
+    }
+
+    /// The meaning of every coordinate.
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// assert_eq!(presets::paper_robot().space().kinds().len(), 4);
+    /// ```
+    #[must_use]
+    pub fn kinds(&self) -> &[CoordinateKind] {
+        &self.kinds
+    }
+
+    /// Labels of the coordinates (`phi1, delta1, ...`).
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// assert_eq!(presets::paper_robot().space().labels()[2], "phi2");
+    /// ```
+    #[must_use]
+    pub fn labels(&self) -> &[String] {
+        &self.labels
+    }
+
+    /// Box limits of every coordinate (see [`SectionSpec::limits`](cc_description::SectionSpec::limits)).
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// assert_eq!(presets::paper_robot().space().limits().len(), 4);
+    /// ```
+    #[must_use]
+    pub fn limits(&self) -> &[[f64; 2]] {
+        &self.limits
+    }
+
+    /// Every tendon, section by section (see [`TendonRow`]).
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// assert_eq!(presets::paper_robot().space().tendon_rows().len(), 8);
+    /// ```
+    #[must_use]
+    pub fn tendon_rows(&self) -> &[TendonRow] {
+        &self.tendon_rows
+    }
+
+    /// `true` when some section is in `(phi, delta)` coordinates.
+    ///
+    /// ```
+    /// use cc_robot::{Coordinates, Kinematics, presets};
+    /// assert!(presets::paper_robot().space().has_phi_delta());
+    /// assert!(!presets::paper_robot().with_coordinates(Coordinates::BendingVector).space().has_phi_delta());
+    /// ```
+    #[must_use]
+    pub fn has_phi_delta(&self) -> bool {
+        self.sections.iter().any(|(_, s)| s.coordinates == Coordinates::PhiDelta)
+    }
+
+    /// The same space with every section in `coordinates`.
+    ///
+    /// ```
+    /// use cc_robot::{Coordinates, Kinematics, presets};
+    /// let uv = presets::paper_robot().space().in_coordinates(Coordinates::BendingVector);
+    /// assert_eq!(uv.labels()[0], "u1");
+    /// ```
+    #[must_use]
+    pub fn in_coordinates(&self, coordinates: Coordinates) -> Self {
+        let mut space = self.clone();
+        for (_, s) in &mut space.sections {
+            *s = s.with_coordinates(coordinates);
+        }
+        space.kinds = space.sections.iter().enumerate().flat_map(|(i, (_, s))| s.coordinate_kinds(i)).collect();
+        space.labels = space.kinds.iter().map(|k| k.label()).collect();
+        space.limits = space.sections.iter().flat_map(|(_, s)| s.limits()).collect();
+        space
+    }
+
+    /// The straight configuration: no bending, no twist, rest lengths.
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// assert_eq!(presets::paper_robot().space().straight(), vec![0.0; 4]);
+    /// ```
+    #[must_use]
+    pub fn straight(&self) -> Vec<f64> {
+        let mut q = Vec::with_capacity(self.dof());
+        for (_, s) in &self.sections {
+            s.push_from_bending_vector(0.0, 0.0, s.length, 0.0, &mut q);
+        }
+        q
+    }
+
+    /// Checks the length and finiteness of a configuration.
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// assert!(presets::paper_robot().space().check_configuration(&[0.0, f64::NAN, 0.0, 0.0]).is_err());
+    /// ```
+    pub fn check_configuration(&self, q: &[f64]) -> Result<(), RobotError> {
+        if q.len() != self.dof() {
+            return Err(RobotError::WrongDof { expected: self.dof(), got: q.len() });
+        }
+        check_finite(q, "q")
+    }
+
+    /// The bending vector and arc length of section `k` at `q` (of the right length).
+    #[inline]
+    pub(crate) fn bending(&self, q: &[f64], k: usize) -> (f64, f64, f64) {
+        let (at, s) = &self.sections[k];
+        s.bending_vector_of(&q[*at..at + s.dof()])
+    }
+
+    /// The first limit that `q` breaks, if any (no allocation unless it breaks one): box
+    /// limits, the bending discs `phi <= max_bending`, and tendon travel (`max_travel`), to
+    /// [`LIMIT_TOLERANCE`].
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// let space = presets::paper_robot().space().clone();
+    /// assert!(space.violation(&[0.1, 0.0, 0.2, 0.0]).is_none());
+    /// assert_eq!(space.violation(&[2.0, 0.0, 0.2, 0.0]).unwrap().quantity, "phi1");
+    /// ```
+    #[must_use]
+    pub fn violation(&self, q: &[f64]) -> Option<LimitViolation> {
+        let tol = LIMIT_TOLERANCE;
+        for (i, (v, [lo, hi])) in q.iter().zip(&self.limits).enumerate() {
+            if !(*v >= lo - tol && *v <= hi + tol) {
+                let unit = self.kinds[i].role.unit();
+                return Some(LimitViolation { quantity: self.labels[i].clone(), value: *v, min: *lo, max: *hi, unit });
+            }
+        }
+        for (k, (_, s)) in self.sections.iter().enumerate() {
+            let (u, v, _) = self.bending(q, k);
+            let phi = u.hypot(v);
+            if phi > s.max_bending + tol {
+                return Some(LimitViolation {
+                    quantity: format!("bending angle of section {}", k + 1),
+                    value: phi,
+                    min: 0.0,
+                    max: s.max_bending,
+                    unit: "rad",
+                });
+            }
+        }
+        for row in &self.tendon_rows {
+            if let Some(m) = row.max_travel {
+                let dl = row.shortening(|k| self.bending(q, k));
+                if dl.abs() > m + tol {
+                    return Some(LimitViolation {
+                        quantity: format!("tendon {} of section {}", row.tendon + 1, row.section + 1),
+                        value: dl,
+                        min: -m,
+                        max: m,
+                        unit: "mm",
+                    });
+                }
+            }
+        }
+        None
+    }
+
+    /// Checks `q`: its length, finiteness and every limit (see [`violation`](Self::violation)).
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, RobotError, presets};
+    /// let e = presets::paper_robot().space().check(&[0.1, 0.0, 2.0, 0.0]).unwrap_err();
+    /// assert!(matches!(e, RobotError::OutsideLimits(v) if v.quantity == "phi2"));
+    /// ```
+    pub fn check(&self, q: &[f64]) -> Result<(), RobotError> {
+        self.check_configuration(q)?;
+        self.violation(q).map_or(Ok(()), |v| Err(RobotError::OutsideLimits(v)))
+    }
+
+    /// Brings `phi-delta` coordinates to their canonical range: `phi >= 0` (a negative
+    /// `phi` is the same arc as `(-phi, delta + pi)`) and `delta` in `(-pi, pi]` (0 when
+    /// straight). A `q` of the wrong length is left as it is.
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// let mut q = [-0.5, 0.0, 0.2, 4.0];
+    /// presets::paper_robot().space().canonicalize(&mut q);
+    /// assert!((q[0] - 0.5).abs() < 1e-15 && (q[1] - std::f64::consts::PI).abs() < 1e-15);
+    /// assert!((q[3] - (4.0 - std::f64::consts::TAU)).abs() < 1e-15);
+    /// ```
+    pub fn canonicalize(&self, q: &mut [f64]) {
+        if q.len() != self.dof() {
+            return;
+        }
+        for (at, s) in &self.sections {
+            if s.coordinates == Coordinates::PhiDelta {
+                if q[*at] < 0.0 {
+                    q[*at] = -q[*at];
+                    q[at + 1] += std::f64::consts::PI;
+                }
+                q[at + 1] = wrap_angle(q[at + 1]);
+                if q[*at] == 0.0 {
+                    q[at + 1] = 0.0;
+                }
+            }
+        }
+    }
+
+    /// Converts `q` of this space into `target`, a space of the same sections in possibly
+    /// other coordinates, section by section.
+    ///
+    /// ```
+    /// use cc_robot::{Coordinates, Kinematics, presets};
+    /// let space = presets::paper_robot().space().clone();
+    /// let uv = space.in_coordinates(Coordinates::BendingVector);
+    /// let q = uv.convert(&[0.0, -1.0, 0.5, 0.0], &space).unwrap();
+    /// assert!((q[0] - 1.0).abs() < 1e-15 && (q[2] - 0.5).abs() < 1e-15);
+    /// ```
+    pub fn convert(&self, q: &[f64], target: &ConfigurationSpace) -> Result<Vec<f64>, RobotError> {
+        self.check_configuration(q)?;
+        let same = self.sections.len() == target.sections.len()
+            && self.sections.iter().zip(&target.sections).all(|((_, a), (_, b))| {
+                a.layout().with_coordinates(b.coordinates) == b.layout() && a.length == b.length
+            });
+        if !same {
+            return Err(RobotError::Description(cc_description::DescriptionError::new(
+                "target",
+                "the target space must have the same sections as the source",
+            )));
+        }
+        let mut out = Vec::with_capacity(target.dof());
+        for (k, ((at, s), (_, t))) in self.sections.iter().zip(&target.sections).enumerate() {
+            let (u, v, length) = self.bending(q, k);
+            t.push_from_bending_vector(u, v, length, s.twist_of(&q[*at..at + s.dof()]), &mut out);
+        }
+        Ok(out)
+    }
+}
+
+/// Wraps an angle into `(-pi, pi]`.
+#[must_use]
+pub(crate) fn wrap_angle(a: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    let w = a - TAU * ((a + PI) / TAU).floor();
+    if w <= -PI { w + TAU } else { w }
+}

@@ -1,0 +1,30 @@
+//! Errors of the application: the libraries' errors, and files it could not write.
+
+use cc_robot::RobotError;
+use planners::PlanError;
+use thiserror::Error;
+
+/// What can go wrong in the application.
+///
+/// ```
+/// let e = ccrobot::AppError::Output { path: "out/x.png".into(), message: "disk full".into() };
+/// assert_eq!(e.to_string(), "cannot write out/x.png: disk full");
+/// ```
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum AppError {
+    /// A solver or planner failed.
+    #[error(transparent)]
+    Plan(#[from] PlanError),
+    /// The model rejected its input.
+    #[error(transparent)]
+    Robot(#[from] RobotError),
+    /// Writing an output file or drawing a figure failed.
+    #[error("cannot write {path}: {message}")]
+    Output {
+        /// The path.
+        path: String,
+        /// Why.
+        message: String,
+    },
+}

@@ -1,0 +1,18 @@
+//! # ccrobot
+//!
+//! The `ccrobot` application on top of the libraries: the command line ([`cli`]), the
+//! reproduction of the paper's Table 1, Fig. 5 and Fig. 6 ([`reproduce`]), the plots
+//! ([`plot`]) and the in-process benchmark harness (`ccrobot bench`). It is its own package
+//! so that `planners` stays a lean library: a crate that needs IK and planning does not
+//! compile clap, plotters, indicatif or serde_json.
+//!
+//! ```
+//! assert_eq!(ccrobot::cli::run(["ccrobot", "fk", "--q=0,0,0,0", "--json"]), 0);
+//! ```
+
+pub mod cli;
+mod error;
+pub mod plot;
+pub mod reproduce;
+
+pub use error::AppError;
