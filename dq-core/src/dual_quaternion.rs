@@ -3,7 +3,7 @@
 use core::ops::{Add, Mul, Neg, Sub};
 
 use crate::quaternion::{add, cross};
-use crate::{DqError, Dual, Quaternion, Scalar, Vector3};
+use crate::{DqError, Dual, Quaternion, Scalar, Vec3};
 
 /// A dual quaternion `real + eps dual` (`eps^2 = 0`), the paper's `q = q_r + eps q_d`.
 ///
@@ -83,7 +83,7 @@ impl<S: Scalar> DualQuaternion<S> {
     /// assert_eq!(x.transform_point([0.0; 3]), [0.0, 0.0, 5.0]);
     /// ```
     #[must_use]
-    pub fn from_translation(t: Vector3<S>) -> Self {
+    pub fn from_translation(t: Vec3<S>) -> Self {
         let h = S::from_f64(0.5);
         Self::new(Quaternion::identity(), Quaternion::new(S::zero(), t[0] * h, t[1] * h, t[2] * h))
     }
@@ -110,7 +110,7 @@ impl<S: Scalar> DualQuaternion<S> {
     /// assert!((t[2] - 3.0).abs() < 1e-15);
     /// ```
     #[must_use]
-    pub fn from_rotation_translation(r: Quaternion<S>, t: Vector3<S>) -> Self {
+    pub fn from_rotation_translation(r: Quaternion<S>, t: Vec3<S>) -> Self {
         Self::new(r, (Quaternion::pure(t) * r).scale(S::from_f64(0.5)))
     }
 
@@ -133,7 +133,7 @@ impl<S: Scalar> DualQuaternion<S> {
     /// ```
     #[inline(always)]
     #[must_use]
-    pub fn translation(self) -> Vector3<S> {
+    pub fn translation(self) -> Vec3<S> {
         let t = self.dual * self.real.conj();
         let two = S::from_f64(2.0);
         [t.x * two, t.y * two, t.z * two]
@@ -270,7 +270,7 @@ impl<S: Scalar> DualQuaternion<S> {
     /// assert_eq!(x.transform_point([0.0, 1.0, 0.0]), [1.0, 1.0, 0.0]);
     /// ```
     #[must_use]
-    pub fn transform_point(self, p: Vector3<S>) -> Vector3<S> {
+    pub fn transform_point(self, p: Vec3<S>) -> Vec3<S> {
         add(self.real.rotate(p), self.translation())
     }
 
@@ -286,7 +286,7 @@ impl<S: Scalar> DualQuaternion<S> {
     /// assert!((0..3).all(|i| (a[i] - b[i]).abs() < 1e-14));
     /// ```
     #[must_use]
-    pub fn transform_point_algebraic(self, p: Vector3<S>) -> Vector3<S> {
+    pub fn transform_point_algebraic(self, p: Vec3<S>) -> Vec3<S> {
         let point = Self::new(Quaternion::identity(), Quaternion::pure(p));
         (self * point * self.combined_conj()).dual.vector()
     }
@@ -366,6 +366,6 @@ impl<S: Scalar> Neg for DualQuaternion<S> {
 
 /// `t x v` with the point-translation convention, used by lines.
 #[inline(always)]
-pub(crate) fn moment_shift<S: Scalar>(m: Vector3<S>, t: Vector3<S>, l: Vector3<S>) -> Vector3<S> {
+pub(crate) fn moment_shift<S: Scalar>(m: Vec3<S>, t: Vec3<S>, l: Vec3<S>) -> Vec3<S> {
     add(m, cross(t, l))
 }

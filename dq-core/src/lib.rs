@@ -9,7 +9,8 @@
 //! - [`DualVec`] / [`Dual`]: forward-mode AD with `N` tangents on the stack; [`jacobian`].
 //! - [`Quaternion`], [`DualQuaternion`], [`Line`]: rigid motions of points and Pluecker
 //!   lines, exp/log/ScLERP that stay finite at the identity and at half turns, the 8x8
-//!   Hamilton matrices, and conversions to nalgebra.
+//!   Hamilton matrices, conversions to nalgebra, `Display`, and the `approx` traits
+//!   (`AbsDiffEq`, `RelativeEq`) for comparisons with a tolerance.
 //!
 //! The dual unit of a dual quaternion and the tangent of forward-mode AD are the same
 //! algebra (`eps^2 = 0`): `f(a + eps b) = f(a) + eps f'(a) b`.
@@ -31,6 +32,8 @@
 #![warn(missing_docs)]
 
 pub mod ad;
+mod approx_eq;
+mod display;
 mod dual_quaternion;
 mod dual_quaternion_exp;
 mod error;
@@ -42,6 +45,7 @@ mod quaternion;
 mod quaternion_exp;
 mod scalar;
 pub mod special;
+pub mod vec3;
 
 pub use ad::{Dual, DualVec, derivative, gradient, jacobian, variables};
 pub use dual_quaternion::DualQuaternion;
@@ -52,5 +56,4 @@ pub use line::Line;
 pub use quaternion::Quaternion;
 pub use scalar::Scalar;
 
-/// A 3-vector as a plain array (no heap, any scalar).
-pub type Vector3<S> = [S; 3];
+pub use vec3::Vec3;

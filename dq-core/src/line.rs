@@ -2,7 +2,7 @@
 
 use crate::dual_quaternion::moment_shift;
 use crate::quaternion::{cross, dot3, scale};
-use crate::{DqError, DualQuaternion, Quaternion, Scalar, Vector3};
+use crate::{DqError, DualQuaternion, Quaternion, Scalar, Vec3};
 
 /// An oriented line in Pluecker coordinates: unit direction `l` and moment `m = p x l` for
 /// any point `p` on it; as a dual quaternion, the pure `l + eps m` (the paper's `L = l + eps m`).
@@ -15,9 +15,9 @@ use crate::{DqError, DualQuaternion, Quaternion, Scalar, Vector3};
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Line<S> {
     /// Unit direction.
-    pub direction: Vector3<S>,
+    pub direction: Vec3<S>,
     /// Moment about the origin, `p x direction`.
-    pub moment: Vector3<S>,
+    pub moment: Vec3<S>,
 }
 
 impl<S: Scalar> Line<S> {
@@ -26,7 +26,7 @@ impl<S: Scalar> Line<S> {
     /// ```
     /// assert!(dq_core::Line::through([0.0; 3], [0.0, 0.0, 0.0_f64]).is_err());
     /// ```
-    pub fn through(point: Vector3<S>, direction: Vector3<S>) -> Result<Self, DqError> {
+    pub fn through(point: Vec3<S>, direction: Vec3<S>) -> Result<Self, DqError> {
         let n2 = dot3(direction, direction);
         if n2.re() == 0.0 {
             return Err(DqError::ZeroNorm);
@@ -95,7 +95,7 @@ impl<S: Scalar> Line<S> {
     /// assert_eq!(l.closest_point_to_origin(), [3.0, 0.0, 0.0]);
     /// ```
     #[must_use]
-    pub fn closest_point_to_origin(self) -> Vector3<S> {
+    pub fn closest_point_to_origin(self) -> Vec3<S> {
         cross(self.direction, self.moment)
     }
 }

@@ -6,4 +6,4 @@
 //! assert!(x.is_unit(0.0));
 //! ```
 
-pub use crate::{DqError, Dual, DualQuaternion, DualVec, Line, Quaternion, Scalar, Vector3};
+pub use crate::{DqError, Dual, DualQuaternion, DualVec, Line, Quaternion, Scalar, Vec3};

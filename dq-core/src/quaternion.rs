@@ -2,7 +2,7 @@
 
 use core::ops::{Add, Mul, Neg, Sub};
 
-use crate::{DqError, Scalar, Vector3};
+use crate::{DqError, Scalar, Vec3};
 
 /// A quaternion `w + x i + y j + z k`, Hamilton convention (`ij = k`), over any scalar.
 ///
@@ -93,7 +93,7 @@ impl<S: Scalar> Quaternion<S> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn pure(v: Vector3<S>) -> Self {
+    pub fn pure(v: Vec3<S>) -> Self {
         Self::new(S::zero(), v[0], v[1], v[2])
     }
 
@@ -104,7 +104,7 @@ impl<S: Scalar> Quaternion<S> {
     /// ```
     #[inline]
     #[must_use]
-    pub fn vector(self) -> Vector3<S> {
+    pub fn vector(self) -> Vec3<S> {
         [self.x, self.y, self.z]
     }
 
@@ -118,7 +118,7 @@ impl<S: Scalar> Quaternion<S> {
     /// assert!((v[1] - 1.0).abs() < 1e-15 && v[0].abs() < 1e-15);
     /// ```
     #[must_use]
-    pub fn from_axis_angle(axis: Vector3<S>, angle: S) -> Self {
+    pub fn from_axis_angle(axis: Vec3<S>, angle: S) -> Self {
         let (s, c) = (angle * S::from_f64(0.5)).sin_cos();
         Self::new(c, axis[0] * s, axis[1] * s, axis[2] * s)
     }
@@ -132,7 +132,7 @@ impl<S: Scalar> Quaternion<S> {
     /// assert_eq!(q, Quaternion::identity());
     /// ```
     #[must_use]
-    pub fn from_rotation_vector(theta: Vector3<S>) -> Self {
+    pub fn from_rotation_vector(theta: Vec3<S>) -> Self {
         Self::pure(scale(theta, S::from_f64(0.5))).exp()
     }
 
@@ -245,7 +245,7 @@ impl<S: Scalar> Quaternion<S> {
     /// assert!((v[1] + 1.0).abs() < 1e-15);
     /// ```
     #[must_use]
-    pub fn rotate(self, v: Vector3<S>) -> Vector3<S> {
+    pub fn rotate(self, v: Vec3<S>) -> Vec3<S> {
         // v' = v + 2 w (u x v) + 2 u x (u x v), u the vector part (unit q).
         let u = self.vector();
         let t = scale(cross(u, v), S::from_f64(2.0));
@@ -369,24 +369,24 @@ impl<S: Scalar> Mul for Quaternion<S> {
 
 /// `a x b`.
 #[inline(always)]
-pub(crate) fn cross<S: Scalar>(a: Vector3<S>, b: Vector3<S>) -> Vector3<S> {
+pub(crate) fn cross<S: Scalar>(a: Vec3<S>, b: Vec3<S>) -> Vec3<S> {
     [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 
 /// `a . b`.
 #[inline(always)]
-pub(crate) fn dot3<S: Scalar>(a: Vector3<S>, b: Vector3<S>) -> S {
+pub(crate) fn dot3<S: Scalar>(a: Vec3<S>, b: Vec3<S>) -> S {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// `a + b`.
 #[inline(always)]
-pub(crate) fn add<S: Scalar>(a: Vector3<S>, b: Vector3<S>) -> Vector3<S> {
+pub(crate) fn add<S: Scalar>(a: Vec3<S>, b: Vec3<S>) -> Vec3<S> {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
 }
 
 /// `k a`.
 #[inline(always)]
-pub(crate) fn scale<S: Scalar>(a: Vector3<S>, k: S) -> Vector3<S> {
+pub(crate) fn scale<S: Scalar>(a: Vec3<S>, k: S) -> Vec3<S> {
     [a[0] * k, a[1] * k, a[2] * k]
 }

@@ -2,7 +2,7 @@
 //! the identity, at tiny angles and at a half turn.
 
 use crate::quaternion::{dot3, scale};
-use crate::{DqError, Quaternion, Scalar, Vector3};
+use crate::{DqError, Quaternion, Scalar, Vec3};
 
 impl<S: Scalar> Quaternion<S> {
     /// `exp(q) = e^w (cos|v|, v sinc|v|)`, exact (value and derivative) at `v = 0`.
@@ -66,7 +66,7 @@ impl<S: Scalar> Quaternion<S> {
     /// assert!((q.rotation_vector()[2] - 0.5).abs() < 1e-15);
     /// ```
     #[must_use]
-    pub fn rotation_vector(self) -> Vector3<S> {
+    pub fn rotation_vector(self) -> Vec3<S> {
         let q = if self.w.re() < 0.0 { -self } else { self };
         let v = q.vector();
         // w >= 0 here, so the factor exists unless q = 0 (then v = 0 too).

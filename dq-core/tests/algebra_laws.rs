@@ -2,6 +2,7 @@
 
 mod common;
 
+use approx::relative_eq;
 use common::*;
 use dq_core::{DualQuaternion, Line, Quaternion};
 use nalgebra::{Matrix4, Vector4};
@@ -10,18 +11,18 @@ use proptest::prelude::*;
 proptest! {
     #[test]
     fn quaternion_product_is_associative(a in quaternion(), b in quaternion(), c in quaternion()) {
-        prop_assert!(close(&((a * b) * c).to_array(), &(a * (b * c)).to_array(), 1e-12));
+        prop_assert!(relative_eq!(((a * b) * c), (a * (b * c)), epsilon = 1e-12, max_relative = 1e-12));
     }
 
     #[test]
     fn dual_quaternion_product_is_associative(a in dual_quaternion(), b in dual_quaternion(), c in dual_quaternion()) {
-        prop_assert!(close(&((a * b) * c).to_array(), &(a * (b * c)).to_array(), 1e-12));
+        prop_assert!(relative_eq!(((a * b) * c), (a * (b * c)), epsilon = 1e-12, max_relative = 1e-12));
     }
 
     #[test]
     fn conjugate_of_product_reverses(a in dual_quaternion(), b in dual_quaternion()) {
-        prop_assert!(close(&(a * b).conj().to_array(), &(b.conj() * a.conj()).to_array(), 1e-12));
-        prop_assert!(close(&(a * b).real.conj().to_array(), &(b.real.conj() * a.real.conj()).to_array(), 1e-12));
+        prop_assert!(relative_eq!((a * b).conj(), (b.conj() * a.conj()), epsilon = 1e-12, max_relative = 1e-12));
+        prop_assert!(relative_eq!((a * b).real.conj(), (b.real.conj() * a.real.conj()), epsilon = 1e-12, max_relative = 1e-12));
     }
 
     #[test]
@@ -39,7 +40,7 @@ proptest! {
     fn inverse_gives_identity(a in dual_quaternion()) {
         prop_assume!(a.real.norm() > 0.1);
         let e = a * a.try_inverse().unwrap();
-        prop_assert!(close(&e.to_array(), &DualQuaternion::identity().to_array(), 1e-10));
+        prop_assert!(relative_eq!(e, DualQuaternion::identity(), epsilon = 1e-10, max_relative = 1e-10));
     }
 
     #[test]
@@ -59,7 +60,7 @@ proptest! {
     fn quaternion_exp_of_log(q in quaternion()) {
         prop_assume!(q.norm() > 0.1);
         let back = q.ln().unwrap().exp();
-        prop_assert!(close(&back.to_array(), &q.to_array(), 1e-12));
+        prop_assert!(relative_eq!(back, q, epsilon = 1e-12, max_relative = 1e-12));
     }
 
     #[test]
@@ -139,7 +140,7 @@ proptest! {
     #[test]
     fn rotation_vector_round_trips(r in unit_quaternion()) {
         let back = Quaternion::from_rotation_vector(r.rotation_vector());
-        let same = close(&back.to_array(), &r.to_array(), 1e-12) || close(&(-back).to_array(), &r.to_array(), 1e-12);
+        let same = relative_eq!(back, r, epsilon = 1e-12, max_relative = 1e-12) || relative_eq!((-back), r, epsilon = 1e-12, max_relative = 1e-12);
         prop_assert!(same);
     }
 }

@@ -11,7 +11,7 @@
 //!   `xd, xdd` differentiated exactly through the ScLERP and `Jd qd` the second directional
 //!   derivative of the model along `qd` (nested dual numbers): no finite differences.
 
-use dq_core::{Dual, DualQuaternion, DualVec, Quaternion, Scalar};
+use dq_core::{Dual, DualQuaternion, DualVec, Quaternion, Scalar, vec3};
 
 use cc_robot::{CoordinateRole, InBendingVector, Kinematics};
 
@@ -235,7 +235,7 @@ pub fn plan_task_space<K: Kinematics>(
     };
     for p in &mut points {
         p.reached = model.position(&p.q)?;
-        p.error = (0..3).map(|i| (p.planned[i] - p.reached[i]).powi(2)).sum::<f64>().sqrt();
+        p.error = vec3::distance(p.planned, p.reached);
     }
     // delta is undefined where a section is straight: show the value it takes next
     for (i, kind) in space.kinds().iter().enumerate() {

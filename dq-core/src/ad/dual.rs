@@ -10,7 +10,9 @@ use crate::Scalar;
 /// A dual number with `N` tangents: `re + eps[0] e_0 + ... + eps[N-1] e_{N-1}`, `e_i e_j = 0`.
 ///
 /// `Copy`, no heap; `T` is any [`Scalar`], including another `DualVec` (nested duals give
-/// higher derivatives). Comparisons look at the value part only.
+/// higher derivatives). Comparisons (`==`, `<`) look at the value part only, as in
+/// num-dual, so that `PartialEq` and `PartialOrd` agree; compare tangents with the `approx`
+/// traits (`abs_diff_eq!`) or field by field.
 ///
 /// ```
 /// use dq_core::{DualVec, Scalar};
@@ -20,7 +22,7 @@ use crate::Scalar;
 /// assert_eq!(f.re, 0.0);
 /// assert_eq!(f.eps, [0.0, 2.0]);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug)]
 pub struct DualVec<T, const N: usize> {
     /// The value.
     pub re: T,
@@ -119,6 +121,14 @@ impl<T: Scalar> DualVec<T, 1> {
     #[must_use]
     pub fn tangent(&self) -> T {
         self.eps[0]
+    }
+}
+
+impl<T: Scalar, const N: usize> PartialEq for DualVec<T, N> {
+    /// The values are equal (the tangents are not compared).
+    #[inline(always)]
+    fn eq(&self, other: &Self) -> bool {
+        self.re == other.re
     }
 }
 

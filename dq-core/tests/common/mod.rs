@@ -26,6 +26,7 @@ pub fn dual_quaternion() -> impl Strategy<Value = DualQuaternion<f64>> {
     prop::array::uniform8(-3.0..3.0_f64).prop_map(DualQuaternion::from_array)
 }
 
+/// Slices equal to `tol`, relative to their size (for plain arrays; quaternion types use `approx`).
 pub fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol * (1.0 + x.abs().max(y.abs())))
 }

@@ -150,7 +150,7 @@ fn table1(
                 times.push(solve(&model, &target, start, solver, &ik)?.time);
             }
             let exact = robot.position(&first.q)?;
-            let error_mm = (0..3).map(|i| (exact[i] - presets::PAPER_P2[i]).powi(2)).sum::<f64>().sqrt();
+            let error_mm = dq_core::vec3::distance(exact, presets::PAPER_P2);
             rows.push(Table1Row {
                 model: kind.name(),
                 solver: name,
@@ -231,7 +231,7 @@ fn table1_markdown(rows: &[Table1Row]) -> String {
 }
 
 fn distance(a: [f64; 3], m: &cc_robot::reference::Matrix4<f64>) -> f64 {
-    ((a[0] - m[(0, 3)]).powi(2) + (a[1] - m[(1, 3)]).powi(2) + (a[2] - m[(2, 3)]).powi(2)).sqrt()
+    dq_core::vec3::distance(a, [m[(0, 3)], m[(1, 3)], m[(2, 3)]])
 }
 
 /// Fig. 5: FK disagreement of DQ, DH and DH-Taylor against the independent matrix model.

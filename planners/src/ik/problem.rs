@@ -75,8 +75,8 @@ impl<'a, K: Kinematics> Problem<'a, K> {
     }
 
     pub fn converged(&self, e: &[f64; 6]) -> bool {
-        let dp = (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).sqrt();
-        let dr = (e[3] * e[3] + e[4] * e[4] + e[5] * e[5]).sqrt() / self.target.orientation_weight;
+        let dp = dq_core::vec3::norm([e[0], e[1], e[2]]);
+        let dr = dq_core::vec3::norm([e[3], e[4], e[5]]) / self.target.orientation_weight;
         dp <= self.tolerance && dr <= self.orientation_tolerance
     }
 

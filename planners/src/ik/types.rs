@@ -2,7 +2,7 @@
 
 use std::time::Duration;
 
-use dq_core::{DualQuaternion, Quaternion};
+use dq_core::{DualQuaternion, Quaternion, vec3};
 
 use crate::PlanError;
 
@@ -88,11 +88,11 @@ impl IkTarget {
     #[must_use]
     pub fn errors(&self, pose: &DualQuaternion<f64>) -> (f64, f64) {
         let p = pose.translation();
-        let dp = (0..3).map(|i| (self.position[i] - p[i]).powi(2)).sum::<f64>().sqrt();
+        let dp = vec3::distance(self.position, p);
         let dr = match self.orientation {
             Some(r) => {
                 let v = (r * pose.real.conj()).rotation_vector();
-                (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+                vec3::norm(v)
             }
             None => 0.0,
         };
