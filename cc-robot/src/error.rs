@@ -130,6 +130,9 @@ pub enum RobotError {
     /// An error of the algebra (a pose that is not a rigid motion, a zero quaternion).
     #[error(transparent)]
     Algebra(#[from] DqError),
+    /// Code generation traced a model whose code branches on the value of a coordinate.
+    #[error(transparent)]
+    Symbolic(#[from] dq_core::symbolic::SymbolicError),
     /// The model has no bending-vector form (the DH baselines exist only in `(phi, delta)`).
     #[error("the {model} model has no bending-vector (u, v) form")]
     NoBendingVectorForm {

@@ -1,4 +1,5 @@
-//! Robots declared with [`continuum_robot!`](crate::continuum_robot), ready to use.
+//! Robots declared with [`continuum_robot!`](crate::continuum_robot), ready to use: the
+//! paper's robot and a gripper with an offset and an extensible section.
 //!
 //! ```
 //! use cc_robot::Kinematics;
@@ -17,5 +18,17 @@ crate::continuum_robot! {
     pub struct PaperRobot {
         section proximal { length: 480.0, tendons: 4, radius: 10.0, max_bending: pi / 2, delta: [-pi, pi] }
         section distal { length: 480.0, tendons: 4, radius: 10.0, max_bending: pi / 2, delta: [-pi, pi] }
+    }
+}
+
+crate::continuum_robot! {
+    /// Two sections with a 20 mm spacer turned by 30 degrees, an extensible distal section
+    /// with through-routed tendons, and a tool offset (the code-generation example).
+    #[derive(Debug, Clone, Copy, Default)]
+    pub struct Gripper {
+        section shoulder { length: 300.0, tendons: 4, radius: 9.0, max_bending: pi / 2 }
+        offset { translation: [0.0, 0.0, 20.0], axis: [0.0, 0.0, 1.0], angle: 30 deg }
+        section wrist { length: 120.0, tendons: 3, radius: 6.0, extension: [100.0, 140.0], routing: through }
+        tool { translation: [0.0, 0.0, 10.0] }
     }
 }

@@ -1,6 +1,6 @@
 //! Jacobians by forward-mode AD through the model's own `pose`: no second derivation.
 
-use dq_core::{DualQuaternion, DualVec, Quaternion};
+use dq_core::{DualQuaternion, DualVec, Quaternion, Scalar};
 use nalgebra::SMatrix;
 
 use crate::{Kinematics, RobotError};
@@ -55,10 +55,11 @@ fn chunked_in<K: Kinematics, T>(
 
 /// `2 qdot r*`'s vector part: the angular velocity in the base frame of the tangent `k`.
 #[inline]
-fn angular<const N: usize>(r: &Quaternion<DualVec<f64, N>>, r0: Quaternion<f64>, k: usize) -> [f64; 3] {
+pub(crate) fn angular<T: Scalar, const N: usize>(r: &Quaternion<DualVec<T, N>>, r0: Quaternion<T>, k: usize) -> [T; 3] {
     let dr = Quaternion::new(r.w.eps[k], r.x.eps[k], r.y.eps[k], r.z.eps[k]);
     let w = dr * r0.conj();
-    [2.0 * w.x, 2.0 * w.y, 2.0 * w.z]
+    let two = T::from_f64(2.0);
+    [two * w.x, two * w.y, two * w.z]
 }
 
 fn value<const N: usize>(x: &DualQuaternion<DualVec<f64, N>>) -> DualQuaternion<f64> {

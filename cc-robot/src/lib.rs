@@ -33,6 +33,7 @@ extern crate self as cc_robot;
 pub mod arc;
 mod bending_vector;
 mod chain;
+pub mod codegen;
 mod coordinates;
 mod dh;
 mod error;

@@ -45,6 +45,7 @@ mod quaternion;
 mod quaternion_exp;
 mod scalar;
 pub mod special;
+pub mod symbolic;
 pub mod vec3;
 
 pub use ad::{Dual, DualVec, derivative, gradient, jacobian, variables};

@@ -112,6 +112,18 @@ pub trait Scalar: Copy + Debug + PartialEq + PartialOrd + Num + NumAssignOps + N
     fn cos_sinc_sqrt(self) -> (Self, Self) {
         special::cos_sinc_sqrt(self)
     }
+    /// `g(s) = (cos(sqrt(s)) - sinc(sqrt(s))) / s`, entire, `-1/3` at `s = 0`: twice the slope
+    /// of `sinc(sqrt(s))`, and `sinc'(x) = x g(x^2)`. The derivative rules use it.
+    #[must_use]
+    fn sinc_sqrt_slope(self) -> Self {
+        special::cos_minus_sinc_over_sq(self)
+    }
+    /// [`sinc_sqrt_slope`](Self::sinc_sqrt_slope) given `c = cos(sqrt(s))` and
+    /// `k = sinc(sqrt(s))` already computed (`(c - k) / s` away from 0, the series near it).
+    #[must_use]
+    fn sinc_sqrt_slope_given(self, c: Self, k: Self) -> Self {
+        if self.re() < special::SERIES_LIMIT { special::cos_minus_sinc_over_sq(self) } else { (c - k) / self }
+    }
 }
 
 macro_rules! impl_real_scalar {

@@ -18,12 +18,12 @@ pub const SERIES_LIMIT: f64 = 0.25;
 const TERMS: usize = 8;
 
 /// `1 / (2k+1)!` for `k = 0..TERMS`, signs alternating: `sinc(x) = sum c_k x^(2k)`.
-const SINC: [f64; TERMS] = series(1);
+pub(crate) const SINC: [f64; TERMS] = series(1);
 /// `1 / (2k)!` with alternating signs: `cos(x) = sum c_k x^(2k)`.
-const COS: [f64; TERMS] = series(0);
+pub(crate) const COS: [f64; TERMS] = series(0);
 /// `(-1)^(k+1) 2(k+1) / (2k+3)!`: `(cos x - sinc x) / x^2 = sum g_k x^(2k)`, each coefficient
 /// computed directly (not as a difference) so that `g(0) = -1/3` is correctly rounded.
-const G: [f64; TERMS] = g_series();
+pub(crate) const G: [f64; TERMS] = g_series();
 
 const fn g_series() -> [f64; TERMS] {
     let mut c = [0.0; TERMS];

@@ -22,6 +22,8 @@ pub mod book {
     pub mod inverse_kinematics {}
     #[doc = include_str!("../../book/src/trajectory.md")]
     pub mod trajectory {}
+    #[doc = include_str!("../../book/src/symbolic.md")]
+    pub mod symbolic {}
     #[doc = include_str!("../../book/src/reproducing.md")]
     pub mod reproducing {}
     #[doc = include_str!("../../book/src/errata.md")]

@@ -11,7 +11,6 @@
 //!
 //! so a dual number pays one chain-rule step instead of a series evaluated on duals.
 
-use crate::special::cos_minus_sinc_over_sq;
 use crate::{DualVec, Scalar};
 
 impl<T: Scalar, const N: usize> Scalar for DualVec<T, N> {
@@ -108,12 +107,12 @@ impl<T: Scalar, const N: usize> Scalar for DualVec<T, N> {
     #[inline(always)]
     fn sinc(self) -> Self {
         let x = self.re;
-        self.chain(x.sinc(), x * cos_minus_sinc_over_sq(x * x))
+        self.chain(x.sinc(), x * (x * x).sinc_sqrt_slope())
     }
     #[inline(always)]
     fn sinc_given_sin(self, sin: Self) -> Self {
         let x = self.re;
-        self.chain(x.sinc_given_sin(sin.re), x * cos_minus_sinc_over_sq(x * x))
+        self.chain(x.sinc_given_sin(sin.re), x * (x * x).sinc_sqrt_slope())
     }
     #[inline(always)]
     fn cos_sqrt(self) -> Self {
@@ -123,7 +122,7 @@ impl<T: Scalar, const N: usize> Scalar for DualVec<T, N> {
     #[inline(always)]
     fn sinc_sqrt(self) -> Self {
         let s = self.re;
-        self.chain(s.sinc_sqrt(), cos_minus_sinc_over_sq(s) * T::from_f64(0.5))
+        self.chain(s.sinc_sqrt(), s.sinc_sqrt_slope() * T::from_f64(0.5))
     }
     #[inline(always)]
     fn cos_sinc_sqrt(self) -> (Self, Self) {
@@ -131,7 +130,7 @@ impl<T: Scalar, const N: usize> Scalar for DualVec<T, N> {
         let (c, k) = s.cos_sinc_sqrt();
         let half = T::from_f64(0.5);
         // g(s) = (c - k)/s away from 0 reuses (c, k); its series near 0
-        let g = if s.re() < crate::special::SERIES_LIMIT { cos_minus_sinc_over_sq(s) } else { (c - k) / s };
+        let g = s.sinc_sqrt_slope_given(c, k);
         (self.chain(c, -k * half), self.chain(k, g * half))
     }
     #[inline(always)]

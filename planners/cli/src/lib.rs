@@ -12,6 +12,12 @@
 
 pub mod cli;
 mod error;
+/// The generated Rust of the paper's robot (`ccrobot codegen --lang rust --what all`):
+/// `paper_fk` and `paper_jacobian`, compiled in for `ccrobot bench` and checked by the tests
+/// against the generic path.
+pub mod generated {
+    include!("generated/paper.rs");
+}
 pub mod plot;
 pub mod reproduce;
 

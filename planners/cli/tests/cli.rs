@@ -90,6 +90,9 @@ fn bad_input_exits_2_with_one_line() {
         &["tendons", "--shortening=1,2,3"],
         &["plan", "--target=1,2,3", "--steps", "1"],
         &["frobnicate"],
+        &["codegen", "--lang", "cobol", "--what", "fk"],
+        &["codegen", "--lang", "rust", "--what", "everything"],
+        &["codegen", "--lang", "c", "--what", "fk", "--robot", "/no/such.toml"],
         &["fk"],
     ];
     for args in cases {
@@ -98,6 +101,19 @@ fn bad_input_exits_2_with_one_line() {
         assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
         assert!(err.starts_with("ccrobot: "), "{args:?}: {err}");
     }
+}
+
+#[test]
+fn codegen_prints_the_documented_functions() {
+    let (code, out, err) = ccrobot(&["codegen", "--lang", "rust", "--what", "jacobian"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("pub fn paper_jacobian(q: &[f64; 4]) -> [f64; 24]"));
+    let (code, out, _) = ccrobot(&["codegen", "--lang", "c", "--what", "fk", "--coords", "uv"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("void paper_fk(const double q[4], double out[8])") && out.contains("cc_cos_sqrt"));
+    let (code, out, _) = ccrobot(&["codegen", "--lang", "latex", "--what", "fk"]);
+    assert_eq!(code, 0);
+    assert!(out.contains(r"\begin{aligned}"));
 }
 
 #[test]

@@ -108,6 +108,18 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
             }),
         ),
         (
+            "fk/generated",
+            median_ns(n, || {
+                let _ = black_box(crate::generated::paper_fk(black_box(&Q)));
+            }),
+        ),
+        (
+            "jacobian/generated",
+            median_ns(n, || {
+                let _ = black_box(crate::generated::paper_jacobian(black_box(&Q)));
+            }),
+        ),
+        (
             "jacobian/fd",
             median_ns(n, || {
                 let _ = black_box(fd_jacobian(&robot, black_box(&Q)));

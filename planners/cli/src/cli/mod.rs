@@ -1,8 +1,9 @@
 //! The `ccrobot` command-line program: `fk`, `jacobian`, `tendons`, `ik`, `plan`,
-//! `reproduce`, `bench`. Bad input exits with status 2 and one line on stderr.
+//! `reproduce`, `bench`, `codegen`. Bad input exits with status 2 and one line on stderr.
 
 mod args;
 mod bench;
+mod codegen;
 mod commands;
 
 use std::ffi::OsString;
@@ -10,6 +11,7 @@ use std::ffi::OsString;
 use clap::{Parser, Subcommand};
 
 pub use args::Common;
+pub use codegen::generate;
 
 /// Exact, fast kinematics of tendon-driven continuum robots (mm, rad).
 #[derive(Debug, Parser)]
@@ -40,6 +42,8 @@ enum Command {
     Reproduce(commands::ReproduceArgs),
     /// Time the core operations in-process (median of repeated runs).
     Bench(bench::BenchArgs),
+    /// The tip pose or geometric Jacobian as straight-line Rust, C or LaTeX.
+    Codegen(codegen::CodegenArgs),
 }
 
 /// A failure of a command: bad input (exit 2) or a failed operation (exit 1).
@@ -118,6 +122,7 @@ where
         Command::Plan(a) => commands::plan(&a),
         Command::Reproduce(a) => commands::reproduce(&a),
         Command::Bench(a) => bench::bench(&a),
+        Command::Codegen(a) => codegen::codegen(&a),
     };
     match outcome {
         Ok(status) => status,

@@ -1,0 +1,157 @@
+//! Code generation for any model: its tip pose and geometric Jacobian traced with the
+//! symbolic scalar of `dq-core` ([`dq_core::symbolic`]) into straight-line functions, printed
+//! as Rust, C or LaTeX. The same generic `pose` runs on `f64`, on AD duals and here on
+//! expressions; the Jacobian is forward AD on expressions (`DualVec<Expr, 1>`, one pass per
+//! coordinate, the passes sharing every common subexpression).
+//!
+//! Contract of the generated code (the same in C and Rust):
+//! - `NAME_fk(q) -> [f64; 8]`: the tip as a unit dual quaternion, real part `(w, x, y, z)`
+//!   then dual part, the numbers `ccrobot fk --json` prints under `dual_quaternion`;
+//! - `NAME_jacobian(q) -> [f64; 6 * DOF]`: the geometric Jacobian `[J_v; J_w]`, row-major,
+//!   as `ccrobot jacobian --json`.
+//!
+//! ```
+//! use cc_robot::{codegen, presets};
+//! let robot = presets::paper_robot();
+//! let fk = codegen::fk_function(&robot, "paper_fk").unwrap();
+//! assert_eq!(fk.outputs.len(), 8);
+//! let q = [0.5, 0.8, 1.0, -0.6];
+//! let x = cc_robot::Kinematics::pose(&robot, &q).unwrap().to_array();
+//! for (e, v) in fk.outputs.iter().zip(x) {
+//!     assert!((e.evaluate(&q) - v).abs() < 1e-12);
+//! }
+//! assert!(fk.rust().contains("pub fn paper_fk(q: &[f64; 4]) -> [f64; 8]"));
+//! ```
+
+use dq_core::symbolic::{Expr, Function, trace};
+use dq_core::{DualVec, Scalar};
+
+use crate::jacobian::angular;
+use crate::{CoordinateRole, Kinematics, RobotError};
+
+fn variables(dof: usize) -> Vec<Expr> {
+    (0..dof).map(|i| Expr::variable(u32::try_from(i).unwrap_or(u32::MAX))).collect()
+}
+
+/// The tip pose of `model` as a function `q -> [rw, rx, ry, rz, dw, dx, dy, dz]`.
+///
+/// Errors: the model's own (it is evaluated at symbolic `q`), and
+/// [`RobotError::Symbolic`] if its code branches on a value.
+///
+/// ```
+/// let fk = cc_robot::codegen::fk_function(&cc_robot::examples::PaperRobot, "f").unwrap();
+/// assert_eq!(fk.inputs, 4);
+/// ```
+pub fn fk_function<K: Kinematics>(model: &K, name: &str) -> Result<Function, RobotError> {
+    fk_at(model, name, &variables(model.dof()))
+}
+
+/// The tip pose at `q`, expressions of the inputs (a variable, or a constant to
+/// specialise the formula: `[0, 0, L]` is a straight extensible section).
+///
+/// ```
+/// use dq_core::symbolic::Expr;
+/// let robot = cc_robot::presets::paper_robot();
+/// let straight = cc_robot::codegen::fk_at(&robot, "f", &[Expr::constant(0.0); 4]).unwrap();
+/// assert_eq!(straight.outputs[7].as_constant(), Some(480.0)); // dz = 960 / 2
+/// ```
+pub fn fk_at<K: Kinematics>(model: &K, name: &str, q: &[Expr]) -> Result<Function, RobotError> {
+    let pose = trace(|| model.pose(q))??;
+    Ok(Function::new(name, model.dof(), pose.to_array().to_vec()))
+}
+
+/// The geometric Jacobian `[J_v; J_w]` of `model` as a function `q -> [f64; 6 * dof]`,
+/// row-major (rows `vx, vy, vz, wx, wy, wz`), by forward AD on expressions.
+///
+/// ```
+/// use cc_robot::{Kinematics, codegen, presets};
+/// let robot = presets::paper_robot();
+/// let j = codegen::jacobian_function(&robot, "paper_jacobian").unwrap();
+/// let q = [0.3, 0.2, 0.9, -1.0];
+/// let ad = robot.geometric_jacobian(&q).unwrap();
+/// for row in 0..6 {
+///     for col in 0..4 {
+///         assert!((j.outputs[row * 4 + col].evaluate(&q) - ad[(row, col)]).abs() < 1e-12);
+///     }
+/// }
+/// ```
+pub fn jacobian_function<K: Kinematics>(model: &K, name: &str) -> Result<Function, RobotError> {
+    jacobian_at(model, name, &variables(model.dof()))
+}
+
+/// The geometric Jacobian at `q`, expressions of the inputs (see [`fk_at`]).
+///
+/// ```
+/// use dq_core::symbolic::Expr;
+/// let robot = cc_robot::presets::paper_robot().with_coordinates(cc_robot::Coordinates::BendingVector);
+/// let j = cc_robot::codegen::jacobian_at(&robot, "j", &[Expr::constant(0.0); 4]).unwrap();
+/// assert_eq!(j.outputs[0].as_constant(), Some(720.0)); // d x / d u1 at straight: L1 / 2 + L2
+/// ```
+pub fn jacobian_at<K: Kinematics>(model: &K, name: &str, q: &[Expr]) -> Result<Function, RobotError> {
+    let dof = model.dof();
+    let columns = trace(|| -> Result<Vec<[Expr; 6]>, RobotError> {
+        let mut columns = Vec::with_capacity(dof);
+        for j in 0..dof {
+            let seeded: Vec<DualVec<Expr, 1>> = q
+                .iter()
+                .enumerate()
+                .map(|(i, v)| if i == j { DualVec::new(*v, [Expr::from_f64(1.0)]) } else { DualVec::constant(*v) })
+                .collect();
+            let x = model.pose(&seeded)?;
+            let p = x.translation();
+            let r0 = x.real.map(|c| c.re);
+            let w = angular(&x.real, r0, 0);
+            columns.push([p[0].eps[0], p[1].eps[0], p[2].eps[0], w[0], w[1], w[2]]);
+        }
+        Ok(columns)
+    })??;
+    let outputs = (0..6).flat_map(|row| columns.iter().map(move |c| c[row])).collect();
+    Ok(Function::new(name, dof, outputs))
+}
+
+/// LaTeX names of the coordinates of `model` (`\varphi_{1}`, `\delta_{1}`, `u_{2}`, `L_{2}`, `\tau_{1}`).
+///
+/// ```
+/// let names = cc_robot::codegen::latex_names(&cc_robot::presets::paper_robot());
+/// assert_eq!(names[1], r"\delta_{1}");
+/// ```
+#[must_use]
+pub fn latex_names<K: Kinematics>(model: &K) -> Vec<String> {
+    model
+        .space()
+        .kinds()
+        .iter()
+        .map(|k| {
+            let symbol = match k.role {
+                CoordinateRole::Phi => r"\varphi",
+                CoordinateRole::Delta => r"\delta",
+                CoordinateRole::U => "u",
+                CoordinateRole::V => "v",
+                CoordinateRole::Length => "L",
+                CoordinateRole::Twist => r"\tau",
+            };
+            format!("{symbol}_{{{}}}", k.section + 1)
+        })
+        .collect()
+}
+
+/// A robot name as a lower-case Rust and C identifier (`"paper (through routing)"` ->
+/// `paper_through_routing`).
+///
+/// ```
+/// assert_eq!(cc_robot::codegen::identifier("Snake 2"), "snake_2");
+/// assert_eq!(cc_robot::codegen::identifier("2x"), "robot_2x");
+/// ```
+#[must_use]
+pub fn identifier(name: &str) -> String {
+    let mut out = String::new();
+    for c in name.chars() {
+        if c.is_ascii_alphanumeric() {
+            out.push(c.to_ascii_lowercase());
+        } else if !out.ends_with('_') && !out.is_empty() {
+            out.push('_');
+        }
+    }
+    let out = out.trim_end_matches('_').to_owned();
+    if out.is_empty() || out.starts_with(|c: char| c.is_ascii_digit()) { format!("robot_{out}") } else { out }
+}

@@ -1,0 +1,381 @@
+//! Code generation: a function of `q` as straight-line Rust or C, every shared
+//! subexpression a local, the special functions as small helpers that are exact at 0.
+
+use std::collections::{BTreeSet, HashMap, HashSet};
+use std::fmt::Write as _;
+
+use super::expr::{Expr, Node};
+use crate::special::{COS, G, SERIES_LIMIT, SINC};
+
+/// A target language.
+///
+/// ```
+/// assert_eq!(dq_core::symbolic::Language::parse("c"), Some(dq_core::symbolic::Language::C));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Language {
+    /// Rust (`pub fn NAME(q: &[f64; N]) -> [f64; M]`), compiles alone with `#![deny(warnings)]`.
+    Rust,
+    /// C99 with `math.h` only (`void NAME(const double q[N], double out[M])`).
+    C,
+    /// LaTeX (an `aligned` block of the shared subexpressions and the outputs).
+    Latex,
+}
+
+impl Language {
+    /// Parses `rust`, `c` or `latex`.
+    ///
+    /// ```
+    /// assert_eq!(dq_core::symbolic::Language::parse("fortran"), None);
+    /// ```
+    #[must_use]
+    pub fn parse(name: &str) -> Option<Self> {
+        match name {
+            "rust" => Some(Self::Rust),
+            "c" => Some(Self::C),
+            "latex" => Some(Self::Latex),
+            _ => None,
+        }
+    }
+}
+
+/// A function `q -> outputs` to generate code for.
+///
+/// ```
+/// use dq_core::Scalar;
+/// use dq_core::symbolic::{Expr, Function, trace};
+/// let f = trace(|| {
+///     let [x, y] = Expr::variables::<2>();
+///     Function::new("f", 2, vec![x.sin() * y, x.sin() + y])
+/// }).unwrap();
+/// let rust = f.rust();
+/// assert!(rust.contains("pub fn f(q: &[f64; 2]) -> [f64; 2]"));
+/// assert_eq!(rust.matches(".sin()").count(), 1); // shared, computed once
+/// assert!(f.c().contains("void f(const double q[2], double out[2])"));
+/// ```
+#[derive(Debug, Clone)]
+pub struct Function {
+    /// The function's name (an identifier).
+    pub name: String,
+    /// Number of inputs `q[0..inputs]`.
+    pub inputs: usize,
+    /// The outputs, in order.
+    pub outputs: Vec<Expr>,
+}
+
+/// The helpers the special functions need, by name.
+#[derive(Default)]
+struct Helpers {
+    used: BTreeSet<&'static str>,
+}
+
+fn float(v: f64) -> String {
+    let text = format!("{v:?}");
+    if v < 0.0 { format!("({text})") } else { text }
+}
+
+/// `c0 + s (c1 + s (c2 + ...))` by Horner's rule, without redundant outer parentheses.
+fn horner(coefficients: &[f64], var: &str) -> String {
+    let mut out = float(coefficients[coefficients.len() - 1]);
+    for (i, c) in coefficients.iter().rev().skip(1).enumerate() {
+        let last = i + 2 == coefficients.len();
+        out = if last { format!("{out} * {var} + {}", float(*c)) } else { format!("({out} * {var} + {})", float(*c)) };
+    }
+    out
+}
+
+impl Function {
+    /// A new function.
+    ///
+    /// ```
+    /// let f = dq_core::symbolic::Function::new("zero", 0, vec![dq_core::symbolic::Expr::constant(0.0)]);
+    /// assert_eq!(f.outputs.len(), 1);
+    /// ```
+    #[must_use]
+    pub fn new(name: impl Into<String>, inputs: usize, outputs: Vec<Expr>) -> Self {
+        Self { name: name.into(), inputs, outputs }
+    }
+
+    /// Every node the outputs need that is not a leaf, in topological order.
+    pub(crate) fn locals(&self) -> Vec<Expr> {
+        let mut seen: HashSet<Expr> = HashSet::new();
+        let mut stack: Vec<Expr> = self.outputs.clone();
+        while let Some(e) = stack.pop() {
+            if seen.insert(e) {
+                stack.extend(e.children());
+            }
+        }
+        let mut nodes: Vec<Expr> =
+            seen.into_iter().filter(|e| !matches!(e.node(), Node::Constant(_) | Node::Variable(_))).collect();
+        nodes.sort_by_key(|e| e.index());
+        nodes
+    }
+
+    /// A leaf inline, a local by its number (`t0, t1, ...` in order of definition).
+    fn operand(e: Expr, numbers: &HashMap<Expr, usize>) -> String {
+        match e.node() {
+            Node::Constant(bits) => float(f64::from_bits(bits)),
+            Node::Variable(i) => format!("q[{i}]"),
+            _ => format!("t{}", numbers.get(&e).copied().unwrap_or(usize::MAX)),
+        }
+    }
+
+    /// The right-hand side of a local, in Rust or C.
+    fn definition(&self, e: Expr, language: Language, numbers: &HashMap<Expr, usize>, helpers: &mut Helpers) -> String {
+        let o = |x: Expr| Self::operand(x, numbers);
+        let rust = language == Language::Rust;
+        let call = |f: &str, c: &str, x: Expr| if rust { format!("{}.{f}()", o(x)) } else { format!("{c}({})", o(x)) };
+        let mut helper = |name: &'static str, args: String| {
+            helpers.used.insert(name);
+            if rust { format!("{name}({args})") } else { format!("cc_{name}({args})") }
+        };
+        match e.node() {
+            Node::Constant(_) | Node::Variable(_) => o(e),
+            Node::Add(a, b) => format!("{} + {}", o(a), o(b)),
+            Node::Sub(a, b) => format!("{} - {}", o(a), o(b)),
+            Node::Mul(a, b) => format!("{} * {}", o(a), o(b)),
+            Node::Div(a, b) => format!("{} / {}", o(a), o(b)),
+            Node::Rem(a, b) => {
+                if rust {
+                    format!("{} % {}", o(a), o(b))
+                } else {
+                    format!("fmod({}, {})", o(a), o(b))
+                }
+            }
+            Node::Neg(a) => format!("-{}", o(a)),
+            Node::Sin(a) => call("sin", "sin", a),
+            Node::Cos(a) => call("cos", "cos", a),
+            Node::Tan(a) => call("tan", "tan", a),
+            Node::Asin(a) => call("asin", "asin", a),
+            Node::Acos(a) => call("acos", "acos", a),
+            Node::Atan(a) => call("atan", "atan", a),
+            Node::Sqrt(a) => call("sqrt", "sqrt", a),
+            Node::Exp(a) => call("exp", "exp", a),
+            Node::Ln(a) => call("ln", "log", a),
+            Node::Atan2(a, b) => {
+                if rust {
+                    format!("{}.atan2({})", o(a), o(b))
+                } else {
+                    format!("atan2({}, {})", o(a), o(b))
+                }
+            }
+            Node::Hypot(a, b) => {
+                if rust {
+                    format!("{}.hypot({})", o(a), o(b))
+                } else {
+                    format!("hypot({}, {})", o(a), o(b))
+                }
+            }
+            Node::Powf(a, b) => {
+                if rust {
+                    format!("{}.powf({})", o(a), o(b))
+                } else {
+                    format!("pow({}, {})", o(a), o(b))
+                }
+            }
+            Node::Powi(a, n) => {
+                if rust {
+                    format!("{}.powi({n})", o(a))
+                } else {
+                    format!("pow({}, {n}.0)", o(a))
+                }
+            }
+            Node::Sinc(a) => {
+                // reuse sin(a) when the formula computes it anyway
+                match Expr::find(Node::Sin(a)).filter(|s| numbers.contains_key(s)) {
+                    Some(s) => helper("sinc_with_sin", format!("{}, {}", o(a), o(s))),
+                    None => helper("sinc", o(a)),
+                }
+            }
+            Node::CosSqrt(a) => helper("cos_sqrt", o(a)),
+            Node::SincSqrt(a) => helper("sinc_sqrt", o(a)),
+            Node::SincSqrtSlope(a) => helper("sinc_sqrt_slope", o(a)),
+        }
+    }
+
+    fn body(&self, language: Language, helpers: &mut Helpers) -> (String, Vec<String>) {
+        let locals = self.locals();
+        let numbers: HashMap<Expr, usize> = locals.iter().enumerate().map(|(k, e)| (*e, k)).collect();
+        let mut body = String::new();
+        for (k, e) in locals.iter().enumerate() {
+            let rhs = self.definition(*e, language, &numbers, helpers);
+            match language {
+                Language::Rust => {
+                    let _ = writeln!(body, "    let t{k} = {rhs};");
+                }
+                _ => {
+                    let _ = writeln!(body, "    const double t{k} = {rhs};");
+                }
+            }
+        }
+        let outputs = self
+            .outputs
+            .iter()
+            .map(|e| match e.as_constant() {
+                Some(v) => format!("{v:?}"),
+                None => Self::operand(*e, &numbers),
+            })
+            .collect();
+        (body, outputs)
+    }
+
+    /// The function in Rust, with the helpers it uses (see [`rust_module`](Self::rust_module)
+    /// for several functions that share helpers).
+    ///
+    /// ```
+    /// let f = dq_core::symbolic::Function::new("one", 1, vec![dq_core::symbolic::Expr::constant(1.0)]);
+    /// assert!(f.rust().contains("[1.0]"));
+    /// ```
+    #[must_use]
+    pub fn rust(&self) -> String {
+        Self::rust_module(std::slice::from_ref(self))
+    }
+
+    /// Several functions in one Rust source, the helpers emitted once.
+    ///
+    /// ```
+    /// use dq_core::symbolic::{Expr, Function};
+    /// let fs = [Function::new("a", 1, vec![Expr::variable(0)]), Function::new("b", 1, vec![Expr::variable(0)])];
+    /// let text = Function::rust_module(&fs);
+    /// assert!(text.contains("pub fn a(") && text.contains("pub fn b("));
+    /// ```
+    #[must_use]
+    pub fn rust_module(functions: &[Function]) -> String {
+        let mut helpers = Helpers::default();
+        let mut out = String::new();
+        for f in functions {
+            let (body, outputs) = f.body(Language::Rust, &mut helpers);
+            let q = if f.inputs == 0 || body.contains("q[") || outputs.iter().any(|o| o.contains("q[")) {
+                "q"
+            } else {
+                "_q"
+            };
+            let _ = write!(
+                out,
+                "/// Generated by continuum-dq: straight-line code, do not edit.\n\
+                 #[allow(clippy::all, clippy::pedantic, clippy::nursery)]\n\
+                 #[must_use]\n\
+                 pub fn {name}({q}: &[f64; {n}]) -> [f64; {m}] {{\n{body}    [{outs}]\n}}\n\n",
+                name = f.name,
+                n = f.inputs,
+                m = f.outputs.len(),
+                outs = outputs.join(", "),
+            );
+        }
+        out.push_str(&rust_helpers(&helpers));
+        out.trim_end().to_owned() + "\n"
+    }
+
+    /// The function in C99 (`math.h` only), with the helpers it uses.
+    ///
+    /// ```
+    /// let f = dq_core::symbolic::Function::new("one", 1, vec![dq_core::symbolic::Expr::constant(1.0)]);
+    /// assert!(f.c().contains("out[0] = 1.0;"));
+    /// ```
+    #[must_use]
+    pub fn c(&self) -> String {
+        Self::c_module(std::slice::from_ref(self))
+    }
+
+    /// Several functions in one C source, the helpers emitted once.
+    ///
+    /// ```
+    /// use dq_core::symbolic::{Expr, Function};
+    /// let fs = [Function::new("a", 1, vec![Expr::variable(0)]), Function::new("b", 1, vec![Expr::variable(0)])];
+    /// assert!(Function::c_module(&fs).contains("void b(const double q[1], double out[1])"));
+    /// ```
+    #[must_use]
+    pub fn c_module(functions: &[Function]) -> String {
+        let mut helpers = Helpers::default();
+        let mut code = String::new();
+        for f in functions {
+            let (body, outputs) = f.body(Language::C, &mut helpers);
+            let used = body.contains("q[") || outputs.iter().any(|o| o.contains("q["));
+            let q = if used { "q" } else { "q_unused" };
+            let _ = writeln!(
+                code,
+                "void {}(const double {q}[{}], double out[{}]) {{",
+                f.name,
+                f.inputs.max(1),
+                f.outputs.len()
+            );
+            if !used {
+                code.push_str("    (void)q_unused;\n");
+            }
+            code.push_str(&body);
+            for (i, o) in outputs.iter().enumerate() {
+                let _ = writeln!(code, "    out[{i}] = {o};");
+            }
+            code.push_str("}\n\n");
+        }
+        let mut out =
+            String::from("/* Generated by continuum-dq: straight-line code, do not edit. */\n#include <math.h>\n\n");
+        out.push_str(&c_helpers(&helpers));
+        out.push_str(&code);
+        out.trim_end().to_owned() + "\n"
+    }
+}
+
+fn rust_helpers(h: &Helpers) -> String {
+    let mut out = String::new();
+    let limit = float(SERIES_LIMIT);
+    for name in &h.used {
+        let text = match *name {
+            "sinc" => format!(
+                "/// `sin(x) / x`, exact at 0 (series below x^2 = {limit}).\nfn sinc(x: f64) -> f64 {{\n    let s = x * x;\n    if s < {limit} {{ {} }} else {{ x.sin() / x }}\n}}\n",
+                horner(&SINC, "s")
+            ),
+            "sinc_with_sin" => format!(
+                "/// `sin(x) / x` given `sin(x)`, exact at 0.\nfn sinc_with_sin(x: f64, sin_x: f64) -> f64 {{\n    let s = x * x;\n    if s < {limit} {{ {} }} else {{ sin_x / x }}\n}}\n",
+                horner(&SINC, "s")
+            ),
+            "cos_sqrt" => format!(
+                "/// `cos(sqrt(s))`, exact at 0.\nfn cos_sqrt(s: f64) -> f64 {{\n    if s < {limit} {{ {} }} else {{ s.sqrt().cos() }}\n}}\n",
+                horner(&COS, "s")
+            ),
+            "sinc_sqrt" => format!(
+                "/// `sin(sqrt(s)) / sqrt(s)`, exact at 0.\nfn sinc_sqrt(s: f64) -> f64 {{\n    if s < {limit} {{ {} }} else {{ let x = s.sqrt(); x.sin() / x }}\n}}\n",
+                horner(&SINC, "s")
+            ),
+            _ => format!(
+                "/// `(cos(sqrt(s)) - sinc(sqrt(s))) / s`, exact at 0.\nfn sinc_sqrt_slope(s: f64) -> f64 {{\n    if s < {limit} {{ {} }} else {{ let x = s.sqrt(); (x.cos() - x.sin() / x) / s }}\n}}\n",
+                horner(&G, "s")
+            ),
+        };
+        out.push_str(&text);
+        out.push('\n');
+    }
+    out
+}
+
+fn c_helpers(h: &Helpers) -> String {
+    let mut out = String::new();
+    let limit = float(SERIES_LIMIT);
+    for name in &h.used {
+        let text = match *name {
+            "sinc" => format!(
+                "static double cc_sinc(double x) {{\n    const double s = x * x;\n    return s < {limit} ? {} : sin(x) / x;\n}}\n",
+                horner(&SINC, "s")
+            ),
+            "sinc_with_sin" => format!(
+                "static double cc_sinc_with_sin(double x, double sin_x) {{\n    const double s = x * x;\n    return s < {limit} ? {} : sin_x / x;\n}}\n",
+                horner(&SINC, "s")
+            ),
+            "cos_sqrt" => format!(
+                "static double cc_cos_sqrt(double s) {{\n    return s < {limit} ? {} : cos(sqrt(s));\n}}\n",
+                horner(&COS, "s")
+            ),
+            "sinc_sqrt" => format!(
+                "static double cc_sinc_sqrt(double s) {{\n    return s < {limit} ? {} : sin(sqrt(s)) / sqrt(s);\n}}\n",
+                horner(&SINC, "s")
+            ),
+            _ => format!(
+                "static double cc_sinc_sqrt_slope(double s) {{\n    return s < {limit} ? {} : (cos(sqrt(s)) - sin(sqrt(s)) / sqrt(s)) / s;\n}}\n",
+                horner(&G, "s")
+            ),
+        };
+        out.push_str(&text);
+        out.push('\n');
+    }
+    out
+}

@@ -1,0 +1,65 @@
+//! The symbolic scalar against `f64`: the same generic code, traced and evaluated, gives the
+//! same numbers; folding never changes a value; branches are reported.
+
+mod common;
+
+use approx::relative_eq;
+use common::*;
+use dq_core::symbolic::{Expr, Function, trace};
+use dq_core::{DualQuaternion, Scalar};
+use proptest::prelude::*;
+
+fn symbolic_dq(first: u32) -> DualQuaternion<Expr> {
+    DualQuaternion::from_array(std::array::from_fn(|i| Expr::variable(first + i as u32)))
+}
+
+proptest! {
+    #[test]
+    fn traced_products_evaluate_like_f64(a in dual_quaternion(), b in dual_quaternion()) {
+        let traced = trace(|| (symbolic_dq(0) * symbolic_dq(8)).to_array()).unwrap();
+        let inputs: Vec<f64> = a.to_array().into_iter().chain(b.to_array()).collect();
+        let expected = (a * b).to_array();
+        for (e, v) in traced.iter().zip(expected) {
+            prop_assert!(relative_eq!(e.evaluate(&inputs), v, epsilon = 1e-12, max_relative = 1e-12));
+        }
+    }
+
+    #[test]
+    fn special_functions_evaluate_like_f64(x in -3.0..3.0_f64) {
+        let v = Expr::variable(0);
+        let s = x * x;
+        let pairs = [
+            (v.sinc(), x.sinc()),
+            ((v * v).cos_sqrt(), s.cos_sqrt()),
+            ((v * v).sinc_sqrt(), s.sinc_sqrt()),
+            ((v * v).sinc_sqrt_slope(), s.sinc_sqrt_slope()),
+            (v.sin() * v.cos() + v.exp() / (v * v + Expr::from_f64(1.0)), x.sin() * x.cos() + x.exp() / (s + 1.0)),
+        ];
+        for (e, expected) in pairs {
+            prop_assert!(relative_eq!(e.evaluate(&[x]), expected, epsilon = 1e-14, max_relative = 1e-14));
+        }
+    }
+
+    #[test]
+    fn folding_keeps_values(c in -5.0..5.0_f64, x in -5.0..5.0_f64) {
+        let v = Expr::variable(0);
+        let k = Expr::from_f64(c);
+        let folded = [k * (Expr::from_f64(2.0) * -v), -(k * v) + Expr::from_f64(0.0), (v - v) * k + v * Expr::from_f64(1.0)];
+        let expected = [c * 2.0 * -x, -(c * x), x];
+        for (e, want) in folded.iter().zip(expected) {
+            prop_assert!(relative_eq!(e.evaluate(&[x]), want, epsilon = 1e-12, max_relative = 1e-12));
+        }
+    }
+}
+
+#[test]
+fn common_subexpressions_are_shared_and_branches_refused() {
+    let [x, y] = Expr::variables::<2>();
+    assert_eq!(x.sin() * y, y * x.sin()); // commutative nodes are one node
+    let f = Function::new("f", 2, vec![x.sin() * y, x.sin() + y, x.sin()]);
+    assert_eq!(f.rust().matches(".sin()").count(), 1);
+    assert!(trace(|| x < y).is_err());
+    assert!(trace(|| x.re()).is_err());
+    assert!(trace(|| x.abs()).is_err());
+    assert!(trace(|| (x * x).sinc_sqrt()).is_ok());
+}

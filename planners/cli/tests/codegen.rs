@@ -1,0 +1,178 @@
+//! Generated code: up to date, compiling alone (Rust with warnings denied, C99), agreeing
+//! with the generic path, and the LaTeX of one section being the paper's Eq. 10.
+
+use std::process::Command;
+
+use cc_robot::examples::Gripper;
+use cc_robot::{Chain, Kinematics, Section, TendonLayout, presets};
+
+mod paper {
+    include!("../src/generated/paper.rs");
+}
+mod gripper {
+    include!("generated/gripper.rs");
+}
+
+const PAPER: &str = include_str!("../src/generated/paper.rs");
+const GRIPPER: &str = include_str!("generated/gripper.rs");
+
+/// The checked-in file equals what the generator writes now (`UPDATE_GENERATED=1` rewrites it).
+fn check_up_to_date(text: &str, checked_in: &str, path: &str) {
+    if std::env::var_os("UPDATE_GENERATED").is_some() {
+        std::fs::write(format!("{}/{path}", env!("CARGO_MANIFEST_DIR")), text).unwrap();
+        return;
+    }
+    assert!(text == checked_in, "{path} is stale: rerun this test with UPDATE_GENERATED=1");
+}
+
+#[test]
+fn generated_files_are_up_to_date() {
+    let paper = ccrobot::cli::generate(&presets::paper_robot(), "paper", "rust", "all").unwrap();
+    check_up_to_date(&paper, PAPER, "src/generated/paper.rs");
+    let gripper = ccrobot::cli::generate(&Gripper, "gripper", "rust", "all").unwrap();
+    check_up_to_date(&gripper, GRIPPER, "tests/generated/gripper.rs");
+}
+
+fn close(a: &[f64], b: &[f64]) -> bool {
+    a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-12 * (1.0 + x.abs().max(y.abs())))
+}
+
+/// A deterministic sequence in [lo, hi).
+fn sample(k: usize, i: usize, lo: f64, hi: f64) -> f64 {
+    let x = ((k * 7919 + i * 104_729) % 10_007) as f64 / 10_007.0;
+    lo + (hi - lo) * x
+}
+
+#[test]
+fn generated_code_agrees_with_the_generic_path() {
+    let robot = presets::paper_robot();
+    for k in 0..200 {
+        let q: [f64; 4] = if k == 0 {
+            [0.0; 4] // straight
+        } else {
+            std::array::from_fn(|i| if i % 2 == 0 { sample(k, i, 0.0, 1.5) } else { sample(k, i, -3.0, 3.0) })
+        };
+        assert!(close(&paper::paper_fk(&q), &robot.pose(&q).unwrap().to_array()), "{q:?}");
+        let (_, j) = robot.geometric_jacobian_fixed(&q).unwrap();
+        let generated = paper::paper_jacobian(&q);
+        let expected: Vec<f64> = (0..6).flat_map(|r| (0..4).map(move |c| j[(r, c)])).collect();
+        assert!(close(&generated, &expected), "{q:?}");
+    }
+    for k in 0..200 {
+        let q: [f64; 5] = if k == 0 {
+            [0.0, 0.0, 0.0, 0.0, 120.0]
+        } else {
+            [
+                sample(k, 0, 0.0, 1.5),
+                sample(k, 1, -3.0, 3.0),
+                sample(k, 2, 0.0, 1.5),
+                sample(k, 3, -3.0, 3.0),
+                sample(k, 4, 100.0, 140.0),
+            ]
+        };
+        assert!(close(&gripper::gripper_fk(&q), &Gripper.pose(&q).unwrap().to_array()), "{q:?}");
+        let (_, j) = Gripper.geometric_jacobian_fixed(&q).unwrap();
+        let expected: Vec<f64> = (0..6).flat_map(|r| (0..5).map(move |c| j[(r, c)])).collect();
+        assert!(close(&gripper::gripper_jacobian(&q), &expected), "{q:?}");
+    }
+}
+
+#[test]
+fn generated_rust_and_c_compile_alone() {
+    let dir = std::env::temp_dir().join(format!("ccrobot-codegen-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let lib = dir.join("paper.rs");
+    std::fs::write(&lib, format!("#![deny(warnings)]\n{PAPER}")).unwrap();
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let out = Command::new(rustc)
+        .args(["--crate-type", "lib", "--edition", "2021", "--out-dir"])
+        .arg(&dir)
+        .arg(&lib)
+        .output()
+        .expect("rustc runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let c = ccrobot::cli::generate(&Gripper, "gripper", "c", "all").unwrap();
+    let source = dir.join("gripper.c");
+    std::fs::write(&source, &c).unwrap();
+    match Command::new("cc")
+        .args(["-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror", "-c", "-o"])
+        .arg(dir.join("gripper.o"))
+        .arg(&source)
+        .output()
+    {
+        Ok(out) => assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr)),
+        Err(e) => eprintln!("no C compiler to check the C output: {e}"),
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn the_latex_of_one_section_is_eq_10() {
+    let one = Chain::builder("one")
+        .section(Section::new("s", 480.0, TendonLayout::evenly_spaced(4, 10.0).unwrap()).unwrap())
+        .build()
+        .unwrap();
+    let tex = ccrobot::cli::generate(&one, "one", "latex", "fk").unwrap();
+    let body: Vec<&str> = tex.lines().skip(1).collect();
+    assert_eq!(
+        body,
+        [
+            r"\begin{aligned}",
+            r"t_{1} &= \tfrac{1}{2} \varphi_{1} \\",
+            r"t_{2} &= \sin\left(t_{1}\right) \\",
+            r"r_w &= \cos\left(t_{1}\right) \\",
+            r"r_x &= -t_{2} \sin\left(\delta_{1}\right) \\",
+            r"r_y &= t_{2} \cos\left(\delta_{1}\right) \\",
+            r"r_z &= 0 \\",
+            r"d_w &= 0 \\",
+            r"d_x &= 0 \\",
+            r"d_y &= 0 \\",
+            r"d_z &= 240 \operatorname{sinc}\left(t_{1}\right)",
+            r"\end{aligned}",
+        ]
+    );
+}
+
+/// The formulas of the book's chapter "Deriving the model with the framework", as the
+/// framework prints them (`UPDATE_GENERATED=1` rewrites them).
+#[test]
+fn the_book_formulas_are_the_printed_output() {
+    use dq_core::symbolic::Expr;
+    let section = |coordinates, extension: bool| {
+        let s = Section::new("s", 480.0, TendonLayout::evenly_spaced(4, 10.0).unwrap())
+            .unwrap()
+            .with_coordinates(coordinates);
+        let s = if extension { s.with_extension(400.0, 560.0).unwrap() } else { s };
+        Chain::builder("one").section(s).build().unwrap()
+    };
+    let pose = ccrobot::cli::generate(&section(cc_robot::Coordinates::PhiDelta, false), "one", "latex", "fk").unwrap();
+    check_up_to_date(
+        &pose,
+        include_str!("../../../book/src/generated/section-pose.tex"),
+        "../../book/src/generated/section-pose.tex",
+    );
+    let uv =
+        ccrobot::cli::generate(&section(cc_robot::Coordinates::BendingVector, false), "one", "latex", "fk").unwrap();
+    check_up_to_date(
+        &uv,
+        include_str!("../../../book/src/generated/section-pose-uv.tex"),
+        "../../book/src/generated/section-pose-uv.tex",
+    );
+    // the Jacobian of an extensible section in (u, v) at the straight configuration: u = v = 0
+    let robot = section(cc_robot::Coordinates::BendingVector, true);
+    let j = cc_robot::codegen::jacobian_at(&robot, "j", &[Expr::constant(0.0), Expr::constant(0.0), Expr::variable(2)])
+        .unwrap();
+    let names = cc_robot::codegen::latex_names(&robot);
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    let outputs: Vec<String> = (0..18).map(|k| format!("J_{{{},{}}}", k / 3 + 1, k % 3 + 1)).collect();
+    let outputs: Vec<&str> = outputs.iter().map(String::as_str).collect();
+    let tex = format!(
+        "% generated by the test the_book_formulas_are_the_printed_output (ccrobot, tests/codegen.rs)\n{}\n",
+        j.latex(&names, &outputs)
+    );
+    check_up_to_date(
+        &tex,
+        include_str!("../../../book/src/generated/section-jacobian-straight.tex"),
+        "../../book/src/generated/section-jacobian-straight.tex",
+    );
+}
