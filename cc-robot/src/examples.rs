@@ -32,3 +32,17 @@ crate::continuum_robot! {
         tool { translation: [0.0, 0.0, 10.0] }
     }
 }
+
+crate::continuum_robot! {
+    /// The robot of `cc-robot/robots/snake.toml`, declared with the macro: the same
+    /// description key for key (the tests check that the two are one robot).
+    #[derive(Debug, Clone, Copy, Default)]
+    pub struct Snake {
+        base { translation: [0.0, 0.0, 10.0] }
+        section proximal { length: 300.0, tendons: 4, radius: 9.0, max_bending: pi / 2, delta: [-pi, pi] }
+        offset { translation: [0.0, 0.0, 20.0], axis: [0.0, 0.0, 1.0], angle: 30 deg }
+        section distal { length: 120.0, tendons: [0.0, 2 * pi / 3, 4 * pi / 3], radius: 6.0,
+                         routing: through, coordinates: uv, extension: [100.0, 140.0], max_travel: 15.0 }
+        tool { translation: [0.0, 0.0, 15.0], axis: [1.0, 0.0, 0.0], angle: pi / 2 }
+    }
+}

@@ -3,21 +3,9 @@
 
 use std::cell::Cell;
 
-use cc_robot::examples::{PaperRobot, PaperRobotConfiguration};
+use cc_robot::examples::{PaperRobot, PaperRobotConfiguration, Snake, SnakeConfiguration};
 use cc_robot::prelude::*;
-use cc_robot::{continuum_robot, presets};
-
-continuum_robot! {
-    /// The Snake of `cc-robot/robots/snake.toml`.
-    pub struct Snake {
-        base { translation: [0.0, 0.0, 10.0] }
-        section proximal { length: 300.0, tendons: 4, radius: 9.0, max_bending: pi / 2, delta: [-pi, pi] }
-        offset { translation: [0.0, 0.0, 20.0], axis: [0.0, 0.0, 1.0], angle: 30 deg }
-        section distal { length: 120.0, tendons: [0.0, 2 * pi / 3, 4 * pi / 3], radius: 6.0,
-                         routing: through, coordinates: uv, extension: [100.0, 140.0], max_travel: 15.0 }
-        tool { translation: [0.0, 0.0, 15.0], axis: [1.0, 0.0, 0.0], angle: pi / 2 }
-    }
-}
+use cc_robot::presets;
 
 /// The robot file that describes `Snake`.
 const SNAKE_TOML: &str = include_str!("../../cc-robot/robots/snake.toml");

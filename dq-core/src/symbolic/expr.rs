@@ -216,27 +216,8 @@ impl Expr {
         use Node::*;
         let c = |e: Expr| e.as_constant();
         // every child constant: evaluate
-        let all_constant = match node {
-            Constant(_) | Variable(_) => false,
-            Add(a, b) | Sub(a, b) | Mul(a, b) | Div(a, b) | Rem(a, b) | Atan2(a, b) | Powf(a, b) | Hypot(a, b) => {
-                c(a).is_some() && c(b).is_some()
-            }
-            Neg(a)
-            | Sin(a)
-            | Cos(a)
-            | Tan(a)
-            | Asin(a)
-            | Acos(a)
-            | Atan(a)
-            | Sqrt(a)
-            | Exp(a)
-            | Ln(a)
-            | Powi(a, _)
-            | Sinc(a)
-            | CosSqrt(a)
-            | SincSqrt(a)
-            | SincSqrtSlope(a) => c(a).is_some(),
-        };
+        let children = node_children(node);
+        let all_constant = !children.is_empty() && children.iter().all(|e| c(*e).is_some());
         if all_constant {
             let v = Self::evaluate_node(node, &mut |e| e.as_constant().unwrap_or(f64::NAN));
             if v.is_finite() {
@@ -354,28 +335,33 @@ impl Expr {
 
     /// The children of the node.
     pub(crate) fn children(self) -> Vec<Expr> {
-        use Node::*;
-        match self.node() {
-            Constant(_) | Variable(_) => Vec::new(),
-            Add(a, b) | Sub(a, b) | Mul(a, b) | Div(a, b) | Rem(a, b) | Atan2(a, b) | Powf(a, b) | Hypot(a, b) => {
-                vec![a, b]
-            }
-            Neg(a)
-            | Sin(a)
-            | Cos(a)
-            | Tan(a)
-            | Asin(a)
-            | Acos(a)
-            | Atan(a)
-            | Sqrt(a)
-            | Exp(a)
-            | Ln(a)
-            | Powi(a, _)
-            | Sinc(a)
-            | CosSqrt(a)
-            | SincSqrt(a)
-            | SincSqrtSlope(a) => vec![a],
+        node_children(self.node())
+    }
+}
+
+/// The children of a node, in order.
+fn node_children(node: Node) -> Vec<Expr> {
+    use Node::*;
+    match node {
+        Constant(_) | Variable(_) => Vec::new(),
+        Add(a, b) | Sub(a, b) | Mul(a, b) | Div(a, b) | Rem(a, b) | Atan2(a, b) | Powf(a, b) | Hypot(a, b) => {
+            vec![a, b]
         }
+        Neg(a)
+        | Sin(a)
+        | Cos(a)
+        | Tan(a)
+        | Asin(a)
+        | Acos(a)
+        | Atan(a)
+        | Sqrt(a)
+        | Exp(a)
+        | Ln(a)
+        | Powi(a, _)
+        | Sinc(a)
+        | CosSqrt(a)
+        | SincSqrt(a)
+        | SincSqrtSlope(a) => vec![a],
     }
 }
 

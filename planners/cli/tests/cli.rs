@@ -136,21 +136,10 @@ fn plan_writes_csv_and_png() {
     let _ = std::fs::remove_dir_all(dir);
 }
 
-cc_robot::continuum_robot! {
-    /// The Snake of `cc-robot/robots/snake.toml`, declared with the macro.
-    pub struct Snake {
-        base { translation: [0.0, 0.0, 10.0] }
-        section proximal { length: 300.0, tendons: 4, radius: 9.0, max_bending: pi / 2, delta: [-pi, pi] }
-        offset { translation: [0.0, 0.0, 20.0], axis: [0.0, 0.0, 1.0], angle: 30 deg }
-        section distal { length: 120.0, tendons: [0.0, 2 * pi / 3, 4 * pi / 3], radius: 6.0,
-                         routing: through, coordinates: uv, extension: [100.0, 140.0], max_travel: 15.0 }
-        tool { translation: [0.0, 0.0, 15.0], axis: [1.0, 0.0, 0.0], angle: pi / 2 }
-    }
-}
-
 #[test]
 fn fk_of_the_snake_file_equals_the_snake_macro() {
     use cc_robot::Kinematics;
+    use cc_robot::examples::Snake;
     let file = concat!(env!("CARGO_MANIFEST_DIR"), "/../../cc-robot/robots/snake.toml");
     let q = [0.7, -0.4, 0.3, -0.2, 131.0];
     // the file's own coordinates hold (the distal section is in uv): no --coords
