@@ -246,7 +246,9 @@ impl Section {
     }
 
     /// The part of the section from its base up to the fraction `s` in `[0, 1]` of its
-    /// length: the same arc with the bending, length and twist scaled by `s`.
+    /// length: the exact power `x^s` of the section's screw (the arc is a zero-pitch screw
+    /// about its axis of curvature), i.e. the same arc with the bending, length and twist
+    /// scaled by `s`; ScLERP from the base frame to the tip frame.
     ///
     /// ```
     /// use cc_robot::presets;

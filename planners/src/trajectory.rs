@@ -6,10 +6,14 @@
 //! - [`plan_task_space`]: the tip follows the dual-quaternion screw path from the start pose
 //!   to the goal (ScLERP `x0 (x0* x1)^s`; for a position-only goal the straight line, which
 //!   is the ScLERP of the translations), time-scaled by the quintic; IK at every point, warm
-//!   started from the previous one. Joint velocities and accelerations are the exact
-//!   derivatives of the minimum-norm rate path: `qd = J+ xd`, `qdd = J+ (xdd - Jd qd)`, with
-//!   `xd, xdd` differentiated exactly through the ScLERP and `Jd qd` the second directional
-//!   derivative of the model along `qd` (nested dual numbers): no finite differences.
+//!   started from the previous one. Joint rates are the minimum-norm rates
+//!   `qd = J+ xd` and `qdd = J+ (xdd - Jd qd)`, with `xd, xdd` differentiated exactly
+//!   through the ScLERP and `Jd qd` the second directional derivative of the model along
+//!   `qd` (nested dual numbers): no finite differences. On a redundant robot `qdd` omits
+//!   the derivative of `J+` (a null-space term), so it is the minimum-norm acceleration
+//!   that realises the path's acceleration, not the time derivative of `qd`; and where the
+//!   task Jacobian loses rank (a position task at the straight configuration) the rates are
+//!   those of the pseudo-inverse at a singular point.
 
 use dq_core::{Dual, DualQuaternion, DualVec, Quaternion, Scalar, vec3};
 

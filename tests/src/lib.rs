@@ -4,10 +4,14 @@
 #[doc = include_str!("../../README.md")]
 mod readme {}
 
-/// The book's chapters.
+/// The book's chapters (mdBook markdown with KaTeX math, not rustdoc: brackets in formulas
+/// are not links).
+#[allow(rustdoc::broken_intra_doc_links)]
 pub mod book {
     #[doc = include_str!("../../book/src/introduction.md")]
     pub mod introduction {}
+    #[doc = include_str!("../../book/src/conventions.md")]
+    pub mod conventions {}
     #[doc = include_str!("../../book/src/dual-numbers.md")]
     pub mod dual_numbers {}
     #[doc = include_str!("../../book/src/quaternions.md")]

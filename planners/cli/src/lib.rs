@@ -12,6 +12,7 @@
 
 pub mod cli;
 mod error;
+pub mod figures;
 /// The generated Rust of the paper's robot (`ccrobot codegen --lang rust --what all`):
 /// `paper_fk` and `paper_jacobian`, compiled in for `ccrobot bench` and checked by the tests
 /// against the generic path.

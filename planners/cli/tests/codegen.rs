@@ -176,3 +176,16 @@ fn the_book_formulas_are_the_printed_output() {
         "../../book/src/generated/section-jacobian-straight.tex",
     );
 }
+
+/// The book's figures of the geometry are drawn by the model (`UPDATE_GENERATED=1` redraws).
+#[test]
+fn the_book_figures_are_drawn_by_the_model() {
+    let section = ccrobot::figures::section_svg().unwrap();
+    check_up_to_date(
+        &section,
+        include_str!("../../../book/src/images/section.svg"),
+        "../../book/src/images/section.svg",
+    );
+    let chain = ccrobot::figures::chain_svg().unwrap();
+    check_up_to_date(&chain, include_str!("../../../book/src/images/chain.svg"), "../../book/src/images/chain.svg");
+}
