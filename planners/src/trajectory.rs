@@ -138,11 +138,14 @@ impl Trajectory {
     }
 }
 
+/// Most points a plan may have (a larger request is refused before anything is allocated).
+pub const MAX_STEPS: usize = 1_000_000;
+
 fn check(options: &PlanOptions) -> Result<(), PlanError> {
-    if options.steps < 2 {
+    if !(2..=MAX_STEPS).contains(&options.steps) {
         return Err(PlanError::InvalidOption {
             name: "steps",
-            message: format!("needs at least 2 points, got {}", options.steps),
+            message: format!("needs 2 to {MAX_STEPS} points, got {}", options.steps),
         });
     }
     if !(options.duration.is_finite() && options.duration > 0.0) {

@@ -97,11 +97,16 @@ where
         Err(e) => {
             use clap::error::ErrorKind;
             return match e.kind() {
-                ErrorKind::DisplayHelp
-                | ErrorKind::DisplayVersion
-                | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
                     let _ = e.print();
-                    if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand { 2 } else { 0 }
+                    0
+                }
+                ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                    // bad input: one line, as everywhere
+                    eprintln!(
+                        "ccrobot: a command is needed: fk, jacobian, tendons, ik, plan, reproduce, bench or codegen (see 'ccrobot --help')"
+                    );
+                    2
                 }
                 _ => {
                     // clap's first paragraph, on one line (it names the offending argument)
