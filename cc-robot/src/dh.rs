@@ -160,7 +160,7 @@ impl DhModel {
                 Link::Section(s) => {
                     let layout = s.layout();
                     let (phi, delta) = (q[at], q[at + 1]);
-                    let length = layout.length_index().map_or_else(|| S::from_f64(s.length), |i| q[at + i]);
+                    let length = s.length_of(&q[at..at + s.dof()]);
                     let half = phi * S::from_f64(0.5);
                     // (theta, d, cos alpha, sin alpha); alpha in {0, +-pi/2}, exact constants
                     let rows = [

@@ -210,10 +210,7 @@ impl Section {
     #[inline(always)]
     pub(crate) fn pose_in<S: Scalar>(&self, q: &[S], coordinates: Coordinates) -> DualQuaternion<S> {
         let (arc, twist) = self.arc(q, coordinates);
-        match twist {
-            Some(tau) => arc.pose() * twist_pose(tau),
-            None => arc.pose(),
-        }
+        twisted(arc.pose(), twist)
     }
 
     /// `x * self.pose(q)` with `q` read in `coordinates`, exploiting the zeros of the arc
@@ -226,23 +223,20 @@ impl Section {
         coordinates: Coordinates,
     ) -> DualQuaternion<S> {
         let (arc, twist) = self.arc(q, coordinates);
-        let y = arc.after(x);
-        match twist {
-            Some(tau) => y * twist_pose(tau),
-            None => y,
-        }
+        twisted(arc.after(x), twist)
     }
 
     /// The arc of configuration `q` and the twist angle, if the section twists.
     #[inline(always)]
     fn arc<S: Scalar>(&self, q: &[S], coordinates: Coordinates) -> (ArcPose<S>, Option<S>) {
         let [a, b] = CoordinateLayout::BENDING.map(|i| q[i]);
-        let length = self.layout.length_index().map_or_else(|| S::from_f64(self.length), |i| q[i]);
-        let arc = match coordinates {
-            Coordinates::PhiDelta => ArcPose::phi_delta(a, b, length),
-            Coordinates::BendingVector => ArcPose::uv(a, b, length),
-        };
-        (arc, self.layout.twist_index().map(|i| q[i]))
+        (arc_in(coordinates, a, b, self.length_of(q)), self.layout.twist_index().map(|i| q[i]))
+    }
+
+    /// The arc length at `q`: the coordinate if extensible, else the rest length.
+    #[inline(always)]
+    pub(crate) fn length_of<S: Scalar>(&self, q: &[S]) -> S {
+        self.layout.length_index().map_or_else(|| S::from_f64(self.length), |i| q[i])
     }
 
     /// The part of the section from its base up to the fraction `s` in `[0, 1]` of its
@@ -268,15 +262,10 @@ impl Section {
                 unit: "",
             }));
         }
-        let length = self.layout.length_index().map_or_else(|| S::from_f64(self.length), |i| q[i]) * s;
-        let arc = match self.coordinates {
-            Coordinates::PhiDelta => ArcPose::phi_delta(q[0] * s, q[1], length),
-            Coordinates::BendingVector => ArcPose::uv(q[0] * s, q[1] * s, length),
-        };
-        Ok(match self.layout.twist_index() {
-            Some(i) => arc.pose() * twist_pose(q[i] * s),
-            None => arc.pose(),
-        })
+        // phi scales with s in both coordinates; delta does not, (u, v) does
+        let b = if self.coordinates == Coordinates::BendingVector { q[1] * s } else { q[1] };
+        let arc = arc_in(self.coordinates, q[0] * s, b, self.length_of(q) * s);
+        Ok(twisted(arc.pose(), self.layout.twist_index().map(|i| q[i] * s)))
     }
 
     /// The bending vector `(u, v)` and arc length `L` of configuration `q`.
@@ -299,7 +288,7 @@ impl Section {
             Coordinates::PhiDelta => phi_delta_to_uv(q[0], q[1]),
             Coordinates::BendingVector => (q[0], q[1]),
         };
-        (u, v, self.layout.length_index().map_or(self.length, |i| q[i]))
+        (u, v, self.length_of(q))
     }
 
     /// The section's coordinates from a bending vector, length and twist (pushed to `out`).
@@ -342,5 +331,23 @@ impl Section {
     /// ```
     pub fn coordinate_kinds(&self, index: usize) -> impl Iterator<Item = CoordinateKind> {
         self.layout.roles().map(move |role| CoordinateKind { section: index, role })
+    }
+}
+
+/// The arc of the bending pair `(a, b)` read in `coordinates`, with arc length `length`.
+#[inline(always)]
+fn arc_in<S: Scalar>(coordinates: Coordinates, a: S, b: S, length: S) -> ArcPose<S> {
+    match coordinates {
+        Coordinates::PhiDelta => ArcPose::phi_delta(a, b, length),
+        Coordinates::BendingVector => ArcPose::uv(a, b, length),
+    }
+}
+
+/// `x` followed by the section's twist at its tip, if it twists.
+#[inline(always)]
+fn twisted<S: Scalar>(x: DualQuaternion<S>, twist: Option<S>) -> DualQuaternion<S> {
+    match twist {
+        Some(tau) => x * twist_pose(tau),
+        None => x,
     }
 }

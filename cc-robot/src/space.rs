@@ -3,7 +3,6 @@
 
 use cc_description::{LinkSpec, RobotSpec};
 
-use crate::error::check_finite;
 use crate::{CoordinateKind, Coordinates, LimitViolation, RobotError, Section, TendonRow};
 
 /// Tolerance of the limit checks (rad or mm).
@@ -53,11 +52,17 @@ impl ConfigurationSpace {
                 LinkSpec::Offset(p) => turn += p.turn_about_backbone().unwrap_or(0.0),
             }
         }
+        let tendon_rows = crate::tendon_map::rows(&sections, &turns);
+        Self::from_parts(sections, tendon_rows)
+    }
+
+    /// The space of these sections and tendons: the meaning, label and limits of every
+    /// coordinate follow from the sections.
+    fn from_parts(sections: Vec<(usize, Section)>, tendon_rows: Vec<TendonRow>) -> Self {
         let kinds: Vec<CoordinateKind> =
             sections.iter().enumerate().flat_map(|(i, (_, s))| s.coordinate_kinds(i)).collect();
         let labels = kinds.iter().map(|k| k.label()).collect();
         let limits = sections.iter().flat_map(|(_, s)| s.limits()).collect();
-        let tendon_rows = crate::tendon_map::rows(&sections, &turns);
         Self { sections, kinds, labels, limits, tendon_rows }
     }
 
@@ -149,14 +154,8 @@ impl ConfigurationSpace {
     /// ```
     #[must_use]
     pub fn in_coordinates(&self, coordinates: Coordinates) -> Self {
-        let mut space = self.clone();
-        for (_, s) in &mut space.sections {
-            *s = s.with_coordinates(coordinates);
-        }
-        space.kinds = space.sections.iter().enumerate().flat_map(|(i, (_, s))| s.coordinate_kinds(i)).collect();
-        space.labels = space.kinds.iter().map(|k| k.label()).collect();
-        space.limits = space.sections.iter().flat_map(|(_, s)| s.limits()).collect();
-        space
+        let sections = self.sections.iter().map(|(at, s)| (*at, s.with_coordinates(coordinates))).collect();
+        Self::from_parts(sections, self.tendon_rows.clone())
     }
 
     /// The straight configuration: no bending, no twist, rest lengths.
@@ -181,17 +180,52 @@ impl ConfigurationSpace {
     /// assert!(presets::paper_robot().space().check_configuration(&[0.0, f64::NAN, 0.0, 0.0]).is_err());
     /// ```
     pub fn check_configuration(&self, q: &[f64]) -> Result<(), RobotError> {
-        if q.len() != self.dof() {
-            return Err(RobotError::WrongDof { expected: self.dof(), got: q.len() });
-        }
-        check_finite(q, "q")
+        crate::kinematics::check_configuration(q, self.dof())
     }
 
-    /// The bending vector and arc length of section `k` at `q` (of the right length).
+    /// The bending vector `(u, v)` and arc length `L` of section `k` at `q` (`q` of this
+    /// space's length, `k` below the number of sections).
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// assert_eq!(presets::paper_robot().space().bending(&[0.5, 0.0, 0.2, 0.0], 1), (0.2, 0.0, 480.0));
+    /// ```
     #[inline]
-    pub(crate) fn bending(&self, q: &[f64], k: usize) -> (f64, f64, f64) {
+    #[must_use]
+    pub fn bending(&self, q: &[f64], k: usize) -> (f64, f64, f64) {
         let (at, s) = &self.sections[k];
         s.bending_vector_of(&q[*at..at + s.dof()])
+    }
+
+    /// The first limit that `q` (of this space's length) breaks, without allocating.
+    fn find_violation(&self, q: &[f64]) -> Option<Broken> {
+        let tol = LIMIT_TOLERANCE;
+        if let Some(i) = q.iter().zip(&self.limits).position(|(v, [lo, hi])| !(*v >= lo - tol && *v <= hi + tol)) {
+            return Some(Broken::Box(i));
+        }
+        for (k, (_, s)) in self.sections.iter().enumerate() {
+            let (u, v, _) = self.bending(q, k);
+            let phi = u.hypot(v);
+            if phi > s.max_bending + tol {
+                return Some(Broken::Bending { section: k, phi });
+            }
+        }
+        self.tendon_rows.iter().enumerate().find_map(|(r, row)| {
+            let dl = row.shortening(|k| self.bending(q, k));
+            row.max_travel.filter(|m| dl.abs() > m + tol).map(|_| Broken::Tendon { row: r, shortening: dl })
+        })
+    }
+
+    /// `true` when `q` (of this space's length) satisfies every limit of
+    /// [`violation`](Self::violation); no allocation, for solvers' inner loops.
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// assert!(presets::paper_robot().space().within_limits(&[0.1, 0.0, 0.2, 0.0]));
+    /// ```
+    #[must_use]
+    pub fn within_limits(&self, q: &[f64]) -> bool {
+        self.find_violation(q).is_none()
     }
 
     /// The first limit that `q` breaks, if any (no allocation unless it breaks one): box
@@ -206,41 +240,36 @@ impl ConfigurationSpace {
     /// ```
     #[must_use]
     pub fn violation(&self, q: &[f64]) -> Option<LimitViolation> {
-        let tol = LIMIT_TOLERANCE;
-        for (i, (v, [lo, hi])) in q.iter().zip(&self.limits).enumerate() {
-            if !(*v >= lo - tol && *v <= hi + tol) {
-                let unit = self.kinds[i].role.unit();
-                return Some(LimitViolation { quantity: self.labels[i].clone(), value: *v, min: *lo, max: *hi, unit });
-            }
-        }
-        for (k, (_, s)) in self.sections.iter().enumerate() {
-            let (u, v, _) = self.bending(q, k);
-            let phi = u.hypot(v);
-            if phi > s.max_bending + tol {
-                return Some(LimitViolation {
-                    quantity: format!("bending angle of section {}", k + 1),
-                    value: phi,
-                    min: 0.0,
-                    max: s.max_bending,
-                    unit: "rad",
-                });
-            }
-        }
-        for row in &self.tendon_rows {
-            if let Some(m) = row.max_travel {
-                let dl = row.shortening(|k| self.bending(q, k));
-                if dl.abs() > m + tol {
-                    return Some(LimitViolation {
-                        quantity: format!("tendon {} of section {}", row.tendon + 1, row.section + 1),
-                        value: dl,
-                        min: -m,
-                        max: m,
-                        unit: "mm",
-                    });
+        Some(match self.find_violation(q)? {
+            Broken::Box(i) => {
+                let [min, max] = self.limits[i];
+                LimitViolation {
+                    quantity: self.labels[i].clone(),
+                    value: q[i],
+                    min,
+                    max,
+                    unit: self.kinds[i].role.unit(),
                 }
             }
-        }
-        None
+            Broken::Bending { section, phi } => LimitViolation {
+                quantity: format!("bending angle of section {}", section + 1),
+                value: phi,
+                min: 0.0,
+                max: self.sections[section].1.max_bending,
+                unit: "rad",
+            },
+            Broken::Tendon { row, shortening } => {
+                let r = &self.tendon_rows[row];
+                let m = r.max_travel.unwrap_or(f64::INFINITY);
+                LimitViolation {
+                    quantity: format!("tendon {} of section {}", r.tendon + 1, r.section + 1),
+                    value: shortening,
+                    min: -m,
+                    max: m,
+                    unit: "mm",
+                }
+            }
+        })
     }
 
     /// Checks `q`: its length, finiteness and every limit (see [`violation`](Self::violation)).
@@ -313,6 +342,16 @@ impl ConfigurationSpace {
         }
         Ok(out)
     }
+}
+
+/// Which limit a configuration breaks (found without allocating).
+enum Broken {
+    /// The box limit of coordinate `i`.
+    Box(usize),
+    /// The bending disc of a section.
+    Bending { section: usize, phi: f64 },
+    /// The travel limit of a tendon row.
+    Tendon { row: usize, shortening: f64 },
 }
 
 /// Wraps an angle into `(-pi, pi]`.

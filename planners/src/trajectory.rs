@@ -19,7 +19,7 @@ use dq_core::{Dual, DualQuaternion, DualVec, Quaternion, Scalar, vec3};
 
 use cc_robot::{CoordinateRole, InBendingVector, Kinematics};
 
-use crate::ik::{IkOptions, IkTarget, Solver, solve};
+use crate::ik::{IkOptions, IkTarget, Solver, check_start, solve};
 use crate::{IkResult, PlanError};
 
 /// Quintic time scaling on `t in [0, 1]`: `(s, ds/dt, d2s/dt2)`.
@@ -176,10 +176,7 @@ pub fn plan_joint_space<K: Kinematics>(
     check(options)?;
     let n = model.dof();
     let space = model.space();
-    space.check_configuration(q0)?;
-    if let Some(v) = space.violation(q0) {
-        return Err(PlanError::StartOutsideLimits(v));
-    }
+    check_start(space, q0)?;
     space.check(q1)?;
     let t_total = options.duration;
     let mut points = Vec::with_capacity(options.steps);
@@ -225,10 +222,7 @@ pub fn plan_task_space<K: Kinematics>(
     target.validate()?;
     let space = model.space();
     let start = q0.map_or_else(|| space.straight(), <[f64]>::to_vec);
-    space.check_configuration(&start)?;
-    if let Some(v) = space.violation(&start) {
-        return Err(PlanError::StartOutsideLimits(v));
-    }
+    check_start(space, &start)?;
     let (mut points, converged) = match InBendingVector::new(model).filter(|_| space.has_phi_delta()) {
         Some(uv) => {
             let (pts, ok) = plan_points(&uv, &uv.from_model(&start)?, target, options)?;

@@ -316,66 +316,99 @@ impl Function {
     }
 }
 
-fn rust_helpers(h: &Helpers) -> String {
-    let mut out = String::new();
+/// A special-function helper of the generated code: its series near 0 (in `s`, the squared
+/// argument) and its closed form beyond [`SERIES_LIMIT`], in both languages.
+struct Helper {
+    name: &'static str,
+    /// Doc comment of the Rust helper (`{limit}` is replaced by the series limit).
+    doc: &'static str,
+    /// Parameter names; when the first is `x`, the series variable is `s = x * x`.
+    params: &'static [&'static str],
+    series: &'static [f64],
+    rust: &'static str,
+    c: &'static str,
+}
+
+const HELPERS: [Helper; 5] = [
+    Helper {
+        name: "sinc",
+        doc: "`sin(x) / x`, exact at 0 (series below x^2 = {limit}).",
+        params: &["x"],
+        series: &SINC,
+        rust: "x.sin() / x",
+        c: "sin(x) / x",
+    },
+    Helper {
+        name: "sinc_with_sin",
+        doc: "`sin(x) / x` given `sin(x)`, exact at 0.",
+        params: &["x", "sin_x"],
+        series: &SINC,
+        rust: "sin_x / x",
+        c: "sin_x / x",
+    },
+    Helper {
+        name: "cos_sqrt",
+        doc: "`cos(sqrt(s))`, exact at 0.",
+        params: &["s"],
+        series: &COS,
+        rust: "s.sqrt().cos()",
+        c: "cos(sqrt(s))",
+    },
+    Helper {
+        name: "sinc_sqrt",
+        doc: "`sin(sqrt(s)) / sqrt(s)`, exact at 0.",
+        params: &["s"],
+        series: &SINC,
+        rust: "let x = s.sqrt(); x.sin() / x",
+        c: "sin(sqrt(s)) / sqrt(s)",
+    },
+    Helper {
+        name: "sinc_sqrt_slope",
+        doc: "`(cos(sqrt(s)) - sinc(sqrt(s))) / s`, exact at 0.",
+        params: &["s"],
+        series: &G,
+        rust: "let x = s.sqrt(); (x.cos() - x.sin() / x) / s",
+        c: "(cos(sqrt(s)) - sin(sqrt(s)) / sqrt(s)) / s",
+    },
+];
+
+/// The helpers `h` uses, in name order, each written by `write(helper, squares, series, limit)`.
+fn helpers_text(h: &Helpers, write: impl Fn(&Helper, bool, String, &str) -> String) -> String {
     let limit = float(SERIES_LIMIT);
+    let mut out = String::new();
     for name in &h.used {
-        let text = match *name {
-            "sinc" => format!(
-                "/// `sin(x) / x`, exact at 0 (series below x^2 = {limit}).\nfn sinc(x: f64) -> f64 {{\n    let s = x * x;\n    if s < {limit} {{ {} }} else {{ x.sin() / x }}\n}}\n",
-                horner(&SINC, "s")
-            ),
-            "sinc_with_sin" => format!(
-                "/// `sin(x) / x` given `sin(x)`, exact at 0.\nfn sinc_with_sin(x: f64, sin_x: f64) -> f64 {{\n    let s = x * x;\n    if s < {limit} {{ {} }} else {{ sin_x / x }}\n}}\n",
-                horner(&SINC, "s")
-            ),
-            "cos_sqrt" => format!(
-                "/// `cos(sqrt(s))`, exact at 0.\nfn cos_sqrt(s: f64) -> f64 {{\n    if s < {limit} {{ {} }} else {{ s.sqrt().cos() }}\n}}\n",
-                horner(&COS, "s")
-            ),
-            "sinc_sqrt" => format!(
-                "/// `sin(sqrt(s)) / sqrt(s)`, exact at 0.\nfn sinc_sqrt(s: f64) -> f64 {{\n    if s < {limit} {{ {} }} else {{ let x = s.sqrt(); x.sin() / x }}\n}}\n",
-                horner(&SINC, "s")
-            ),
-            _ => format!(
-                "/// `(cos(sqrt(s)) - sinc(sqrt(s))) / s`, exact at 0.\nfn sinc_sqrt_slope(s: f64) -> f64 {{\n    if s < {limit} {{ {} }} else {{ let x = s.sqrt(); (x.cos() - x.sin() / x) / s }}\n}}\n",
-                horner(&G, "s")
-            ),
-        };
-        out.push_str(&text);
-        out.push('\n');
+        if let Some(helper) = HELPERS.iter().find(|x| x.name == *name) {
+            let squares = helper.params[0] == "x";
+            out.push_str(&write(helper, squares, horner(helper.series, "s"), &limit));
+            out.push('\n');
+        }
     }
     out
 }
 
+fn rust_helpers(h: &Helpers) -> String {
+    helpers_text(h, |helper, squares, series, limit| {
+        let params: Vec<String> = helper.params.iter().map(|p| format!("{p}: f64")).collect();
+        format!(
+            "/// {}\nfn {}({}) -> f64 {{\n{}    if s < {limit} {{ {series} }} else {{ {} }}\n}}\n",
+            helper.doc.replace("{limit}", limit),
+            helper.name,
+            params.join(", "),
+            if squares { "    let s = x * x;\n" } else { "" },
+            helper.rust,
+        )
+    })
+}
+
 fn c_helpers(h: &Helpers) -> String {
-    let mut out = String::new();
-    let limit = float(SERIES_LIMIT);
-    for name in &h.used {
-        let text = match *name {
-            "sinc" => format!(
-                "static double cc_sinc(double x) {{\n    const double s = x * x;\n    return s < {limit} ? {} : sin(x) / x;\n}}\n",
-                horner(&SINC, "s")
-            ),
-            "sinc_with_sin" => format!(
-                "static double cc_sinc_with_sin(double x, double sin_x) {{\n    const double s = x * x;\n    return s < {limit} ? {} : sin_x / x;\n}}\n",
-                horner(&SINC, "s")
-            ),
-            "cos_sqrt" => format!(
-                "static double cc_cos_sqrt(double s) {{\n    return s < {limit} ? {} : cos(sqrt(s));\n}}\n",
-                horner(&COS, "s")
-            ),
-            "sinc_sqrt" => format!(
-                "static double cc_sinc_sqrt(double s) {{\n    return s < {limit} ? {} : sin(sqrt(s)) / sqrt(s);\n}}\n",
-                horner(&SINC, "s")
-            ),
-            _ => format!(
-                "static double cc_sinc_sqrt_slope(double s) {{\n    return s < {limit} ? {} : (cos(sqrt(s)) - sin(sqrt(s)) / sqrt(s)) / s;\n}}\n",
-                horner(&G, "s")
-            ),
-        };
-        out.push_str(&text);
-        out.push('\n');
-    }
-    out
+    helpers_text(h, |helper, squares, series, limit| {
+        let params: Vec<String> = helper.params.iter().map(|p| format!("double {p}")).collect();
+        format!(
+            "static double cc_{}({}) {{\n{}    return s < {limit} ? {series} : {};\n}}\n",
+            helper.name,
+            params.join(", "),
+            if squares { "    const double s = x * x;\n" } else { "" },
+            helper.c,
+        )
+    })
 }

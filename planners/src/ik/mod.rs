@@ -74,10 +74,7 @@ pub fn solve<K: Kinematics>(
         Some(q) => q.to_vec(),
         None => space.straight(),
     };
-    space.check_configuration(&start)?;
-    if let Some(v) = space.violation(&start) {
-        return Err(PlanError::StartOutsideLimits(v));
-    }
+    check_start(space, &start)?;
     let full_circle =
         space.sections().iter().all(|(_, s)| s.delta[0] <= -std::f64::consts::PI && s.delta[1] >= std::f64::consts::PI);
     let wanted = solver.is_gradient_based() && space.has_phi_delta() && (solver != Solver::Qp || full_circle);
@@ -106,6 +103,13 @@ pub fn solve<K: Kinematics>(
         solver,
         time: started.elapsed(),
     })
+}
+
+/// A start configuration of the right length, finite, and inside every limit
+/// ([`PlanError::StartOutsideLimits`] names the limit it breaks).
+pub(crate) fn check_start(space: &cc_robot::ConfigurationSpace, q: &[f64]) -> Result<(), PlanError> {
+    space.check_configuration(q)?;
+    space.violation(q).map_or(Ok(()), |v| Err(PlanError::StartOutsideLimits(v)))
 }
 
 /// What a solver core returns.

@@ -122,8 +122,7 @@ impl<'a, K: Kinematics> Problem<'a, K> {
 
     /// The bending vector and arc length of section `k` at `q`.
     pub fn bending(&self, q: &[f64], k: usize) -> (f64, f64, f64) {
-        let (at, s) = &self.sections()[k];
-        s.bending_vector(&q[*at..at + s.dof()]).unwrap_or((0.0, 0.0, s.length))
+        self.space.bending(q, k)
     }
 
     /// How far the tendons exceed their travel limits (mm, 0 when within). No allocation.
@@ -136,16 +135,10 @@ impl<'a, K: Kinematics> Problem<'a, K> {
             .sum()
     }
 
-    /// `true` when `q` satisfies every limit (boxes, bending discs, tendon travel), with the
-    /// tolerance of [`ConfigurationSpace::check`] (1e-12). No allocation: it runs in every
-    /// iteration of the QP solver.
+    /// `true` when `q` satisfies every limit of [`ConfigurationSpace::check`] (boxes,
+    /// bending discs, tendon travel, to 1e-12), and the tendons' total excess is within that
+    /// tolerance too. No allocation: it runs in every iteration of the QP solver.
     pub fn feasible(&self, q: &[f64]) -> bool {
-        const TOL: f64 = cc_robot::LIMIT_TOLERANCE;
-        let boxes = q.iter().zip(self.limits()).all(|(v, [lo, hi])| *v >= lo - TOL && *v <= hi + TOL);
-        let discs = (0..self.sections().len()).all(|k| {
-            let (u, v, _) = self.bending(q, k);
-            u.hypot(v) <= self.sections()[k].1.max_bending + TOL
-        });
-        boxes && discs && self.tendon_violation(q) <= TOL
+        self.space.within_limits(q) && self.tendon_violation(q) <= cc_robot::LIMIT_TOLERANCE
     }
 }

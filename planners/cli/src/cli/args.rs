@@ -51,17 +51,21 @@ impl Common {
 
     /// The requested model of the robot.
     pub fn model(&self) -> Result<AnyModel, CliError> {
+        self.model_of(&self.chain()?)
+    }
+
+    /// The requested model of `chain` (the robot of [`chain`](Self::chain), read once).
+    pub fn model_of(&self, chain: &Chain) -> Result<AnyModel, CliError> {
         let kind = ModelKind::parse(&self.model)
             .ok_or_else(|| CliError::Input(format!("--model must be dq, dh or dh-taylor, got {:?}", self.model)))?;
-        let chain = self.chain()?;
         if kind != ModelKind::Dq
-            && cc_robot::Kinematics::space(&chain).kinds().iter().any(|k| k.role == CoordinateRole::U)
+            && cc_robot::Kinematics::space(chain).kinds().iter().any(|k| k.role == CoordinateRole::U)
         {
             return Err(CliError::Input(
                 "the DH models exist only in phi-delta coordinates: use --coords phi-delta".into(),
             ));
         }
-        Ok(AnyModel::new(&chain, kind, self.taylor_order)?)
+        Ok(AnyModel::new(chain, kind, self.taylor_order)?)
     }
 }
 

@@ -87,8 +87,9 @@ fn generate_for<K: Kinematics>(model: &K, robot: &str, name: &str, lang: &str, w
 
 /// `ccrobot codegen`.
 pub fn codegen(a: &CodegenArgs) -> Result<i32, CliError> {
-    let model = a.common.model()?;
-    let robot = a.common.chain()?.name().to_owned();
+    let chain = a.common.chain()?;
+    let model = a.common.model_of(&chain)?;
+    let robot = chain.name().to_owned();
     let name = codegen::identifier(a.name.as_deref().unwrap_or(&robot));
     let text = generate_for(&model, &robot, &name, &a.lang, &a.what)?;
     match &a.out {
