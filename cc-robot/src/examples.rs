@@ -1,5 +1,6 @@
 //! Robots declared with [`continuum_robot!`](crate::continuum_robot), ready to use: the
-//! paper's robot and a gripper with an offset and an extensible section.
+//! paper's robot, a gripper with an offset and an extensible section, the Snake, and the
+//! peer benchmark robot with its mechanics (for statics).
 //!
 //! ```
 //! use cc_robot::Kinematics;
@@ -44,5 +45,17 @@ crate::continuum_robot! {
         section distal { length: 120.0, tendons: [0.0, 2 * pi / 3, 4 * pi / 3], radius: 6.0,
                          routing: through, coordinates: uv, extension: [100.0, 140.0], max_travel: 15.0 }
         tool { translation: [0.0, 0.0, 15.0], axis: [1.0, 0.0, 0.0], angle: pi / 2 }
+    }
+}
+
+crate::continuum_robot! {
+    /// The statics benchmark robot of Rao et al. (2021), with its mechanics: the same robot
+    /// as [`presets::peer_robot`](crate::presets::peer_robot) and `cc-robot/robots/peer.toml`.
+    #[derive(Debug, Clone, Copy, Default)]
+    pub struct PeerRobot {
+        section proximal { length: 200.0, tendons: [90 deg, -30 deg, 210 deg], radius: 10.0,
+                           youngs_modulus: 54000.0, poisson: 0.3, backbone_radius: 0.7, disks: 10 }
+        section distal { length: 200.0, tendons: [90 deg, -30 deg, 210 deg], radius: 10.0, routing: through,
+                         youngs_modulus: 54000.0, poisson: 0.3, backbone_radius: 0.7, disks: 10 }
     }
 }

@@ -48,12 +48,13 @@ pub mod reference;
 pub mod robot_file;
 mod section;
 mod space;
+pub mod statics;
 mod tendon_map;
 
 /// The robot description shared by the macro, robot files and builders (the
 /// `cc-description` crate).
 pub use cc_description as description;
-pub use cc_description::{Routing, TendonLayout};
+pub use cc_description::{Mechanics, Routing, TendonLayout};
 
 pub use bending_vector::InBendingVector;
 pub use chain::{Chain, ChainBuilder, Link};

@@ -4,7 +4,7 @@
 
 pub use std::sync::LazyLock;
 
-pub use cc_description::{Coordinates, LinkSpec, PoseSpec, RobotSpec, Routing, SectionSpec, TendonLayout};
+pub use cc_description::{Coordinates, LinkSpec, Mechanics, PoseSpec, RobotSpec, Routing, SectionSpec, TendonLayout};
 pub use dq_core::{DualQuaternion, Scalar};
 
 pub use crate::arc::{ArcPose, twist_pose};

@@ -64,3 +64,42 @@ fn paper_robot_with(routing: Routing, name: &str) -> Chain {
         tool: PoseSpec::IDENTITY,
     })
 }
+
+/// Young's modulus of the peer benchmark's NiTi backbone (MPa).
+pub const PEER_YOUNGS_MODULUS: f64 = 54_000.0;
+
+/// The benchmark robot of Rao, Peyron, Lilge and Burgner-Kahrs, "How to model tendon-driven
+/// continuum robots and benchmark modelling performance" (Front. Robot. AI 2021): two
+/// sections of 200 mm with 10 disks each, three tendons per section at 90, -30 and 210
+/// degrees on a 10 mm radius, the distal ones routed through the proximal section; a solid
+/// NiTi backbone of 1.4 mm diameter, `E = 54 GPa`, Poisson ratio 0.3. Coordinates
+/// `(phi1, delta1, phi2, delta2)`. The same robot as `cc-robot/robots/peer.toml`.
+///
+/// ```
+/// use cc_robot::presets;
+/// let robot = presets::peer_robot();
+/// let m = robot.sections().next().unwrap().mechanics.unwrap();
+/// assert_eq!((m.disks, m.backbone_radius), (10, 0.7));
+/// assert_eq!(cc_robot::Kinematics::position(&robot, &[0.0; 4]).unwrap(), [0.0, 0.0, 400.0]);
+/// ```
+#[must_use]
+pub fn peer_robot() -> Chain {
+    let section = |name: &str, routing: Routing| {
+        let angles = [90.0_f64, -30.0, 210.0].map(f64::to_radians).to_vec();
+        let mut s = SectionSpec::new(name, 200.0, TendonLayout { angles, radius: 10.0, routing, max_travel: None });
+        s.mechanics = Some(cc_description::Mechanics {
+            youngs_modulus: PEER_YOUNGS_MODULUS,
+            shear_modulus: PEER_YOUNGS_MODULUS / (2.0 * (1.0 + 0.3)), // Poisson 0.3
+            backbone_radius: 0.7,
+            backbone_inner_radius: 0.0,
+            disks: 10,
+        });
+        LinkSpec::Section(s)
+    };
+    Chain::from_valid_spec(RobotSpec {
+        name: "peer (Rao et al. 2021)".to_owned(),
+        base: PoseSpec::IDENTITY,
+        links: vec![section("proximal", Routing::PerSection), section("distal", Routing::Through)],
+        tool: PoseSpec::IDENTITY,
+    })
+}

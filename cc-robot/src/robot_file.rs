@@ -194,6 +194,19 @@ fn write(spec: &RobotSpec) -> String {
                 if let Some(m) = s.tendons.max_travel {
                     let _ = writeln!(out, "max_travel = {}", number(m));
                 }
+                if let Some(m) = &s.mechanics {
+                    let _ = writeln!(
+                        out,
+                        "youngs_modulus = {}\nshear_modulus = {}\nbackbone_radius = {}",
+                        number(m.youngs_modulus),
+                        number(m.shear_modulus),
+                        number(m.backbone_radius)
+                    );
+                    if m.backbone_inner_radius > 0.0 {
+                        let _ = writeln!(out, "backbone_inner_radius = {}", number(m.backbone_inner_radius));
+                    }
+                    let _ = writeln!(out, "disks = {}", m.disks);
+                }
             }
         }
     }

@@ -178,3 +178,13 @@ fn f32_is_a_scalar_too() {
     assert_eq!((y.re, y.eps[0]), (1.0_f32, 0.0_f32));
     assert!((0.5_f32.sinc() - 0.5_f32.sin() / 0.5).abs() < 1e-7);
 }
+
+#[test]
+fn nested_norms_are_differentiable_where_only_inner_components_vanish() {
+    // |(x, y, z)| = hypot(hypot(x, y), z): at (0, 0, 2) its gradient is (0, 0, 1), not NaN
+    let v: [dq_core::DualVec<f64, 3>; 3] = dq_core::variables([0.0, 0.0, 2.0]);
+    let n = dq_core::vec3::norm(v);
+    assert_eq!((n.re, n.eps), (2.0, [0.0, 0.0, 1.0]));
+    let m = dq_core::vec3::norm(dq_core::variables([0.0, 0.0, -3.0]));
+    assert_eq!(m.eps, [0.0, 0.0, -1.0]);
+}

@@ -82,6 +82,20 @@ fn section_spec(s: &SectionSpec) -> TokenStream {
         }
         None => quote!(::core::option::Option::None),
     };
+    let mechanics = match &s.mechanics {
+        Some(m) => {
+            let (e, g) = (lit(m.youngs_modulus), lit(m.shear_modulus));
+            let (r, ri, disks) = (lit(m.backbone_radius), lit(m.backbone_inner_radius), m.disks);
+            quote!(::core::option::Option::Some(::cc_robot::macro_support::Mechanics {
+                youngs_modulus: #e,
+                shear_modulus: #g,
+                backbone_radius: #r,
+                backbone_inner_radius: #ri,
+                disks: #disks,
+            }))
+        }
+        None => quote!(::core::option::Option::None),
+    };
     quote! {
         ::cc_robot::macro_support::LinkSpec::Section(::cc_robot::macro_support::SectionSpec {
             name: ::std::string::String::from(#name),
@@ -97,6 +111,7 @@ fn section_spec(s: &SectionSpec) -> TokenStream {
                 routing: ::cc_robot::macro_support::Routing::#routing,
                 max_travel: #max_travel,
             },
+            mechanics: #mechanics,
         })
     }
 }

@@ -3,11 +3,12 @@
 
 use crate::expr::evaluate;
 use crate::vocabulary::{
-    ANGLE_KEYS, ITEMS, OLD_ROBOT_COORDINATES, OLD_TENDON_TABLE, POSE_KEYS, SECTION_KEYS, old_spelling, one_of,
+    ANGLE_KEYS, ITEMS, MECHANICS_KEYS, OLD_ROBOT_COORDINATES, OLD_TENDON_TABLE, POSE_KEYS, SECTION_KEYS, old_spelling,
+    one_of, unit_of,
 };
 use crate::{
-    Coordinates, DescriptionError, LinkSpec, MAX_TENDONS, PoseSpec, RawEntry, RawItem, RawRobot, RawValue, RobotSpec,
-    Routing, SectionSpec, TendonLayout, evenly_spaced_angles,
+    Coordinates, DescriptionError, LinkSpec, MAX_TENDONS, Mechanics, PoseSpec, RawEntry, RawItem, RawRobot, RawValue,
+    RobotSpec, Routing, SectionSpec, TendonLayout, evenly_spaced_angles, shear_from_poisson,
 };
 
 /// Where each field of a description was written: field path -> location.
@@ -90,7 +91,7 @@ impl<L: Clone> Context<L> {
             }
             RawValue::Text(t, _) => match evaluate(t) {
                 Ok(q) if q.degrees && !ANGLE_KEYS.contains(&key) => {
-                    self.error(path, format!("`deg` applies only to angles; `{key}` is in mm"));
+                    self.error(path, format!("`deg` applies only to angles; `{key}` is in {}", unit_of(key)));
                     None
                 }
                 Ok(q) => Some(q.value),
@@ -344,11 +345,79 @@ impl<L: Clone> Context<L> {
                 _ => {}
             }
         }
+        let mechanics = self.mechanics(&entries, path, &label);
         spec.name = name?;
+        spec.mechanics = mechanics?;
         spec.length = length?;
         spec.tendons.angles = tendons?;
         spec.tendons.radius = radius?;
         ok.then_some(spec)
+    }
+
+    /// A section's mechanics: none of its keys, or a complete set (`Some(None)`: none given).
+    fn mechanics(&mut self, entries: &[&RawEntry<L>], path: &str, label: &str) -> Option<Option<Mechanics>> {
+        if !entries.iter().any(|e| MECHANICS_KEYS.contains(&e.key.as_str())) {
+            return Some(None);
+        }
+        let mut ok = true;
+        let mut read = |ctx: &mut Self, key: &str| -> Option<f64> {
+            let e = entries.iter().find(|e| e.key == key)?;
+            let v = ctx.number(&e.value, &format!("{path}.{key}"), key);
+            ok &= v.is_some();
+            v
+        };
+        let youngs = read(self, "youngs_modulus");
+        let poisson = read(self, "poisson");
+        let shear = read(self, "shear_modulus");
+        let radius = read(self, "backbone_radius");
+        let inner = read(self, "backbone_inner_radius");
+        let disks = read(self, "disks");
+        if !ok {
+            return None;
+        }
+        let given = |k: &str| entries.iter().any(|e| e.key == k);
+        let missing = |ctx: &mut Self, key: &str, what: &str| {
+            if !given(key) {
+                ctx.error(path, format!("section `{label}` gives mechanics, so it needs {what}"));
+            }
+        };
+        missing(self, "youngs_modulus", "a `youngs_modulus` (MPa)");
+        missing(self, "backbone_radius", "a `backbone_radius` (mm)");
+        missing(self, "disks", "a count of `disks`");
+        let (youngs, radius, disks) = (youngs?, radius?, disks?);
+        let shear = match (poisson, shear) {
+            (Some(nu), None) => match shear_from_poisson(youngs, nu, &format!("{path}.poisson")) {
+                Ok(g) => g,
+                Err(e) => {
+                    self.errors.push(e);
+                    return None;
+                }
+            },
+            (None, Some(g)) => g,
+            (Some(_), Some(_)) => {
+                self.error(format!("{path}.shear_modulus"), "give either `poisson` or `shear_modulus`, not both");
+                return None;
+            }
+            (None, None) => {
+                self.error(
+                    path,
+                    format!("section `{label}` gives mechanics, so it needs `poisson` or `shear_modulus` (MPa)"),
+                );
+                return None;
+            }
+        };
+        if !(disks >= 0.0 && disks.fract() == 0.0) {
+            self.error(format!("{path}.disks"), format!("a disk count must be a whole number, got {disks}"));
+            return None;
+        }
+        Some(Some(Mechanics {
+            youngs_modulus: youngs,
+            shear_modulus: shear,
+            backbone_radius: radius,
+            backbone_inner_radius: inner.unwrap_or(0.0),
+            // the saturating cast keeps absurd counts absurd, and validation refuses them
+            disks: disks as usize,
+        }))
     }
 
     /// Free text (a name).

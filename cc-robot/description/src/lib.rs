@@ -10,6 +10,7 @@
 //! - the **defaults** (`max_bending = pi/2`, `delta = [-pi, pi]`, even tendon spacing);
 //! - the **coordinate layout** of a section ([`CoordinateLayout`]): the bending pair, then
 //!   the arc length if extensible, then the twist;
+//! - the **mechanics** of a backbone for statics ([`Mechanics`]): modulus, radius, disks;
 //! - every **validation rule**, reporting `(field path, message)` ([`DescriptionError`]).
 //!
 //! Front ends turn their syntax into a [`RawRobot`] whose values carry a location of the
@@ -37,6 +38,7 @@ mod error;
 pub mod expr;
 mod interpret;
 mod layout;
+mod mechanics;
 mod raw;
 mod spec;
 mod validate;
@@ -45,6 +47,7 @@ pub mod vocabulary;
 pub use error::DescriptionError;
 pub use interpret::{Locations, interpret};
 pub use layout::{CoordinateLayout, CoordinateRole};
+pub use mechanics::{MAX_DISKS, Mechanics, shear_from_poisson};
 pub use raw::{RawEntry, RawItem, RawRobot, RawValue};
 pub use spec::{Coordinates, LinkSpec, PoseSpec, RobotSpec, Routing, SectionSpec, TendonLayout, evenly_spaced_angles};
 pub use validate::{MAX_SECTIONS, MAX_TENDONS};

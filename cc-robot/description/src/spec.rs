@@ -1,7 +1,7 @@
 //! The description itself: plain data, every number resolved (mm, rad).
 
 use crate::vocabulary::{DEFAULT_DELTA, DEFAULT_MAX_BENDING};
-use crate::{CoordinateLayout, DescriptionError};
+use crate::{CoordinateLayout, DescriptionError, Mechanics};
 
 /// How a section's bending is parametrised.
 ///
@@ -233,6 +233,8 @@ pub struct SectionSpec {
     pub twist: Option<[f64; 2]>,
     /// The tendons.
     pub tendons: TendonLayout,
+    /// The backbone's material and disks, for statics (`None`: kinematics only).
+    pub mechanics: Option<Mechanics>,
 }
 
 impl SectionSpec {
@@ -254,6 +256,7 @@ impl SectionSpec {
             extension: None,
             twist: None,
             tendons,
+            mechanics: None,
         }
     }
 

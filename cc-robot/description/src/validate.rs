@@ -3,7 +3,9 @@
 
 use std::f64::consts::PI;
 
-use crate::{DescriptionError, LinkSpec, PoseSpec, RobotSpec, Routing, SectionSpec, TendonLayout};
+use crate::{
+    DescriptionError, LinkSpec, MAX_DISKS, Mechanics, PoseSpec, RobotSpec, Routing, SectionSpec, TendonLayout,
+};
 
 /// Most tendons a section may have (a larger count is refused before anything is allocated).
 pub const MAX_TENDONS: usize = 1024;
@@ -102,6 +104,35 @@ pub(crate) fn section(s: &SectionSpec, path: &str) -> Vec<DescriptionError> {
         range(&mut out, r, format!("{path}.twist"), "rad");
     }
     out.extend(tendons(&s.tendons, path));
+    if let Some(m) = &s.mechanics {
+        out.extend(mechanics(m, path));
+    }
+    out
+}
+
+fn positive(out: &mut Vec<DescriptionError>, value: f64, path: String, unit: &str) {
+    if !(value.is_finite() && value > 0.0) {
+        err(out, path, format!("must be a positive number of {unit}, got {value}"));
+    }
+}
+
+/// The mechanics rules (paths under `path`: `.youngs_modulus`, `.shear_modulus`, ...).
+pub(crate) fn mechanics(m: &Mechanics, path: &str) -> Vec<DescriptionError> {
+    let mut out = Vec::new();
+    positive(&mut out, m.youngs_modulus, format!("{path}.youngs_modulus"), "MPa (N/mm^2)");
+    positive(&mut out, m.shear_modulus, format!("{path}.shear_modulus"), "MPa (N/mm^2)");
+    positive(&mut out, m.backbone_radius, format!("{path}.backbone_radius"), "mm");
+    let inner = m.backbone_inner_radius;
+    if !(inner.is_finite() && inner >= 0.0 && inner < m.backbone_radius) {
+        err(
+            &mut out,
+            format!("{path}.backbone_inner_radius"),
+            format!("must be at least 0 and less than the backbone_radius {} mm, got {inner}", m.backbone_radius),
+        );
+    }
+    if !(1..=MAX_DISKS).contains(&m.disks) {
+        err(&mut out, format!("{path}.disks"), format!("a section needs 1 to {MAX_DISKS} disks, got {}", m.disks));
+    }
     out
 }
 

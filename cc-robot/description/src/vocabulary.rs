@@ -5,7 +5,7 @@
 //!
 //! | item | keys |
 //! |---|---|
-//! | `section` | `name`, `length` (mm), `tendons` (a count or a list of angles), `radius` (mm), `routing` (`per_section` \| `through`), `coordinates` (`phi_delta` \| `uv`), `max_bending` (rad), `delta` (`[min, max]` rad), `extension` (`[min, max]` mm), `twist` (`[min, max]` rad), `max_travel` (mm) |
+//! | `section` | `name`, `length` (mm), `tendons` (a count or a list of angles), `radius` (mm), `routing` (`per_section` \| `through`), `coordinates` (`phi_delta` \| `uv`), `max_bending` (rad), `delta` (`[min, max]` rad), `extension` (`[min, max]` mm), `twist` (`[min, max]` rad), `max_travel` (mm); for statics `youngs_modulus` (MPa), `poisson` or `shear_modulus` (MPa), `backbone_radius` (mm), `backbone_inner_radius` (mm, default 0), `disks` (a count) |
 //! | `offset`, `base`, `tool` | `translation` (`[x, y, z]` mm), `rotation` (`[w, x, y, z]`) or `axis` (`[x, y, z]`) with `angle` (rad) |
 
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -18,7 +18,7 @@ pub const DEFAULT_DELTA: [f64; 2] = [-PI, PI];
 /// The item kinds, in the order they may appear: `base` first, `tool` last.
 pub const ITEMS: [&str; 4] = ["base", "section", "offset", "tool"];
 /// The keys of a section.
-pub const SECTION_KEYS: [&str; 11] = [
+pub const SECTION_KEYS: [&str; 17] = [
     "name",
     "length",
     "tendons",
@@ -30,11 +30,37 @@ pub const SECTION_KEYS: [&str; 11] = [
     "extension",
     "twist",
     "max_travel",
+    "youngs_modulus",
+    "poisson",
+    "shear_modulus",
+    "backbone_radius",
+    "backbone_inner_radius",
+    "disks",
 ];
+/// The section keys of its mechanics (statics); a section gives all or none of them.
+pub const MECHANICS_KEYS: [&str; 6] =
+    ["youngs_modulus", "poisson", "shear_modulus", "backbone_radius", "backbone_inner_radius", "disks"];
 /// The keys of a pose (`offset`, `base`, `tool`).
 pub const POSE_KEYS: [&str; 4] = ["translation", "rotation", "axis", "angle"];
 /// Keys whose values are angles, and so may use `deg`.
 pub const ANGLE_KEYS: [&str; 5] = ["max_bending", "delta", "twist", "angle", "tendons"];
+
+/// The unit of a key's value, for messages.
+///
+/// ```
+/// assert_eq!(cc_description::vocabulary::unit_of("youngs_modulus"), "MPa");
+/// assert_eq!(cc_description::vocabulary::unit_of("radius"), "mm");
+/// ```
+#[must_use]
+pub fn unit_of(key: &str) -> &'static str {
+    match key {
+        "youngs_modulus" | "shear_modulus" => "MPa",
+        "poisson" => "a ratio",
+        "disks" => "a count",
+        k if ANGLE_KEYS.contains(&k) => "rad",
+        _ => "mm",
+    }
+}
 
 /// The message for a spelling that the vocabulary replaced, naming the new word.
 ///

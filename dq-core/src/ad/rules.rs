@@ -135,9 +135,11 @@ impl<T: Scalar, const N: usize> Scalar for DualVec<T, N> {
     }
     #[inline(always)]
     fn hypot(self, other: Self) -> Self {
-        // d hypot = (x dx + y dy) / hypot
+        // d hypot = (x dx + y dy) / hypot. At (0, 0) hypot has no derivative; its tangent is
+        // taken as 0 there, which makes nested norms exact: |(0, 0, z)| = hypot(hypot(0, 0), z)
+        // has the derivative sign(z) dz at z != 0.
         let h = self.re.hypot(other.re);
-        let (a, b) = (self.re / h, other.re / h);
+        let (a, b) = if h > T::zero() { (self.re / h, other.re / h) } else { (T::zero(), T::zero()) };
         let mut eps = self.eps;
         for (e, dy) in eps.iter_mut().zip(other.eps) {
             *e = a * *e + b * dy;

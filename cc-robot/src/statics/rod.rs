@@ -1,0 +1,317 @@
+//! The backbone as a Cosserat rod with continuously routed tendons (Rucker and Webster,
+//! IEEE T-RO 2011): the right-hand side of the rod's ODE, its integration by fixed-step RK4
+//! and the jumps where tendons terminate, all generic over [`Scalar`] so that one pass on
+//! duals carries the exact shooting Jacobian.
+//!
+//! The state is `p` (position), `q` (orientation as a unit quaternion, `R` its rotation), `v`
+//! and `u` (shear/extension and curvature/torsion strains, body frame). With `K_se` and
+//! `K_bt` the rod's stiffness and, for each tendon `i` crossing the cross-section at body
+//! position `r_i` with tension `tau_i`, `pb_i = u x r_i + v`,
+//! `A_i = tau_i / |pb_i| (I - t_i t_i^T)` (`t_i = pb_i / |pb_i|`), `a_i = A_i (u x pb_i)`:
+//!
+//! ```text
+//! [ K_se + sum A_i        -sum A_i r_i^       ] [v']   [ -u x K_se (v - e3) - sum a_i                    ]
+//! [ sum r_i^ A_i     K_bt - sum r_i^ A_i r_i^ ] [u'] = [ -u x K_bt u - v x K_se (v - e3) - sum r_i x a_i ]
+//! p' = R v,   q' = q (0, u) / 2
+//! ```
+//!
+//! The matrix is `K + sum W_i^T A_i W_i` with `W_i = [I, -r_i^]`: symmetric positive definite.
+
+use dq_core::{Quaternion, Scalar, Vec3, vec3};
+
+use super::linalg::solve_spd;
+
+/// One section of the rod: its length, integration steps, stiffness and tendons.
+#[derive(Debug, Clone)]
+pub(crate) struct Segment {
+    /// Arc length (mm).
+    pub length: f64,
+    /// Spacer disks (the last at the end).
+    pub disks: usize,
+    /// `diag(G A, G A, E A)` (N).
+    pub kse: [f64; 3],
+    /// `diag(E I, E I, G J)` (N mm^2).
+    pub kbt: [f64; 3],
+    /// The tendons crossing this segment: indices `first_tendon..` of the rod's tendons.
+    pub first_tendon: usize,
+    /// The tendons terminating at its end: `first_tendon..end_tendon`.
+    pub end_tendon: usize,
+}
+
+/// The rod: its segments from the base and every tendon's body position `(x, y)` (mm).
+#[derive(Debug, Clone)]
+pub(crate) struct Rod {
+    pub segments: Vec<Segment>,
+    pub tendons: Vec<[f64; 2]>,
+}
+
+/// Most fixed-point iterations of the balance across a disk where tendons terminate.
+const MAX_DISK_ITERATIONS: usize = 200;
+/// Iterations after the values stopped changing, for the tangents.
+const SETTLE_ITERATIONS: usize = 3;
+
+/// The rod's state, flat: `p` (0..3), `q` (3..7, `[w, x, y, z]`), `v` (7..10), `u` (10..13).
+pub(crate) type State<S> = [S; 13];
+
+fn c<S: Scalar>(x: f64) -> S {
+    S::from_f64(x)
+}
+
+/// `diag(k) a`.
+fn diag<S: Scalar>(k: [f64; 3], a: Vec3<S>) -> Vec3<S> {
+    [c::<S>(k[0]) * a[0], c::<S>(k[1]) * a[1], c::<S>(k[2]) * a[2]]
+}
+
+/// `r^ m` for `r = (x, y, 0)`: the cross product matrix applied from the left.
+fn hat_mul<S: Scalar>(r: Vec3<S>, m: [[S; 3]; 3]) -> [[S; 3]; 3] {
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| match i {
+            0 => r[1] * m[2][j] - r[2] * m[1][j],
+            1 => r[2] * m[0][j] - r[0] * m[2][j],
+            _ => r[0] * m[1][j] - r[1] * m[0][j],
+        })
+    })
+}
+
+/// `m r^`.
+fn mul_hat<S: Scalar>(m: [[S; 3]; 3], r: Vec3<S>) -> [[S; 3]; 3] {
+    // (m r^)_ij = sum_k m_ik r^_kj, with r^ = [[0, -z, y], [z, 0, -x], [-y, x, 0]]
+    std::array::from_fn(|i| {
+        [m[i][1] * r[2] - m[i][2] * r[1], m[i][2] * r[0] - m[i][0] * r[2], m[i][0] * r[1] - m[i][1] * r[0]]
+    })
+}
+
+fn position<S: Scalar>(r: [f64; 2]) -> Vec3<S> {
+    [c(r[0]), c(r[1]), S::zero()]
+}
+
+/// `(v, u)` of a state.
+fn strains<S: Scalar>(x: &State<S>) -> (Vec3<S>, Vec3<S>) {
+    ([x[7], x[8], x[9]], [x[10], x[11], x[12]])
+}
+
+/// The rod's own force `K_se (v - e3)` and moment `K_bt u` (body frame).
+fn rod_loads<S: Scalar>(seg: &Segment, v: Vec3<S>, u: Vec3<S>) -> (Vec3<S>, Vec3<S>) {
+    (diag(seg.kse, vec3::sub(v, [S::zero(), S::zero(), S::one()])), diag(seg.kbt, u))
+}
+
+/// A tendon's unit tangent in the body frame, `pb / |pb|` with `pb = u x r + v`.
+pub(crate) fn tendon_tangent<S: Scalar>(r: [f64; 2], v: Vec3<S>, u: Vec3<S>) -> Vec3<S> {
+    let pb = vec3::add(vec3::cross(u, position(r)), v);
+    vec3::scale(vec3::norm(pb).recip(), pb)
+}
+
+impl Rod {
+    /// The derivative of the state along the arc in segment `seg`.
+    pub(crate) fn derivative<S: Scalar>(&self, seg: &Segment, tensions: &[f64], x: &State<S>) -> State<S> {
+        let q = Quaternion::new(x[3], x[4], x[5], x[6]);
+        let v = [x[7], x[8], x[9]];
+        let u = [x[10], x[11], x[12]];
+        let zero = S::zero();
+        let mut m = [[zero; 6]; 6];
+        let (mut a_sum, mut b_sum) = ([zero; 3], [zero; 3]);
+        for (r, &tau) in self.tendons[seg.first_tendon..].iter().zip(&tensions[seg.first_tendon..]) {
+            if tau == 0.0 {
+                continue; // an exact zero contributes exactly nothing
+            }
+            let r = position::<S>(*r);
+            let pb = vec3::add(vec3::cross(u, r), v);
+            let n = vec3::norm(pb);
+            let t = vec3::scale(n.recip(), pb);
+            let k = c::<S>(tau) / n;
+            let a: [[S; 3]; 3] = std::array::from_fn(|i| {
+                std::array::from_fn(|j| k * (if i == j { S::one() } else { zero } - t[i] * t[j]))
+            });
+            let ai = {
+                let w = vec3::cross(u, pb);
+                [vec3::dot(a[0], w), vec3::dot(a[1], w), vec3::dot(a[2], w)]
+            };
+            a_sum = vec3::add(a_sum, ai);
+            b_sum = vec3::add(b_sum, vec3::cross(r, ai));
+            let g = mul_hat(a, r); // A r^ (G_i = -A r^)
+            let b = hat_mul(r, a); // r^ A
+            let h = mul_hat(b, r); // r^ A r^ (H_i = -r^ A r^)
+            for i in 0..3 {
+                for j in 0..3 {
+                    m[i][j] += a[i][j];
+                    m[i][j + 3] -= g[i][j];
+                    m[i + 3][j] += b[i][j];
+                    m[i + 3][j + 3] -= h[i][j];
+                }
+            }
+        }
+        for i in 0..3 {
+            m[i][i] += c::<S>(seg.kse[i]);
+            m[i + 3][i + 3] += c::<S>(seg.kbt[i]);
+        }
+        let e3 = [zero, zero, S::one()];
+        let nb = diag(seg.kse, vec3::sub(v, e3));
+        let mb = diag(seg.kbt, u);
+        let d = vec3::sub(vec3::scale(-S::one(), vec3::cross(u, nb)), a_sum);
+        let cc = vec3::sub(vec3::sub(vec3::scale(-S::one(), vec3::cross(u, mb)), vec3::cross(v, nb)), b_sum);
+        let rhs = [d[0], d[1], d[2], cc[0], cc[1], cc[2]];
+        let dvu = solve_spd(m, rhs);
+        let dp = q.rotate(v);
+        let half = c::<S>(0.5);
+        let dq = q * Quaternion::new(zero, u[0] * half, u[1] * half, u[2] * half);
+        [dp[0], dp[1], dp[2], dq.w, dq.x, dq.y, dq.z, dvu[0], dvu[1], dvu[2], dvu[3], dvu[4], dvu[5]]
+    }
+
+    /// One RK4 step of length `h`, the quaternion renormalised.
+    fn step<S: Scalar>(&self, seg: &Segment, tensions: &[f64], x: &State<S>, h: f64) -> State<S> {
+        let axpy =
+            |x: &State<S>, k: f64, d: &State<S>| -> State<S> { std::array::from_fn(|i| x[i] + c::<S>(k) * d[i]) };
+        let k1 = self.derivative(seg, tensions, x);
+        let k2 = self.derivative(seg, tensions, &axpy(x, h / 2.0, &k1));
+        let k3 = self.derivative(seg, tensions, &axpy(x, h / 2.0, &k2));
+        let k4 = self.derivative(seg, tensions, &axpy(x, h, &k3));
+        let mut y: State<S> =
+            std::array::from_fn(|i| x[i] + c::<S>(h / 6.0) * (k1[i] + c::<S>(2.0) * (k2[i] + k3[i]) + k4[i]));
+        let n = (y[3] * y[3] + y[4] * y[4] + y[5] * y[5] + y[6] * y[6]).sqrt().recip();
+        for q in &mut y[3..7] {
+            *q *= n;
+        }
+        y
+    }
+
+    /// The body-frame rod force `K_se (v - e3)` and moment `K_bt u` at the tip, after the
+    /// last tendons terminate (each pulls its disk back along its tangent).
+    pub(crate) fn at_tip<S: Scalar>(&self, seg: &Segment, tensions: &[f64], x: &State<S>) -> (Vec3<S>, Vec3<S>) {
+        let (v, u) = strains(x);
+        let (n, m) = rod_loads(seg, v, u);
+        let (f, t) = self.pulls(seg.first_tendon..seg.end_tendon, tensions, v, u);
+        (vec3::add(n, f), vec3::add(m, t))
+    }
+
+    /// The strains just after the end of `seg`, where its tendons terminate, in `next`. The
+    /// rod's force and moment plus the pulls of the tendons crossing the disk balance on both
+    /// sides; the continuing tendons' tangents after the disk depend on the new strains, so
+    /// the balance is solved by fixed-point iteration. The map contracts by about
+    /// `sum tau (1 / (G A) + r^2 / (E I))` (0.06 for the peer robot at 6 N): iterated until
+    /// the values stop changing, then [`SETTLE_ITERATIONS`] more so that the tangents (which
+    /// converge at the same rate, one step behind) settle too. A map that does not contract
+    /// (tensions far beyond any real backbone) gives NaN strains, so the solve fails.
+    pub(crate) fn across_section_end<S: Scalar>(
+        &self,
+        seg: &Segment,
+        next: &Segment,
+        tensions: &[f64],
+        x: &mut State<S>,
+    ) {
+        let (v, u) = strains(x);
+        let (n, m) = rod_loads(seg, v, u);
+        let (f, t) = self.pulls(seg.first_tendon..self.tendons.len(), tensions, v, u);
+        let (total_n, total_m) = (vec3::add(n, f), vec3::add(m, t));
+        let continuing = next.first_tendon..self.tendons.len();
+        let (mut v1, mut u1) = (v, u);
+        let mut settled = None;
+        for k in 0..MAX_DISK_ITERATIONS {
+            let (f1, t1) = self.pulls(continuing.clone(), tensions, v1, u1);
+            let (n1, m1) = (vec3::sub(total_n, f1), vec3::sub(total_m, t1));
+            let mut v2: Vec3<S> = std::array::from_fn(|i| n1[i] / c::<S>(next.kse[i]));
+            v2[2] += S::one();
+            let u2: Vec3<S> = std::array::from_fn(|i| m1[i] / c::<S>(next.kbt[i]));
+            let same = (0..3).all(|i| v2[i].re() == v1[i].re() && u2[i].re() == u1[i].re());
+            (v1, u1) = (v2, u2);
+            match settled {
+                None if same => settled = Some(k),
+                Some(at) if k >= at + SETTLE_ITERATIONS => break,
+                _ => {}
+            }
+        }
+        if settled.is_none() {
+            let nan = S::from_f64(f64::NAN);
+            (v1, u1) = ([nan; 3], [nan; 3]);
+        }
+        x[7..10].copy_from_slice(&v1);
+        x[10..13].copy_from_slice(&u1);
+    }
+
+    /// The pulls `sum tau t_i` and their moments `sum r_i x tau t_i` (body frame) of the
+    /// tendons `range`.
+    fn pulls<S: Scalar>(
+        &self,
+        range: std::ops::Range<usize>,
+        tensions: &[f64],
+        v: Vec3<S>,
+        u: Vec3<S>,
+    ) -> (Vec3<S>, Vec3<S>) {
+        let (mut f, mut t) = ([S::zero(); 3], [S::zero(); 3]);
+        for (r, &tau) in self.tendons[range.clone()].iter().zip(&tensions[range]) {
+            let pull = vec3::scale(c::<S>(tau), tendon_tangent(*r, v, u));
+            f = vec3::add(f, pull);
+            t = vec3::add(t, vec3::cross(position(*r), pull));
+        }
+        (f, t)
+    }
+
+    /// Integrates from the base state `(v0, u0)` (at `p = 0`, `q = 1`) to the tip, calling
+    /// `at_disk` at the base and at every disk (after the jumps at section ends), and returns
+    /// the body-frame rod force and moment at the tip after the last tendons terminate, and
+    /// the tip state.
+    pub(crate) fn integrate<S: Scalar>(
+        &self,
+        tensions: &[f64],
+        steps_per_disk: usize,
+        v0: Vec3<S>,
+        u0: Vec3<S>,
+        mut at_disk: impl FnMut(&State<S>),
+    ) -> (Vec3<S>, Vec3<S>, State<S>) {
+        let (zero, one) = (S::zero(), S::one());
+        let mut x: State<S> = [zero, zero, zero, one, zero, zero, zero, v0[0], v0[1], v0[2], u0[0], u0[1], u0[2]];
+        at_disk(&x);
+        let mut end = ([zero; 3], [zero; 3]);
+        for (j, seg) in self.segments.iter().enumerate() {
+            let h = seg.length / (seg.disks * steps_per_disk) as f64;
+            for _ in 0..seg.disks {
+                for _ in 0..steps_per_disk {
+                    x = self.step(seg, tensions, &x, h);
+                }
+                at_disk(&x);
+            }
+            match self.segments.get(j + 1) {
+                Some(next) => self.across_section_end(seg, next, tensions, &mut x),
+                None => end = self.at_tip(seg, tensions, &x),
+            }
+        }
+        (end.0, end.1, x)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `R (K_se (v - e3) + sum tau t)`: the rod's force plus the tendons' pulls, global frame.
+    fn total_force(rod: &Rod, seg: &Segment, tensions: &[f64], x: &State<f64>) -> Vec3<f64> {
+        let v = [x[7], x[8], x[9]];
+        let u = [x[10], x[11], x[12]];
+        let mut n = diag(seg.kse, vec3::sub(v, [0.0, 0.0, 1.0]));
+        for (r, &tau) in rod.tendons[seg.first_tendon..].iter().zip(&tensions[seg.first_tendon..]) {
+            n = vec3::add(n, vec3::scale(tau, tendon_tangent(*r, v, u)));
+        }
+        Quaternion::new(x[3], x[4], x[5], x[6]).rotate(n)
+    }
+
+    #[test]
+    fn the_ode_conserves_the_total_force_with_torsion_and_shear() {
+        let seg = Segment {
+            length: 200.0,
+            disks: 10,
+            kse: [3e4, 3e4, 8e4],
+            kbt: [1e4, 1e4, 8e3],
+            first_tendon: 0,
+            end_tendon: 3,
+        };
+        let rod = Rod { segments: vec![seg.clone()], tendons: vec![[0.0, 10.0], [8.66, -5.0], [-8.66, -5.0]] };
+        let tensions = [0.5, 1.0, 0.2];
+        let x0: State<f64> = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1e-4, -2e-4, 0.9999, 1e-3, -5e-4, 2e-4];
+        let before = total_force(&rod, &seg, &tensions, &x0);
+        let mut x = x0;
+        for _ in 0..400 {
+            x = rod.step(&seg, &tensions, &x, 0.5);
+        }
+        let after = total_force(&rod, &seg, &tensions, &x);
+        assert!(vec3::distance(before, after) < 1e-9, "{before:?} -> {after:?}");
+    }
+}
