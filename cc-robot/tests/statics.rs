@@ -193,7 +193,9 @@ fn a_solve_that_does_not_converge_returns_no_shape() {
     let options = StaticsOptions { max_iterations: 1, max_load_steps: 0, ..StaticsOptions::default() };
     for model in [StaticsModel::ConstantCurvature, StaticsModel::Cosserat] {
         match statics.solve(&load, model, &options) {
-            Err(StaticsError::NotConverged { residual, .. }) => assert!(residual > options.tolerance),
+            Err(StaticsError::NotConverged { residual, reached, .. }) => {
+                assert!(residual > options.tolerance && reached == 0.0);
+            }
             other => panic!("{model:?}: {other:?}"),
         }
     }

@@ -62,10 +62,15 @@ impl Statics {
         let n = 2 * self.sections.len();
         let start = self.cc_bending(load, &vec![0.0; n]);
         let newton = |l: &Load, x: Vec<f64>, budget: usize| self.cc_newton(l, x, budget, options.tolerance);
-        let (x, iterations, residual) =
-            solve_with_continuation(load, options, start, vec![0.0; n], newton).map_err(|(iterations, residual)| {
-                StaticsError::NotConverged { model: "cc", iterations, residual, tolerance: options.tolerance }
-            })?;
+        let (x, iterations, residual) = solve_with_continuation(load, options, start, vec![0.0; n], newton).map_err(
+            |(iterations, residual, reached)| StaticsError::NotConverged {
+                model: "cc",
+                iterations,
+                residual,
+                reached,
+                tolerance: options.tolerance,
+            },
+        )?;
         Ok(self.cc_shape(&x, iterations, residual))
     }
 

@@ -8,6 +8,10 @@ use super::{Load, StaticsOptions};
 /// or the iterations spent and the best residual.
 pub(crate) type Solve = Result<(Vec<f64>, usize, f64), (usize, f64)>;
 
+/// A failed continuation: iterations spent, the best residual at the full load, and the
+/// largest load fraction solved.
+pub(crate) type Failure = (usize, f64, f64);
+
 /// Newton iterations allowed per load step of the continuation (a step that needs more is
 /// halved instead).
 const STEP_ITERATIONS: usize = 12;
@@ -20,7 +24,7 @@ pub(crate) fn solve_with_continuation(
     start: Vec<f64>,
     rest: Vec<f64>,
     newton: impl Fn(&Load, Vec<f64>, usize) -> Solve,
-) -> Solve {
+) -> Result<(Vec<f64>, usize, f64), Failure> {
     let (mut iterations, mut best) = match newton(load, start, options.max_iterations) {
         Ok(solution) => return Ok(solution),
         Err(failure) => failure,
@@ -57,5 +61,5 @@ pub(crate) fn solve_with_continuation(
             }
         }
     }
-    Err((iterations, best))
+    Err((iterations, best, done))
 }

@@ -44,10 +44,11 @@ impl Statics {
         let rest = self.base_strain_guess(&load.scaled(0.0), self.straight_tip());
         let newton = |l: &Load, x: Vec<f64>, budget: usize| self.newton(l, x, budget, options);
         let (x, iterations, residual) = solve_with_continuation(load, options, start.to_vec(), rest.to_vec(), newton)
-            .map_err(|(iterations, residual)| StaticsError::NotConverged {
+            .map_err(|(iterations, residual, reached)| StaticsError::NotConverged {
             model: "cosserat",
             iterations,
             residual,
+            reached,
             tolerance: options.tolerance,
         })?;
         let mut local = Vec::new();

@@ -49,16 +49,29 @@ pub enum StaticsError {
     },
     /// The equations were not solved to the tolerance: no shape is returned.
     #[error(
-        "the {model} model did not converge: residual {residual:e} after {iterations} Newton iterations (tolerance {tolerance:e})"
+        "the {model} model did not converge after {iterations} Newton iterations: {}",
+        shortfall(*residual, *reached, *tolerance)
     )]
     NotConverged {
         /// `cc` or `cosserat`.
         model: &'static str,
-        /// Newton iterations spent.
+        /// Newton iterations spent, over all load steps.
         iterations: usize,
-        /// The smallest scaled residual reached.
+        /// The smallest scaled residual at the full load (infinite: no finite state).
         residual: f64,
+        /// The largest fraction of the load that was solved (by continuation), in `[0, 1)`.
+        reached: f64,
         /// The tolerance asked for.
         tolerance: f64,
     },
+}
+
+/// What a failed solve reached, for its message.
+fn shortfall(residual: f64, reached: f64, tolerance: f64) -> String {
+    let at_full = if residual.is_finite() {
+        format!("the best scaled residual at the full load was {residual:.1e} (tolerance {tolerance:.0e})")
+    } else {
+        "the rod equations gave no finite state at the full load".to_owned()
+    };
+    format!("{at_full}; continuation solved {:.0}% of the load", 100.0 * reached)
 }

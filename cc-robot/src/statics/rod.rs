@@ -187,7 +187,7 @@ impl Rod {
     /// rod's force and moment plus the pulls of the tendons crossing the disk balance on both
     /// sides; the continuing tendons' tangents after the disk depend on the new strains, so
     /// the balance is solved by fixed-point iteration. The map contracts by about
-    /// `sum tau (1 / (G A) + r^2 / (E I))` (0.06 for the peer robot at 6 N): iterated until
+    /// `sum tau (1 / (G A) + r^2 / (G J))` (0.08 for the peer robot at 6 N): iterated until
     /// the values stop changing, then [`SETTLE_ITERATIONS`] more so that the tangents (which
     /// converge at the same rate, one step behind) settle too. A map that does not contract
     /// (tensions far beyond any real backbone) gives NaN strains, so the solve fails.

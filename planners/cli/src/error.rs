@@ -19,6 +19,9 @@ pub enum AppError {
     /// The model rejected its input.
     #[error(transparent)]
     Robot(#[from] RobotError),
+    /// A statics model rejected its input or did not converge.
+    #[error(transparent)]
+    Statics(#[from] cc_robot::statics::StaticsError),
     /// Writing an output file or drawing a figure failed.
     #[error("cannot write {path}: {message}")]
     Output {

@@ -21,5 +21,6 @@ pub mod generated {
 }
 pub mod plot;
 pub mod reproduce;
+pub mod statics_plot;
 
 pub use error::AppError;

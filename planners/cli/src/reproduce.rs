@@ -86,6 +86,8 @@ pub struct Report {
     pub figure6_max_error: f64,
     /// Largest FK disagreement of the DQ model over the Fig. 5 grid (mm).
     pub figure5_max_dq_error: f64,
+    /// Statics of the peer robot against the peer implementation (beyond the paper).
+    pub statics: crate::statics_plot::PeerComparison,
 }
 
 fn write(path: &Path, text: &str) -> Result<(), AppError> {
@@ -98,18 +100,18 @@ fn median(mut v: Vec<Duration>) -> f64 {
     v.get(v.len() / 2).map_or(0.0, Duration::as_secs_f64)
 }
 
-/// Runs everything and writes the six files into `options.out`; `progress(done, total, what)`
+/// Runs everything and writes the eight files into `options.out`; `progress(done, total, what)`
 /// is called as work proceeds.
 ///
 /// ```no_run
 /// let report = ccrobot::reproduce::run(&Default::default(), &mut |_, _, _| {}).unwrap();
-/// assert_eq!(report.files.len(), 6);
+/// assert_eq!(report.files.len(), 8);
 /// ```
 pub fn run(options: &ReproduceOptions, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Report, AppError> {
     std::fs::create_dir_all(&options.out)
         .map_err(|e| AppError::Output { path: options.out.display().to_string(), message: e.to_string() })?;
     let robot = presets::paper_robot();
-    let total = 15 + 2;
+    let total = 15 + 3;
     let table = table1(&robot, options, &mut |done, what| progress(done, total, what))?;
     let mut files = Vec::new();
     let csv = options.out.join("table1.csv");
@@ -124,8 +126,11 @@ pub fn run(options: &ReproduceOptions, progress: &mut dyn FnMut(usize, usize, &s
     progress(16, total, "figure 6");
     let (f6_csv, f6_png, figure6_max_error) = figure6(&robot, &options.out)?;
     files.extend([f6_csv, f6_png]);
-    progress(17, total, "done");
-    Ok(Report { table, files, figure6_max_error, figure5_max_dq_error })
+    progress(17, total, "statics (peer robot)");
+    let statics = crate::statics_plot::peer_comparison(&options.out)?;
+    files.extend(statics.files.clone());
+    progress(18, total, "done");
+    Ok(Report { table, files, figure6_max_error, figure5_max_dq_error, statics })
 }
 
 fn table1(

@@ -156,3 +156,59 @@ fn fk_of_the_snake_file_equals_the_snake_macro() {
     let (code, _, _) = ccrobot(&["fk", "--robot", file, "--q=0.7,-0.4,0.3,-0.2,131", "--coords", "phi-delta"]);
     assert_eq!(code, 0);
 }
+
+#[test]
+fn statics_prints_the_documented_json() {
+    let floats =
+        |v: &serde_json::Value| -> Vec<f64> { v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect() };
+    for model in ["cc", "cosserat"] {
+        let (code, out, err) = ccrobot(&["statics", "--tensions=2,0,0,0,0,0", "--model", model, "--json"]);
+        assert_eq!(code, 0, "{err}");
+        let v = json(&out);
+        assert_eq!(v["converged"], true);
+        let tip = floats(&v["tip_position"]);
+        let peer = [0.000, 115.335, 379.659];
+        assert!((0..3).all(|i| (tip[i] - peer[i]).abs() < 0.05), "{model}: {tip:?}");
+        assert_eq!(floats(&v["tip_rotation"]).len(), 4);
+        let disks = v["disks"].as_array().unwrap();
+        assert_eq!(disks.len(), 21);
+        assert_eq!(floats(&disks[0]), [0.0, 0.0, 0.0]);
+        assert!(v["iterations"].is_u64() && v["time_s"].as_f64().unwrap() >= 0.0);
+    }
+    // a file, a tip load, and the table
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/../../cc-robot/robots/peer.toml");
+    let (code, out, _) = ccrobot(&["statics", "--robot", file, "--tensions=1,0,0,0,0,0", "--tip-force=0.01,0,0"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("tip position") && out.contains("base force"));
+}
+
+#[test]
+fn statics_bad_input_exits_2_and_failure_exits_3() {
+    for args in [
+        vec!["statics", "--tensions=1,2"],
+        vec!["statics", "--tensions=-1,0,0,0,0,0"],
+        vec!["statics", "--tensions=nan,0,0,0,0,0"],
+        vec!["statics", "--tensions=1,0,0,0,0,0", "--model", "rod"],
+        vec!["statics", "--tensions=1,0,0,0,0,0", "--tip-force=1,2"],
+        vec!["statics", "--tensions=1,0,0,0,0,0", "--robot", "/no/such.toml"],
+    ] {
+        let (code, out, err) = ccrobot(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty() && err.lines().count() == 1, "{args:?}: {err}");
+    }
+    // far beyond what the backbone survives: no shape, exit 3, no null in the JSON
+    let (code, out, err) = ccrobot(&["statics", "--tensions=1000,0,0,0,0,0", "--tip-force=10,0,0", "--json"]);
+    assert_eq!(code, 3, "{err}");
+    assert!(err.contains("did not converge") && err.lines().count() == 1, "{err}");
+    let v = json(&out);
+    assert_eq!(v["converged"], false);
+    assert!(!out.contains("null"), "{out}");
+    assert!(v["load_fraction_solved"].as_f64().unwrap() < 1.0);
+    // the paper's robot describes kinematics only
+    let paper = std::env::temp_dir().join(format!("paper-{}.toml", std::process::id()));
+    std::fs::write(&paper, cc_robot::presets::paper_robot().to_toml()).unwrap();
+    let (code, _, err) = ccrobot(&["statics", "--robot", paper.to_str().unwrap(), "--tensions=1,0,0,0,0,0,0,0"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("no mechanics"), "{err}");
+    let _ = std::fs::remove_file(paper);
+}

@@ -1,4 +1,4 @@
-//! `ccrobot reproduce` writes the six files with the right structure and numbers.
+//! `ccrobot reproduce` writes the eight files with the right structure and numbers.
 
 use std::process::Command;
 
@@ -10,7 +10,16 @@ fn reproduce_writes_all_files() {
         .output()
         .expect("run");
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    for f in ["table1.csv", "table1.md", "figure5.csv", "figure5.png", "figure6.csv", "figure6.png"] {
+    for f in [
+        "table1.csv",
+        "table1.md",
+        "figure5.csv",
+        "figure5.png",
+        "figure6.csv",
+        "figure6.png",
+        "statics.csv",
+        "statics.png",
+    ] {
         assert!(dir.join(f).metadata().map(|m| m.len() > 100).unwrap_or(false), "{f}");
     }
     // Table 1: 3 models x 5 solvers; gradient solvers reach P2 (as the model computes it)
@@ -52,5 +61,15 @@ fn reproduce_writes_all_files() {
     let f5 = std::fs::read_to_string(dir.join("figure5.csv")).unwrap();
     assert!(f5.starts_with("phi1,delta1,phi2,delta2,err_dq_mm,err_dh_mm,err_dh_taylor_mm"));
     assert!(f5.lines().count() > 5000);
+    // statics: our Cosserat rod within 0.05 mm of the peer's, cc within 0.06 mm of it
+    let st = std::fs::read_to_string(dir.join("statics.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = st.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 6);
+    for r in &rows {
+        if r[1] == "cosserat" && !r[8].is_empty() {
+            assert!(r[8].parse::<f64>().unwrap() < 0.05, "{r:?}");
+        }
+        assert!(r[9].parse::<f64>().unwrap() < 0.06, "{r:?}");
+    }
     let _ = std::fs::remove_dir_all(dir);
 }

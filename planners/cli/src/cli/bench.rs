@@ -1,8 +1,10 @@
-//! `ccrobot bench`: in-process medians of the core operations on the paper's robot.
+//! `ccrobot bench`: in-process medians of the core operations on the paper's robot, and of
+//! statics on the peer benchmark robot (tensions (2, 0, 0, 0, 1, 0) N).
 
 use std::hint::black_box;
 use std::time::Instant;
 
+use cc_robot::statics::{Load, Statics, StaticsModel, StaticsOptions};
 use cc_robot::{DEFAULT_TAYLOR_ORDER, DhModel, Kinematics, presets};
 use clap::Args;
 use serde_json::json;
@@ -128,6 +130,13 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
     ];
     for (name, s) in [("ik/pinv", Solver::Pinv), ("ik/dls", Solver::Dls), ("ik/qp", Solver::Qp)] {
         results.push((name, median_ns(n, || drop(black_box(solve(&robot, &target, None, s, &ik))))));
+    }
+    let statics = Statics::new(&presets::peer_robot())?;
+    let load = Load::tensions(vec![2.0, 0.0, 0.0, 0.0, 1.0, 0.0]);
+    let options = StaticsOptions::default();
+    for (name, model) in [("statics/cc", StaticsModel::ConstantCurvature), ("statics/cosserat", StaticsModel::Cosserat)]
+    {
+        results.push((name, median_ns(n, || drop(black_box(statics.solve(black_box(&load), model, &options))))));
     }
     results.push((
         "plan/50",

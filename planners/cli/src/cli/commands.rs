@@ -321,6 +321,10 @@ pub fn reproduce(a: &ReproduceArgs) -> Result<i32, CliError> {
     }
     println!("Fig. 5: largest DQ disagreement with the matrix model {:.2e} mm", report.figure5_max_dq_error);
     println!("Fig. 6: 50 points, largest tracking error {:.2e} mm", report.figure6_max_error);
+    println!(
+        "statics (peer robot): Cosserat tip within {:.4} mm of the peer's; cc within {:.4} mm of Cosserat",
+        report.statics.max_peer_error_mm, report.statics.max_cc_gap_mm
+    );
     for f in &report.files {
         println!("wrote {}", f.display());
     }

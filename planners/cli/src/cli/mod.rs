@@ -1,10 +1,11 @@
 //! The `ccrobot` command-line program: `fk`, `jacobian`, `tendons`, `ik`, `plan`,
-//! `reproduce`, `bench`, `codegen`. Bad input exits with status 2 and one line on stderr.
+//! `statics`, `reproduce`, `bench`, `codegen`. Bad input exits with status 2 and one line on stderr.
 
 mod args;
 mod bench;
 mod codegen;
 mod commands;
+mod statics;
 
 use std::ffi::OsString;
 
@@ -44,6 +45,9 @@ enum Command {
     Bench(bench::BenchArgs),
     /// The tip pose or geometric Jacobian as straight-line Rust, C or LaTeX.
     Codegen(codegen::CodegenArgs),
+    /// The shape under tendon tensions and a tip load: constant curvature or Cosserat rod
+    /// (exit status 3 when not converged).
+    Statics(statics::StaticsArgs),
 }
 
 /// A failure of a command: bad input (exit 2) or a failed operation (exit 1).
@@ -104,7 +108,7 @@ where
                 ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
                     // bad input: one line, as everywhere
                     eprintln!(
-                        "ccrobot: a command is needed: fk, jacobian, tendons, ik, plan, reproduce, bench or codegen (see 'ccrobot --help')"
+                        "ccrobot: a command is needed: fk, jacobian, tendons, ik, plan, statics, reproduce, bench or codegen (see 'ccrobot --help')"
                     );
                     2
                 }
@@ -128,6 +132,7 @@ where
         Command::Reproduce(a) => commands::reproduce(&a),
         Command::Bench(a) => bench::bench(&a),
         Command::Codegen(a) => codegen::codegen(&a),
+        Command::Statics(a) => statics::statics(&a),
     };
     match outcome {
         Ok(status) => status,

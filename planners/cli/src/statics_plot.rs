@@ -1,0 +1,121 @@
+//! Statics beside the paper: the peer benchmark robot under a few tension sets, both models,
+//! against the peer implementation's numbers (`statics.csv`), and the backbone shapes
+//! projected on the x-z and y-z planes (`statics.png`, the book's figure).
+//!
+//! ```no_run
+//! let c = ccrobot::statics_plot::peer_comparison(std::path::Path::new("results")).unwrap();
+//! assert!(c.max_peer_error_mm < 0.05);
+//! ```
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use cc_robot::presets;
+use cc_robot::statics::{Load, Shape, Statics, StaticsModel, StaticsOptions};
+
+use crate::AppError;
+use crate::plot::{Panel, Series, line_charts};
+
+/// The tension sets (N, peer robot) with the tip of the peer implementation's Cosserat rod
+/// (mm) where it is published: its two test cases, and the set its C++ solves only with a
+/// manual continuation.
+pub const PEER_CASES: [([f64; 6], Option<[f64; 3]>); 3] = [
+    ([2.0, 0.0, 0.0, 0.0, 0.0, 0.0], Some([0.000, 115.335, 379.659])),
+    ([0.0, 0.0, 0.0, 1.0, 1.0, 0.0], Some([67.165, 38.778, 389.783])),
+    ([4.0, 0.0, 0.0, 0.0, 2.0, 0.0], None),
+];
+
+/// What [`peer_comparison`] wrote and measured.
+#[derive(Debug, Clone)]
+pub struct PeerComparison {
+    /// `statics.csv` and `statics.png`.
+    pub files: [PathBuf; 2],
+    /// Largest distance of our Cosserat tip from the peer's (mm).
+    pub max_peer_error_mm: f64,
+    /// Largest distance between our `cc` and `cosserat` disks, over all sets (mm).
+    pub max_cc_gap_mm: f64,
+}
+
+/// Draws the disks of each labelled set of shapes (one curve per shape and model) in x-z and
+/// y-z projections into a PNG.
+pub fn backbone_png(path: &Path, sets: &[(String, Vec<Shape>)]) -> Result<(), AppError> {
+    let projection = |axis: usize, title: &str, x_label: &str| Panel {
+        title: title.to_owned(),
+        x_label: x_label.to_owned(),
+        y_label: "z [mm]".to_owned(),
+        series: sets
+            .iter()
+            .flat_map(|(label, shapes)| {
+                shapes.iter().map(move |s| Series {
+                    name: format!("{label}, {}", s.model.name()),
+                    points: s.disk_positions().iter().map(|p| (p[axis], p[2])).collect(),
+                })
+            })
+            .collect(),
+        log_x: false,
+        log_y: false,
+    };
+    let panels =
+        [projection(0, "backbone, x-z projection", "x [mm]"), projection(1, "backbone, y-z projection", "y [mm]")];
+    line_charts(path, &panels, 2, (1400, 650))
+}
+
+/// Solves [`PEER_CASES`] with both models, writes `statics.csv` (one row per set and model:
+/// tip, peer tip, distance to it, largest disk gap between the models, Newton iterations,
+/// solve time) and `statics.png` (the backbones) into `out`.
+pub fn peer_comparison(out: &Path) -> Result<PeerComparison, AppError> {
+    let statics = Statics::new(&presets::peer_robot())?;
+    let options = StaticsOptions::default();
+    let mut csv =
+        String::from("tensions_n,model,x,y,z,peer_x,peer_y,peer_z,peer_distance_mm,cc_gap_mm,iterations,time_s\n");
+    let (mut max_peer_error_mm, mut max_cc_gap_mm) = (0.0_f64, 0.0_f64);
+    let mut sets = Vec::new();
+    for (t, peer) in PEER_CASES {
+        let load = Load::tensions(t.to_vec());
+        let mut shapes = Vec::new();
+        let mut times = Vec::new();
+        for model in [StaticsModel::ConstantCurvature, StaticsModel::Cosserat] {
+            let start = std::time::Instant::now();
+            shapes.push(statics.solve(&load, model, &options)?);
+            times.push(start.elapsed().as_secs_f64());
+        }
+        let gap = shapes[0]
+            .disk_positions()
+            .iter()
+            .zip(shapes[1].disk_positions())
+            .map(|(a, b)| dq_core::vec3::distance(*a, b))
+            .fold(0.0, f64::max);
+        max_cc_gap_mm = max_cc_gap_mm.max(gap);
+        let label: Vec<String> = t.iter().map(f64::to_string).collect();
+        for (shape, time) in shapes.iter().zip(&times) {
+            let p = shape.tip_position();
+            let (peer_cols, distance) = match peer {
+                Some(q) => {
+                    let d = dq_core::vec3::distance(p, q);
+                    if shape.model == StaticsModel::Cosserat {
+                        max_peer_error_mm = max_peer_error_mm.max(d);
+                    }
+                    (format!("{},{},{}", q[0], q[1], q[2]), d.to_string())
+                }
+                None => (",,".to_owned(), String::new()),
+            };
+            let _ = writeln!(
+                csv,
+                "{},{},{},{},{},{peer_cols},{distance},{gap},{},{time}",
+                label.join(" "),
+                shape.model.name(),
+                p[0],
+                p[1],
+                p[2],
+                shape.iterations
+            );
+        }
+        sets.push((format!("{t:?} N"), shapes));
+    }
+    let csv_path = out.join("statics.csv");
+    std::fs::write(&csv_path, csv)
+        .map_err(|e| AppError::Output { path: csv_path.display().to_string(), message: e.to_string() })?;
+    let png = out.join("statics.png");
+    backbone_png(&png, &sets)?;
+    Ok(PeerComparison { files: [csv_path, png], max_peer_error_mm, max_cc_gap_mm })
+}
