@@ -26,6 +26,8 @@ pub mod book {
     pub mod inverse_kinematics {}
     #[doc = include_str!("../../book/src/trajectory.md")]
     pub mod trajectory {}
+    #[doc = include_str!("../../book/src/statics.md")]
+    pub mod statics {}
     #[doc = include_str!("../../book/src/symbolic.md")]
     pub mod symbolic {}
     #[doc = include_str!("../../book/src/reproducing.md")]

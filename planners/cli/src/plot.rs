@@ -48,13 +48,15 @@ fn out_err(path: &Path, e: impl std::fmt::Display) -> AppError {
     AppError::Output { path: path.display().to_string(), message: e.to_string() }
 }
 
-const COLORS: [RGBColor; 6] = [
+const COLORS: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
     RGBColor(255, 127, 14),
     RGBColor(148, 103, 189),
     RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
 ];
 
 fn bounds(values: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {

@@ -25,6 +25,10 @@ pub const PEER_CASES: [([f64; 6], Option<[f64; 3]>); 3] = [
     ([4.0, 0.0, 0.0, 0.0, 2.0, 0.0], None),
 ];
 
+/// A tension set with a tip force (N), where the models part: the tip force's moment grows
+/// along the backbone, so the curvature is no longer constant.
+pub const TIP_FORCE_CASE: ([f64; 6], [f64; 3]) = ([2.0, 0.0, 0.0, 0.0, 1.0, 0.0], [0.0, -0.1, 0.0]);
+
 /// What [`peer_comparison`] wrote and measured.
 #[derive(Debug, Clone)]
 pub struct PeerComparison {
@@ -32,7 +36,7 @@ pub struct PeerComparison {
     pub files: [PathBuf; 2],
     /// Largest distance of our Cosserat tip from the peer's (mm).
     pub max_peer_error_mm: f64,
-    /// Largest distance between our `cc` and `cosserat` disks, over all sets (mm).
+    /// Largest distance between our `cc` and `cosserat` disks, over the tension-only sets (mm).
     pub max_cc_gap_mm: f64,
 }
 
@@ -60,18 +64,20 @@ pub fn backbone_png(path: &Path, sets: &[(String, Vec<Shape>)]) -> Result<(), Ap
     line_charts(path, &panels, 2, (1400, 650))
 }
 
-/// Solves [`PEER_CASES`] with both models, writes `statics.csv` (one row per set and model:
-/// tip, peer tip, distance to it, largest disk gap between the models, Newton iterations,
-/// solve time) and `statics.png` (the backbones) into `out`.
+/// Solves [`PEER_CASES`] and [`TIP_FORCE_CASE`] with both models, writes `statics.csv` (one
+/// row per set and model: tip, peer tip, distance to it, largest disk gap between the models,
+/// Newton iterations, solve time) and `statics.png` (the backbones) into `out`.
 pub fn peer_comparison(out: &Path) -> Result<PeerComparison, AppError> {
     let statics = Statics::new(&presets::peer_robot())?;
     let options = StaticsOptions::default();
-    let mut csv =
-        String::from("tensions_n,model,x,y,z,peer_x,peer_y,peer_z,peer_distance_mm,cc_gap_mm,iterations,time_s\n");
+    let mut csv = String::from(
+        "tensions_n,tip_force_n,model,x,y,z,peer_x,peer_y,peer_z,peer_distance_mm,cc_gap_mm,iterations,time_s\n",
+    );
     let (mut max_peer_error_mm, mut max_cc_gap_mm) = (0.0_f64, 0.0_f64);
     let mut sets = Vec::new();
-    for (t, peer) in PEER_CASES {
-        let load = Load::tensions(t.to_vec());
+    let cases = PEER_CASES.iter().map(|(t, peer)| (*t, [0.0; 3], *peer));
+    for (t, force, peer) in cases.chain([(TIP_FORCE_CASE.0, TIP_FORCE_CASE.1, None)]) {
+        let load = Load::tensions(t.to_vec()).with_tip_force(force);
         let mut shapes = Vec::new();
         let mut times = Vec::new();
         for model in [StaticsModel::ConstantCurvature, StaticsModel::Cosserat] {
@@ -85,8 +91,10 @@ pub fn peer_comparison(out: &Path) -> Result<PeerComparison, AppError> {
             .zip(shapes[1].disk_positions())
             .map(|(a, b)| dq_core::vec3::distance(*a, b))
             .fold(0.0, f64::max);
-        max_cc_gap_mm = max_cc_gap_mm.max(gap);
-        let label: Vec<String> = t.iter().map(f64::to_string).collect();
+        if force == [0.0; 3] {
+            max_cc_gap_mm = max_cc_gap_mm.max(gap);
+        }
+        let words = |v: &[f64]| v.iter().map(f64::to_string).collect::<Vec<_>>().join(" ");
         for (shape, time) in shapes.iter().zip(&times) {
             let p = shape.tip_position();
             let (peer_cols, distance) = match peer {
@@ -101,8 +109,9 @@ pub fn peer_comparison(out: &Path) -> Result<PeerComparison, AppError> {
             };
             let _ = writeln!(
                 csv,
-                "{},{},{},{},{},{peer_cols},{distance},{gap},{},{time}",
-                label.join(" "),
+                "{},{},{},{},{},{},{peer_cols},{distance},{gap},{},{time}",
+                words(&t),
+                words(&force),
                 shape.model.name(),
                 p[0],
                 p[1],
@@ -110,7 +119,8 @@ pub fn peer_comparison(out: &Path) -> Result<PeerComparison, AppError> {
                 shape.iterations
             );
         }
-        sets.push((format!("{t:?} N"), shapes));
+        let label = if force == [0.0; 3] { format!("{t:?} N") } else { format!("{t:?} N, tip {force:?} N") };
+        sets.push((label, shapes));
     }
     let csv_path = out.join("statics.csv");
     std::fs::write(&csv_path, csv)

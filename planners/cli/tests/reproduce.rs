@@ -64,12 +64,14 @@ fn reproduce_writes_all_files() {
     // statics: our Cosserat rod within 0.05 mm of the peer's, cc within 0.06 mm of it
     let st = std::fs::read_to_string(dir.join("statics.csv")).unwrap();
     let rows: Vec<Vec<&str>> = st.lines().skip(1).map(|l| l.split(',').collect()).collect();
-    assert_eq!(rows.len(), 6);
+    assert_eq!(rows.len(), 8);
     for r in &rows {
-        if r[1] == "cosserat" && !r[8].is_empty() {
-            assert!(r[8].parse::<f64>().unwrap() < 0.05, "{r:?}");
+        if r[2] == "cosserat" && !r[9].is_empty() {
+            assert!(r[9].parse::<f64>().unwrap() < 0.05, "{r:?}");
         }
-        assert!(r[9].parse::<f64>().unwrap() < 0.06, "{r:?}");
+        if r[1] == "0 0 0" {
+            assert!(r[10].parse::<f64>().unwrap() < 0.06, "{r:?}");
+        }
     }
     let _ = std::fs::remove_dir_all(dir);
 }
