@@ -2,7 +2,7 @@
 
 use std::ops::Deref;
 
-use cc_description::{CoordinateLayout, SectionSpec};
+use cc_description::{CoordinateLayout, Mechanics, SectionSpec};
 use dq_core::{DualQuaternion, Scalar};
 
 use crate::arc::{ArcPose, twist_pose};
@@ -165,6 +165,19 @@ impl Section {
     /// ```
     pub fn with_max_travel(&self, max_travel: f64) -> Result<Self, RobotError> {
         self.changed(|s| s.tendons.max_travel = Some(max_travel))
+    }
+
+    /// Sets the backbone's mechanics (for statics), validated.
+    ///
+    /// ```
+    /// use cc_robot::{Mechanics, Section, TendonLayout};
+    /// let s = Section::new("s", 200.0, TendonLayout::evenly_spaced(3, 10.0).unwrap()).unwrap();
+    /// let m = Mechanics::from_poisson(54_000.0, 0.3, 0.7, 10).unwrap();
+    /// assert_eq!(s.with_mechanics(m).unwrap().mechanics, Some(m));
+    /// assert!(s.with_mechanics(Mechanics { disks: 0, ..m }).is_err());
+    /// ```
+    pub fn with_mechanics(&self, mechanics: Mechanics) -> Result<Self, RobotError> {
+        self.changed(|s| s.mechanics = Some(mechanics))
     }
 
     /// Sets the allowed bending-plane angles `[min, max]` (rad).

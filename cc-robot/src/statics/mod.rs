@@ -192,7 +192,8 @@ impl Statics {
     /// Prepares `chain`: every section needs [`Mechanics`]; the sections must be joined end
     /// to end (no offsets), and the tendons of every section after the first routed
     /// `through` the proximal sections (a `per_section` tendon's path through them is not
-    /// described).
+    /// described). The shape does not depend on the kinematic coordinates; `cc` reports its
+    /// configuration with extensible sections at their rest length and no twist.
     ///
     /// ```
     /// let s = cc_robot::statics::Statics::new(&cc_robot::presets::peer_robot()).unwrap();
