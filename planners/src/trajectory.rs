@@ -7,13 +7,14 @@
 //!   to the goal (ScLERP `x0 (x0* x1)^s`; for a position-only goal the straight line, which
 //!   is the ScLERP of the translations), time-scaled by the quintic; IK at every point, warm
 //!   started from the previous one. Joint rates are the minimum-norm rates
-//!   `qd = J+ xd` and `qdd = J+ (xdd - Jd qd)`, with `xd, xdd` differentiated exactly
-//!   through the ScLERP and `Jd qd` the second directional derivative of the model along
-//!   `qd` (nested dual numbers): no finite differences. On a redundant robot `qdd` omits
-//!   the derivative of `J+` (a null-space term), so it is the minimum-norm acceleration
-//!   that realises the path's acceleration, not the time derivative of `qd`; and where the
-//!   task Jacobian loses rank (a position task at the straight configuration) the rates are
-//!   those of the pseudo-inverse at a singular point.
+//!   `qd = J+ xd = J^T y` and the accelerations their exact time derivative
+//!   `qdd = J+ (xdd - Jd qd) + (I - J+ J) Jd^T y` (the last term, the derivative of `J+`,
+//!   lies in the null space: it matters on redundant robots), with `xd, xdd` differentiated
+//!   through the ScLERP and `Jd` from the mixed second derivatives of the model (nested dual
+//!   numbers): no finite differences. Where the task Jacobian loses rank (a position task
+//!   at the straight configuration) `J+` has no derivative: the rates there are those of
+//!   the pseudo-inverse at a singular point, and near it the true accelerations grow like
+//!   `t^(-1/2)`.
 
 use dq_core::{Dual, DualQuaternion, DualVec, Quaternion, Scalar, vec3};
 
@@ -294,10 +295,7 @@ fn plan_points<K: Kinematics>(
         // task velocity and acceleration in time: d/dt = sd/T d/ds
         let xd: [f64; 6] = std::array::from_fn(|i| dx[i] * sd / t_total);
         let xdd: [f64; 6] = std::array::from_fn(|i| (ddx[i] * sd * sd + dx[i] * sdd) / (t_total * t_total));
-        qd = rate(model, &q, rows, &xd)?;
-        let bias = second_directional(model, &q, &qd)?;
-        let corrected: [f64; 6] = std::array::from_fn(|i| xdd[i] - bias[i]);
-        qdd = rate(model, &q, rows, &corrected)?;
+        (qd, qdd) = rates(model, &q, rows, &xd, &xdd)?;
         points.push(TrajectoryPoint {
             t: tau * t_total,
             q: q.clone(),
@@ -347,8 +345,8 @@ fn to_model_coordinates<K: Kinematics>(
     Ok(TrajectoryPoint { q, qd, qdd, ..p })
 }
 
-/// `J+ v` with the model's Jacobian at `q` (Moore-Penrose, position rows or all six).
-fn rate<K: Kinematics>(model: &K, q: &[f64], rows: usize, v: &[f64; 6]) -> Result<Vec<f64>, PlanError> {
+/// The model's Jacobian at `q` by columns: position rows, or all six (`[v; w]`).
+fn jacobian_columns<K: Kinematics>(model: &K, q: &[f64], rows: usize) -> Result<Vec<[f64; 6]>, PlanError> {
     let mut cols = vec![[0.0; 6]; q.len()];
     if rows == 3 {
         let mut p = vec![[0.0; 3]; q.len()];
@@ -359,9 +357,44 @@ fn rate<K: Kinematics>(model: &K, q: &[f64], rows: usize, v: &[f64; 6]) -> Resul
     } else {
         model.geometric_jacobian_into(q, &mut cols)?;
     }
-    let mut out = vec![0.0; q.len()];
-    crate::ik::min_norm_step_public(rows, &cols, v, &mut out);
-    Ok(out)
+    Ok(cols)
+}
+
+/// The minimum-norm rate law `qd = J+ xd` and its exact time derivative along itself,
+///
+/// `qdd = J+ (xdd - Jd qd) + (I - J+ J) Jd^T y`, with `qd = J^T y`, `y = (J J^T)^+ xd`,
+///
+/// where `Jd` is the time derivative of the Jacobian along `qd` (nested duals: exact). The
+/// second term is the derivative of `J+` itself; it lies in the null space of `J`, so it is
+/// zero on a non-redundant task and the tip's acceleration is the same with or without it.
+/// Both are exact where `J` keeps its rank; at a point where the rank drops (a position task
+/// at the straight configuration) `J+` has no derivative.
+fn rates<K: Kinematics>(
+    model: &K,
+    q: &[f64],
+    rows: usize,
+    xd: &[f64; 6],
+    xdd: &[f64; 6],
+) -> Result<(Vec<f64>, Vec<f64>), PlanError> {
+    let n = q.len();
+    let cols = jacobian_columns(model, q, rows)?;
+    let y = crate::ik::min_norm_multipliers_public(rows, &cols, xd);
+    let qd: Vec<f64> = cols.iter().map(|c| (0..rows).map(|i| c[i] * y[i]).sum()).collect();
+    let jd = jacobian_rate(model, q, &qd)?;
+    // Jd qd, and Jd^T y
+    let bias: [f64; 6] = std::array::from_fn(|i| (0..n).map(|j| jd[j][i] * qd[j]).sum());
+    let z: Vec<f64> = jd.iter().map(|c| (0..rows).map(|i| c[i] * y[i]).sum()).collect();
+    let corrected: [f64; 6] = std::array::from_fn(|i| xdd[i] - bias[i]);
+    let mut qdd = vec![0.0; n];
+    crate::ik::min_norm_step_public(rows, &cols, &corrected, &mut qdd);
+    // (I - J+ J) z
+    let jz: [f64; 6] = std::array::from_fn(|i| if i < rows { (0..n).map(|j| cols[j][i] * z[j]).sum() } else { 0.0 });
+    let mut projected = vec![0.0; n];
+    crate::ik::min_norm_step_public(rows, &cols, &jz, &mut projected);
+    for ((a, zi), p) in qdd.iter_mut().zip(&z).zip(&projected) {
+        *a += zi - p;
+    }
+    Ok((qd, qdd))
 }
 
 type D2 = DualVec<Dual<f64>, 1>;
@@ -381,12 +414,28 @@ fn pose_jets(x: &DualQuaternion<D2>) -> ([f64; 3], [f64; 3], [f64; 3], [f64; 3])
     (p.map(|c| c.1), p.map(|c| c.2), w, wd)
 }
 
-/// `Jd qd`: the second derivative of the tip position, and the derivative of the angular
-/// velocity, along `qd` (nested duals: exact).
-fn second_directional<K: Kinematics>(model: &K, q: &[f64], v: &[f64]) -> Result<[f64; 6], PlanError> {
-    let qq: Vec<D2> = q.iter().zip(v).map(|(&a, &b)| DualVec::new(Dual::new(a, [b]), [Dual::new(b, [0.0])])).collect();
-    let (_, pdd, _, wd) = pose_jets(&model.pose(&qq)?);
-    Ok([pdd[0], pdd[1], pdd[2], wd[0], wd[1], wd[2]])
+/// The columns of `Jd`, the time derivative of the Jacobian `[v; w]` along `qd`: column `j`
+/// is the mixed second derivative of the pose along `e_j` and `qd` (nested duals: exact),
+/// `(d/dqd dp/dq_j, 2 vec(r_jt r* + r_j r_t*))`.
+fn jacobian_rate<K: Kinematics>(model: &K, q: &[f64], qd: &[f64]) -> Result<Vec<[f64; 6]>, PlanError> {
+    let mut out = Vec::with_capacity(q.len());
+    for j in 0..q.len() {
+        let qq: Vec<D2> = q
+            .iter()
+            .zip(qd)
+            .enumerate()
+            .map(|(i, (&a, &b))| DualVec::new(Dual::new(a, [b]), [Dual::new(if i == j { 1.0 } else { 0.0 }, [0.0])]))
+            .collect();
+        let x = model.pose(&qq)?;
+        let p = x.translation().map(|c| c.eps[0].eps[0]);
+        let r = x.real.to_array();
+        let part = |f: fn(&D2) -> f64| Quaternion::new(f(&r[0]), f(&r[1]), f(&r[2]), f(&r[3]));
+        let (r0, rt) = (part(|c| c.re.re), part(|c| c.re.eps[0]));
+        let (rj, rjt) = (part(|c| c.eps[0].re), part(|c| c.eps[0].eps[0]));
+        let w = (rjt * r0.conj() + rj * rt.conj()).vector();
+        out.push([p[0], p[1], p[2], 2.0 * w[0], 2.0 * w[1], 2.0 * w[2]]);
+    }
+    Ok(out)
 }
 
 /// A pose on the path with its first and second derivatives `[p; w]` in the path parameter.

@@ -112,3 +112,26 @@ fn bad_plans_are_errors() {
     assert!(plan_task_space(&robot, None, &IkTarget::position([f64::NAN; 3]), &PlanOptions::default()).is_err());
     assert!(plan_task_space(&robot, Some(&[3.0, 0.0, 0.0, 0.0]), &target, &PlanOptions::default()).is_err());
 }
+
+#[test]
+fn accelerations_are_the_time_derivative_of_the_rates_on_a_redundant_robot() {
+    // four coordinates, a three-row position task: qdd must include the derivative of J+
+    // (its null-space part), which the formula J+ (xdd - Jd qd) alone misses by 1-13 %
+    let robot = presets::paper_robot().with_coordinates(Coordinates::BendingVector);
+    let start = [0.4, -0.3, 0.6, 0.5];
+    let target = IkTarget::position([250.0, 150.0, 820.0]);
+    let options = PlanOptions { steps: 2001, solver: planners::Solver::Pinv, ..PlanOptions::default() };
+    let t = plan_task_space(&robot, Some(&start), &target, &options).unwrap();
+    assert!(t.converged && t.max_error() < 1e-9);
+    let dt = t.points[1].t - t.points[0].t;
+    let mut worst = 0.0_f64;
+    for k in (50..1950).step_by(25) {
+        let (before, at, after) = (&t.points[k - 1], &t.points[k], &t.points[k + 1]);
+        for i in 0..4 {
+            let fd = (after.qd[i] - before.qd[i]) / (2.0 * dt);
+            worst = worst.max((at.qdd[i] - fd).abs() / (1.0 + fd.abs()));
+        }
+    }
+    eprintln!("worst relative difference {worst:e}");
+    assert!(worst < 1e-4, "qdd differs from d/dt qd by {worst} (relative)");
+}

@@ -50,7 +50,28 @@ impl PseudoInverse<6> for Eigen {
     }
 }
 
+/// The multipliers `y = (J J^T + lambda2 I)^+ e` of the minimum-norm step `dq = J^T y`
+/// (padded to 6 entries).
+pub(crate) fn min_norm_multipliers(rows: usize, cols: &[[f64; 6]], e: &[f64; 6], lambda2: f64) -> [f64; 6] {
+    let mut out = [0.0; 6];
+    match rows {
+        3 => out[..3].copy_from_slice(multipliers::<3>(cols, e, lambda2).as_slice()),
+        _ => out.copy_from_slice(multipliers::<6>(cols, e, lambda2).as_slice()),
+    }
+    out
+}
+
 fn step<const M: usize>(cols: &[[f64; 6]], e: &[f64; 6], lambda2: f64, dq: &mut [f64])
+where
+    Eigen: PseudoInverse<M>,
+{
+    let y = multipliers::<M>(cols, e, lambda2);
+    for (d, c) in dq.iter_mut().zip(cols) {
+        *d = (0..M).map(|i| c[i] * y[i]).sum();
+    }
+}
+
+fn multipliers<const M: usize>(cols: &[[f64; 6]], e: &[f64; 6], lambda2: f64) -> SVector<f64, M>
 where
     Eigen: PseudoInverse<M>,
 {
@@ -63,7 +84,7 @@ where
         }
     }
     let rhs = SVector::<f64, M>::from_fn(|i, _| e[i]);
-    let y = if lambda2 > 0.0 {
+    if lambda2 > 0.0 {
         for i in 0..M {
             a[(i, i)] += lambda2;
         }
@@ -73,9 +94,6 @@ where
         }
     } else {
         Eigen::pseudo_solve(a, rhs)
-    };
-    for (d, c) in dq.iter_mut().zip(cols) {
-        *d = (0..M).map(|i| c[i] * y[i]).sum();
     }
 }
 

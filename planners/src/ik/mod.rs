@@ -38,6 +38,11 @@ pub(crate) fn min_norm_step_public(rows: usize, cols: &[[f64; 6]], v: &[f64; 6],
     linalg::min_norm_step(rows, cols, v, 0.0, out);
 }
 
+/// `(J J^T)^+ v`: the multipliers `y` of the minimum-norm solution `J^T y` of `J dq = v`.
+pub(crate) fn min_norm_multipliers_public(rows: usize, cols: &[[f64; 6]], v: &[f64; 6]) -> [f64; 6] {
+    linalg::min_norm_multipliers(rows, cols, v, 0.0)
+}
+
 use std::time::Instant;
 
 use cc_robot::{InBendingVector, Kinematics};
