@@ -128,3 +128,25 @@ fn bad_input_is_an_error_not_a_panic() {
     let bad = IkOptions { tolerance: Some(0.0), ..Default::default() };
     assert!(matches!(solve(&robot, &ok, None, Solver::Dls, &bad), Err(PlanError::InvalidOption { .. })));
 }
+
+#[test]
+fn a_solution_outside_the_limits_is_not_converged() {
+    // pinv and dls ignore limits; reaching the target outside them is flagged, not converged
+    let section = presets::paper_robot().sections().next().unwrap().with_max_bending(0.3).unwrap();
+    let robot = cc_robot::Chain::builder("tight")
+        .section(section.clone())
+        .section(section.with_name("b").unwrap())
+        .build()
+        .unwrap();
+    let target = IkTarget::position([100.0, 50.0, 900.0]);
+    for solver in [Solver::Pinv, Solver::Dls] {
+        let r = solve(&robot, &target, None, solver, &IkOptions::default()).unwrap();
+        assert!(r.position_error < 1e-6, "{solver:?} reaches the target");
+        let v = r.violation.clone().expect("a limit is broken");
+        assert!(v.quantity.contains("phi") || v.quantity.contains("bending"), "{v}");
+        assert!(!r.converged && !r.within_limits());
+    }
+    // the QP holds the limits and says it cannot reach the target
+    let r = solve(&robot, &target, None, Solver::Qp, &IkOptions::default()).unwrap();
+    assert!(r.within_limits() && !r.converged);
+}

@@ -62,6 +62,8 @@ fn ik_converges_and_reports_status() {
     assert_eq!(code, 0);
     let v = json(&out);
     assert_eq!(v["converged"], true);
+    assert_eq!(v["within_limits"], true);
+    assert!(v.get("violation").is_none());
     assert_eq!(v["solver"], "qp");
     assert!(v["error"].as_f64().unwrap() < 1e-9);
     for key in ["q", "position", "iterations", "model", "time_s"] {

@@ -55,7 +55,9 @@ use problem::Problem;
 /// Errors: a NaN or infinite target, a start of the wrong length
 /// ([`RobotError::WrongDof`](cc_robot::RobotError::WrongDof)) or outside the limits
 /// ([`PlanError::StartOutsideLimits`]), invalid options. An unreachable target is not an
-/// error: the result has `converged = false` and the closest configuration found.
+/// error: the result has `converged = false` and the closest configuration found. Neither
+/// is a solution outside the limits (`pinv` and `dls` do not enforce them): the result
+/// has `converged = false` and names the limit in `violation`.
 ///
 /// ```
 /// use cc_robot::{DhModel, presets};
@@ -96,7 +98,9 @@ pub fn solve<K: Kinematics>(
     let pose = model.pose(&outcome.q)?;
     let (position_error, orientation_error) = target.errors(&pose);
     let tol = options.tolerance_for(solver);
-    let converged = position_error <= tol && orientation_error <= options.orientation_tolerance_for(solver);
+    let violation = space.violation(&outcome.q);
+    let converged =
+        position_error <= tol && orientation_error <= options.orientation_tolerance_for(solver) && violation.is_none();
     Ok(IkResult {
         position: pose.translation(),
         pose,
@@ -105,6 +109,7 @@ pub fn solve<K: Kinematics>(
         orientation_error,
         iterations: outcome.iterations,
         converged,
+        violation,
         solver,
         time: started.elapsed(),
     })

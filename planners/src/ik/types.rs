@@ -262,6 +262,7 @@ impl IkOptions {
 /// use planners::{IkOptions, IkTarget, Solver, solve};
 /// let r = solve(&presets::paper_robot(), &IkTarget::position([0.0, 0.0, 960.0]), None, Solver::Dls, &IkOptions::default()).unwrap();
 /// assert_eq!(r.iterations, 0); // already there
+/// assert!(r.converged && r.within_limits());
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct IkResult {
@@ -277,10 +278,31 @@ pub struct IkResult {
     pub orientation_error: f64,
     /// Iterations (generations for GA, steps for SA).
     pub iterations: usize,
-    /// Whether the tolerances were met.
+    /// Whether the tolerances were met *and* `q` lies inside every limit (an unconstrained
+    /// solver can reach the target outside them: that is not converged).
     pub converged: bool,
+    /// The first limit `q` breaks (box, bending disc, tendon travel), if any.
+    pub violation: Option<cc_robot::LimitViolation>,
     /// The solver used.
     pub solver: Solver,
     /// Wall time of the solve.
     pub time: Duration,
+}
+
+impl IkResult {
+    /// `true` when `q` lies inside every limit of the model.
+    ///
+    /// ```
+    /// use cc_robot::presets;
+    /// use planners::{IkOptions, IkTarget, Solver, solve};
+    /// // pinv ignores limits: with phi limited to 0.3 rad it reaches P2 outside them
+    /// let section = presets::paper_robot().sections().next().unwrap().with_max_bending(0.3).unwrap();
+    /// let robot = cc_robot::Chain::builder("tight").section(section.clone()).section(section.with_name("b").unwrap()).build().unwrap();
+    /// let r = solve(&robot, &IkTarget::position([100.0, 50.0, 900.0]), None, Solver::Pinv, &IkOptions::default()).unwrap();
+    /// assert!(r.position_error < 1e-6 && !r.within_limits() && !r.converged);
+    /// ```
+    #[must_use]
+    pub fn within_limits(&self) -> bool {
+        self.violation.is_none()
+    }
 }

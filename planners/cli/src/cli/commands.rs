@@ -182,15 +182,16 @@ pub fn ik(a: &IkArgs) -> Result<i32, CliError> {
     let options = IkOptions { tolerance: a.tol, max_iterations: a.max_iter, seed: a.seed, ..IkOptions::default() };
     let r = solve(&model, &t, q0.as_deref(), s, &options)?;
     if a.common.json {
-        println!(
-            "{}",
-            json!({
-                "q": r.q, "position": r.position, "error": r.position_error,
-                "orientation_error": r.orientation_error, "iterations": r.iterations,
-                "converged": r.converged, "solver": s.name(), "model": model.model_name(),
-                "time_s": r.time.as_secs_f64(),
-            })
-        );
+        let mut out = json!({
+            "q": r.q, "position": r.position, "error": r.position_error,
+            "orientation_error": r.orientation_error, "iterations": r.iterations,
+            "converged": r.converged, "within_limits": r.within_limits(),
+            "solver": s.name(), "model": model.model_name(), "time_s": r.time.as_secs_f64(),
+        });
+        if let Some(v) = &r.violation {
+            out["violation"] = json!(v.to_string());
+        }
+        println!("{out}");
     } else {
         let labels = model.space().labels().to_vec();
         println!(
@@ -210,6 +211,9 @@ pub fn ik(a: &IkArgs) -> Result<i32, CliError> {
         );
         if t.orientation.is_some() {
             println!("orientation error {:.3e} rad", r.orientation_error);
+        }
+        if let Some(v) = &r.violation {
+            println!("outside the limits: {v}");
         }
     }
     Ok(if r.converged { 0 } else { 3 })
