@@ -3,7 +3,7 @@
 
 use cc_description::{LinkSpec, RobotSpec};
 
-use crate::{CoordinateKind, Coordinates, LimitViolation, RobotError, Section, TendonRow};
+use crate::{CoordinateKind, CoordinateRole, Coordinates, LimitViolation, RobotError, Section, TendonRow};
 
 /// Tolerance of the limit checks (rad or mm).
 pub const LIMIT_TOLERANCE: f64 = 1e-12;
@@ -200,7 +200,15 @@ impl ConfigurationSpace {
     /// The first limit that `q` (of this space's length) breaks, without allocating.
     fn find_violation(&self, q: &[f64]) -> Option<Broken> {
         let tol = LIMIT_TOLERANCE;
-        if let Some(i) = q.iter().zip(&self.limits).position(|(v, [lo, hi])| !(*v >= lo - tol && *v <= hi + tol)) {
+        // the delta box is the range of the bending plane: checked below, modulo 2 pi and
+        // only where the section is bent
+        let outside = |(v, ([lo, hi], kind)): (&f64, (&[f64; 2], &CoordinateKind))| {
+            kind.role != CoordinateRole::Delta && !(*v >= lo - tol && *v <= hi + tol)
+        };
+        if let Some(i) = q.iter().zip(self.limits.iter().zip(&self.kinds)).position(outside) {
+            return Some(Broken::Box(i));
+        }
+        if let Some(i) = q.iter().position(|v| v.is_nan()) {
             return Some(Broken::Box(i));
         }
         for (k, (_, s)) in self.sections.iter().enumerate() {
@@ -208,6 +216,9 @@ impl ConfigurationSpace {
             let phi = u.hypot(v);
             if phi > s.max_bending + tol {
                 return Some(Broken::Bending { section: k, phi });
+            }
+            if s.plane_excess(u, v) > tol {
+                return Some(Broken::Plane { section: k, delta: v.atan2(u) });
             }
         }
         self.tendon_rows.iter().enumerate().find_map(|(r, row)| {
@@ -229,8 +240,10 @@ impl ConfigurationSpace {
     }
 
     /// The first limit that `q` breaks, if any (no allocation unless it breaks one): box
-    /// limits, the bending discs `phi <= max_bending`, and tendon travel (`max_travel`), to
-    /// [`LIMIT_TOLERANCE`].
+    /// limits, the bending discs `phi <= max_bending`, the bending-plane ranges (`delta`,
+    /// modulo `2 pi`, for bent sections only: see
+    /// [`SectionSpec::plane_excess`](cc_description::SectionSpec::plane_excess)), and tendon
+    /// travel (`max_travel`), to [`LIMIT_TOLERANCE`].
     ///
     /// ```
     /// use cc_robot::{Kinematics, presets};
@@ -258,6 +271,16 @@ impl ConfigurationSpace {
                 max: self.sections[section].1.max_bending,
                 unit: "rad",
             },
+            Broken::Plane { section, delta } => {
+                let [min, max] = self.sections[section].1.delta;
+                LimitViolation {
+                    quantity: format!("bending plane delta of section {}", section + 1),
+                    value: delta,
+                    min,
+                    max,
+                    unit: "rad",
+                }
+            }
             Broken::Tendon { row, shortening } => {
                 let r = &self.tendon_rows[row];
                 let m = r.max_travel.unwrap_or(f64::INFINITY);
@@ -285,8 +308,11 @@ impl ConfigurationSpace {
     }
 
     /// Brings `phi-delta` coordinates to their canonical range: `phi >= 0` (a negative
-    /// `phi` is the same arc as `(-phi, delta + pi)`) and `delta` in `(-pi, pi]` (0 when
-    /// straight). A `q` of the wrong length is left as it is.
+    /// `phi` is the same arc as `(-phi, delta + pi)`) and `delta` in `(-pi, pi]`, or, for a
+    /// section with a narrower `delta` range, its representation inside that range where it
+    /// has one (modulo `2 pi`); a bend within [`LIMIT_TOLERANCE`] of the range (a tiny `phi`)
+    /// has its `delta` moved onto the nearer end of the range. A straight section's `delta` is 0, or the value of the range
+    /// nearest 0 when the range excludes 0. A `q` of the wrong length is left as it is.
     ///
     /// ```
     /// use cc_robot::{Kinematics, presets};
@@ -305,9 +331,10 @@ impl ConfigurationSpace {
                     q[*at] = -q[*at];
                     q[at + 1] += std::f64::consts::PI;
                 }
-                q[at + 1] = wrap_angle(q[at + 1]);
+                let wrapped = wrap_angle(q[at + 1]);
+                q[at + 1] = if s.bends_in_every_plane() { wrapped } else { plane_in_range(s, q[*at], wrapped) };
                 if q[*at] == 0.0 {
-                    q[at + 1] = 0.0;
+                    q[at + 1] = 0.0_f64.clamp(s.delta[0], s.delta[1]);
                 }
             }
         }
@@ -350,8 +377,24 @@ enum Broken {
     Box(usize),
     /// The bending disc of a section.
     Bending { section: usize, phi: f64 },
+    /// The bending-plane range of a bent section.
+    Plane { section: usize, delta: f64 },
     /// The travel limit of a tendon row.
     Tendon { row: usize, shortening: f64 },
+}
+
+/// `delta` inside the range of `s` (modulo `2 pi`); moved onto the nearer end of the range
+/// when the bend `phi` is within the limit tolerance of it; else unchanged.
+fn plane_in_range(s: &Section, phi: f64, delta: f64) -> f64 {
+    if let Some(d) = s.delta_in_range(delta) {
+        return d;
+    }
+    let (sn, cs) = delta.sin_cos();
+    if s.plane_excess(phi * cs, phi * sn) > LIMIT_TOLERANCE {
+        return delta;
+    }
+    let gap = |bound: f64| wrap_angle(delta - bound).abs();
+    if gap(s.delta[0]) <= gap(s.delta[1]) { s.delta[0] } else { s.delta[1] }
 }
 
 /// Wraps an angle into `(-pi, pi]`.

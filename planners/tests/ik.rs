@@ -150,3 +150,44 @@ fn a_solution_outside_the_limits_is_not_converged() {
     let r = solve(&robot, &target, None, Solver::Qp, &IkOptions::default()).unwrap();
     assert!(r.within_limits() && !r.converged);
 }
+
+#[test]
+fn bending_plane_limits_hold_from_the_straight_start() {
+    // ranges of width <= pi, wider than pi (split at the bisector), and excluding 0
+    for delta in [[0.2, 1.2], [2.0, 4.0], [-2.5, 2.0], [1.0, 1.5]] {
+        let section = presets::paper_robot().sections().next().unwrap().with_delta(delta[0], delta[1]).unwrap();
+        let robot = cc_robot::Chain::builder("planes")
+            .section(section.clone())
+            .section(section.with_name("b").unwrap())
+            .build()
+            .unwrap();
+        // the straight start has no bending plane: it is inside every range
+        assert!(robot.check_limits(&[0.0; 4]).is_ok());
+        let straight = solve(&robot, &IkTarget::position([0.0, 0.0, 960.0]), None, Solver::Qp, &IkOptions::default());
+        assert!(straight.unwrap().converged);
+        let mut rng = planners::Rng::new(11);
+        let (mut reached, mut iterations) = (0, Vec::new());
+        let total = 40;
+        for _ in 0..total {
+            let q = [
+                rng.range(0.1, 1.4),
+                rng.range(delta[0], delta[1]),
+                rng.range(0.1, 1.4),
+                rng.range(delta[0], delta[1]),
+            ];
+            let target = IkTarget::position(robot.position(&q).unwrap());
+            let r = solve(&robot, &target, None, Solver::Qp, &IkOptions::default()).unwrap();
+            assert!(r.within_limits(), "{delta:?} {q:?}: {:?}", r.violation);
+            for k in [1, 3] {
+                assert!(r.q[k - 1] < 1e-12 || r.q[k] >= delta[0] - 1e-9 && r.q[k] <= delta[1] + 1e-9, "{:?}", r.q);
+            }
+            if r.converged {
+                reached += 1;
+                iterations.push(r.iterations);
+            }
+        }
+        iterations.sort_unstable();
+        eprintln!("delta {delta:?}: {reached}/{total} reached, iterations {iterations:?}");
+        assert!(reached >= total * 9 / 10, "{delta:?}: only {reached} of {total} in-limit targets reached");
+    }
+}

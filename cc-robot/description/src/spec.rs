@@ -307,6 +307,77 @@ impl SectionSpec {
         [0.0, 0.0].into_iter().chain(self.extension.map(|_| self.length)).chain(self.twist.map(|_| 0.0))
     }
 
+    /// `true` when the `delta` range spans the whole circle: every bending plane is allowed.
+    ///
+    /// ```
+    /// use cc_description::{SectionSpec, TendonLayout};
+    /// let mut s = SectionSpec::new("s", 100.0, TendonLayout::evenly_spaced(3, 5.0).unwrap());
+    /// assert!(s.bends_in_every_plane()); // the default [-pi, pi]
+    /// s.delta = [2.0, 4.0];
+    /// assert!(!s.bends_in_every_plane());
+    /// ```
+    #[must_use]
+    pub fn bends_in_every_plane(&self) -> bool {
+        self.delta[1] - self.delta[0] >= std::f64::consts::TAU
+    }
+
+    /// How far (rad of bending) the bending vector `(u, v)` lies outside the allowed bending
+    /// planes: 0 inside. A `delta` range limits the plane of a *bent* section, modulo `2 pi`
+    /// (`[2, 4]` allows 3.5 and -2.78 alike); a straight section has no bending plane and
+    /// satisfies every range. In `(u, v)` the allowed set is the wedge of the rays at
+    /// `delta_min` and `delta_max`, and this is the distance from it, so a tiny bend is
+    /// never far outside.
+    ///
+    /// ```
+    /// use cc_description::{SectionSpec, TendonLayout};
+    /// let mut s = SectionSpec::new("s", 100.0, TendonLayout::evenly_spaced(3, 5.0).unwrap());
+    /// s.delta = [0.0, 1.0];
+    /// assert_eq!(s.plane_excess(0.0, 0.0), 0.0); // straight
+    /// assert_eq!(s.plane_excess(0.5, 0.2), 0.0);
+    /// assert!((s.plane_excess(0.0, -0.3) - 0.3).abs() < 1e-15); // 0.3 below the ray delta = 0
+    /// ```
+    #[must_use]
+    pub fn plane_excess(&self, u: f64, v: f64) -> f64 {
+        if self.bends_in_every_plane() || (u == 0.0 && v == 0.0) {
+            return 0.0;
+        }
+        if self.delta_in_range(v.atan2(u)).is_some() {
+            return 0.0;
+        }
+        let to_ray = |angle: f64| {
+            let (s, c) = angle.sin_cos();
+            let along = u * c + v * s;
+            if along >= 0.0 { (u * s - v * c).abs() } else { u.hypot(v) }
+        };
+        to_ray(self.delta[0]).min(to_ray(self.delta[1]))
+    }
+
+    /// The representation of the bending-plane angle `delta` (rad) inside the `delta` range,
+    /// modulo `2 pi`, if it has one.
+    ///
+    /// ```
+    /// use cc_description::{SectionSpec, TendonLayout};
+    /// let mut s = SectionSpec::new("s", 100.0, TendonLayout::evenly_spaced(3, 5.0).unwrap());
+    /// s.delta = [2.0, 4.0];
+    /// assert!((s.delta_in_range(-2.5).unwrap() - (-2.5 + std::f64::consts::TAU)).abs() < 1e-15);
+    /// assert_eq!(s.delta_in_range(0.0), None);
+    /// ```
+    #[must_use]
+    pub fn delta_in_range(&self, delta: f64) -> Option<f64> {
+        let [lo, hi] = self.delta;
+        if self.bends_in_every_plane() {
+            return Some(delta);
+        }
+        let d = lo + (delta - lo).rem_euclid(std::f64::consts::TAU);
+        if d <= hi {
+            Some(d)
+        } else if d - std::f64::consts::TAU >= lo - 1e-12 {
+            Some(lo) // within rounding below lo
+        } else {
+            None
+        }
+    }
+
     /// Checks every rule; `path` prefixes the field paths (`links[1]`).
     ///
     /// ```

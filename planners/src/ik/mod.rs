@@ -82,9 +82,9 @@ pub fn solve<K: Kinematics>(
         None => space.straight(),
     };
     check_start(space, &start)?;
-    let full_circle =
-        space.sections().iter().all(|(_, s)| s.delta[0] <= -std::f64::consts::PI && s.delta[1] >= std::f64::consts::PI);
-    let wanted = solver.is_gradient_based() && space.has_phi_delta() && (solver != Solver::Qp || full_circle);
+    // gradient solvers iterate in (u, v), where the Jacobian has no columns that vanish at
+    // straight; bending-plane limits are a wedge there (the QP's half-planes)
+    let wanted = solver.is_gradient_based() && space.has_phi_delta();
     let mut outcome = match InBendingVector::new(model).filter(|_| wanted) {
         Some(uv) => {
             let mut out = run(&uv, target, &uv.from_model(&start)?, solver, options)?;

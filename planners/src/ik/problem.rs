@@ -102,7 +102,8 @@ impl<'a, K: Kinematics> Problem<'a, K> {
         Ok(())
     }
 
-    /// Clamps `q` into the box limits and the bending discs of `uv` sections.
+    /// Clamps `q` into the box limits, and the bending discs and bending-plane wedges of `uv`
+    /// sections.
     pub fn project(&self, q: &mut [f64]) {
         for (v, [lo, hi]) in q.iter_mut().zip(self.limits()) {
             *v = v.clamp(*lo, *hi);
@@ -115,6 +116,18 @@ impl<'a, K: Kinematics> Problem<'a, K> {
                     let k = s.max_bending / phi;
                     q[at] *= k;
                     q[at + 1] *= k;
+                }
+                if s.plane_excess(q[at], q[at + 1]) > 0.0 {
+                    // onto the nearer ray of the wedge (its length shrinks: stays in the disc)
+                    let (u, v) = (q[at], q[at + 1]);
+                    let onto = |angle: f64| {
+                        let (sn, cs) = angle.sin_cos();
+                        let along = (u * cs + v * sn).max(0.0);
+                        (along * cs, along * sn)
+                    };
+                    let (a, b) = (onto(s.delta[0]), onto(s.delta[1]));
+                    let gap = |p: (f64, f64)| (p.0 - u).hypot(p.1 - v);
+                    (q[at], q[at + 1]) = if gap(a) <= gap(b) { a } else { b };
                 }
             }
         }

@@ -4,8 +4,16 @@
 //! minimise   1/2 |J dq - e|^2 + 1/2 mu d |dq|^2
 //! subject to lo - q <= dq <= hi - q                    (boxes: phi, delta, L, tau)
 //!            |(u + du, v + dv)| <= phi_max             (second-order cone, per uv section)
+//!            n_k . (u + du, v + dv) >= 0               (bending-plane wedge, two half-planes)
 //!            |c + a . (x + dx)| <= max_travel          (tendons, linear in (u, v, L))
 //! ```
+//!
+//! The solver iterates in `(u, v)`. A `delta` range of width at most `pi` is a convex wedge,
+//! the intersection of the half-planes left of the ray at `delta_min` and right of the ray
+//! at `delta_max`; a wider range (not convex) is split at its bisector into two such
+//! wedges, and each step is held to the one that contains the current bend (or, at
+//! straight, the direction of the unconstrained step): a convex subset of the allowed set
+//! that contains the iterate, so every iterate stays inside the limits.
 //!
 //! The damping `mu` adapts as in Levenberg-Marquardt. When the unconstrained step already
 //! satisfies every limit, it is taken without calling clarabel (the QP's solution would be
@@ -111,6 +119,16 @@ fn qp_step<K: Kinematics>(
             push(&neg, max + now, &mut row);
         }
     }
+    for (at, s) in p.sections() {
+        if s.coordinates != cc_robot::Coordinates::BendingVector {
+            continue;
+        }
+        let at = *at;
+        for [nu, nv] in wedge_normals(s, q[at], q[at + 1], preferred(cols, e, at)) {
+            // n . (p + dp) >= margin  <=>  -n . dp + s = n . p - margin
+            push(&[(at, -nu), (at + 1, -nv)], nu * q[at] + nv * q[at + 1] - margin, &mut row);
+        }
+    }
     let nonnegative = row;
     let mut cones = vec![SupportedConeT::NonnegativeConeT(nonnegative)];
     for (at, s) in p.sections() {
@@ -136,4 +154,37 @@ fn qp_step<K: Kinematics>(
         SolverStatus::Solved | SolverStatus::AlmostSolved => Ok(solver.solution.x.clone()),
         status => Err(PlanError::Qp { status: format!("{status:?}") }),
     }
+}
+
+/// The inward normals of the convex wedge of allowed bending planes that holds the bend
+/// `(u, v)` (at straight, or on the ray shared by the two halves of a wide range: the one
+/// towards `towards`), empty for a section that bends in every plane.
+pub(crate) fn wedge_normals(s: &cc_robot::Section, u: f64, v: f64, towards: (f64, f64)) -> Vec<[f64; 2]> {
+    if s.bends_in_every_plane() {
+        return Vec::new();
+    }
+    let [lo, hi] = s.delta;
+    let (lo, hi) = if hi - lo <= std::f64::consts::PI {
+        (lo, hi)
+    } else {
+        // split at the bisector; keep the half of the current bend
+        let mid = 0.5 * (lo + hi);
+        let angle_of = |(a, b): (f64, f64)| s.delta_in_range(b.atan2(a)).unwrap_or(mid);
+        let mut angle = angle_of(if u == 0.0 && v == 0.0 { towards } else { (u, v) });
+        if (angle - mid).abs() < 1e-9 {
+            // on the ray shared by the halves: the half the step wants to enter
+            angle = angle_of(towards);
+        }
+        if angle <= mid { (lo, mid) } else { (mid, hi) }
+    };
+    let (sl, cl) = lo.sin_cos();
+    let (sh, ch) = hi.sin_cos();
+    // left of the ray at lo, right of the ray at hi
+    vec![[-sl, cl], [sh, -ch]]
+}
+
+/// The unconstrained Gauss-Newton direction of section coordinates `at, at + 1`, `J^T e`.
+fn preferred(cols: &[[f64; 6]], e: &[f64; 6], at: usize) -> (f64, f64) {
+    let dot = |c: &[f64; 6]| c.iter().zip(e).map(|(a, b)| a * b).sum::<f64>();
+    (dot(&cols[at]), dot(&cols[at + 1]))
 }
