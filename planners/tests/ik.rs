@@ -191,3 +191,56 @@ fn bending_plane_limits_hold_from_the_straight_start() {
         assert!(reached >= total * 9 / 10, "{delta:?}: only {reached} of {total} in-limit targets reached");
     }
 }
+
+/// Random in-limit configurations of `robot` and the QP from straight to their tips:
+/// iteration counts of the converged solves, and the failures' iteration counts.
+fn qp_from_straight(robot: &cc_robot::Chain, samples: usize) -> (Vec<usize>, Vec<usize>) {
+    let space = robot.space();
+    let mut rng = planners::Rng::new(5);
+    let (mut converged, mut failed) = (Vec::new(), Vec::new());
+    for _ in 0..samples {
+        let q: Vec<f64> = loop {
+            let q: Vec<f64> = space.limits().iter().map(|[lo, hi]| rng.range(*lo, *hi)).collect();
+            if space.within_limits(&q) {
+                break q;
+            }
+        };
+        let target = IkTarget::position(robot.position(&q).unwrap());
+        let r = solve(robot, &target, None, Solver::Qp, &IkOptions::default()).unwrap();
+        assert!(r.within_limits());
+        if r.converged { converged.push(r.iterations) } else { failed.push(r.iterations) }
+    }
+    converged.sort_unstable();
+    (converged, failed)
+}
+
+#[test]
+fn the_qp_converges_in_few_iterations_with_active_limits() {
+    let base = presets::paper_robot().sections().next().unwrap().clone();
+    let through = {
+        let mut t = base.tendons.clone();
+        t.routing = cc_robot::Routing::Through;
+        cc_robot::Section::new("b", 480.0, t).unwrap().with_max_travel(8.0).unwrap()
+    };
+    let robots = [
+        ("extension", base.with_name("b").unwrap().with_extension(400.0, 500.0).unwrap(), base.clone()),
+        ("tendon travel, through", through, base.with_max_travel(8.0).unwrap()),
+        ("twist", base.with_name("b").unwrap().with_twist(-0.3, 0.3).unwrap(), base.with_twist(-0.3, 0.3).unwrap()),
+    ];
+    for (name, distal, proximal) in robots {
+        let robot = cc_robot::Chain::builder(name).section(proximal).section(distal).build().unwrap();
+        let (converged, failed) = qp_from_straight(&robot, 200);
+        let at = |p: f64| converged[((converged.len() - 1) as f64 * p) as usize];
+        eprintln!(
+            "{name}: {} of 200 converged, iterations median {} p90 {} max {}; failed after {failed:?}",
+            converged.len(),
+            at(0.5),
+            at(0.9),
+            at(1.0)
+        );
+        assert!(converged.len() >= 196, "{name}: {} of 200", converged.len());
+        assert!(at(1.0) <= 20, "{name}: {converged:?}");
+        // a local minimum on an active limit is detected, not iterated to the budget
+        assert!(failed.iter().all(|&i| i < 30), "{name}: {failed:?}");
+    }
+}

@@ -31,6 +31,7 @@ pub(crate) fn pinv<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOptio
     while !p.converged(&e) && iterations < o.max_iterations_for(Solver::Pinv) {
         p.jacobian(&q, &mut w.cols, &mut w.scratch)?;
         min_norm_step(p.rows(), &w.cols, &e, 0.0, &mut w.dq);
+        p.unscale(&mut w.dq);
         let mut alpha = 1.0;
         for _ in 0..30 {
             trial(&q, &w.dq, alpha, &mut w.trial);
@@ -49,6 +50,11 @@ pub(crate) fn pinv<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOptio
     }
     Ok(Outcome { q, iterations })
 }
+
+/// An accepted step that lowers the error by less than this fraction counts as a stall.
+const STALL: f64 = 1e-10;
+/// Consecutive stalled steps that end a damped solve.
+const STALL_STEPS: usize = 3;
 
 /// Levenberg-Marquardt: `dq = J^T (J J^T + mu d I)^-1 e`, `d` the mean of `diag(J J^T)`;
 /// `mu` shrinks by 3 after a successful step and grows by 4 after a failed one.
@@ -73,12 +79,14 @@ pub(crate) fn damped<K: Kinematics>(
     let mut e = p.residual(&q)?;
     let mut cost = norm(&e);
     let mut fresh_jacobian = true;
+    let mut stalled = 0;
     while !p.converged(&e) && iterations < o.max_iterations_for(solver) && mu < 1e12 {
         if fresh_jacobian {
             p.jacobian(&q, &mut w.cols, &mut w.scratch)?;
         }
         let lambda2 = mu * mean_diagonal(p.rows(), &w.cols);
         min_norm_step(p.rows(), &w.cols, &e, lambda2, &mut w.dq);
+        p.unscale(&mut w.dq);
         trial(&q, &w.dq, 1.0, &mut w.trial);
         let cols = std::mem::take(&mut w.cols);
         adjust(&q, &cols, &e, lambda2, &mut w)?;
@@ -86,6 +94,13 @@ pub(crate) fn damped<K: Kinematics>(
         iterations += 1;
         let c = p.cost(&w.trial);
         if c < cost {
+            // a stall: accepted steps that no longer lower the error (a local minimum, often
+            // on an active limit) end the solve instead of spending the budget
+            stalled = if cost - c <= STALL * cost { stalled + 1 } else { 0 };
+            if stalled >= STALL_STEPS {
+                q.copy_from_slice(&w.trial);
+                break;
+            }
             q.copy_from_slice(&w.trial);
             e = p.residual(&q)?;
             cost = c;

@@ -80,7 +80,26 @@ impl<'a, K: Kinematics> Problem<'a, K> {
         dp <= self.tolerance && dr <= self.orientation_tolerance
     }
 
-    /// The task Jacobian (orientation rows weighted), columns into `cols`.
+    /// The scale of coordinate `j` in the solvers' steps: a section's rest length (mm) for
+    /// its arc length, 1 for angles. The steps are taken in `x = q / scale`, so that a
+    /// millimetre of extension does not cost as much as a radian of bending in the
+    /// minimum-norm step (without it, targets that need extension crawl along a valley).
+    pub fn scale(&self, j: usize) -> f64 {
+        match self.kinds()[j].role {
+            cc_robot::CoordinateRole::Length => self.sections()[self.kinds()[j].section].1.length,
+            _ => 1.0,
+        }
+    }
+
+    /// A step in the scaled coordinates `x` back to `q` (in place).
+    pub fn unscale(&self, dx: &mut [f64]) {
+        for (j, d) in dx.iter_mut().enumerate() {
+            *d *= self.scale(j);
+        }
+    }
+
+    /// The task Jacobian (orientation rows weighted) with respect to the scaled coordinates
+    /// `x = q / scale` (see [`scale`](Self::scale)), columns into `cols`.
     pub fn jacobian(&self, q: &[f64], cols: &mut [[f64; 6]], scratch: &mut [[f64; 3]]) -> Result<(), RobotError> {
         match self.target.orientation {
             None => {
@@ -96,6 +115,14 @@ impl<'a, K: Kinematics> Problem<'a, K> {
                     for v in &mut c[3..] {
                         *v *= w;
                     }
+                }
+            }
+        }
+        for (j, c) in cols.iter_mut().enumerate() {
+            let s = self.scale(j);
+            if s != 1.0 {
+                for v in c.iter_mut() {
+                    *v *= s;
                 }
             }
         }

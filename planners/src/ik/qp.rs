@@ -53,8 +53,9 @@ pub(crate) fn solve<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOpti
     })
 }
 
-/// Builds and solves the step QP. Constraints are tightened by a small margin so that
-/// clarabel's tolerance does not leave the true limits.
+/// Builds and solves the step QP in the scaled step `dx` (`cols` are the scaled Jacobian's,
+/// see [`Problem::scale`]) and returns `dq`. Constraints are tightened by a small margin so
+/// that clarabel's tolerance does not leave the true limits.
 fn qp_step<K: Kinematics>(
     p: &Problem<'_, K>,
     q: &[f64],
@@ -83,11 +84,13 @@ fn qp_step<K: Kinematics>(
     // A dq + s = b: first the non-negative rows, then one 3-row cone per uv section
     let (mut ai, mut aj, mut av, mut b) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut row = 0;
+    // the variables are the scaled step dx (dq_j = scale_j dx_j): constraints on dq_j
+    // take the coefficient times scale_j
     let mut push = |coeffs: &[(usize, f64)], rhs: f64, row: &mut usize| {
         for &(j, v) in coeffs {
             ai.push(*row);
             aj.push(j);
-            av.push(v);
+            av.push(v * p.scale(j));
         }
         b.push(rhs);
         *row += 1;
@@ -151,7 +154,11 @@ fn qp_step<K: Kinematics>(
         .map_err(|e| PlanError::Qp { status: format!("{e:?}") })?;
     solver.solve();
     match solver.solution.status {
-        SolverStatus::Solved | SolverStatus::AlmostSolved => Ok(solver.solution.x.clone()),
+        SolverStatus::Solved | SolverStatus::AlmostSolved => {
+            let mut dq = solver.solution.x.clone();
+            p.unscale(&mut dq);
+            Ok(dq)
+        }
         status => Err(PlanError::Qp { status: format!("{status:?}") }),
     }
 }
