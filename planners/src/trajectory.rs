@@ -88,8 +88,32 @@ pub struct Trajectory {
     pub labels: Vec<String>,
     /// The points, in time order.
     pub points: Vec<TrajectoryPoint>,
-    /// Whether every IK solve converged.
+    /// Whether every IK solve converged (within the limits: every point always is).
     pub converged: bool,
+    /// The first point whose IK did not converge, and why.
+    pub failure: Option<PlanFailure>,
+}
+
+/// Where and why a task-space plan could not follow its path.
+///
+/// ```
+/// let f = planners::trajectory::PlanFailure { point: 7, t: 0.14, reason: "the closest configuration within the limits is 1.2 mm away".into() };
+/// assert_eq!(f.to_string(), "point 7 (t = 0.14 s): the closest configuration within the limits is 1.2 mm away");
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanFailure {
+    /// The point's index (0 is the start).
+    pub point: usize,
+    /// Its time (s).
+    pub t: f64,
+    /// What the IK found there.
+    pub reason: String,
+}
+
+impl std::fmt::Display for PlanFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "point {} (t = {} s): {}", self.point, self.t, self.reason)
+    }
 }
 
 impl Trajectory {
@@ -190,7 +214,7 @@ pub fn plan_joint_space<K: Kinematics>(
         let reached = model.position(&q)?;
         points.push(TrajectoryPoint { t: tau * t_total, q, qd, qdd, planned: reached, reached, error: 0.0 });
     }
-    Ok(Trajectory { labels: space.labels().to_vec(), points, converged: true })
+    Ok(Trajectory { labels: space.labels().to_vec(), points, converged: true, failure: None })
 }
 
 /// The task-space quintic along the dual-quaternion screw path from the pose at `q0`
@@ -224,7 +248,7 @@ pub fn plan_task_space<K: Kinematics>(
     let space = model.space();
     let start = q0.map_or_else(|| space.straight(), <[f64]>::to_vec);
     check_start(space, &start)?;
-    let (mut points, converged) = match InBendingVector::new(model).filter(|_| space.has_phi_delta()) {
+    let (mut points, failure) = match InBendingVector::new(model).filter(|_| space.has_phi_delta()) {
         Some(uv) => {
             let (pts, ok) = plan_points(&uv, &uv.from_model(&start)?, target, options)?;
             let mut converted = Vec::with_capacity(pts.len());
@@ -249,16 +273,19 @@ pub fn plan_task_space<K: Kinematics>(
             }
         }
     }
-    Ok(Trajectory { labels: space.labels().to_vec(), points, converged })
+    Ok(Trajectory { labels: space.labels().to_vec(), points, converged: failure.is_none(), failure })
 }
 
-/// The points of a task-space plan in the coordinates of `model`.
+/// The points of a task-space plan in the coordinates of `model`, and the first failure.
+/// Every point lies within the limits: where the plan's solver returns a configuration
+/// outside them (`pinv` and `dls` do not enforce limits), the point is solved again by the
+/// QP from the last point.
 fn plan_points<K: Kinematics>(
     model: &K,
     start: &[f64],
     target: &IkTarget,
     options: &PlanOptions,
-) -> Result<(Vec<TrajectoryPoint>, bool), PlanError> {
+) -> Result<(Vec<TrajectoryPoint>, Option<PlanFailure>), PlanError> {
     let x0 = model.pose(start)?;
     let goal = match target.orientation {
         Some(r) => DualQuaternion::from_rotation_translation(r, target.position),
@@ -272,7 +299,7 @@ fn plan_points<K: Kinematics>(
     let mut q = start.to_vec();
     let (mut qd, mut qdd) = (vec![0.0; q.len()], vec![0.0; q.len()]);
     let mut points = Vec::with_capacity(options.steps);
-    let mut converged = true;
+    let mut failure = None;
     for k in 0..options.steps {
         let tau = k as f64 / (options.steps - 1) as f64;
         let (s, sd, sdd) = quintic(tau);
@@ -288,8 +315,24 @@ fn plan_points<K: Kinematics>(
             if space.violation(&guess).is_some() {
                 guess.clone_from(&q);
             }
-            let r: IkResult = solve(model, &point_target, Some(&guess), options.solver, &options.ik)?;
-            converged &= r.converged;
+            let mut r: IkResult = solve(model, &point_target, Some(&guess), options.solver, &options.ik)?;
+            if !r.within_limits() {
+                r = solve(model, &point_target, Some(&q), Solver::Qp, &options.ik)?;
+            }
+            if !r.converged && failure.is_none() {
+                let reason = match &r.violation {
+                    Some(v) => format!("no configuration within the limits found ({v})"),
+                    None if target.orientation.is_some() => format!(
+                        "the closest configuration within the limits found is {:.3e} mm and {:.3e} rad from the path",
+                        r.position_error, r.orientation_error
+                    ),
+                    None => format!(
+                        "the closest configuration within the limits found is {:.3e} mm from the path",
+                        r.position_error
+                    ),
+                };
+                failure = Some(PlanFailure { point: k, t: tau * t_total, reason });
+            }
             q = r.q;
         }
         // task velocity and acceleration in time: d/dt = sd/T d/ds
@@ -306,7 +349,7 @@ fn plan_points<K: Kinematics>(
             error: 0.0,
         });
     }
-    Ok((points, converged))
+    Ok((points, failure))
 }
 
 /// Converts a point planned in the bending-vector form `uv` to the model's coordinates,

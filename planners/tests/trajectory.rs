@@ -135,3 +135,26 @@ fn accelerations_are_the_time_derivative_of_the_rates_on_a_redundant_robot() {
     eprintln!("worst relative difference {worst:e}");
     assert!(worst < 1e-4, "qdd differs from d/dt qd by {worst} (relative)");
 }
+
+#[test]
+fn plans_near_the_bending_limit_stay_within_the_limits_and_say_where_they_fail() {
+    // targets of configurations near phi_max: the straight-line path from P1 may leave the
+    // workspace; the plan never errs on its own intermediate points, every point lies within
+    // the limits, and a failure names its point
+    let robot = presets::paper_robot();
+    for q in [[1.5, 0.3, 1.5, -0.4], [1.55, 2.0, 1.2, 0.4], [1.5705, 0.3, 1.5705, -2.9], [1.2, -1.0, 1.56, 1.0]] {
+        let target = IkTarget::position(robot.position(&q).unwrap());
+        let t = plan_task_space(&robot, None, &target, &PlanOptions::default()).unwrap();
+        for p in &t.points {
+            robot.check_limits(&p.q).unwrap();
+        }
+        match &t.failure {
+            None => assert!(t.converged && t.max_error() < 1e-6),
+            Some(f) => {
+                assert!(!t.converged && f.point > 0 && f.point < t.points.len());
+                assert!(f.to_string().starts_with(&format!("point {}", f.point)), "{f}");
+                assert!(t.points[f.point].error > 1e-9, "{f}");
+            }
+        }
+    }
+}

@@ -214,3 +214,18 @@ fn statics_bad_input_exits_2_and_failure_exits_3() {
     assert!(err.contains("no mechanics"), "{err}");
     let _ = std::fs::remove_file(paper);
 }
+
+#[test]
+fn a_plan_that_cannot_follow_its_path_exits_3_and_names_the_point() {
+    use cc_robot::Kinematics;
+    let p = cc_robot::presets::paper_robot().position(&[1.5, 0.3, 1.5, -0.4]).unwrap();
+    let target = format!("--target={},{},{}", p[0], p[1], p[2]);
+    let dir = std::env::temp_dir().join(format!("ccrobot-plan-fail-{}", std::process::id()));
+    let (code, out, err) = ccrobot(&["plan", &target, "--out", dir.to_str().unwrap(), "--json"]);
+    assert_eq!(code, 3, "{err}");
+    assert!(err.lines().count() == 1 && err.contains("from point"), "{err}");
+    let v = json(&out);
+    assert_eq!(v["converged"], false);
+    assert!(v["failure"]["point"].as_u64().unwrap() > 0);
+    let _ = std::fs::remove_dir_all(dir);
+}

@@ -259,11 +259,12 @@ pub fn plan(a: &PlanArgs) -> Result<i32, CliError> {
     crate::reproduce::trajectory_figure(&traj, &png, "to target")?;
     let last = traj.points.last().map(|p| p.reached).unwrap_or_default();
     if a.common.json {
-        println!(
-            "{}",
-            json!({"points": traj.points.len(), "converged": traj.converged, "max_error_mm": traj.max_error(),
-                   "final_position": last, "csv": csv, "png": png})
-        );
+        let mut out = json!({"points": traj.points.len(), "converged": traj.converged, "max_error_mm": traj.max_error(),
+                   "final_position": last, "csv": csv, "png": png});
+        if let Some(f) = &traj.failure {
+            out["failure"] = json!({"point": f.point, "t": f.t, "reason": f.reason});
+        }
+        println!("{out}");
     } else {
         println!(
             "{} points, {}, max tracking error {:.3e} mm, final position [{:.6}, {:.6}, {:.6}] mm",
@@ -275,6 +276,9 @@ pub fn plan(a: &PlanArgs) -> Result<i32, CliError> {
             last[2]
         );
         println!("wrote {}\nwrote {}", csv.display(), png.display());
+    }
+    if let Some(f) = &traj.failure {
+        eprintln!("ccrobot: the plan does not follow its path from {f}");
     }
     Ok(if traj.converged { 0 } else { 3 })
 }
