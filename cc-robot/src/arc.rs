@@ -36,17 +36,19 @@ pub struct ArcPose<S> {
 }
 
 impl<S: Scalar> ArcPose<S> {
-    /// In bending-vector coordinates (exact at `u = v = 0`).
+    /// In bending-vector coordinates (exact at `u = v = 0`, finite for any finite `(u, v)`).
     ///
     /// ```
     /// let arc = cc_robot::arc::ArcPose::uv(0.0_f64, 0.0, 100.0);
     /// assert_eq!((arc.c, arc.e), (1.0, 50.0));
+    /// assert!(cc_robot::arc::ArcPose::uv(1e155_f64, 1e155, 100.0).pose().is_finite());
     /// ```
     #[inline(always)]
     #[must_use]
     pub fn uv(u: S, v: S, length: S) -> Self {
-        let (c, k) = cos_sinc_half_sqrt(u * u + v * v);
         let half = S::from_f64(0.5);
+        // cos(phi/2), sinc(phi/2) as functions of phi^2 / 4, finite where phi^2 overflows
+        let (c, k) = S::cos_sinc_norm(u * half, v * half);
         let hk = k * half;
         Self { c, a: -(v * hk), b: u * hk, e: length * hk }
     }

@@ -84,9 +84,16 @@ pub enum RobotError {
         /// The number given.
         got: usize,
     },
+    /// A result too large to represent: its true value is finite but beyond `f64`.
+    #[error("{quantity} is too large to represent (it overflows f64)")]
+    Overflow {
+        /// What overflowed (`the shortening of tendon 1 of section 2`).
+        quantity: String,
+    },
     /// A shortening that would leave a tendon with no length.
     #[error(
-        "tendon {tendon} of section {section} is shortened by {shortening} mm, but its rest length is {rest_length} mm: its length must stay positive"
+        "tendon {tendon} of section {section} is shortened by {} mm, but its rest length is {} mm: its length must stay positive",
+        short_number(*shortening), short_number(*rest_length)
     )]
     TendonTooShort {
         /// The section (from 1).
@@ -147,4 +154,9 @@ pub(crate) fn check_finite(q: &[f64], what: &str) -> Result<(), RobotError> {
         Some(i) => Err(RobotError::NonFinite { what: format!("{what}[{i}] = {}", q[i]) }),
         None => Ok(()),
     }
+}
+
+/// A number for a message: plain when moderate, in exponent form when huge or tiny.
+fn short_number(x: f64) -> String {
+    if x != 0.0 && !(1e-4..1e9).contains(&x.abs()) { format!("{x:e}") } else { format!("{x}") }
 }

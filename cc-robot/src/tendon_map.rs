@@ -115,20 +115,29 @@ pub struct TendonSolution {
 }
 
 impl ConfigurationSpace {
-    /// The shortening (mm, positive = shorter) of every tendon, grouped by section.
+    /// The shortening (mm, positive = shorter) of every tendon, grouped by section. A
+    /// shortening beyond `f64` (a bend near `1e308` rad) is [`RobotError::Overflow`].
     ///
     /// ```
-    /// use cc_robot::{Kinematics, presets};
+    /// use cc_robot::{Kinematics, RobotError, presets};
     /// let dl = presets::paper_robot().space().tendon_shortening(&[0.5, 0.0, 0.0, 0.0]).unwrap();
     /// assert!((dl[0][0] - 5.0).abs() < 1e-12); // R phi = 10 mm x 0.5 rad
     /// assert_eq!(dl[1], vec![0.0; 4]);
+    /// let e = presets::paper_robot().space().tendon_shortening(&[1e308, 0.0, 0.0, 0.0]).unwrap_err();
+    /// assert!(matches!(e, RobotError::Overflow { .. }) && e.to_string().contains("tendon 1 of section 1"));
     /// ```
     pub fn tendon_shortening(&self, q: &[f64]) -> Result<Vec<Vec<f64>>, RobotError> {
         self.check_configuration(q)?;
         let mut out: Vec<Vec<f64>> =
             self.sections().iter().map(|(_, s)| Vec::with_capacity(s.tendons.angles.len())).collect();
         for row in self.tendon_rows() {
-            out[row.section].push(row.shortening(|k| self.bending(q, k)));
+            let dl = row.shortening(|k| self.bending(q, k));
+            if !dl.is_finite() {
+                return Err(RobotError::Overflow {
+                    quantity: format!("the shortening of tendon {} of section {}", row.tendon + 1, row.section + 1),
+                });
+            }
+            out[row.section].push(dl);
         }
         Ok(out)
     }

@@ -198,3 +198,32 @@ fn presets_are_valid() {
         }
     }
 }
+
+#[test]
+fn huge_finite_bends_give_finite_poses_and_jacobians() {
+    // (u, v) beyond 1.3e154 overflows u^2: the pose must still be the arc of that bend
+    let uv = presets::paper_robot().with_coordinates(Coordinates::BendingVector);
+    let pd = presets::paper_robot();
+    for (u, v) in [(1e155, 0.0), (3e200, -4e200), (1e308, 1e308), (-1.7e308, 0.0)] {
+        let phi = f64::hypot(u, v);
+        let delta = f64::atan2(v, u);
+        let a = uv.pose(&[u, v, 0.3, 0.0]).unwrap();
+        let b = pd.pose(&[phi, delta, 0.3, 0.0]).unwrap();
+        assert!(a.is_finite(), "{u} {v}");
+        let (pa, pb) = (a.translation(), b.translation());
+        assert!((0..3).all(|i| (pa[i] - pb[i]).abs() < 1e-6 * (1.0 + pb[i].abs())), "{pa:?} {pb:?}");
+        let j = uv.geometric_jacobian(&[u, v, 0.3, 0.0]).unwrap();
+        assert!(j.iter().all(|x| x.is_finite()), "{u} {v}: {j}");
+    }
+    let j = pd.geometric_jacobian(&[1e308, 0.5, 0.2, 0.0]).unwrap();
+    assert!(j.iter().all(|x| x.is_finite()), "{j}");
+}
+
+#[test]
+fn overflowing_outputs_and_tiny_tendon_radii_are_errors() {
+    let robot = presets::paper_robot();
+    let e = robot.tendon_shortening(&[1e308, 0.0, 0.0, 0.0]).unwrap_err();
+    assert!(matches!(e, RobotError::Overflow { .. }), "{e}");
+    assert!(TendonLayout::evenly_spaced(4, 1e-300).is_err());
+    assert!(TendonLayout::evenly_spaced(4, cc_robot::description::MIN_TENDON_RADIUS).is_ok());
+}

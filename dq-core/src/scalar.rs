@@ -112,6 +112,40 @@ pub trait Scalar: Copy + Debug + PartialEq + PartialOrd + Num + NumAssignOps + N
     fn cos_sinc_sqrt(self) -> (Self, Self) {
         special::cos_sinc_sqrt(self)
     }
+    /// `sinc'(x) = (cos(x) - sinc(x)) / x`, exact at 0 and finite where `x^2` overflows
+    /// ([`special::sinc_slope`]); the derivative rules of `sinc` use it.
+    ///
+    /// ```
+    /// use dq_core::Scalar;
+    /// assert_eq!(0.0_f64.sinc_slope(), 0.0);
+    /// assert!(1e300_f64.sinc_slope().is_finite());
+    /// ```
+    #[must_use]
+    fn sinc_slope(self) -> Self {
+        special::sinc_slope(self)
+    }
+    /// `(cos(r), sinc(r))` of the norm `r = |(a, b)|`, as functions of `r^2 = a^2 + b^2`
+    /// (analytic, and exact at 0 in value and derivative, as
+    /// [`cos_sinc_sqrt`](Self::cos_sinc_sqrt)), and still finite where `a^2 + b^2`
+    /// overflows (`r > 1.3e154`), from a scaled norm.
+    ///
+    /// ```
+    /// use dq_core::Scalar;
+    /// assert_eq!(f64::cos_sinc_norm(0.0, 0.0), (1.0, 1.0));
+    /// let (c, k) = f64::cos_sinc_norm(3e200, 4e200);
+    /// assert!(c.is_finite() && k.is_finite() && k.abs() <= 1.0 / 5e200);
+    /// ```
+    #[must_use]
+    fn cos_sinc_norm(a: Self, b: Self) -> (Self, Self) {
+        let s = a * a + b * b;
+        if s.re().is_finite() {
+            s.cos_sinc_sqrt()
+        } else {
+            let r = a.hypot(b);
+            let (sn, c) = r.sin_cos();
+            (c, sn / r)
+        }
+    }
     /// `g(s) = (cos(sqrt(s)) - sinc(sqrt(s))) / s`, entire, `-1/3` at `s = 0`: twice the slope
     /// of `sinc(sqrt(s))`, and `sinc'(x) = x g(x^2)`. The derivative rules use it.
     #[must_use]

@@ -165,6 +165,24 @@ pub fn cos_minus_sinc_over_sq<S: Scalar>(s: S) -> S {
     }
 }
 
+/// `sinc'(x) = (cos(x) - sinc(x)) / x`: `x g(x^2)` with the series of `g` near 0 (exact
+/// there: `sinc'(0) = 0`), the direct formula elsewhere, so it stays finite where `x^2`
+/// overflows (`|x| > 1.3e154`). The derivative rules of `sinc` use it.
+///
+/// ```
+/// use dq_core::special::sinc_slope;
+/// assert_eq!(sinc_slope(0.0_f64), 0.0);
+/// let x = 2.0_f64;
+/// assert!((sinc_slope(x) - (x.cos() - x.sin() / x) / x).abs() < 1e-15);
+/// assert!(sinc_slope(1e200_f64).is_finite());
+/// ```
+#[inline]
+#[must_use]
+pub fn sinc_slope<S: Scalar>(x: S) -> S {
+    let s = x * x;
+    if s.re() < SERIES_LIMIT { x * horner(&G, s) } else { (x.cos() - x.sin() / x) / x }
+}
+
 /// `atan2(sqrt(s), w) / sqrt(s)`: the angle-over-sine factor of the quaternion logarithm
 /// (`s` the squared norm of the vector part, `w` the scalar part). Analytic at `s = 0` for
 /// `w > 0`, where it equals `1 / w`. Returns `None` at `s = 0, w <= 0` (no unique axis).

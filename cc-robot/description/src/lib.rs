@@ -50,4 +50,4 @@ pub use layout::{CoordinateLayout, CoordinateRole};
 pub use mechanics::{MAX_DISKS, Mechanics, shear_from_poisson};
 pub use raw::{RawEntry, RawItem, RawRobot, RawValue};
 pub use spec::{Coordinates, LinkSpec, PoseSpec, RobotSpec, Routing, SectionSpec, TendonLayout, evenly_spaced_angles};
-pub use validate::{MAX_SECTIONS, MAX_TENDONS};
+pub use validate::{MAX_SECTIONS, MAX_TENDONS, MIN_TENDON_RADIUS};

@@ -9,6 +9,9 @@ use crate::{
 
 /// Most tendons a section may have (a larger count is refused before anything is allocated).
 pub const MAX_TENDONS: usize = 1024;
+/// Smallest tendon radius (mm): below it the tendon map's coefficients `R cos sigma` are so
+/// small that the inverse map (tendons to configuration) is numerically singular.
+pub const MIN_TENDON_RADIUS: f64 = 1e-6;
 /// Most sections a robot may have.
 pub const MAX_SECTIONS: usize = 100_000;
 
@@ -46,8 +49,12 @@ pub(crate) fn tendons(t: &TendonLayout, path: &str) -> Vec<DescriptionError> {
     if let Err(e) = check_tendon_count(t.angles.len(), &format!("{path}.tendons")) {
         out.push(e);
     }
-    if !(t.radius.is_finite() && t.radius > 0.0) {
-        err(&mut out, format!("{path}.radius"), format!("must be a positive number of mm, got {}", t.radius));
+    if !(t.radius.is_finite() && t.radius >= MIN_TENDON_RADIUS) {
+        err(
+            &mut out,
+            format!("{path}.radius"),
+            format!("must be a positive number of mm (at least {MIN_TENDON_RADIUS:e}), got {}", t.radius),
+        );
     }
     if let Some(i) = t.angles.iter().position(|a| !a.is_finite()) {
         err(&mut out, format!("{path}.tendons[{i}]"), "must be a finite angle (rad)");

@@ -107,12 +107,12 @@ impl<T: Scalar, const N: usize> Scalar for DualVec<T, N> {
     #[inline(always)]
     fn sinc(self) -> Self {
         let x = self.re;
-        self.chain(x.sinc(), x * (x * x).sinc_sqrt_slope())
+        self.chain(x.sinc(), x.sinc_slope())
     }
     #[inline(always)]
     fn sinc_given_sin(self, sin: Self) -> Self {
         let x = self.re;
-        self.chain(x.sinc_given_sin(sin.re), x * (x * x).sinc_sqrt_slope())
+        self.chain(x.sinc_given_sin(sin.re), x.sinc_slope())
     }
     #[inline(always)]
     fn cos_sqrt(self) -> Self {
@@ -132,6 +132,21 @@ impl<T: Scalar, const N: usize> Scalar for DualVec<T, N> {
         // g(s) = (c - k)/s away from 0 reuses (c, k); its series near 0
         let g = s.sinc_sqrt_slope_given(c, k);
         (self.chain(c, -k * half), self.chain(k, g * half))
+    }
+    #[inline(always)]
+    fn cos_sinc_norm(a: Self, b: Self) -> (Self, Self) {
+        // values from the inner scalar (finite where r^2 overflows); with s = r^2,
+        // dc = -(k/2) ds, dk = (g/2) ds and ds / 2 = a da + b db
+        let (c, k) = T::cos_sinc_norm(a.re, b.re);
+        let g = (a.re * a.re + b.re * b.re).sinc_sqrt_slope_given(c, k);
+        let mut ce = a.eps;
+        let mut ke = a.eps;
+        for ((ci, ki), (da, db)) in ce.iter_mut().zip(ke.iter_mut()).zip(a.eps.iter().zip(b.eps)) {
+            let half_ds = a.re * *da + b.re * db;
+            *ci = -k * half_ds;
+            *ki = g * half_ds;
+        }
+        (Self { re: c, eps: ce }, Self { re: k, eps: ke })
     }
     #[inline(always)]
     fn hypot(self, other: Self) -> Self {

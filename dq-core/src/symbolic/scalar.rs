@@ -157,6 +157,14 @@ impl Scalar for Expr {
     fn cos_sinc_sqrt(self) -> (Self, Self) {
         (self.cos_sqrt(), self.sinc_sqrt())
     }
+    /// `x g(x^2)`: one formula (a symbol has no value to branch on).
+    fn sinc_slope(self) -> Self {
+        self * (self * self).sinc_sqrt_slope()
+    }
+    /// The formula of `r^2`: a symbol has no value to overflow.
+    fn cos_sinc_norm(a: Self, b: Self) -> (Self, Self) {
+        (a * a + b * b).cos_sinc_sqrt()
+    }
     fn sinc_sqrt_slope(self) -> Self {
         unary(Node::SincSqrtSlope, self)
     }

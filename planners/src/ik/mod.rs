@@ -97,6 +97,12 @@ pub fn solve<K: Kinematics>(
     // report the pose as the model itself computes it
     let pose = model.pose(&outcome.q)?;
     let (position_error, orientation_error) = target.errors(&pose);
+    if !position_error.is_finite() {
+        return Err(PlanError::InvalidTarget {
+            field: "position",
+            message: format!("{:?} mm is too far from the robot to measure (the distance overflows)", target.position),
+        });
+    }
     let tol = options.tolerance_for(solver);
     let violation = space.violation(&outcome.q);
     let converged =

@@ -31,12 +31,15 @@ pub fn fk(a: &FkArgs) -> Result<i32, CliError> {
     let model = a.common.model()?;
     let q = configuration(&model, &a.q)?;
     let x = model.pose(&q)?;
+    if !x.is_finite() {
+        return Err(CliError::Input(format!(
+            "the {} model is undefined at this configuration (it computes NaN; the literal DH model divides 0 by 0 at phi = 0)",
+            model.model_name()
+        )));
+    }
     let p = x.translation();
     let m = x.to_matrix4();
     let rows: Vec<Vec<f64>> = (0..4).map(|i| (0..4).map(|j| m[(i, j)]).collect()).collect();
-    if !x.is_finite() {
-        eprintln!("ccrobot: warning: the {} model is undefined at this configuration (NaN)", model.model_name());
-    }
     if a.common.json {
         println!(
             "{}",
@@ -60,6 +63,12 @@ pub fn jacobian(a: &FkArgs) -> Result<i32, CliError> {
     let model = a.common.model()?;
     let q = configuration(&model, &a.q)?;
     let j = model.geometric_jacobian(&q)?;
+    if j.iter().any(|v| !v.is_finite()) {
+        return Err(CliError::Input(format!(
+            "the Jacobian of the {} model is not finite at this configuration",
+            model.model_name()
+        )));
+    }
     let rows: Vec<Vec<f64>> = (0..6).map(|i| (0..q.len()).map(|k| j[(i, k)]).collect()).collect();
     if a.common.json {
         println!("{}", json!({"jacobian": rows}));
