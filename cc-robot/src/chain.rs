@@ -359,6 +359,30 @@ impl Kinematics for Chain {
         true
     }
 
+    /// Forward AD through the chain up to 32 coordinates (no heap); section by section,
+    /// `O(n)`, beyond.
+    fn geometric_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 6]]) -> Result<DualQuaternion<f64>, RobotError> {
+        if q.len() > crate::long_chain::SECTIONWISE_DOF {
+            self.sectionwise_geometric_into(q, columns)
+        } else {
+            crate::jacobian::geometric_into(self, q, columns)
+        }
+    }
+
+    /// As [`geometric_jacobian_into`](Self::geometric_jacobian_into), position rows.
+    fn position_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 3]]) -> Result<[f64; 3], RobotError> {
+        if q.len() > crate::long_chain::SECTIONWISE_DOF {
+            let mut full = vec![[0.0; 6]; columns.len()];
+            let x = self.sectionwise_geometric_into(q, &mut full)?;
+            for (c, f) in columns.iter_mut().zip(&full) {
+                *c = [f[0], f[1], f[2]];
+            }
+            Ok(x.translation())
+        } else {
+            crate::jacobian::position_into(self, q, columns)
+        }
+    }
+
     #[inline]
     fn pose_bending_vector<S: Scalar>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
         check_configuration(q, self.space.dof())?;

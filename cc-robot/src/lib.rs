@@ -41,6 +41,7 @@ pub mod examples;
 mod geometry;
 mod jacobian;
 mod kinematics;
+mod long_chain;
 pub mod macro_support;
 pub mod prelude;
 pub mod presets;

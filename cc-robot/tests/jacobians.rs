@@ -121,3 +121,30 @@ fn jacobian_output_size_is_checked() {
     let mut cols = [[0.0; 6]; 3];
     assert!(robot.geometric_jacobian_into(&[0.0; 4], &mut cols).is_err());
 }
+
+#[test]
+fn long_chains_are_differentiated_section_by_section_exactly() {
+    // 40 sections (80 coordinates): beyond 32 the Jacobian is composed per section, O(n)
+    let tendons = cc_robot::TendonLayout::evenly_spaced(3, 5.0).unwrap();
+    let mut b = Chain::builder("long");
+    for k in 0..40 {
+        b = b.section(cc_robot::Section::new(format!("s{k}"), 20.0, tendons.clone()).unwrap());
+    }
+    let chain = b.build().unwrap();
+    let q: Vec<f64> = (0..80).map(|i| 0.02 + 0.03 * ((i * 5 % 9) as f64)).collect();
+    let j = chain.geometric_jacobian(&q).unwrap();
+    let mut p = vec![[0.0; 3]; 80];
+    chain.position_jacobian_into(&q, &mut p).unwrap();
+    let h = 1e-6;
+    for c in 0..80 {
+        let (mut a, mut m) = (q.clone(), q.clone());
+        a[c] += h;
+        m[c] -= h;
+        let (pa, pm) = (chain.position(&a).unwrap(), chain.position(&m).unwrap());
+        for r in 0..3 {
+            let fd = (pa[r] - pm[r]) / (2.0 * h);
+            assert!((j[(r, c)] - fd).abs() < 1e-5 * (1.0 + fd.abs()), "({r}, {c}): {} vs {fd}", j[(r, c)]);
+            assert_eq!(p[c][r], j[(r, c)]);
+        }
+    }
+}
