@@ -30,6 +30,8 @@ pub struct ConfigurationSpace {
     labels: Vec<String>,
     limits: Vec<[f64; 2]>,
     tendon_rows: Vec<TendonRow>,
+    /// The turn about the backbone of the offsets before each section (rad).
+    turns: Vec<f64>,
 }
 
 impl ConfigurationSpace {
@@ -53,17 +55,17 @@ impl ConfigurationSpace {
             }
         }
         let tendon_rows = crate::tendon_map::rows(&sections, &turns);
-        Self::from_parts(sections, tendon_rows)
+        Self::from_parts(sections, tendon_rows, turns)
     }
 
     /// The space of these sections and tendons: the meaning, label and limits of every
     /// coordinate follow from the sections.
-    fn from_parts(sections: Vec<(usize, Section)>, tendon_rows: Vec<TendonRow>) -> Self {
+    fn from_parts(sections: Vec<(usize, Section)>, tendon_rows: Vec<TendonRow>, turns: Vec<f64>) -> Self {
         let kinds: Vec<CoordinateKind> =
             sections.iter().enumerate().flat_map(|(i, (_, s))| s.coordinate_kinds(i)).collect();
         let labels = kinds.iter().map(|k| k.label()).collect();
         let limits = sections.iter().flat_map(|(_, s)| s.limits()).collect();
-        Self { sections, kinds, labels, limits, tendon_rows }
+        Self { sections, kinds, labels, limits, tendon_rows, turns }
     }
 
     /// Number of coordinates.
@@ -75,6 +77,11 @@ impl ConfigurationSpace {
     #[must_use]
     pub fn dof(&self) -> usize {
         self.kinds.len()
+    }
+
+    /// The turn about the backbone (rad) of the offsets before each section.
+    pub(crate) fn turns(&self) -> &[f64] {
+        &self.turns
     }
 
     /// Every section with the index of its first coordinate, base first.
@@ -155,7 +162,7 @@ impl ConfigurationSpace {
     #[must_use]
     pub fn in_coordinates(&self, coordinates: Coordinates) -> Self {
         let sections = self.sections.iter().map(|(at, s)| (*at, s.with_coordinates(coordinates))).collect();
-        Self::from_parts(sections, self.tendon_rows.clone())
+        Self::from_parts(sections, self.tendon_rows.clone(), self.turns.clone())
     }
 
     /// The straight configuration: no bending, no twist, rest lengths.

@@ -175,15 +175,6 @@ impl ConfigurationSpace {
             }
             check_finite(dl, &format!("shortening of section {}", i + 1))?;
         }
-        // unknowns: (u, v) of every section, then L of every extensible section
-        let mut column_of_length = vec![None; sections.len()];
-        let mut unknowns = 2 * sections.len();
-        for (k, (_, s)) in sections.iter().enumerate() {
-            if s.extension.is_some() {
-                column_of_length[k] = Some(unknowns);
-                unknowns += 1;
-            }
-        }
         let rows = self.tendon_rows();
         for row in rows {
             // a tendon shortened by its whole rest length (or more) would have no length left
@@ -196,6 +187,27 @@ impl ConfigurationSpace {
                     shortening: dl,
                     rest_length: rest,
                 });
+            }
+        }
+        Ok(match self.sectionwise_from_tendons(shortening) {
+            Some(solution) => solution,
+            None => self.whole_from_tendons(shortening),
+        })
+    }
+
+    /// The inverse map as one dense least-squares problem over all sections (faer,
+    /// column-pivoted QR): for robots whose structure `sectionwise_from_tendons` does not
+    /// cover. Input checked by the caller.
+    fn whole_from_tendons(&self, shortening: &[Vec<f64>]) -> TendonSolution {
+        let sections = self.sections();
+        let rows = self.tendon_rows();
+        // unknowns: (u, v) of every section, then L of every extensible section
+        let mut column_of_length = vec![None; sections.len()];
+        let mut unknowns = 2 * sections.len();
+        for (k, (_, s)) in sections.iter().enumerate() {
+            if s.extension.is_some() {
+                column_of_length[k] = Some(unknowns);
+                unknowns += 1;
             }
         }
         let mut a = Mat::<f64>::zeros(rows.len(), unknowns);
@@ -219,6 +231,105 @@ impl ConfigurationSpace {
             let length = column_of_length[k].map_or(s.length, |c| x[(c, 0)]);
             s.push_from_bending_vector(x[(2 * k, 0)], x[(2 * k + 1, 0)], length, 0.0, &mut q);
         }
-        Ok(TendonSolution { q, residual })
+        TendonSolution { q, residual }
+    }
+
+    /// The inverse map by independent least squares per section, `O(n)`, where the
+    /// structure allows it: every tendon of section `i` sees only the cumulative bend
+    /// `Z_i = sum_{k <= i} Rot(T_k) (u_k, v_k)` (`T_k` the turn of the offsets before section
+    /// `k`) and the cumulative extension `E_i = sum_{k <= i} (L_k - L0_k)` when every section
+    /// after the first routes its tendons through (a per-section tendon of the first section
+    /// sees the same), and each section's own `(u, v, L)` when all are routed per section.
+    /// The change of unknowns is invertible, so the least-squares solution and residual are
+    /// those of the whole system. `None` for other robots (mixed routing, or some but not all
+    /// sections extensible with through routing): the caller solves the whole system.
+    fn sectionwise_from_tendons(&self, shortening: &[Vec<f64>]) -> Option<TendonSolution> {
+        let sections = self.sections();
+        let through = sections.iter().skip(1).all(|(_, s)| s.tendons.routing == Routing::Through);
+        let per_section = sections.iter().all(|(_, s)| s.tendons.routing == Routing::PerSection);
+        let extensible = sections.iter().filter(|(_, s)| s.extension.is_some()).count();
+        let cumulative = match (per_section, through) {
+            (true, _) => false,
+            (false, true) if extensible == 0 || extensible == sections.len() => true,
+            _ => return None,
+        };
+        let turns = self.turns();
+        // per section: the solved (Z or b, E or e) of that block
+        let mut blocks = Vec::with_capacity(sections.len());
+        let mut residual2 = 0.0;
+        let mut rows = self.tendon_rows().iter().peekable();
+        for (i, (_, s)) in sections.iter().enumerate() {
+            let ext = s.extension.is_some();
+            let columns = if ext { 3 } else { 2 };
+            let count = s.tendons.angles.len();
+            let mut a = nalgebra::DMatrix::<f64>::zeros(count, columns);
+            let mut b = nalgebra::DVector::<f64>::zeros(count);
+            for r in 0..count {
+                let row = rows.next()?;
+                // a row's terms run over the sections it passes, its own last
+                let own = row.terms.last().filter(|(k, _)| *k == i)?.1;
+                // the coefficients on section i's own (u, v), turned into the base's frame
+                let (sn, cs) = turns[i].sin_cos();
+                a[(r, 0)] = own[0] * cs - own[1] * sn;
+                a[(r, 1)] = own[0] * sn + own[1] * cs;
+                if ext {
+                    a[(r, 2)] = -1.0;
+                }
+                // shortening = d . Z - E: the rest lengths in the row's constant cancel
+                // those in -(L_k - L0_k)
+                b[r] = shortening[i][row.tendon];
+            }
+            let x = a.clone().svd(true, true).solve(&b, 1e-14).ok()?;
+            residual2 += (&a * &x - &b).norm_squared();
+            let (z, e) = ([x[0], x[1]], if ext { x[2] } else { 0.0 });
+            blocks.push((z, e));
+        }
+        let mut q = Vec::with_capacity(self.dof());
+        let (mut z_before, mut e_before) = ([0.0; 2], 0.0);
+        for (i, ((_, s), (z, e))) in sections.iter().zip(&blocks).enumerate() {
+            let (bend, ext) =
+                if cumulative { ([z[0] - z_before[0], z[1] - z_before[1]], e - e_before) } else { (*z, *e) };
+            (z_before, e_before) = (*z, *e);
+            let (sn, cs) = turns[i].sin_cos();
+            // back from the base's frame: Rot(-T_i)
+            let (u, v) = (bend[0] * cs + bend[1] * sn, -bend[0] * sn + bend[1] * cs);
+            s.push_from_bending_vector(u, v, s.length + ext, 0.0, &mut q);
+        }
+        Some(TendonSolution { q, residual: residual2.sqrt() })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{Chain, Kinematics, Routing, Section, TendonLayout};
+
+    #[test]
+    fn sectionwise_and_whole_least_squares_agree_on_noisy_input() {
+        let layout = |routing| TendonLayout::new(vec![0.3, 1.9, 3.7, 5.1, 5.9], 6.0).unwrap().with_routing(routing);
+        for (routing, extensible) in [(Routing::PerSection, true), (Routing::Through, false), (Routing::Through, true)]
+        {
+            let mut b = Chain::builder("blocks");
+            for k in 0..5 {
+                let r = if k == 0 { Routing::PerSection } else { routing };
+                let mut s = Section::new(format!("s{k}"), 90.0 + 7.0 * k as f64, layout(r)).unwrap();
+                if extensible {
+                    s = s.with_extension(50.0, 200.0).unwrap();
+                }
+                b = b.section(s);
+                if k == 1 {
+                    let turn = dq_core::Quaternion::from_axis_angle([0.0, 0.0, 1.0], -0.9);
+                    b = b.offset(dq_core::DualQuaternion::from_rotation_translation(turn, [0.0, 0.0, 3.0]));
+                }
+            }
+            let space = b.build().unwrap().space().clone();
+            let noisy: Vec<Vec<f64>> =
+                (0..5).map(|i| (0..5).map(|j| ((i * 5 + j) as f64 * 0.77).sin() * 3.0).collect()).collect();
+            let a = space.sectionwise_from_tendons(&noisy).expect("a structured robot");
+            let w = space.whole_from_tendons(&noisy);
+            assert!((a.residual - w.residual).abs() < 1e-9 * (1.0 + w.residual), "{} vs {}", a.residual, w.residual);
+            for (x, y) in a.q.iter().zip(&w.q) {
+                assert!((x - y).abs() < 1e-9 * (1.0 + y.abs()), "{routing:?}: {:?} vs {:?}", a.q, w.q);
+            }
+        }
     }
 }

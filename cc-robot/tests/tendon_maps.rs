@@ -190,3 +190,65 @@ fn through_routing_across_a_turning_offset_matches_the_walked_tendon() {
         assert!((0..3).any(|j| (wrong[1][j] - dl[1][j]).abs() > 0.1));
     }
 }
+
+#[test]
+fn the_inverse_map_is_solved_section_by_section_and_equals_the_whole_system() {
+    use cc_robot::{Routing, Section, TendonLayout};
+    // per-section routing; through routing with a turned spacer; through with every section
+    // extensible: the structured O(n) solve against the dense least squares of the whole system
+    let layout = |routing| TendonLayout::new(vec![0.1, 2.0, 4.2, 5.0], 7.0).unwrap().with_routing(routing);
+    let build = |routing: Routing, extensible: bool, turned: bool| {
+        let mut b = Chain::builder("blocks");
+        for k in 0..6 {
+            let mut s = Section::new(
+                format!("s{k}"),
+                100.0 + 10.0 * k as f64,
+                layout(if k == 0 { Routing::PerSection } else { routing }),
+            )
+            .unwrap();
+            if extensible {
+                s = s.with_extension(50.0, 200.0).unwrap();
+            }
+            b = b.section(s);
+            if turned && k == 2 {
+                let turn = dq_core::Quaternion::from_axis_angle([0.0, 0.0, 1.0], 0.7);
+                b = b.offset(dq_core::DualQuaternion::from_rotation_translation(turn, [0.0, 0.0, 5.0]));
+            }
+        }
+        b.build().unwrap()
+    };
+    for (routing, extensible, turned) in [
+        (Routing::PerSection, false, false),
+        (Routing::PerSection, true, true),
+        (Routing::Through, false, true),
+        (Routing::Through, true, true),
+    ] {
+        let robot = build(routing, extensible, turned);
+        let space = robot.space();
+        let q: Vec<f64> = space
+            .kinds()
+            .iter()
+            .enumerate()
+            .map(|(i, k)| match k.role {
+                CoordinateRole::Length => 120.0 + i as f64,
+                _ => 0.1 + 0.05 * i as f64,
+            })
+            .collect();
+        let dl = space.tendon_shortening(&q).unwrap();
+        let back = space.configuration_from_tendons(&dl).unwrap();
+        assert!(back.residual < 1e-9, "{routing:?} {extensible} {turned}: residual {}", back.residual);
+        for (a, b) in back.q.iter().zip(&q) {
+            assert!((a - b).abs() < 1e-9 * (1.0 + b.abs()), "{routing:?} {extensible} {turned}: {:?} vs {q:?}", back.q);
+        }
+        // inconsistent input: the same residual as the least squares of the whole system
+        let mut noisy = dl.clone();
+        noisy[3][1] += 0.5;
+        noisy[5][0] -= 0.2;
+        let fit = space.configuration_from_tendons(&noisy).unwrap();
+        let refit = space.tendon_shortening(&fit.q).unwrap();
+        let misfit: f64 =
+            refit.iter().flatten().zip(noisy.iter().flatten()).map(|(a, b)| (a - b).powi(2)).sum::<f64>().sqrt();
+        assert!((misfit - fit.residual).abs() < 1e-9, "{misfit} vs {}", fit.residual);
+        assert!(fit.residual > 0.1 && fit.residual < 0.55);
+    }
+}
