@@ -215,8 +215,8 @@ impl ConfigurationSpace {
         if let Some(i) = q.iter().zip(self.limits.iter().zip(&self.kinds)).position(outside) {
             return Some(Broken::Box(i));
         }
-        if let Some(i) = q.iter().position(|v| v.is_nan()) {
-            return Some(Broken::Box(i));
+        if let Some(i) = q.iter().position(|v| !v.is_finite()) {
+            return Some(Broken::Box(i)); // a NaN or infinite delta too, which the box skips
         }
         for (k, (_, s)) in self.sections.iter().enumerate() {
             let (u, v, _) = self.bending(q, k);
