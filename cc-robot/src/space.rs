@@ -228,10 +228,13 @@ impl ConfigurationSpace {
                 return Some(Broken::Plane { section: k, delta: v.atan2(u) });
             }
         }
-        self.tendon_rows.iter().enumerate().find_map(|(r, row)| {
-            let dl = row.shortening(|k| self.bending(q, k));
-            row.max_travel.filter(|m| dl.abs() > m + tol).map(|_| Broken::Tendon { row: r, shortening: dl })
-        })
+        let mut broken = None;
+        self.for_each_tendon_shortening(q, |r, row, dl| {
+            if broken.is_none() && row.max_travel.is_some_and(|m| dl.abs() > m + tol || dl.is_nan()) {
+                broken = Some(Broken::Tendon { row: r, shortening: dl });
+            }
+        });
+        broken
     }
 
     /// `true` when `q` (of this space's length) satisfies every limit of

@@ -20,14 +20,19 @@ use faer::linalg::solvers::SolveLstsq;
 use crate::error::check_finite;
 use crate::{ConfigurationSpace, RobotError, Routing, Section};
 
-/// One tendon's shortening as an affine function of the sections' `(u, v, L)`:
-/// `constant + sum over terms (cu u_k + cv v_k + cl L_k)`.
+/// One tendon: which sections it passes, and its place around the backbone. Its shortening
+/// is an affine function of the bending vectors and arc lengths `(u_k, v_k, L_k)` of the
+/// sections `first..=section` it passes (see [`ConfigurationSpace::tendon_terms`]):
+/// `constant + sum_k (R cos(angle - T_k) u_k + R sin(angle - T_k) v_k - [k extensible] L_k)`,
+/// `T_k` the turn about the backbone of the offsets before section `k`. Stored in `O(1)`,
+/// whatever the number of sections it passes.
 ///
 /// ```
 /// use cc_robot::{Kinematics, presets};
-/// let rows = presets::paper_robot().space().tendon_rows().to_vec();
+/// let space = presets::paper_robot().space().clone();
+/// let rows = space.tendon_rows();
 /// assert_eq!(rows.len(), 8);
-/// assert_eq!(rows[0].terms[0].1, [10.0, 0.0, 0.0]); // R cos 0, R sin 0, no extension
+/// assert_eq!(space.tendon_terms(&rows[0]).collect::<Vec<_>>(), [(0, [10.0, 0.0, 0.0])]); // R cos 0, R sin 0
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct TendonRow {
@@ -35,63 +40,43 @@ pub struct TendonRow {
     pub section: usize,
     /// Its index within the section's layout.
     pub tendon: usize,
+    /// The first section it passes: its own (per-section routing) or the first (through).
+    pub first: usize,
+    /// Its distance from the backbone (mm).
+    pub radius: f64,
+    /// Its angle about the backbone in the frame of the first section's base (rad):
+    /// `sigma + T_section`.
+    pub angle: f64,
     /// The constant part (mm): the rest lengths of the extensible sections it passes.
     pub constant: f64,
-    /// `(section k, [coefficient on u_k, on v_k, on L_k])` for every section it passes.
-    pub terms: Vec<(usize, [f64; 3])>,
     /// Its travel limit (mm), if any.
     pub max_travel: Option<f64>,
 }
 
-impl TendonRow {
-    /// The tendon's shortening (mm) given each section's bending vector and arc length
-    /// `(u, v, L)` by section index. Allocation-free, for solvers' inner loops.
-    ///
-    /// ```
-    /// use cc_robot::{Kinematics, presets};
-    /// let rows = presets::paper_robot().space().tendon_rows().to_vec();
-    /// assert!((rows[0].shortening(|_| (0.5, 0.0, 480.0)) - 5.0).abs() < 1e-12);
-    /// ```
-    #[must_use]
-    pub fn shortening(&self, bending: impl Fn(usize) -> (f64, f64, f64)) -> f64 {
-        self.constant
-            + self
-                .terms
-                .iter()
-                .map(|&(k, [cu, cv, cl])| {
-                    let (u, v, l) = bending(k);
-                    cu * u + cv * v + cl * l
-                })
-                .sum::<f64>()
-    }
-}
-
-/// The rows of every tendon; `turns[k]` is the turn about the backbone of the offsets
-/// before section `k`.
+/// The rows of every tendon, section by section; `turns[k]` is the turn about the backbone
+/// of the offsets before section `k`. `O(sections + tendons)`.
 pub(crate) fn rows(sections: &[(usize, Section)], turns: &[f64]) -> Vec<TendonRow> {
+    // rest lengths of the extensible sections, summed from the base
+    let mut rest = vec![0.0; sections.len() + 1];
+    for (k, (_, s)) in sections.iter().enumerate() {
+        rest[k + 1] = rest[k] + if s.extension.is_some() { s.length } else { 0.0 };
+    }
     let mut rows = Vec::new();
     for (i, (_, s)) in sections.iter().enumerate() {
-        let passed = match s.tendons.routing {
-            Routing::PerSection => i..=i,
-            Routing::Through => 0..=i,
+        let first = match s.tendons.routing {
+            Routing::PerSection => i,
+            Routing::Through => 0,
         };
         for (j, sigma) in s.tendons.angles.iter().enumerate() {
-            let mut constant = 0.0;
-            let terms = passed
-                .clone()
-                .map(|k| {
-                    let (sin, cos) = (sigma + turns[i] - turns[k]).sin_cos();
-                    let proximal = &sections[k].1;
-                    let cl = if proximal.extension.is_some() {
-                        constant += proximal.length;
-                        -1.0
-                    } else {
-                        0.0
-                    };
-                    (k, [s.tendons.radius * cos, s.tendons.radius * sin, cl])
-                })
-                .collect();
-            rows.push(TendonRow { section: i, tendon: j, constant, terms, max_travel: s.tendons.max_travel });
+            rows.push(TendonRow {
+                section: i,
+                tendon: j,
+                first,
+                radius: s.tendons.radius,
+                angle: sigma + turns[i],
+                constant: rest[i + 1] - rest[first],
+                max_travel: s.tendons.max_travel,
+            });
         }
     }
     rows
@@ -130,16 +115,95 @@ impl ConfigurationSpace {
         self.check_configuration(q)?;
         let mut out: Vec<Vec<f64>> =
             self.sections().iter().map(|(_, s)| Vec::with_capacity(s.tendons.angles.len())).collect();
-        for row in self.tendon_rows() {
-            let dl = row.shortening(|k| self.bending(q, k));
-            if !dl.is_finite() {
-                return Err(RobotError::Overflow {
-                    quantity: format!("the shortening of tendon {} of section {}", row.tendon + 1, row.section + 1),
-                });
+        let mut overflow = None;
+        self.for_each_tendon_shortening(q, |_, row, dl| {
+            if !dl.is_finite() && overflow.is_none() {
+                overflow = Some((row.tendon, row.section));
             }
             out[row.section].push(dl);
+        });
+        if let Some((tendon, section)) = overflow {
+            return Err(RobotError::Overflow {
+                quantity: format!("the shortening of tendon {} of section {}", tendon + 1, section + 1),
+            });
         }
         Ok(out)
+    }
+
+    /// The coefficients `[on u_k, on v_k, on L_k]` of section `k`'s bending vector and arc
+    /// length in `row`'s shortening (`k` among the sections it passes).
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// let space = presets::paper_robot_through_routing().space().clone();
+    /// let distal = &space.tendon_rows()[4]; // tendon 1 of section 2, through section 1
+    /// assert_eq!(space.tendon_coefficients(distal, 0), [10.0, 0.0, 0.0]);
+    /// ```
+    #[must_use]
+    pub fn tendon_coefficients(&self, row: &TendonRow, k: usize) -> [f64; 3] {
+        let (sin, cos) = (row.angle - self.turns()[k]).sin_cos();
+        let cl = if self.sections()[k].1.extension.is_some() { -1.0 } else { 0.0 };
+        [row.radius * cos, row.radius * sin, cl]
+    }
+
+    /// `(k, coefficients)` for every section `k` that `row` passes, base first.
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// let space = presets::paper_robot_through_routing().space().clone();
+    /// assert_eq!(space.tendon_terms(&space.tendon_rows()[4]).count(), 2);
+    /// ```
+    pub fn tendon_terms<'a>(&'a self, row: &'a TendonRow) -> impl Iterator<Item = (usize, [f64; 3])> + 'a {
+        (row.first..=row.section).map(move |k| (k, self.tendon_coefficients(row, k)))
+    }
+
+    /// Calls `f(index, row, shortening)` for every tendon row in order, from running sums of
+    /// the sections' bends turned into the base's frame and of their extensions: `O(sections
+    /// + tendons)` whatever the routing, and no allocation (it runs in solvers' inner loops).
+    /// `q` has this space's length.
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// let space = presets::paper_robot_through_routing().space().clone();
+    /// let mut dl = Vec::new();
+    /// space.for_each_tendon_shortening(&[0.5, 0.0, 0.0, 0.0], |_, _, d| dl.push(d));
+    /// assert!((dl[4] - 5.0).abs() < 1e-12); // the distal tendon feels the proximal bend
+    /// ```
+    pub fn for_each_tendon_shortening(&self, q: &[f64], mut f: impl FnMut(usize, &TendonRow, f64)) {
+        // Z, E up to the current section, and up to the one before
+        let (mut z, mut e) = ([0.0_f64; 2], 0.0_f64);
+        let (mut z_before, mut e_before) = ([0.0_f64; 2], 0.0_f64);
+        let mut at = None;
+        for (index, row) in self.tendon_rows().iter().enumerate() {
+            if at != Some(row.section) {
+                for k in at.map_or(0, |a| a + 1)..=row.section {
+                    let (u, v, l) = self.bending(q, k);
+                    let (sn, cs) = self.turns()[k].sin_cos();
+                    let s = &self.sections()[k].1;
+                    (z_before, e_before) = (z, e);
+                    z = [z[0] + u * cs - v * sn, z[1] + u * sn + v * cs];
+                    e += if s.extension.is_some() { l - s.length } else { 0.0 };
+                }
+                at = Some(row.section);
+            }
+            let (sn, cs) = row.angle.sin_cos();
+            let d = [row.radius * cs, row.radius * sn];
+            let dl = if row.first == 0 {
+                d[0] * z[0] + d[1] * z[1] - e
+            } else if row.first == row.section {
+                d[0] * (z[0] - z_before[0]) + d[1] * (z[1] - z_before[1]) - (e - e_before)
+            } else {
+                // not made by `rows`, but summed directly if ever
+                self.tendon_terms(row)
+                    .map(|(k, [cu, cv, cl])| {
+                        let (u, v, l) = self.bending(q, k);
+                        cu * u + cv * v + cl * l
+                    })
+                    .sum::<f64>()
+                    + row.constant
+            };
+            f(index, row, dl);
+        }
     }
 
     /// The configuration whose tendon shortenings best match `shortening` (mm, grouped by
@@ -175,10 +239,13 @@ impl ConfigurationSpace {
             }
             check_finite(dl, &format!("shortening of section {}", i + 1))?;
         }
-        let rows = self.tendon_rows();
-        for row in rows {
+        let mut rests = vec![0.0; sections.len() + 1];
+        for (k, (_, s)) in sections.iter().enumerate() {
+            rests[k + 1] = rests[k] + s.length;
+        }
+        for row in self.tendon_rows() {
             // a tendon shortened by its whole rest length (or more) would have no length left
-            let rest: f64 = row.terms.iter().map(|(k, _)| sections[*k].1.length).sum();
+            let rest = rests[row.section + 1] - rests[row.first];
             let dl = shortening[row.section][row.tendon];
             if dl >= rest {
                 return Err(RobotError::TendonTooShort {
@@ -214,11 +281,11 @@ impl ConfigurationSpace {
         let mut b = Mat::<f64>::zeros(rows.len(), 1);
         for (r, row) in rows.iter().enumerate() {
             b[(r, 0)] = shortening[row.section][row.tendon] - row.constant;
-            for (k, [cu, cv, cl]) in &row.terms {
-                a[(r, 2 * k)] = *cu;
-                a[(r, 2 * k + 1)] = *cv;
-                if let Some(c) = column_of_length[*k] {
-                    a[(r, c)] = *cl;
+            for (k, [cu, cv, cl]) in self.tendon_terms(row) {
+                a[(r, 2 * k)] = cu;
+                a[(r, 2 * k + 1)] = cv;
+                if let Some(c) = column_of_length[k] {
+                    a[(r, c)] = cl;
                 }
             }
         }
@@ -266,8 +333,10 @@ impl ConfigurationSpace {
             let mut b = nalgebra::DVector::<f64>::zeros(count);
             for r in 0..count {
                 let row = rows.next()?;
-                // a row's terms run over the sections it passes, its own last
-                let own = row.terms.last().filter(|(k, _)| *k == i)?.1;
+                if row.section != i {
+                    return None;
+                }
+                let own = self.tendon_coefficients(row, i);
                 // the coefficients on section i's own (u, v), turned into the base's frame
                 let (sn, cs) = turns[i].sin_cos();
                 a[(r, 0)] = own[0] * cs - own[1] * sn;

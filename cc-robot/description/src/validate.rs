@@ -173,23 +173,20 @@ pub(crate) fn robot(r: &RobotSpec) -> Vec<DescriptionError> {
         err(&mut out, "links", format!("a robot may have at most {MAX_SECTIONS} sections, got {sections}"));
         return out;
     }
-    let mut names: Vec<&str> = Vec::new();
+    through_offsets(r, &mut out);
+    let mut names: std::collections::HashSet<&str> = std::collections::HashSet::new();
     for (i, link) in r.links.iter().enumerate() {
         let path = format!("links[{i}]");
         match link {
             LinkSpec::Offset(p) => out.extend(pose(p, &path)),
             LinkSpec::Section(s) => {
                 out.extend(section(s, &path));
-                if names.contains(&s.name.as_str()) {
+                if !names.insert(s.name.as_str()) {
                     err(
                         &mut out,
                         format!("{path}.name"),
                         format!("section name {:?} is used twice; names must be unique", s.name),
                     );
-                }
-                names.push(&s.name);
-                if s.tendons.routing == Routing::Through {
-                    through_offsets(r, i, &mut out);
                 }
             }
         }
@@ -197,24 +194,35 @@ pub(crate) fn robot(r: &RobotSpec) -> Vec<DescriptionError> {
     out
 }
 
-/// Through-routed tendons of the section at link `at` cross every offset before it: each
-/// must be a turn about the backbone plus a shift along it, or the tendon map is undefined.
-fn through_offsets(r: &RobotSpec, at: usize, out: &mut Vec<DescriptionError>) {
-    let first_section = r.links.iter().position(|l| matches!(l, LinkSpec::Section(_))).unwrap_or(at);
-    for (k, link) in r.links.iter().enumerate().take(at).skip(first_section) {
-        if let LinkSpec::Offset(p) = link
-            && p.turn_about_backbone().is_none()
-        {
-            err(
-                out,
-                format!("links[{k}]"),
-                format!(
-                    "the through-routed tendons of links[{at}] cross this offset, which is not a turn about and a shift \
-                     along the backbone (z): a tendon cannot follow it; make it a rotation about z plus a translation \
-                     along z, or route those tendons per_section"
-                ),
-            );
+/// Through-routed tendons cross every offset between the first section and their own: each
+/// such offset must be a turn about the backbone plus a shift along it, or the tendon map is
+/// undefined. One pass from the tip (each offset is reported once, for the nearest
+/// through-routed section after it).
+fn through_offsets(r: &RobotSpec, out: &mut Vec<DescriptionError>) {
+    let Some(first_section) = r.links.iter().position(|l| matches!(l, LinkSpec::Section(_))) else { return };
+    let mut next_through = None;
+    let mut found = Vec::new();
+    for (k, link) in r.links.iter().enumerate().rev() {
+        match link {
+            LinkSpec::Section(s) if s.tendons.routing == Routing::Through => next_through = Some(k),
+            LinkSpec::Offset(p) if k > first_section && p.turn_about_backbone().is_none() => {
+                if let Some(at) = next_through {
+                    found.push((k, at));
+                }
+            }
+            _ => {}
         }
+    }
+    for (k, at) in found.into_iter().rev() {
+        err(
+            out,
+            format!("links[{k}]"),
+            format!(
+                "the through-routed tendons of links[{at}] cross this offset, which is not a turn about and a shift \
+                 along the backbone (z): a tendon cannot follow it; make it a rotation about z plus a translation \
+                 along z, or route those tendons per_section"
+            ),
+        );
     }
 }
 

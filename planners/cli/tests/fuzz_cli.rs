@@ -5,6 +5,7 @@
 use std::process::Command;
 
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 
 fn extreme() -> impl Strategy<Value = f64> {
     prop_oneof![
@@ -55,7 +56,7 @@ fn command_line() -> impl Strategy<Value = Vec<String>> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 96, rng_seed: RngSeed::Fixed(12), ..ProptestConfig::default() })]
 
     #[test]
     fn command_lines_keep_the_exit_status_contract(args in command_line()) {

@@ -1,6 +1,6 @@
 //! The IK problem as the solvers see it: residual, Jacobian, cost, limits.
 
-use cc_robot::{ConfigurationSpace, CoordinateKind, Kinematics, RobotError, Section, TendonRow};
+use cc_robot::{ConfigurationSpace, CoordinateKind, Kinematics, RobotError, Section};
 
 use super::IkTarget;
 
@@ -33,11 +33,6 @@ impl<'a, K: Kinematics> Problem<'a, K> {
 
     pub fn sections(&self) -> &[(usize, Section)] {
         self.space.sections()
-    }
-
-    /// The tendons with a travel limit.
-    pub fn tendon_rows(&self) -> impl Iterator<Item = &TendonRow> + '_ {
-        self.space.tendon_rows().iter().filter(|r| r.max_travel.is_some())
     }
 
     /// The task error `e = [p* - p; w * rotvec(r* r^-1)]` (only the first `rows()` used).
@@ -160,19 +155,20 @@ impl<'a, K: Kinematics> Problem<'a, K> {
         }
     }
 
-    /// The bending vector and arc length of section `k` at `q`.
-    pub fn bending(&self, q: &[f64], k: usize) -> (f64, f64, f64) {
-        self.space.bending(q, k)
-    }
-
     /// How far the tendons exceed their travel limits (mm, 0 when within). No allocation.
     pub fn tendon_violation(&self, q: &[f64]) -> f64 {
-        self.tendon_rows()
-            .map(|r| {
-                let dl = r.shortening(|k| self.bending(q, k));
-                (dl.abs() - r.max_travel.unwrap_or(f64::INFINITY)).max(0.0)
-            })
-            .sum()
+        let mut excess = 0.0;
+        self.space.for_each_tendon_shortening(q, |_, row, dl| {
+            if let Some(m) = row.max_travel {
+                excess += (dl.abs() - m).max(0.0);
+            }
+        });
+        excess
+    }
+
+    /// The configuration space.
+    pub fn space(&self) -> &ConfigurationSpace {
+        self.space
     }
 
     /// `true` when `q` satisfies every limit of [`ConfigurationSpace::check`] (boxes,

@@ -105,18 +105,20 @@ fn qp_step<K: Kinematics>(
     }
     let all_uv = kinds.iter().all(|k| !matches!(k.role, CoordinateRole::Phi | CoordinateRole::Delta));
     if all_uv {
-        for r in p.tendon_rows() {
-            let max = r.max_travel.unwrap_or(f64::INFINITY) * (1.0 - margin);
+        let space = p.space();
+        let mut shortenings = vec![0.0; space.tendon_rows().len()];
+        space.for_each_tendon_shortening(q, |i, _, dl| shortenings[i] = dl);
+        for (r, now) in space.tendon_rows().iter().zip(shortenings) {
+            let Some(max) = r.max_travel.map(|m| m * (1.0 - margin)) else { continue };
             let mut coeffs = Vec::new();
-            for (k, [cu, cv, cl]) in &r.terms {
-                let (at, s) = &p.sections()[*k];
-                coeffs.push((*at, *cu));
-                coeffs.push((at + 1, *cv));
+            for (k, [cu, cv, cl]) in space.tendon_terms(r) {
+                let (at, s) = &p.sections()[k];
+                coeffs.push((*at, cu));
+                coeffs.push((at + 1, cv));
                 if let Some(i) = s.layout().length_index() {
-                    coeffs.push((at + i, *cl));
+                    coeffs.push((at + i, cl));
                 }
             }
-            let now = r.shortening(|k| p.bending(q, k));
             push(&coeffs, max - now, &mut row);
             let neg: Vec<(usize, f64)> = coeffs.iter().map(|&(j, v)| (j, -v)).collect();
             push(&neg, max + now, &mut row);
