@@ -188,20 +188,9 @@ impl ConfigurationSpace {
             }
             let (sn, cs) = row.angle.sin_cos();
             let d = [row.radius * cs, row.radius * sn];
-            let dl = if row.first == 0 {
-                d[0] * z[0] + d[1] * z[1] - e
-            } else if row.first == row.section {
-                d[0] * (z[0] - z_before[0]) + d[1] * (z[1] - z_before[1]) - (e - e_before)
-            } else {
-                // not made by `rows`, but summed directly if ever
-                self.tendon_terms(row)
-                    .map(|(k, [cu, cv, cl])| {
-                        let (u, v, l) = self.bending(q, k);
-                        cu * u + cv * v + cl * l
-                    })
-                    .sum::<f64>()
-                    + row.constant
-            };
+            // `rows` makes `first` the row's own section or the first one
+            let (z0, e0) = if row.first == 0 { ([0.0; 2], 0.0) } else { (z_before, e_before) };
+            let dl = d[0] * (z[0] - z0[0]) + d[1] * (z[1] - z0[1]) - (e - e0);
             f(index, row, dl);
         }
     }

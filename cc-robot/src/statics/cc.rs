@@ -8,7 +8,7 @@ use dq_core::{Dual, DualQuaternion, Scalar, vec3};
 use faer::Mat;
 use faer::linalg::solvers::Solve as _;
 
-use super::continuation::{Solve, solve_with_continuation};
+use super::continuation::{Solve, backtrack, solve_with_continuation};
 use super::{Load, Shape, Statics, StaticsError, StaticsModel, StaticsOptions};
 use crate::arc::arc_pose_uv;
 
@@ -117,18 +117,11 @@ impl Statics {
                 }
             }
             let rhs = Mat::<f64>::from_fn(n, 1, |i, _| g[i] - x[i]);
-            let dx = jacobian.partial_piv_lu().solve(&rhs);
-            let mut alpha = 1.0;
-            loop {
-                let trial: Vec<f64> = (0..n).map(|i| x[i] + alpha * dx[(i, 0)]).collect();
-                if self.cc_residual(load, &trial, scale) < (1.0 - 1e-4 * alpha) * current {
-                    x = trial;
-                    break;
-                }
-                alpha /= 2.0;
-                if alpha < 1.0 / 64.0 {
-                    return Err((iteration + 1, best));
-                }
+            let solved = jacobian.partial_piv_lu().solve(&rhs);
+            let dx: Vec<f64> = (0..n).map(|i| solved[(i, 0)]).collect();
+            match backtrack(&x, &dx, current, |trial| self.cc_residual(load, trial, scale)) {
+                Some(trial) => x = trial,
+                None => return Err((iteration + 1, best)),
             }
         }
         Err((budget, best))

@@ -5,7 +5,7 @@
 use dq_core::{DualQuaternion, DualVec, Quaternion, Scalar, Vec3, vec3};
 use nalgebra::{Matrix6, Vector6};
 
-use super::continuation::{Solve, solve_with_continuation};
+use super::continuation::{Solve, backtrack, solve_with_continuation};
 use super::rod::State;
 use super::{Load, Shape, Statics, StaticsError, StaticsModel, StaticsOptions};
 
@@ -135,19 +135,11 @@ impl Statics {
             let Some(dx) = jacobian.lu().solve(&-Vector6::from(value)) else {
                 return Err((iteration, best));
             };
-            // backtracking on the scaled residual
-            let mut alpha = 1.0;
-            loop {
-                let trial: [f64; 6] = std::array::from_fn(|i| x[i] + alpha * dx[i]);
-                let size_trial = self.scaled(&self.cosserat_residual(load, trial, steps), scale);
-                if size_trial < (1.0 - 1e-4 * alpha) * size {
-                    x = trial;
-                    break;
-                }
-                alpha /= 2.0;
-                if alpha < 1.0 / 64.0 {
-                    return Err((iteration + 1, best));
-                }
+            let six = |v: &[f64]| -> [f64; 6] { std::array::from_fn(|i| v[i]) };
+            let size_at = |trial: &[f64]| self.scaled(&self.cosserat_residual(load, six(trial), steps), scale);
+            match backtrack(&x, dx.as_slice(), size, size_at) {
+                Some(trial) => x = six(&trial),
+                None => return Err((iteration + 1, best)),
             }
         }
         Err((budget, best))

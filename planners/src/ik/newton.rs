@@ -97,11 +97,10 @@ pub(crate) fn damped<K: Kinematics>(
             // a stall: accepted steps that no longer lower the error (a local minimum, often
             // on an active limit) end the solve instead of spending the budget
             stalled = if cost - c <= STALL * cost { stalled + 1 } else { 0 };
+            q.copy_from_slice(&w.trial);
             if stalled >= STALL_STEPS {
-                q.copy_from_slice(&w.trial);
                 break;
             }
-            q.copy_from_slice(&w.trial);
             e = p.residual(&q)?;
             cost = c;
             mu = (mu / 3.0).max(1e-15);
