@@ -1,4 +1,4 @@
-//! Conversions to and from nalgebra (`f32`, `f64`): `UnitDualQuaternion`, `Isometry3`,
+//! Conversions to and from nalgebra (`f64`): `UnitDualQuaternion`, `Isometry3`,
 //! `Matrix4`, `UnitQuaternion`. nalgebra stores quaternions as `[x, y, z, w]`; these
 //! conversions take care of the order. Both libraries use `x = r + eps (1/2) t r`.
 

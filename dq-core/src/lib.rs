@@ -3,7 +3,7 @@
 //! Dual numbers, quaternions and dual quaternions, generic over the scalar type, with
 //! forward-mode automatic differentiation.
 //!
-//! - [`Scalar`]: one trait for `f32`, `f64` and the AD types, with the elementary functions
+//! - [`Scalar`]: one trait for `f64`, the AD types and symbolic expressions, with the elementary functions
 //!   and the special functions of the kinematics ([`special`]), exact in value and
 //!   derivative at zero.
 //! - [`DualVec`] / [`Dual`]: forward-mode AD with `N` tangents on the stack; [`jacobian`].

@@ -1,14 +1,33 @@
-//! The one scalar trait of the project: `f32`, `f64` and the forward-mode AD types.
+//! The one scalar trait of the project: `f64`, the forward-mode AD types and the symbolic
+//! expressions (SIMD lanes implement it too).
 
 use core::fmt::Debug;
-use core::ops::Neg;
+use core::ops::{Add, Div, Mul, Neg, Sub};
 
 use num_traits::{Num, NumAssignOps};
 
 use crate::special;
 
-/// A number the kinematics can compute with: a real (`f32`, `f64`) or a dual number of
-/// forward-mode automatic differentiation ([`DualVec`](crate::DualVec)), nested to any depth.
+/// A number the kinematics can compute with: `f64`, a dual number of forward-mode
+/// automatic differentiation ([`DualVec`](crate::DualVec)), nested to any depth, or a
+/// symbolic expression ([`Expr`](crate::symbolic::Expr)).
+///
+/// **Mixed arithmetic with `f64`.** Every scalar adds, subtracts, multiplies and divides by
+/// an `f64` constant (`x * 2.0`, `x + 0.5`), in generic code too: the bounds are part of the
+/// trait. On every concrete scalar type the constant may also come first (`2.0 * x`); in
+/// generic code Rust cannot imply that bound from `S: Scalar`, so write `x * 2.0` there.
+/// (`f32` is not a `Scalar` for that reason: `f32 * f64` cannot be defined outside `std`.)
+///
+/// ```
+/// use dq_core::{Dual, Scalar};
+/// fn twice_plus_one<S: Scalar>(x: S) -> S {
+///     x * 2.0 + 1.0
+/// }
+/// let y = twice_plus_one(Dual::variable(3.0_f64));
+/// assert_eq!((y.re, y.eps[0]), (7.0, 2.0));
+/// let z = 2.0 * Dual::variable(3.0_f64) - 1.0; // constant first, on a concrete type
+/// assert_eq!((z.re, z.eps[0]), (5.0, 2.0));
+/// ```
 ///
 /// Besides arithmetic (from `num-traits`) it provides the elementary functions and the
 /// special functions of the kinematics. The special functions ([`Scalar::sinc`],
@@ -23,7 +42,20 @@ use crate::special;
 /// let y = x.sinc();
 /// assert_eq!((y.re, y.eps[0]), (1.0, 0.0));
 /// ```
-pub trait Scalar: Copy + Debug + PartialEq + PartialOrd + Num + NumAssignOps + Neg<Output = Self> + 'static {
+pub trait Scalar:
+    Copy
+    + Debug
+    + PartialEq
+    + PartialOrd
+    + Num
+    + NumAssignOps
+    + Neg<Output = Self>
+    + Add<f64, Output = Self>
+    + Sub<f64, Output = Self>
+    + Mul<f64, Output = Self>
+    + Div<f64, Output = Self>
+    + 'static
+{
     /// A constant of this type.
     #[must_use]
     fn from_f64(value: f64) -> Self;
@@ -243,5 +275,4 @@ macro_rules! impl_real_scalar {
     };
 }
 
-impl_real_scalar!(f32);
 impl_real_scalar!(f64);

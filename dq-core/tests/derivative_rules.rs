@@ -172,11 +172,30 @@ fn jacobian_helper_matches_central_differences() {
     }
 }
 
+/// `x op c` and `c op x` with an `f64` constant agree with the all-dual expression, on
+/// plain, nested and symbolic scalars.
 #[test]
-fn f32_is_a_scalar_too() {
-    let y = Dual::variable(0.0_f32).sinc();
-    assert_eq!((y.re, y.eps[0]), (1.0_f32, 0.0_f32));
-    assert!((0.5_f32.sinc() - 0.5_f32.sin() / 0.5).abs() < 1e-7);
+fn f64_constants_mix_with_every_scalar_on_both_sides() {
+    fn generic<S: dq_core::Scalar>(x: S) -> S {
+        (x * 3.0 + 1.5) / 2.0 - 0.25
+    }
+    let x = Dual::variable(0.7_f64);
+    let c = |v: f64| Dual::constant(v);
+    let full = (x * c(3.0) + c(1.5)) / c(2.0) - c(0.25);
+    let mixed = generic(x);
+    assert_eq!((mixed.re, mixed.eps), (full.re, full.eps));
+    let left = 2.0 / x + 3.0 * x - (1.0 - x) + (4.0 + x);
+    let left_full = c(2.0) / x + c(3.0) * x - (c(1.0) - x) + (c(4.0) + x);
+    assert_eq!((left.re, left.eps), (left_full.re, left_full.eps));
+    // nested: the second derivative of 2 / x at 0.7 is 4 / x^3
+    let xx = dq_core::DualVec::<Dual<f64>, 1>::new(Dual::variable(0.7), [Dual::constant(1.0)]);
+    let y = 2.0 / xx;
+    assert!((y.eps[0].eps[0] - 4.0 / 0.7_f64.powi(3)).abs() < 1e-12);
+    // symbolic: the constant is a node
+    let e = dq_core::symbolic::trace(|| generic(dq_core::symbolic::Expr::variable(0)).evaluate(&[0.7])).unwrap();
+    assert_eq!(e, generic(0.7));
+    let e = dq_core::symbolic::trace(|| (2.0 * dq_core::symbolic::Expr::variable(0)).evaluate(&[0.7])).unwrap();
+    assert_eq!(e, 1.4);
 }
 
 #[test]

@@ -250,3 +250,70 @@ macro_rules! assign_ops {
     )*};
 }
 assign_ops!(AddAssign add_assign +, SubAssign sub_assign -, MulAssign mul_assign *, DivAssign div_assign /, RemAssign rem_assign %);
+
+// Mixed arithmetic with `f64` constants (num-dual's `x * 2.0`, `2.0 * x`): the constant
+// has zero tangents, so these are the all-dual operations with the zero products skipped.
+
+impl<T: Scalar, const N: usize> Add<f64> for DualVec<T, N> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, c: f64) -> Self {
+        Self { re: self.re + c, eps: self.eps }
+    }
+}
+
+impl<T: Scalar, const N: usize> Sub<f64> for DualVec<T, N> {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, c: f64) -> Self {
+        Self { re: self.re - c, eps: self.eps }
+    }
+}
+
+impl<T: Scalar, const N: usize> Mul<f64> for DualVec<T, N> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, c: f64) -> Self {
+        Self { re: self.re * c, eps: self.eps.map(|e| e * c) }
+    }
+}
+
+impl<T: Scalar, const N: usize> Div<f64> for DualVec<T, N> {
+    type Output = Self;
+    #[inline(always)]
+    fn div(self, c: f64) -> Self {
+        Self { re: self.re / c, eps: self.eps.map(|e| e / c) }
+    }
+}
+
+impl<T: Scalar, const N: usize> Add<DualVec<T, N>> for f64 {
+    type Output = DualVec<T, N>;
+    #[inline(always)]
+    fn add(self, x: DualVec<T, N>) -> DualVec<T, N> {
+        x + self
+    }
+}
+
+impl<T: Scalar, const N: usize> Sub<DualVec<T, N>> for f64 {
+    type Output = DualVec<T, N>;
+    #[inline(always)]
+    fn sub(self, x: DualVec<T, N>) -> DualVec<T, N> {
+        -x + self
+    }
+}
+
+impl<T: Scalar, const N: usize> Mul<DualVec<T, N>> for f64 {
+    type Output = DualVec<T, N>;
+    #[inline(always)]
+    fn mul(self, x: DualVec<T, N>) -> DualVec<T, N> {
+        x * self
+    }
+}
+
+impl<T: Scalar, const N: usize> Div<DualVec<T, N>> for f64 {
+    type Output = DualVec<T, N>;
+    #[inline(always)]
+    fn div(self, x: DualVec<T, N>) -> DualVec<T, N> {
+        DualVec::constant(T::from_f64(self)) / x
+    }
+}

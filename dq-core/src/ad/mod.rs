@@ -6,9 +6,12 @@
 //! derivatives in one pass, exactly (to rounding), on the stack.
 //!
 //! The derivative rule of every elementary function is written once, in [`rules`].
+//! [`matrix`] has gradients, Jacobians and Hessians of functions of nalgebra vectors,
+//! fixed-size and dynamic-size.
 
 mod dual;
 mod jacobian;
+pub mod matrix;
 pub mod rules;
 
 pub use dual::{Dual, DualVec};

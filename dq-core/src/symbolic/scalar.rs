@@ -32,6 +32,31 @@ binary!(Mul, mul, MulAssign, mul_assign, Mul);
 binary!(Div, div, DivAssign, div_assign, Div);
 binary!(Rem, rem, RemAssign, rem_assign, Rem);
 
+/// `Expr op f64` and `f64 op Expr`: the constant becomes a node.
+macro_rules! mixed {
+    ($tr:ident, $method:ident, $node:ident) => {
+        impl $tr<f64> for Expr {
+            type Output = Expr;
+            #[inline]
+            fn $method(self, c: f64) -> Expr {
+                Expr::make(Node::$node(self, Expr::constant(c)))
+            }
+        }
+        impl $tr<Expr> for f64 {
+            type Output = Expr;
+            #[inline]
+            fn $method(self, x: Expr) -> Expr {
+                Expr::make(Node::$node(Expr::constant(self), x))
+            }
+        }
+    };
+}
+
+mixed!(Add, add, Add);
+mixed!(Sub, sub, Sub);
+mixed!(Mul, mul, Mul);
+mixed!(Div, div, Div);
+
 impl Neg for Expr {
     type Output = Expr;
     #[inline]
