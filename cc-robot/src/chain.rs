@@ -359,6 +359,10 @@ impl Kinematics for Chain {
         true
     }
 
+    fn as_chain(&self) -> Option<&Chain> {
+        Some(self)
+    }
+
     /// Forward AD through the chain up to 32 coordinates (no heap); section by section,
     /// `O(n)`, beyond.
     fn geometric_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 6]]) -> Result<DualQuaternion<f64>, RobotError> {

@@ -140,6 +140,29 @@ pub enum RobotError {
     /// Code generation traced a model whose code branches on the value of a coordinate.
     #[error(transparent)]
     Symbolic(#[from] dq_core::symbolic::SymbolicError),
+    /// A section index beyond the robot's sections.
+    #[error("section {index} does not exist: the robot has {sections} sections (indices 0 to {})", sections.saturating_sub(1))]
+    SectionIndex {
+        /// The index given (0-based).
+        index: usize,
+        /// The robot's number of sections.
+        sections: usize,
+    },
+    /// An argument outside its allowed range (`points`: at least 1).
+    #[error("{name}: {message}")]
+    InvalidArgument {
+        /// The argument.
+        name: &'static str,
+        /// What was wrong and what is allowed.
+        message: String,
+    },
+    /// The model is not a chain of sections (the DH baselines), so it has no frames along
+    /// the backbone.
+    #[error("the {model} model has no frames along the backbone (it is not a chain of sections)")]
+    NoBackbone {
+        /// The model's name.
+        model: String,
+    },
     /// The model has no bending-vector form (the DH baselines exist only in `(phi, delta)`).
     #[error("the {model} model has no bending-vector (u, v) form")]
     NoBendingVectorForm {

@@ -1,7 +1,7 @@
 //! What a chain's configuration looks like: section frames, backbone points, and the
 //! paper's Pluecker lines of the tip frame (Eq. 11-12).
 
-use dq_core::{DualQuaternion, Line};
+use dq_core::Line;
 
 use crate::kinematics::check_configuration;
 use crate::{Chain, Kinematics, Link, RobotError};
@@ -10,24 +10,6 @@ use crate::{Chain, Kinematics, Link, RobotError};
 pub const MAX_BACKBONE_POINTS: usize = 100_000;
 
 impl Chain {
-    /// The tip frame of every section in the base frame (offsets included), base first.
-    ///
-    /// ```
-    /// let robot = cc_robot::presets::paper_robot();
-    /// let frames = robot.section_frames(&[0.0; 4]).unwrap();
-    /// assert_eq!(frames[0].translation(), [0.0, 0.0, 480.0]);
-    /// ```
-    pub fn section_frames(&self, q: &[f64]) -> Result<Vec<DualQuaternion<f64>>, RobotError> {
-        check_configuration(q, self.dof())?;
-        let mut frames = Vec::new();
-        self.fold_links(q, None, |link, x| {
-            if matches!(link, Link::Section(_)) {
-                frames.push(*x);
-            }
-        });
-        Ok(frames)
-    }
-
     /// Points along the backbone (mm, base frame), `per_section` intervals on each section,
     /// from the base to the tip (for drawing).
     ///

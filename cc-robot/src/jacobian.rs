@@ -10,32 +10,34 @@ const CHUNK: usize = 4;
 /// Robots with up to this many coordinates are differentiated without heap allocation.
 const STACK_DOF: usize = 32;
 
-type D = DualVec<f64, CHUNK>;
+/// The AD scalar of a pass over base scalar `T` (`f64`, or a dual for second derivatives).
+pub(crate) type D<T = f64> = DualVec<T, CHUNK>;
 
 /// Runs `pass(start, tangents)` for each block of `CHUNK` coordinates, with those seeded,
 /// in a stack buffer sized to the robot (heap only beyond `STACK_DOF` coordinates).
-fn chunked<K: Kinematics, T>(
+pub(crate) fn chunked<K: Kinematics, T: Scalar, O>(
     model: &K,
-    q: &[f64],
-    eval: impl Fn(&K, &[D]) -> Result<T, RobotError>,
-    pass: impl FnMut(usize, &T),
+    q: &[T],
+    eval: impl Fn(&K, &[D<T>]) -> Result<O, RobotError>,
+    pass: impl FnMut(usize, &O),
 ) -> Result<(), RobotError> {
+    let zero = D::constant(T::zero());
     match q.len() {
-        0..=4 => chunked_in(&mut [D::constant(0.0); 4], model, q, eval, pass),
-        5..=8 => chunked_in(&mut [D::constant(0.0); 8], model, q, eval, pass),
-        9..=16 => chunked_in(&mut [D::constant(0.0); 16], model, q, eval, pass),
-        17..=STACK_DOF => chunked_in(&mut [D::constant(0.0); STACK_DOF], model, q, eval, pass),
-        n => chunked_in(&mut vec![D::constant(0.0); n], model, q, eval, pass),
+        0..=4 => chunked_in(&mut [zero; 4], model, q, eval, pass),
+        5..=8 => chunked_in(&mut [zero; 8], model, q, eval, pass),
+        9..=16 => chunked_in(&mut [zero; 16], model, q, eval, pass),
+        17..=STACK_DOF => chunked_in(&mut [zero; STACK_DOF], model, q, eval, pass),
+        n => chunked_in(&mut vec![zero; n], model, q, eval, pass),
     }
 }
 
 #[inline]
-fn chunked_in<K: Kinematics, T>(
-    buffer: &mut [D],
+fn chunked_in<K: Kinematics, T: Scalar, O>(
+    buffer: &mut [D<T>],
     model: &K,
-    q: &[f64],
-    eval: impl Fn(&K, &[D]) -> Result<T, RobotError>,
-    mut pass: impl FnMut(usize, &T),
+    q: &[T],
+    eval: impl Fn(&K, &[D<T>]) -> Result<O, RobotError>,
+    mut pass: impl FnMut(usize, &O),
 ) -> Result<(), RobotError> {
     let n = q.len();
     let buf = &mut buffer[..n];
@@ -51,6 +53,48 @@ fn chunked_in<K: Kinematics, T>(
             return Ok(());
         }
     }
+}
+
+/// The value and the columns `d y / d q_j` of any `R`-vector function `eval` of the
+/// configuration (a pose's components, a backbone point), by forward AD over base scalar
+/// `T`; no heap for up to 32 coordinates.
+pub(crate) fn vector_columns<K: Kinematics, T: Scalar, const R: usize>(
+    model: &K,
+    q: &[T],
+    columns: &mut [[T; R]],
+    eval: impl Fn(&K, &[D<T>]) -> Result<[D<T>; R], RobotError>,
+) -> Result<[T; R], RobotError> {
+    check_columns(columns.len(), q.len())?;
+    let mut value = [T::zero(); R];
+    chunked(model, q, eval, |start, y| {
+        value = y.map(|c| c.re);
+        for k in 0..CHUNK.min(q.len() - start) {
+            columns[start + k] = y.map(|c| c.eps[k]);
+        }
+    })?;
+    Ok(value)
+}
+
+/// The value and the Jacobian (rows of the output, columns of `q`) of a function whose
+/// output length is known only at run time (the tendons).
+pub(crate) fn dynamic_rows<K: Kinematics, T: Scalar>(
+    model: &K,
+    q: &[T],
+    eval: impl Fn(&K, &[D<T>]) -> Result<Vec<D<T>>, RobotError>,
+) -> Result<(Vec<T>, Vec<Vec<T>>), RobotError> {
+    let (mut value, mut rows) = (Vec::new(), Vec::new());
+    chunked(model, q, eval, |start, y| {
+        if start == 0 {
+            value = y.iter().map(|c| c.re).collect();
+            rows = vec![vec![T::zero(); q.len()]; y.len()];
+        }
+        for (row, c) in rows.iter_mut().zip(y) {
+            for k in 0..CHUNK.min(q.len() - start) {
+                row[start + k] = c.eps[k];
+            }
+        }
+    })?;
+    Ok((value, rows))
 }
 
 /// `2 qdot r*`'s vector part: the angular velocity in the base frame of the tangent `k`.
@@ -107,20 +151,7 @@ pub(crate) fn position_into<K: Kinematics>(
     q: &[f64],
     columns: &mut [[f64; 3]],
 ) -> Result<[f64; 3], RobotError> {
-    check_columns(columns.len(), q.len())?;
-    let mut position = [0.0; 3];
-    chunked(
-        model,
-        q,
-        |m, d| m.position(d),
-        |start, p| {
-            position = p.map(|c| c.re);
-            for k in 0..CHUNK.min(q.len() - start) {
-                columns[start + k] = [p[0].eps[k], p[1].eps[k], p[2].eps[k]];
-            }
-        },
-    )?;
-    Ok(position)
+    vector_columns(model, q, columns, |m, d| m.position(d))
 }
 
 pub(crate) fn dual_quaternion_into<K: Kinematics>(
@@ -148,6 +179,6 @@ pub(crate) fn geometric_fixed<K: Kinematics, const N: usize>(
     Ok((pose, j))
 }
 
-fn check_columns(columns: usize, dof: usize) -> Result<(), RobotError> {
+pub(crate) fn check_columns(columns: usize, dof: usize) -> Result<(), RobotError> {
     if columns == dof { Ok(()) } else { Err(RobotError::OutputSize { expected: dof, got: columns }) }
 }

@@ -50,6 +50,39 @@ pub trait Kinematics {
         Ok(self.pose(q)?.translation())
     }
 
+    /// The model as a runtime chain of sections, when it is one: chains and robots declared
+    /// with [`continuum_robot!`](crate::continuum_robot) (the same description; the DH
+    /// baselines are not). The frames along the backbone are computed on it.
+    ///
+    /// ```
+    /// use cc_robot::{DhModel, Kinematics, examples::PaperRobot, presets};
+    /// assert!(PaperRobot.as_chain().is_some());
+    /// assert!(DhModel::exact(&presets::paper_robot()).as_chain().is_none());
+    /// ```
+    fn as_chain(&self) -> Option<&crate::Chain> {
+        None
+    }
+
+    /// The frame of the backbone point at arc fraction `s` in `[0, 1]` of section `section`
+    /// (0-based), in the base frame, generic over the scalar (so AD gives its Jacobian:
+    /// [`Jacobians::point_jacobian`](crate::Jacobians::point_jacobian)); see
+    /// [`Chain::frame`](crate::Chain::frame).
+    ///
+    /// Errors: [`RobotError::NoBackbone`] for models that are not chains of sections, and
+    /// those of `Chain::frame` (section index, `s` outside `[0, 1]`, the configuration).
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, examples::PaperRobot};
+    /// let x = PaperRobot.frame(&[0.0_f64; 4], 0, 1.0).unwrap();
+    /// assert_eq!(x.translation(), [0.0, 0.0, 480.0]);
+    /// ```
+    fn frame<S: Scalar>(&self, q: &[S], section: usize, s: S) -> Result<DualQuaternion<S>, RobotError> {
+        match self.as_chain() {
+            Some(chain) => chain.frame(q, section, s),
+            None => Err(RobotError::NoBackbone { model: self.model_name().to_owned() }),
+        }
+    }
+
     /// The straight configuration: no bending, no twist, rest lengths.
     ///
     /// ```

@@ -38,6 +38,7 @@ mod coordinates;
 mod dh;
 mod error;
 pub mod examples;
+mod frames;
 mod geometry;
 mod jacobian;
 mod kinematics;
@@ -50,6 +51,7 @@ pub mod robot_file;
 mod section;
 mod space;
 pub mod statics;
+mod task_jacobians;
 mod tendon_map;
 
 /// The robot description shared by the macro, robot files and builders (the
@@ -64,8 +66,10 @@ pub use dh::{DEFAULT_TAYLOR_ORDER, DhModel, DhVariant, HomogeneousMatrix};
 pub use dq_core;
 pub use dq_macros::continuum_robot;
 pub use error::{LimitViolation, RobotError};
+pub use frames::BackboneFrame;
 pub use geometry::MAX_BACKBONE_POINTS;
 pub use kinematics::Kinematics;
 pub use section::Section;
 pub use space::{ConfigurationSpace, LIMIT_TOLERANCE};
-pub use tendon_map::{TendonRow, TendonSolution};
+pub use task_jacobians::{Jacobians, Matrix8xX};
+pub use tendon_map::{TendonMotion, TendonRow, TendonSolution};

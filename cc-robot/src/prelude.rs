@@ -9,6 +9,6 @@
 
 pub use crate::{
     Chain, ConfigurationSpace, CoordinateKind, CoordinateRole, Coordinates, DhModel, DhVariant, InBendingVector,
-    Kinematics, Link, RobotError, Routing, Section, TendonLayout, presets,
+    Jacobians, Kinematics, Link, RobotError, Routing, Section, TendonLayout, presets,
 };
 pub use dq_core::{Dual, DualQuaternion, DualVec, Line, Quaternion, Scalar};

@@ -6,7 +6,7 @@ use cc_description::{CoordinateLayout, Mechanics, SectionSpec};
 use dq_core::{DualQuaternion, Scalar};
 
 use crate::arc::{ArcPose, twist_pose};
-use crate::{CoordinateKind, Coordinates, RobotError, TendonLayout, phi_delta_to_uv, uv_to_phi_delta};
+use crate::{CoordinateKind, Coordinates, RobotError, TendonLayout, uv_to_phi_delta};
 
 /// A constant-curvature section: an arc of rest length `length` (mm) bent by its tendons.
 ///
@@ -296,9 +296,12 @@ impl Section {
 
     /// [`bending_vector`](Self::bending_vector) for `q` of the right length (checked by the caller).
     #[inline]
-    pub(crate) fn bending_vector_of(&self, q: &[f64]) -> (f64, f64, f64) {
+    pub(crate) fn bending_vector_of<S: Scalar>(&self, q: &[S]) -> (S, S, S) {
         let (u, v) = match self.coordinates {
-            Coordinates::PhiDelta => phi_delta_to_uv(q[0], q[1]),
+            Coordinates::PhiDelta => {
+                let (sin, cos) = q[1].sin_cos();
+                (q[0] * cos, q[0] * sin)
+            }
             Coordinates::BendingVector => (q[0], q[1]),
         };
         (u, v, self.length_of(q))

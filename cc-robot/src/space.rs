@@ -2,6 +2,7 @@
 //! the tendons. Built once from a robot description; models hand it out by reference.
 
 use cc_description::{LinkSpec, RobotSpec};
+use dq_core::Scalar;
 
 use crate::{CoordinateKind, CoordinateRole, Coordinates, LimitViolation, RobotError, Section, TendonRow};
 
@@ -199,7 +200,7 @@ impl ConfigurationSpace {
     /// ```
     #[inline]
     #[must_use]
-    pub fn bending(&self, q: &[f64], k: usize) -> (f64, f64, f64) {
+    pub fn bending<S: Scalar>(&self, q: &[S], k: usize) -> (S, S, S) {
         let (at, s) = &self.sections[k];
         s.bending_vector_of(&q[*at..at + s.dof()])
     }

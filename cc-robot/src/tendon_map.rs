@@ -17,6 +17,8 @@
 use faer::Mat;
 use faer::linalg::solvers::SolveLstsq;
 
+use dq_core::Scalar;
+
 use crate::error::check_finite;
 use crate::{ConfigurationSpace, RobotError, Routing, Section};
 
@@ -160,19 +162,22 @@ impl ConfigurationSpace {
     /// Calls `f(index, row, shortening)` for every tendon row in order, from running sums of
     /// the sections' bends turned into the base's frame and of their extensions: `O(sections
     /// + tendons)` whatever the routing, and no allocation (it runs in solvers' inner loops).
-    /// `q` has this space's length.
+    /// Generic over the scalar, so forward AD through it gives the tendon Jacobian
+    /// ([`Kinematics::tendon_jacobian`](crate::Kinematics::tendon_jacobian)) and nested AD its
+    /// derivatives. `q` has this space's length.
     ///
     /// ```
     /// use cc_robot::{Kinematics, presets};
     /// let space = presets::paper_robot_through_routing().space().clone();
     /// let mut dl = Vec::new();
-    /// space.for_each_tendon_shortening(&[0.5, 0.0, 0.0, 0.0], |_, _, d| dl.push(d));
+    /// space.for_each_tendon_shortening(&[0.5, 0.0, 0.0, 0.0], |_, _, d: f64| dl.push(d));
     /// assert!((dl[4] - 5.0).abs() < 1e-12); // the distal tendon feels the proximal bend
     /// ```
-    pub fn for_each_tendon_shortening(&self, q: &[f64], mut f: impl FnMut(usize, &TendonRow, f64)) {
+    pub fn for_each_tendon_shortening<S: Scalar>(&self, q: &[S], mut f: impl FnMut(usize, &TendonRow, S)) {
         // Z, E up to the current section, and up to the one before
-        let (mut z, mut e) = ([0.0_f64; 2], 0.0_f64);
-        let (mut z_before, mut e_before) = ([0.0_f64; 2], 0.0_f64);
+        let zero = S::zero();
+        let (mut z, mut e) = ([zero; 2], zero);
+        let (mut z_before, mut e_before) = ([zero; 2], zero);
         let mut at = None;
         for (index, row) in self.tendon_rows().iter().enumerate() {
             if at != Some(row.section) {
@@ -182,17 +187,46 @@ impl ConfigurationSpace {
                     let s = &self.sections()[k].1;
                     (z_before, e_before) = (z, e);
                     z = [z[0] + u * cs - v * sn, z[1] + u * sn + v * cs];
-                    e += if s.extension.is_some() { l - s.length } else { 0.0 };
+                    if s.extension.is_some() {
+                        e += l - s.length;
+                    }
                 }
                 at = Some(row.section);
             }
             let (sn, cs) = row.angle.sin_cos();
             let d = [row.radius * cs, row.radius * sn];
             // `rows` makes `first` the row's own section or the first one
-            let (z0, e0) = if row.first == 0 { ([0.0; 2], 0.0) } else { (z_before, e_before) };
-            let dl = d[0] * (z[0] - z0[0]) + d[1] * (z[1] - z0[1]) - (e - e0);
+            let (z0, e0) = if row.first == 0 { ([zero; 2], zero) } else { (z_before, e_before) };
+            let dl = (z[0] - z0[0]) * d[0] + (z[1] - z0[1]) * d[1] - (e - e0);
             f(index, row, dl);
         }
+    }
+
+    /// The shortening of every tendon (mm), flattened in the order of
+    /// [`tendon_rows`](Self::tendon_rows) (section by section), written to `out`: generic over
+    /// the scalar and allocation-free.
+    ///
+    /// Errors: [`RobotError::WrongDof`], [`RobotError::NonFinite`], and
+    /// [`RobotError::OutputSize`] when `out` is not one entry per tendon.
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// use dq_core::{Dual, Scalar};
+    /// let space = presets::paper_robot().space().clone();
+    /// // d (shortening of tendon 1) / d phi_1 at phi_1 = 0.5 is the radius, 10 mm
+    /// let q = [Dual::variable(0.5), Dual::constant(0.0), Dual::constant(0.0), Dual::constant(0.0)];
+    /// let mut dl = [Dual::constant(0.0); 8];
+    /// space.tendon_shortenings_into(&q, &mut dl).unwrap();
+    /// assert!((dl[0].re - 5.0).abs() < 1e-12 && (dl[0].eps[0] - 10.0).abs() < 1e-12);
+    /// ```
+    pub fn tendon_shortenings_into<S: Scalar>(&self, q: &[S], out: &mut [S]) -> Result<(), RobotError> {
+        crate::kinematics::check_configuration(q, self.dof())?;
+        let n = self.tendon_rows().len();
+        if out.len() != n {
+            return Err(RobotError::OutputSize { expected: n, got: out.len() });
+        }
+        self.for_each_tendon_shortening(q, |i, _, dl| out[i] = dl);
+        Ok(())
     }
 
     /// The configuration whose tendon shortenings best match `shortening` (mm, grouped by
@@ -389,5 +423,60 @@ mod tests {
                 assert!((x - y).abs() < 1e-9 * (1.0 + y.abs()), "{routing:?}: {:?} vs {:?}", a.q, w.q);
             }
         }
+    }
+}
+
+/// Tendon shortenings with their first and second time derivatives along a motion.
+///
+/// ```
+/// use cc_robot::{Kinematics, presets};
+/// let space = presets::paper_robot().space().clone();
+/// let m = space.tendon_motion(&[0.5, 0.0, 0.0, 0.0], &[1.0, 0.0, 0.0, 0.0], &[0.0; 4]).unwrap();
+/// assert!((m.rate[0] - 10.0).abs() < 1e-12); // R phi_dot
+/// ```
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct TendonMotion {
+    /// Shortenings (mm), in the order of [`ConfigurationSpace::tendon_rows`].
+    pub shortening: Vec<f64>,
+    /// Their rates (mm/s): `J q_dot`.
+    pub rate: Vec<f64>,
+    /// Their accelerations (mm/s^2): `J q_ddot + J_dot q_dot`.
+    pub acceleration: Vec<f64>,
+}
+
+impl ConfigurationSpace {
+    /// The tendon shortenings, rates and accelerations of the motion through `q` with
+    /// velocity `q_dot` and acceleration `q_ddot`, exactly: one pass of the generic tendon
+    /// map on hyper-dual numbers `q + q_dot (e1 + e2) + q_ddot e1 e2`, whose `e1 e2` part
+    /// is `d^2 l / dt^2`.
+    ///
+    /// Errors: a wrong length or a non-finite value in any of the three.
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// let space = presets::paper_robot().space().clone();
+    /// // phi = 0.5 fixed, delta turning at 1 rad/s: l_1 = R phi cos(delta)
+    /// let m = space.tendon_motion(&[0.5, 0.0, 0.0, 0.0], &[0.0, 1.0, 0.0, 0.0], &[0.0; 4]).unwrap();
+    /// assert!(m.rate[0].abs() < 1e-12 && (m.acceleration[0] + 5.0).abs() < 1e-12);
+    /// ```
+    pub fn tendon_motion(&self, q: &[f64], q_dot: &[f64], q_ddot: &[f64]) -> Result<TendonMotion, RobotError> {
+        for (v, name) in [(q, "q"), (q_dot, "q_dot"), (q_ddot, "q_ddot")] {
+            if v.len() != self.dof() {
+                return Err(RobotError::WrongDof { expected: self.dof(), got: v.len() });
+            }
+            check_finite(v, name)?;
+        }
+        type Hyper = dq_core::DualVec<dq_core::Dual<f64>, 1>;
+        let x: Vec<Hyper> = (0..q.len())
+            .map(|i| Hyper::new(dq_core::Dual::new(q[i], [q_dot[i]]), [dq_core::Dual::new(q_dot[i], [q_ddot[i]])]))
+            .collect();
+        let n = self.tendon_rows().len();
+        let mut out = vec![Hyper::constant(dq_core::Dual::constant(0.0)); n];
+        self.tendon_shortenings_into(&x, &mut out)?;
+        Ok(TendonMotion {
+            shortening: out.iter().map(|l| l.re.re).collect(),
+            rate: out.iter().map(|l| l.re.eps[0]).collect(),
+            acceleration: out.iter().map(|l| l.eps[0].eps[0]).collect(),
+        })
     }
 }

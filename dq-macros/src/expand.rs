@@ -317,6 +317,11 @@ pub fn expand(d: &Declaration, spec: &RobotSpec) -> TokenStream {
             fn has_bending_vector_form(&self) -> bool {
                 true
             }
+            fn as_chain(&self) -> ::core::option::Option<&::cc_robot::Chain> {
+                static CHAIN: ::cc_robot::macro_support::LazyLock<::cc_robot::Chain> =
+                    ::cc_robot::macro_support::LazyLock::new(|| ::cc_robot::macro_support::chain_from_validated(#name::spec()));
+                ::core::option::Option::Some(&CHAIN)
+            }
             #[inline]
             fn pose_bending_vector<S: ::cc_robot::macro_support::Scalar>(&self, q: &[S]) -> ::core::result::Result<::cc_robot::macro_support::DualQuaternion<S>, ::cc_robot::RobotError> {
                 ::cc_robot::macro_support::check_configuration(q, #dof)?;

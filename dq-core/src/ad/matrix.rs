@@ -1,6 +1,6 @@
 //! Gradients, Jacobians and Hessians of functions of nalgebra vectors, by forward AD.
 //!
-//! Write the function once, generic over [`Scalar`], and pass it here:
+//! Write the function once, generic over [`Scalar`](crate::Scalar), and pass it here:
 //!
 //! - fixed size (`SVector<_, N>`): one pass with `N` tangents ([`gradient`], [`jacobian`]),
 //!   or one pass of nested duals ([`hessian`]); no heap.
@@ -13,7 +13,7 @@
 
 use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 
-use crate::{Dual, DualVec, Scalar};
+use crate::{Dual, DualVec};
 
 /// Tangents per pass of the dynamic-size helpers.
 pub const DYN_CHUNK: usize = 8;
@@ -138,7 +138,10 @@ pub fn gradient_dyn(f: impl Fn(&DVector<DynDual>) -> DynDual, x: &DVector<f64>) 
 /// assert_eq!(j, DMatrix::from_fn(12, 12, |i, k| if k <= i { 1.0 } else { 0.0 }));
 /// ```
 #[must_use]
-pub fn jacobian_dyn(f: impl Fn(&DVector<DynDual>) -> DVector<DynDual>, x: &DVector<f64>) -> (DVector<f64>, DMatrix<f64>) {
+pub fn jacobian_dyn(
+    f: impl Fn(&DVector<DynDual>) -> DVector<DynDual>,
+    x: &DVector<f64>,
+) -> (DVector<f64>, DMatrix<f64>) {
     let n = x.len();
     let first = f(&seeded_chunk(x, 0));
     let value = first.map(|v| v.re);
@@ -171,7 +174,10 @@ pub fn jacobian_dyn(f: impl Fn(&DVector<DynDual>) -> DVector<DynDual>, x: &DVect
 /// assert_eq!(h, DMatrix::from_row_slice(3, 3, &[0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]));
 /// ```
 #[must_use]
-pub fn hessian_dyn(f: impl Fn(&DVector<DynHyperDual>) -> DynHyperDual, x: &DVector<f64>) -> (f64, DVector<f64>, DMatrix<f64>) {
+pub fn hessian_dyn(
+    f: impl Fn(&DVector<DynHyperDual>) -> DynHyperDual,
+    x: &DVector<f64>,
+) -> (f64, DVector<f64>, DMatrix<f64>) {
     let n = x.len();
     let (mut value, mut grad, mut h) = (0.0, DVector::zeros(n), DMatrix::zeros(n, n));
     for col in 0..n {
