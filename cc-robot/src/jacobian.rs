@@ -88,10 +88,9 @@ pub(crate) fn dynamic_rows<K: Kinematics, T: Scalar>(
             value = y.iter().map(|c| c.re).collect();
             rows = vec![vec![T::zero(); q.len()]; y.len()];
         }
+        let width = CHUNK.min(q.len() - start);
         for (row, c) in rows.iter_mut().zip(y) {
-            for k in 0..CHUNK.min(q.len() - start) {
-                row[start + k] = c.eps[k];
-            }
+            row[start..start + width].copy_from_slice(&c.eps[..width]);
         }
     })?;
     Ok((value, rows))

@@ -39,7 +39,7 @@ fn gradients_fixed_and_dynamic_match_central_differences() {
     assert_eq!(v, f(&x));
     assert_eq!(vd, v);
     for i in 0..N {
-        let fd = central(1e-6, &x, i, |y| f(y));
+        let fd = central(1e-6, &x, i, f);
         assert!((gf[i] - fd).abs() < 1e-7, "d f / d x{i}: {} vs {fd}", gf[i]);
         assert_eq!(gd[i], gf[i]);
     }
@@ -68,7 +68,7 @@ fn hessians_fixed_and_dynamic_match_differences_of_the_gradient() {
     let (_, gd, hd) = hessian_dyn(|d| f(d.as_slice()), &DVector::from_row_slice(&x));
     let grad = |p: &[f64], k: usize| gradient_dyn(|d| f(d.as_slice()), &DVector::from_row_slice(p)).1[k];
     for r in 0..N {
-        assert!((gd[r] - central(1e-6, &x, r, |p| f(p))).abs() < 1e-7);
+        assert!((gd[r] - central(1e-6, &x, r, f)).abs() < 1e-7);
         for c in 0..N {
             let fd = central(1e-5, &x, c, |p| grad(p, r));
             assert!((hf[(r, c)] - fd).abs() < 1e-6, "H[{r},{c}] = {} vs {fd}", hf[(r, c)]);
