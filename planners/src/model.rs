@@ -108,6 +108,13 @@ impl Kinematics for AnyModel {
         }
     }
 
+    fn as_chain(&self) -> Option<&Chain> {
+        match self {
+            Self::Dq(m) => Some(m),
+            Self::Dh(_) => None,
+        }
+    }
+
     fn has_bending_vector_form(&self) -> bool {
         match self {
             Self::Dq(m) => m.has_bending_vector_form(),

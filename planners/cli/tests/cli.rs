@@ -57,6 +57,43 @@ fn tendons_both_ways() {
 }
 
 #[test]
+fn tendons_json_has_the_tendon_jacobian_row_per_tendon() {
+    let (code, out, _) = ccrobot(&["tendons", "--q=0.5,0.3,0.2,-1", "--json"]);
+    assert_eq!(code, 0);
+    let v = json(&out);
+    let rows = v["jacobian"].as_array().unwrap();
+    assert_eq!(rows.len(), 8, "one row per tendon, section by section");
+    assert!(rows.iter().all(|r| r.as_array().unwrap().len() == 4));
+    // d l_1 / d phi_1 = R cos(delta_1 - 0)
+    assert!((rows[0][0].as_f64().unwrap() - 10.0 * 0.3_f64.cos()).abs() < 1e-12);
+    assert_eq!(rows[0][2].as_f64().unwrap(), 0.0, "a per-section tendon does not feel section 2");
+}
+
+#[test]
+fn frames_prints_points_per_section_with_jacobians() {
+    let (code, out, err) = ccrobot(&["frames", "--q=0.5,0,0.3,1", "--points", "3", "--json", "--jacobian"]);
+    assert_eq!(code, 0, "{err}");
+    let v = json(&out);
+    let frames = v["frames"].as_array().unwrap();
+    assert_eq!(frames.len(), 6);
+    let s: Vec<f64> = frames.iter().map(|f| f["s"].as_f64().unwrap()).collect();
+    assert_eq!(s, [0.0, 0.5, 1.0, 0.0, 0.5, 1.0]);
+    assert_eq!(frames[4]["section"], 1);
+    assert_eq!(frames[0]["position"], serde_json::json!([0.0, 0.0, 0.0]));
+    assert_eq!(frames[2]["position"], frames[3]["position"], "a section starts where the last ends");
+    assert_eq!(frames[5]["position"], v["tool"]["position"]);
+    let j = frames[1]["jacobian"].as_array().unwrap();
+    assert_eq!(j.len(), 3);
+    assert!(j.iter().all(|r| r.as_array().unwrap().len() == 4));
+    assert_eq!(j[0][2].as_f64().unwrap(), 0.0, "a point of section 1 does not move with section 2");
+    assert!(!out.contains("null"));
+    // at straight the Jacobians are finite
+    let (code, out, _) = ccrobot(&["frames", "--q=0,0,0,0", "--points", "1", "--json", "--jacobian"]);
+    assert_eq!(code, 0);
+    assert!(!out.contains("null") && json(&out)["frames"].as_array().unwrap().len() == 2);
+}
+
+#[test]
 fn ik_converges_and_reports_status() {
     let (code, out, _) = ccrobot(&["ik", "--target=369.8146,345.8315,702.9017", "--json"]);
     assert_eq!(code, 0);
@@ -99,6 +136,10 @@ fn bad_input_exits_2_with_one_line() {
         &["codegen", "--lang", "rust", "--what", "everything"],
         &["codegen", "--lang", "c", "--what", "fk", "--robot", "/no/such.toml"],
         &["fk"],
+        &["frames", "--q=0,0,0,0", "--points", "0"],
+        &["frames", "--q=0,0,0"],
+        &["frames", "--q=0,0,0,0", "--model", "dh"],
+        &["frames", "--q=0,0,0,0", "--points", "-3"],
     ];
     for args in cases {
         let (code, out, err) = ccrobot(args);

@@ -1,10 +1,11 @@
-//! The `ccrobot` command-line program: `fk`, `jacobian`, `tendons`, `ik`, `plan`,
+//! The `ccrobot` command-line program: `fk`, `jacobian`, `tendons`, `frames`, `ik`, `plan`,
 //! `statics`, `reproduce`, `bench`, `codegen`. Bad input exits with status 2 and one line on stderr.
 
 mod args;
 mod bench;
 mod codegen;
 mod commands;
+mod frames;
 mod statics;
 
 use std::ffi::OsString;
@@ -35,6 +36,9 @@ enum Command {
     Jacobian(commands::FkArgs),
     /// Tendon shortening from a configuration, or a configuration from tendon shortenings.
     Tendons(commands::TendonArgs),
+    /// Frames evenly spaced along the backbone (section, arc fraction s, position,
+    /// rotation), optionally with each point's position Jacobian.
+    Frames(frames::FramesArgs),
     /// Inverse kinematics (exit status 3 when not converged).
     Ik(commands::IkArgs),
     /// A quintic task-space trajectory to a target: CSV, PNG and a summary.
@@ -108,7 +112,7 @@ where
                 ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
                     // bad input: one line, as everywhere
                     eprintln!(
-                        "ccrobot: a command is needed: fk, jacobian, tendons, ik, plan, statics, reproduce, bench or codegen (see 'ccrobot --help')"
+                        "ccrobot: a command is needed: fk, jacobian, tendons, frames, ik, plan, statics, reproduce, bench or codegen (see 'ccrobot --help')"
                     );
                     2
                 }
@@ -127,6 +131,7 @@ where
         Command::Fk(a) => commands::fk(&a),
         Command::Jacobian(a) => commands::jacobian(&a),
         Command::Tendons(a) => commands::tendons(&a),
+        Command::Frames(a) => frames::frames(&a),
         Command::Ik(a) => commands::ik(&a),
         Command::Plan(a) => commands::plan(&a),
         Command::Reproduce(a) => commands::reproduce(&a),

@@ -1,0 +1,97 @@
+//! `ccrobot frames`: frames evenly spaced along the backbone, with their position Jacobians.
+
+use cc_robot::{Jacobians, Kinematics};
+use clap::Args;
+use serde_json::{Value, json};
+
+use super::CliError;
+use super::args::{Common, exactly};
+
+/// `frames`.
+#[derive(Debug, Args)]
+pub struct FramesArgs {
+    #[command(flatten)]
+    common: Common,
+    /// The configuration, comma-separated (rad; mm for lengths).
+    #[arg(long, allow_hyphen_values = true, value_name = "v1,v2,...")]
+    q: String,
+    /// Evenly spaced points per section, both ends included (1: the section's tip).
+    #[arg(long, default_value_t = 2, value_name = "N")]
+    points: usize,
+    /// Also print each point's 3 x n position Jacobian (rows x, y, z).
+    #[arg(long)]
+    jacobian: bool,
+}
+
+/// `ccrobot frames`.
+pub fn frames(a: &FramesArgs) -> Result<i32, CliError> {
+    let model = a.common.model()?;
+    let q = exactly(&a.q, model.dof(), "--q")?;
+    let chain = model.as_chain().ok_or_else(|| {
+        CliError::Input(format!("the {} model has no backbone frames: use --model dq", model.model_name()))
+    })?;
+    let frames = chain.backbone_frames(&q, a.points)?;
+    let mut out = Vec::with_capacity(frames.len());
+    for f in &frames {
+        let (p, r) = (f.pose.translation(), f.pose.real.to_array());
+        if p.iter().chain(&r).any(|v| !v.is_finite()) {
+            return Err(CliError::Input("the frames are not finite at this configuration".into()));
+        }
+        let mut entry = json!({"section": f.section, "s": f.s, "position": p, "rotation": r});
+        if a.jacobian {
+            let (_, j) = chain.point_jacobian(&q, f.section, f.s)?;
+            if j.iter().any(|v| !v.is_finite()) {
+                return Err(CliError::Input("the point Jacobians are not finite at this configuration".into()));
+            }
+            let rows: Vec<Vec<f64>> = j.row_iter().map(|r| r.iter().copied().collect()).collect();
+            entry["jacobian"] = json!(rows);
+        }
+        out.push(entry);
+    }
+    let tool = chain.pose(&q)?;
+    let tool = json!({"position": tool.translation(), "rotation": tool.real.to_array()});
+    if a.common.json {
+        println!("{}", json!({"frames": out, "tool": tool}));
+    } else {
+        print_table(&out, &tool);
+    }
+    Ok(0)
+}
+
+fn print_table(frames: &[Value], tool: &Value) {
+    let num = |v: &Value| v.as_f64().unwrap_or(f64::NAN);
+    println!("section      s     x [mm]       y [mm]       z [mm]   rotation [w x y z]");
+    for f in frames {
+        let (p, r) = (&f["position"], &f["rotation"]);
+        println!(
+            "{:>7} {:>6.3} {:>10.4} {:>12.4} {:>12.4}   {:.6} {:.6} {:.6} {:.6}",
+            f["section"].as_u64().unwrap_or(0) + 1,
+            num(&f["s"]),
+            num(&p[0]),
+            num(&p[1]),
+            num(&p[2]),
+            num(&r[0]),
+            num(&r[1]),
+            num(&r[2]),
+            num(&r[3])
+        );
+        if let Some(rows) = f["jacobian"].as_array() {
+            for (axis, row) in ["x", "y", "z"].iter().zip(rows) {
+                let values: Vec<String> =
+                    row.as_array().into_iter().flatten().map(|v| format!("{:>11.4}", num(v))).collect();
+                println!("        d{axis}/dq {}", values.join(" "));
+            }
+        }
+    }
+    let (p, r) = (&tool["position"], &tool["rotation"]);
+    println!(
+        "   tool        {:>10.4} {:>12.4} {:>12.4}   {:.6} {:.6} {:.6} {:.6}",
+        num(&p[0]),
+        num(&p[1]),
+        num(&p[2]),
+        num(&r[0]),
+        num(&r[1]),
+        num(&r[2]),
+        num(&r[3])
+    );
+}
