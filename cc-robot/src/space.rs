@@ -238,6 +238,36 @@ impl ConfigurationSpace {
         broken
     }
 
+    /// `true` when some limit of `q` (of this space's length) is active: an arc length's or
+    /// a twist's box bound, a section's largest bend, the edge
+    /// of its bending-plane range (where it bends), or a tendon's travel within `margin`
+    /// (rad or mm) of binding, or beyond it.
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// let space = presets::paper_robot().space().clone();
+    /// let phi_max = space.sections()[0].1.max_bending;
+    /// assert!(space.on_limit(&[phi_max, 0.0, 0.2, 0.0], 1e-9));
+    /// assert!(!space.on_limit(&[0.5, 0.0, 0.2, 0.0], 1e-9));
+    /// ```
+    #[must_use]
+    pub fn on_limit(&self, q: &[f64], margin: f64) -> bool {
+        let boxed = q.iter().zip(self.limits.iter().zip(&self.kinds)).any(|(v, ([lo, hi], kind))| {
+            matches!(kind.role, CoordinateRole::Length | CoordinateRole::Twist)
+                && (*v <= lo + margin || *v >= hi - margin)
+        });
+        let bent = self.sections.iter().enumerate().any(|(k, (_, s))| {
+            let (u, v, _) = self.bending(q, k);
+            let phi = u.hypot(v);
+            phi >= s.max_bending - margin || (phi > margin && s.plane_excess(u, v) >= -margin)
+        });
+        let mut pulled = false;
+        self.for_each_tendon_shortening(q, |_, row, dl: f64| {
+            pulled |= row.max_travel.is_some_and(|m| dl.abs() >= m - margin);
+        });
+        boxed || bent || pulled
+    }
+
     /// `true` when `q` (of this space's length) satisfies every limit of
     /// [`violation`](Self::violation); no allocation, for solvers' inner loops.
     ///

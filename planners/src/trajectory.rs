@@ -287,14 +287,22 @@ fn plan_points<K: Kinematics>(
     options: &PlanOptions,
 ) -> Result<(Vec<TrajectoryPoint>, Option<PlanFailure>), PlanError> {
     let x0 = model.pose(start)?;
-    let goal = match target.orientation {
-        Some(r) => DualQuaternion::from_rotation_translation(r, target.position),
-        None => DualQuaternion::from_rotation_translation(x0.real, target.position),
+    // a direction target is planned as the pose that turns the start's tool axis onto it by
+    // the shortest rotation (its rotation about the axis stays the start's)
+    let goal_rotation = match (target.orientation, target.direction) {
+        (Some(r), _) => r,
+        (None, Some(d)) => {
+            let w = crate::ik::pointing_error(&x0.real, d);
+            Quaternion::from_rotation_vector(w) * x0.real
+        }
+        (None, None) => x0.real,
     };
+    let oriented = target.orientation.is_some() || target.direction.is_some();
+    let goal = DualQuaternion::from_rotation_translation(goal_rotation, target.position);
     let path = ScrewPath::new(x0, goal)?;
     let t_total = options.duration;
     let dt = t_total / (options.steps - 1) as f64;
-    let rows = if target.orientation.is_some() { 6 } else { 3 };
+    let rows = if oriented { 6 } else { 3 };
     let space = model.space();
     let mut q = start.to_vec();
     let (mut qd, mut qdd) = (vec![0.0; q.len()], vec![0.0; q.len()]);
@@ -308,8 +316,9 @@ fn plan_points<K: Kinematics>(
         if k > 0 {
             let point_target = IkTarget {
                 position: planned,
-                orientation: target.orientation.map(|_| x.real),
-                orientation_weight: target.orientation_weight,
+                orientation: oriented.then_some(x.real),
+                direction: None,
+                ..target.clone()
             };
             let mut guess: Vec<f64> = (0..q.len()).map(|i| q[i] + qd[i] * dt + 0.5 * qdd[i] * dt * dt).collect();
             if space.violation(&guess).is_some() {
@@ -322,7 +331,7 @@ fn plan_points<K: Kinematics>(
             if !r.converged && failure.is_none() {
                 let reason = match &r.violation {
                     Some(v) => format!("no configuration within the limits found ({v})"),
-                    None if target.orientation.is_some() => format!(
+                    None if oriented => format!(
                         "the closest configuration within the limits found is {:.3e} mm and {:.3e} rad from the path",
                         r.position_error, r.orientation_error
                     ),

@@ -106,9 +106,48 @@ fn ik_converges_and_reports_status() {
     for key in ["q", "position", "iterations", "model", "time_s"] {
         assert!(!v[key].is_null(), "{key}");
     }
+    assert_eq!(v["stop"], "converged");
     let (code, out, _) = ccrobot(&["ik", "--target=0,0,2000", "--solver", "dls", "--json"]);
     assert_eq!(code, 3, "unreachable: exit 3 with the JSON still printed");
     assert_eq!(json(&out)["converged"], false);
+    assert_eq!(json(&out)["stop"], "stalled");
+}
+
+#[test]
+fn ik_takes_a_full_pose_or_a_pointing_direction() {
+    // the pose of q = (0.5, 0.3, 0.8, 1.2)
+    let (_, out, _) = ccrobot(&["fk", "--q=0.5,0.3,0.8,1.2", "--json"]);
+    let fk = json(&out);
+    let p: Vec<f64> = fk["position"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    let r: Vec<f64> = fk["rotation"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    let pose = format!("--target-pose={},{},{},{},{},{},{}", p[0], p[1], p[2], r[0], r[1], r[2], r[3]);
+    let (code, out, err) = ccrobot(&["ik", &pose, "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v = json(&out);
+    assert_eq!(v["stop"], "converged");
+    assert!(v["orientation_error"].as_f64().unwrap() < 1e-9);
+    // the tool's z axis of that pose: the third column of its rotation matrix
+    let (w, x, y, z) = (r[0], r[1], r[2], r[3]);
+    let axis = [2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y)];
+    let target = format!("--target={},{},{}", p[0], p[1], p[2]);
+    let direction = format!("--direction={},{},{}", axis[0] * 3.0, axis[1] * 3.0, axis[2] * 3.0);
+    let (code, out, err) = ccrobot(&["ik", &target, &direction, "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v = json(&out);
+    assert!(v["error"].as_f64().unwrap() < 1e-9 && v["orientation_error"].as_f64().unwrap() < 1e-9);
+    for bad in [
+        vec!["ik", "--target-pose=1,2,3,1,0,0"],
+        vec!["ik", "--target-pose=1,2,3,2,0,0,0"],
+        vec!["ik", "--target=1,2,3", "--direction=0,0,0"],
+        vec!["ik", "--target=1,2,3", "--direction=0,0,1", "--orientation=1,0,0,0"],
+        vec!["ik", "--target=1,2,3", "--target-pose=1,2,3,1,0,0,0"],
+        vec!["ik", "--direction=0,0,1"],
+        vec!["ik", "--target=1,2,3", "--orientation-weight=-1"],
+    ] {
+        let (code, _, err) = ccrobot(&bad);
+        assert_eq!(code, 2, "{bad:?}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{bad:?}: {err}");
+    }
 }
 
 #[test]

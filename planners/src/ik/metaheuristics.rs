@@ -3,7 +3,7 @@
 //! bending discs), with tendon-limit violations penalised, and stop at the tolerance.
 
 use super::problem::Problem;
-use super::{IkOptions, Outcome, Solver};
+use super::{IkOptions, Outcome, Solver, StopReason};
 use crate::{PlanError, Rng};
 use cc_robot::Kinematics;
 
@@ -72,7 +72,11 @@ pub(crate) fn genetic<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOp
         pop = next;
     }
     pop.sort_by(|a, b| a.0.total_cmp(&b.0));
-    Ok(Outcome { q: pop.swap_remove(0).1, iterations: generation })
+    Ok(Outcome {
+        q: pop.swap_remove(0).1,
+        iterations: generation,
+        stop: budget(generation, o.max_iterations_for(Solver::Ga)),
+    })
 }
 
 /// Simulated annealing from the start: Gaussian proposals whose size adapts to keep about a
@@ -113,7 +117,7 @@ pub(crate) fn annealing<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &Ik
         }
         temperature = (temperature * 0.999).max(1e-12);
     }
-    Ok(Outcome { q: best, iterations: k })
+    Ok(Outcome { q: best, iterations: k, stop: budget(k, o.max_iterations_for(Solver::Sa)) })
 }
 
 /// Particle swarm with inertia decreasing from 0.9 to 0.4 and c1 = c2 = 1.5.
@@ -150,5 +154,10 @@ pub(crate) fn swarm<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOpti
             }
         }
     }
-    Ok(Outcome { q: global.1, iterations: it })
+    Ok(Outcome { q: global.1, iterations: it, stop: budget(it, max_iter) })
+}
+
+/// A metaheuristic stops on its tolerance or at its budget.
+fn budget(iterations: usize, max: usize) -> StopReason {
+    if iterations >= max { StopReason::MaxIterations } else { StopReason::Converged }
 }

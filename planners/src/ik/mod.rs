@@ -31,7 +31,8 @@ mod problem;
 mod qp;
 mod types;
 
-pub use types::{IkOptions, IkResult, IkTarget, Solver};
+pub(crate) use types::pointing_error;
+pub use types::{IkOptions, IkResult, IkTarget, Solver, StopReason};
 
 /// `J^T (J J^T)^+ v` for a 3- or 6-row Jacobian given by columns (Moore-Penrose).
 pub(crate) fn min_norm_step_public(rows: usize, cols: &[[f64; 6]], v: &[f64; 6], out: &mut [f64]) {
@@ -105,8 +106,15 @@ pub fn solve<K: Kinematics>(
     }
     let tol = options.tolerance_for(solver);
     let violation = space.violation(&outcome.q);
-    let converged =
-        position_error <= tol && orientation_error <= options.orientation_tolerance_for(solver) && violation.is_none();
+    let met = position_error <= tol && orientation_error <= options.orientation_tolerance_for(solver);
+    let stop = match (met, &violation, outcome.stop) {
+        (true, None, _) => StopReason::Converged,
+        (true, Some(_), _) => StopReason::LimitsActive,
+        (false, _, StopReason::MaxIterations) => StopReason::MaxIterations,
+        (false, _, _) if violation.is_some() || space.on_limit(&outcome.q, ACTIVE_MARGIN) => StopReason::LimitsActive,
+        (false, _, _) => StopReason::Stalled,
+    };
+    let converged = stop == StopReason::Converged;
     Ok(IkResult {
         position: pose.translation(),
         pose,
@@ -116,6 +124,7 @@ pub fn solve<K: Kinematics>(
         iterations: outcome.iterations,
         converged,
         violation,
+        stop,
         solver,
         time: started.elapsed(),
     })
@@ -128,10 +137,15 @@ pub(crate) fn check_start(space: &cc_robot::ConfigurationSpace, q: &[f64]) -> Re
     space.violation(q).map_or(Ok(()), |v| Err(PlanError::StartOutsideLimits(v)))
 }
 
-/// What a solver core returns.
+/// How close to a limit (rad or mm) counts as on it, for [`StopReason::LimitsActive`].
+const ACTIVE_MARGIN: f64 = 1e-6;
+
+/// What a solver core returns: where it stopped, and why (`Converged` when its own test of
+/// the tolerances passed; `solve` decides the final reason).
 pub(crate) struct Outcome {
     pub q: Vec<f64>,
     pub iterations: usize,
+    pub stop: StopReason,
 }
 
 fn run<K: Kinematics>(

@@ -2,7 +2,7 @@
 
 use super::linalg::{mean_diagonal, min_norm_step};
 use super::problem::Problem;
-use super::{IkOptions, Outcome, Solver};
+use super::{IkOptions, Outcome, Solver, StopReason};
 use crate::PlanError;
 use cc_robot::Kinematics;
 
@@ -28,7 +28,12 @@ pub(crate) fn pinv<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOptio
     let mut iterations = 0;
     let mut e = p.residual(&q)?;
     let mut cost = norm(&e);
-    while !p.converged(&e) && iterations < o.max_iterations_for(Solver::Pinv) {
+    let mut stop = StopReason::MaxIterations;
+    while iterations < o.max_iterations_for(Solver::Pinv) {
+        if p.converged(&e) {
+            stop = StopReason::Converged;
+            break;
+        }
         p.jacobian(&q, &mut w.cols, &mut w.scratch)?;
         min_norm_step(p.rows(), &w.cols, &e, 0.0, &mut w.dq);
         p.unscale(&mut w.dq);
@@ -42,13 +47,17 @@ pub(crate) fn pinv<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOptio
         }
         iterations += 1;
         if p.cost(&w.trial) >= cost {
-            break; // no descent along the pseudo-inverse direction: a local minimum
+            stop = StopReason::Stalled; // no descent along the pseudo-inverse direction: a local minimum
+            break;
         }
         q.copy_from_slice(&w.trial);
         e = p.residual(&q)?;
         cost = norm(&e);
     }
-    Ok(Outcome { q, iterations })
+    if stop == StopReason::MaxIterations && p.converged(&e) {
+        stop = StopReason::Converged;
+    }
+    Ok(Outcome { q, iterations, stop })
 }
 
 /// An accepted step that lowers the error by less than this fraction counts as a stall.
@@ -80,7 +89,16 @@ pub(crate) fn damped<K: Kinematics>(
     let mut cost = norm(&e);
     let mut fresh_jacobian = true;
     let mut stalled = 0;
-    while !p.converged(&e) && iterations < o.max_iterations_for(solver) && mu < 1e12 {
+    let mut stop = StopReason::MaxIterations;
+    while iterations < o.max_iterations_for(solver) {
+        if p.converged(&e) {
+            stop = StopReason::Converged;
+            break;
+        }
+        if mu >= 1e12 {
+            stop = StopReason::Stalled; // no step lowers the error, however damped
+            break;
+        }
         if fresh_jacobian {
             p.jacobian(&q, &mut w.cols, &mut w.scratch)?;
         }
@@ -99,6 +117,7 @@ pub(crate) fn damped<K: Kinematics>(
             stalled = if cost - c <= STALL * cost { stalled + 1 } else { 0 };
             q.copy_from_slice(&w.trial);
             if stalled >= STALL_STEPS {
+                stop = StopReason::Stalled;
                 break;
             }
             e = p.residual(&q)?;
@@ -110,7 +129,10 @@ pub(crate) fn damped<K: Kinematics>(
             fresh_jacobian = false;
         }
     }
-    Ok(Outcome { q, iterations })
+    if stop == StopReason::MaxIterations && p.converged(&e) {
+        stop = StopReason::Converged;
+    }
+    Ok(Outcome { q, iterations, stop })
 }
 
 pub(crate) fn trial(q: &[f64], dq: &[f64], alpha: f64, out: &mut [f64]) {

@@ -4,6 +4,11 @@ use cc_robot::{ConfigurationSpace, CoordinateKind, Kinematics, RobotError, Secti
 
 use super::IkTarget;
 
+/// The tool's x and y axes (of rotation `r`) in the base frame: a basis across its z axis.
+fn across(r: &dq_core::Quaternion<f64>) -> [[f64; 3]; 2] {
+    [r.rotate([1.0, 0.0, 0.0]), r.rotate([0.0, 1.0, 0.0])]
+}
+
 /// A model, its configuration space and a target.
 pub(crate) struct Problem<'a, K> {
     pub model: &'a K,
@@ -18,9 +23,14 @@ impl<'a, K: Kinematics> Problem<'a, K> {
         Self { model, target, tolerance, orientation_tolerance, space: model.space() }
     }
 
-    /// Rows of the task: 3 (position) or 6 (pose).
+    /// Rows of the task: 3 (position), 5 (position and a pointing direction: the two
+    /// components of the pointing error across the tool axis) or 6 (pose).
     pub fn rows(&self) -> usize {
-        if self.target.orientation.is_some() { 6 } else { 3 }
+        match (self.target.orientation, self.target.direction) {
+            (Some(_), _) => 6,
+            (None, Some(_)) => 5,
+            (None, None) => 3,
+        }
     }
 
     pub fn kinds(&self) -> &[CoordinateKind] {
@@ -35,25 +45,33 @@ impl<'a, K: Kinematics> Problem<'a, K> {
         self.space.sections()
     }
 
-    /// The task error `e = [p* - p; w * rotvec(r* r^-1)]` (only the first `rows()` used).
+    /// The task error (only the first `rows()` used): `wp (p* - p)`, then `wo rotvec(r* r^-1)`
+    /// (pose), or `wo (x . w, y . w)` with `w` the pointing error's rotation vector and `x`,
+    /// `y` the tool's axes across its z axis (direction).
     pub fn residual(&self, q: &[f64]) -> Result<[f64; 6], RobotError> {
         let mut e = [0.0; 6];
-        match self.target.orientation {
-            None => {
-                let p = self.model.position(q)?;
-                for i in 0..3 {
-                    e[i] = self.target.position[i] - p[i];
-                }
-            }
-            Some(r) => {
+        let t = self.target;
+        let p = match (t.orientation, t.direction) {
+            (None, None) => self.model.position(q)?,
+            (Some(r), _) => {
                 let x = self.model.pose(q)?;
-                let p = x.translation();
                 let w = (r * x.real.conj()).rotation_vector();
                 for i in 0..3 {
-                    e[i] = self.target.position[i] - p[i];
-                    e[i + 3] = self.target.orientation_weight * w[i];
+                    e[i + 3] = t.orientation_weight * w[i];
                 }
+                x.translation()
             }
+            (None, Some(d)) => {
+                let x = self.model.pose(q)?;
+                let w = super::pointing_error(&x.real, d);
+                let [bx, by] = across(&x.real);
+                e[3] = t.orientation_weight * dq_core::vec3::dot(bx, w);
+                e[4] = t.orientation_weight * dq_core::vec3::dot(by, w);
+                x.translation()
+            }
+        };
+        for i in 0..3 {
+            e[i] = t.position_weight * (t.position[i] - p[i]);
         }
         Ok(e)
     }
@@ -70,7 +88,7 @@ impl<'a, K: Kinematics> Problem<'a, K> {
     }
 
     pub fn converged(&self, e: &[f64; 6]) -> bool {
-        let dp = dq_core::vec3::norm([e[0], e[1], e[2]]);
+        let dp = dq_core::vec3::norm([e[0], e[1], e[2]]) / self.target.position_weight;
         let dr = dq_core::vec3::norm([e[3], e[4], e[5]]) / self.target.orientation_weight;
         dp <= self.tolerance && dr <= self.orientation_tolerance
     }
@@ -96,20 +114,38 @@ impl<'a, K: Kinematics> Problem<'a, K> {
     /// The task Jacobian (orientation rows weighted) with respect to the scaled coordinates
     /// `x = q / scale` (see [`scale`](Self::scale)), columns into `cols`.
     pub fn jacobian(&self, q: &[f64], cols: &mut [[f64; 6]], scratch: &mut [[f64; 3]]) -> Result<(), RobotError> {
-        match self.target.orientation {
-            None => {
+        let (wp, wo) = (self.target.position_weight, self.target.orientation_weight);
+        match (self.target.orientation, self.target.direction) {
+            (None, None) => {
                 self.model.position_jacobian_into(q, scratch)?;
                 for (c, s) in cols.iter_mut().zip(scratch.iter()) {
                     *c = [s[0], s[1], s[2], 0.0, 0.0, 0.0];
                 }
             }
-            Some(_) => {
+            (Some(_), _) => {
                 self.model.geometric_jacobian_into(q, cols)?;
-                let w = self.target.orientation_weight;
                 for c in cols.iter_mut() {
                     for v in &mut c[3..] {
-                        *v *= w;
+                        *v *= wo;
                     }
+                }
+            }
+            (None, Some(_)) => {
+                // the pointing error's rate is the angular velocity across the tool axis
+                let x = self.model.geometric_jacobian_into(q, cols)?;
+                let [bx, by] = across(&x.real);
+                for c in cols.iter_mut() {
+                    let w = [c[3], c[4], c[5]];
+                    c[3] = wo * dq_core::vec3::dot(bx, w);
+                    c[4] = wo * dq_core::vec3::dot(by, w);
+                    c[5] = 0.0;
+                }
+            }
+        }
+        if wp != 1.0 {
+            for c in cols.iter_mut() {
+                for v in &mut c[..3] {
+                    *v *= wp;
                 }
             }
         }

@@ -6,12 +6,16 @@ use dq_core::{DualQuaternion, Quaternion, vec3};
 
 use crate::PlanError;
 
-/// Where the tip should go: a position (mm), optionally an orientation, with weights.
+/// Where the tip should go: a position (mm), and optionally an orientation (full pose) or a
+/// pointing direction of the tool axis (its z axis; the rotation about it is free), with
+/// weights.
 ///
 /// ```
 /// use planners::IkTarget;
 /// let t = IkTarget::position([1.0, 2.0, 3.0]);
-/// assert!(t.orientation.is_none());
+/// assert!(t.orientation.is_none() && t.direction.is_none());
+/// let d = IkTarget::pointing([0.0, 0.0, 900.0], [0.0, 3.0, 4.0]).unwrap();
+/// assert_eq!(d.direction, Some([0.0, 0.6, 0.8]));
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct IkTarget {
@@ -19,7 +23,13 @@ pub struct IkTarget {
     pub position: [f64; 3],
     /// Target tip orientation (unit quaternion), if any.
     pub orientation: Option<Quaternion<f64>>,
-    /// Weight of the orientation error (mm per rad) against the position error.
+    /// Target direction of the tool's z axis (unit vector, base frame), if any; excludes
+    /// `orientation`.
+    pub direction: Option<[f64; 3]>,
+    /// Weight of the position error (dimensionless, default 1) in the solvers' least squares.
+    pub position_weight: f64,
+    /// Weight of the orientation or direction error (mm per rad, default 100) against the
+    /// position error.
     pub orientation_weight: f64,
 }
 
@@ -31,7 +41,7 @@ impl IkTarget {
     /// ```
     #[must_use]
     pub fn position(position: [f64; 3]) -> Self {
-        Self { position, orientation: None, orientation_weight: 100.0 }
+        Self { position, orientation: None, direction: None, position_weight: 1.0, orientation_weight: 100.0 }
     }
 
     /// A full-pose target (orientation normalised on validation).
@@ -43,10 +53,42 @@ impl IkTarget {
     /// ```
     #[must_use]
     pub fn pose(pose: &DualQuaternion<f64>) -> Self {
-        Self { position: pose.translation(), orientation: Some(pose.real), orientation_weight: 100.0 }
+        Self { orientation: Some(pose.real), ..Self::position(pose.translation()) }
     }
 
-    /// Checks that the target is finite and the orientation a unit quaternion (to 1e-6).
+    /// A position with a pointing direction of the tool's z axis (normalised here); the
+    /// rotation about that axis is free.
+    ///
+    /// Errors: a direction that is zero or not finite.
+    ///
+    /// ```
+    /// assert!(planners::IkTarget::pointing([0.0; 3], [0.0; 3]).is_err());
+    /// ```
+    pub fn pointing(position: [f64; 3], direction: [f64; 3]) -> Result<Self, PlanError> {
+        let n = vec3::norm(direction);
+        if !(n.is_finite() && n > 0.0) {
+            return Err(PlanError::InvalidTarget {
+                field: "direction",
+                message: format!("must be a finite, non-zero vector, got {direction:?}"),
+            });
+        }
+        Ok(Self { direction: Some(direction.map(|c| c / n)), ..Self::position(position) })
+    }
+
+    /// The same target with weights on the position (dimensionless) and orientation or
+    /// direction errors (mm per rad).
+    ///
+    /// ```
+    /// let t = planners::IkTarget::position([0.0; 3]).with_weights(2.0, 50.0);
+    /// assert_eq!((t.position_weight, t.orientation_weight), (2.0, 50.0));
+    /// ```
+    #[must_use]
+    pub fn with_weights(self, position: f64, orientation: f64) -> Self {
+        Self { position_weight: position, orientation_weight: orientation, ..self }
+    }
+
+    /// Checks that the target is finite, the orientation a unit quaternion and the direction
+    /// a unit vector (to 1e-6), not both given, and the weights positive.
     ///
     /// ```
     /// use planners::IkTarget;
@@ -55,48 +97,75 @@ impl IkTarget {
     /// assert!(t.validate().is_err());
     /// ```
     pub fn validate(&self) -> Result<(), PlanError> {
+        let bad = |field, message| Err(PlanError::InvalidTarget { field, message });
         if self.position.iter().any(|v| !v.is_finite()) {
-            return Err(PlanError::InvalidTarget {
-                field: "position",
-                message: format!("must be finite mm, got {:?}", self.position),
-            });
+            return bad("position", format!("must be finite mm, got {:?}", self.position));
         }
         if let Some(r) = self.orientation
             && (!r.is_finite() || (r.norm() - 1.0).abs() > 1e-6)
         {
-            return Err(PlanError::InvalidTarget {
-                field: "orientation",
-                message: format!("must be a unit quaternion [w, x, y, z], got {:?} (norm {})", r.to_array(), r.norm()),
-            });
+            return bad(
+                "orientation",
+                format!("must be a unit quaternion [w, x, y, z], got {:?} (norm {})", r.to_array(), r.norm()),
+            );
         }
-        if !(self.orientation_weight.is_finite() && self.orientation_weight > 0.0) {
-            return Err(PlanError::InvalidTarget {
-                field: "orientation weight",
-                message: format!("must be positive (mm per rad), got {}", self.orientation_weight),
-            });
+        if let Some(d) = self.direction {
+            if self.orientation.is_some() {
+                return bad("direction", "a target has an orientation or a direction, not both".into());
+            }
+            let n = vec3::norm(d);
+            if !(n.is_finite() && (n - 1.0).abs() <= 1e-6) {
+                return bad("direction", format!("must be a unit vector, got {d:?} (norm {n})"));
+            }
+        }
+        for (field, w, unit) in [
+            ("position weight", self.position_weight, ""),
+            ("orientation weight", self.orientation_weight, " (mm per rad)"),
+        ] {
+            if !(w.is_finite() && w > 0.0) {
+                return bad(field, format!("must be positive{unit}, got {w}"));
+            }
         }
         Ok(())
     }
 
-    /// `(position error in mm, orientation error in rad)` of a tip pose.
+    /// `(position error in mm, orientation error in rad)` of a tip pose; for a direction
+    /// target, the angle between the tool's z axis and the direction.
     ///
     /// ```
     /// use dq_core::DualQuaternion;
     /// let t = planners::IkTarget::position([0.0, 0.0, 3.0]);
     /// assert_eq!(t.errors(&DualQuaternion::from_translation([0.0, 4.0, 3.0])), (4.0, 0.0));
+    /// let d = planners::IkTarget::pointing([0.0; 3], [1.0, 0.0, 0.0]).unwrap();
+    /// assert!((d.errors(&DualQuaternion::identity()).1 - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
     /// ```
     #[must_use]
     pub fn errors(&self, pose: &DualQuaternion<f64>) -> (f64, f64) {
         let p = pose.translation();
         let dp = vec3::distance(self.position, p);
-        let dr = match self.orientation {
-            Some(r) => {
-                let v = (r * pose.real.conj()).rotation_vector();
-                vec3::norm(v)
-            }
-            None => 0.0,
+        let dr = match (self.orientation, self.direction) {
+            (Some(r), _) => vec3::norm((r * pose.real.conj()).rotation_vector()),
+            (None, Some(d)) => vec3::norm(pointing_error(&pose.real, d)),
+            (None, None) => 0.0,
         };
         (dp, dr)
+    }
+}
+
+/// The rotation vector (rad) of the shortest rotation that turns the tool's z axis (of
+/// rotation `r`) onto the unit direction `d`: perpendicular to both, as long as the angle.
+/// When they are opposite, it turns about the tool's x axis.
+pub(crate) fn pointing_error(r: &Quaternion<f64>, d: [f64; 3]) -> [f64; 3] {
+    let z = r.rotate([0.0, 0.0, 1.0]);
+    let axis = vec3::cross(z, d);
+    let (sin, cos) = (vec3::norm(axis), vec3::dot(z, d));
+    let angle = sin.atan2(cos);
+    if sin > 0.0 {
+        axis.map(|c| c * angle / sin)
+    } else if cos >= 0.0 {
+        [0.0; 3]
+    } else {
+        r.rotate([1.0, 0.0, 0.0]).map(|c| c * angle)
     }
 }
 
@@ -255,6 +324,44 @@ impl IkOptions {
     }
 }
 
+/// Why an IK solve stopped.
+///
+/// ```
+/// assert_eq!(planners::StopReason::LimitsActive.name(), "limits_active");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StopReason {
+    /// Every tolerance met, inside every limit.
+    Converged,
+    /// No more progress (the error stopped decreasing: a local minimum, or an unreachable
+    /// target) with no limit active.
+    Stalled,
+    /// The iteration limit was reached while the error was still decreasing.
+    MaxIterations,
+    /// The limits stop the solve: it stalled with a limit active (on its boundary), or an
+    /// unconstrained solver (pinv, dls) met the tolerances only outside the limits (see
+    /// [`IkResult::violation`]).
+    LimitsActive,
+}
+
+impl StopReason {
+    /// The name in the CLI's JSON (`"stop"`): `converged`, `stalled`, `max_iterations`,
+    /// `limits_active`.
+    ///
+    /// ```
+    /// assert_eq!(planners::StopReason::MaxIterations.name(), "max_iterations");
+    /// ```
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Converged => "converged",
+            Self::Stalled => "stalled",
+            Self::MaxIterations => "max_iterations",
+            Self::LimitsActive => "limits_active",
+        }
+    }
+}
+
 /// The outcome of an IK solve.
 ///
 /// ```
@@ -283,6 +390,8 @@ pub struct IkResult {
     pub converged: bool,
     /// The first limit `q` breaks (box, bending disc, tendon travel), if any.
     pub violation: Option<cc_robot::LimitViolation>,
+    /// Why the solve stopped; [`StopReason::Converged`] exactly when `converged`.
+    pub stop: StopReason,
     /// The solver used.
     pub solver: Solver,
     /// Wall time of the solve.

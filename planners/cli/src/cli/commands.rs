@@ -143,15 +143,24 @@ pub fn tendons(a: &TendonArgs) -> Result<i32, CliError> {
     Ok(0)
 }
 
-/// A target position and optional orientation.
+/// A target: a position, optionally with an orientation or a pointing direction, or a pose.
 #[derive(Debug, Args)]
 pub struct TargetArgs {
     /// Target tip position x,y,z (mm).
-    #[arg(long, allow_hyphen_values = true, value_name = "x,y,z")]
-    target: String,
+    #[arg(long, allow_hyphen_values = true, value_name = "x,y,z", required_unless_present = "target_pose")]
+    target: Option<String>,
     /// Target orientation as a unit quaternion w,x,y,z (a plan then follows a screw path).
-    #[arg(long, allow_hyphen_values = true, value_name = "w,x,y,z")]
+    #[arg(long, allow_hyphen_values = true, value_name = "w,x,y,z", conflicts_with = "direction")]
     orientation: Option<String>,
+    /// Target pose: position (mm) and unit quaternion, x,y,z,w,qx,qy,qz.
+    #[arg(long, allow_hyphen_values = true, value_name = "x,y,z,w,qx,qy,qz", conflicts_with_all = ["target", "orientation", "direction"])]
+    target_pose: Option<String>,
+    /// Pointing direction dx,dy,dz of the tool's z axis (normalised; the rotation about it is free).
+    #[arg(long, allow_hyphen_values = true, value_name = "dx,dy,dz")]
+    direction: Option<String>,
+    /// Weight of the orientation or direction error (mm per rad).
+    #[arg(long, default_value_t = 100.0)]
+    orientation_weight: f64,
 }
 
 /// `ik`.
@@ -179,12 +188,30 @@ pub struct IkArgs {
 }
 
 fn target(goal: &TargetArgs) -> Result<IkTarget, CliError> {
-    let p = exactly(&goal.target, 3, "--target")?;
-    let mut t = IkTarget::position([p[0], p[1], p[2]]);
+    let mut t = match (&goal.target, &goal.target_pose) {
+        (_, Some(pose)) => {
+            let v = exactly(pose, 7, "--target-pose")?;
+            let mut t = IkTarget::position([v[0], v[1], v[2]]);
+            t.orientation = Some(Quaternion::new(v[3], v[4], v[5], v[6]));
+            t
+        }
+        (Some(p), None) => {
+            let p = exactly(p, 3, "--target")?;
+            IkTarget::position([p[0], p[1], p[2]])
+        }
+        (None, None) => {
+            return Err(CliError::Input("a target is needed: --target=x,y,z or --target-pose=x,y,z,w,qx,qy,qz".into()));
+        }
+    };
     if let Some(o) = &goal.orientation {
         let r = exactly(o, 4, "--orientation")?;
         t.orientation = Some(Quaternion::new(r[0], r[1], r[2], r[3]));
     }
+    if let Some(d) = &goal.direction {
+        let d = exactly(d, 3, "--direction")?;
+        t = IkTarget::pointing(t.position, [d[0], d[1], d[2]])?;
+    }
+    t.orientation_weight = goal.orientation_weight;
     t.validate()?;
     Ok(t)
 }
@@ -206,7 +233,7 @@ pub fn ik(a: &IkArgs) -> Result<i32, CliError> {
         let mut out = json!({
             "q": r.q, "position": r.position, "error": r.position_error,
             "orientation_error": r.orientation_error, "iterations": r.iterations,
-            "converged": r.converged, "within_limits": r.within_limits(),
+            "converged": r.converged, "stop": r.stop.name(), "within_limits": r.within_limits(),
             "solver": s.name(), "model": model.model_name(), "time_s": r.time.as_secs_f64(),
         });
         if let Some(v) = &r.violation {
@@ -219,7 +246,11 @@ pub fn ik(a: &IkArgs) -> Result<i32, CliError> {
             "solver {}, model {}: {} after {} iterations in {:.3e} s",
             s.name(),
             model.model_name(),
-            if r.converged { "converged" } else { "NOT converged" },
+            if r.converged {
+                "converged".to_owned()
+            } else {
+                format!("NOT converged ({})", r.stop.name().replace('_', " "))
+            },
             r.iterations,
             r.time.as_secs_f64()
         );
@@ -230,7 +261,7 @@ pub fn ik(a: &IkArgs) -> Result<i32, CliError> {
             "position [mm] = [{:.6}, {:.6}, {:.6}], error {:.3e} mm",
             r.position[0], r.position[1], r.position[2], r.position_error
         );
-        if t.orientation.is_some() {
+        if t.orientation.is_some() || t.direction.is_some() {
             println!("orientation error {:.3e} rad", r.orientation_error);
         }
         if let Some(v) = &r.violation {
