@@ -70,6 +70,6 @@ pub use frames::BackboneFrame;
 pub use geometry::MAX_BACKBONE_POINTS;
 pub use kinematics::Kinematics;
 pub use section::Section;
-pub use space::{ConfigurationSpace, LIMIT_TOLERANCE};
+pub use space::{ConfigurationSpace, LIMIT_TOLERANCE, wrap_angle};
 pub use task_jacobians::{Jacobians, Matrix8xX};
 pub use tendon_map::{TendonMotion, TendonRow, TendonSolution};

@@ -259,7 +259,8 @@ impl ConfigurationSpace {
         let bent = self.sections.iter().enumerate().any(|(k, (_, s))| {
             let (u, v, _) = self.bending(q, k);
             let phi = u.hypot(v);
-            phi >= s.max_bending - margin || (phi > margin && s.plane_excess(u, v) >= -margin)
+            phi >= s.max_bending - margin
+                || (!s.bends_in_every_plane() && phi > margin && s.plane_excess(u, v) >= -margin)
         });
         let mut pulled = false;
         self.for_each_tendon_shortening(q, |_, row, dl: f64| {
@@ -439,8 +440,14 @@ fn plane_in_range(s: &Section, phi: f64, delta: f64) -> f64 {
 }
 
 /// Wraps an angle into `(-pi, pi]`.
+///
+/// ```
+/// use std::f64::consts::PI;
+/// assert_eq!(cc_robot::wrap_angle(-PI), PI);
+/// assert!((cc_robot::wrap_angle(-3.0 - 3.0) - (2.0 * PI - 6.0)).abs() < 1e-15);
+/// ```
 #[must_use]
-pub(crate) fn wrap_angle(a: f64) -> f64 {
+pub fn wrap_angle(a: f64) -> f64 {
     use std::f64::consts::{PI, TAU};
     let w = a - TAU * ((a + PI) / TAU).floor();
     if w <= -PI { w + TAU } else { w }

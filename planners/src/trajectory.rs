@@ -18,7 +18,7 @@
 
 use dq_core::{Dual, DualQuaternion, DualVec, Quaternion, Scalar, vec3};
 
-use cc_robot::{CoordinateRole, InBendingVector, Kinematics};
+use cc_robot::{CoordinateRole, InBendingVector, Kinematics, wrap_angle};
 
 use crate::ik::{IkOptions, IkTarget, Solver, check_start, solve};
 use crate::{IkResult, PlanError};
@@ -79,6 +79,12 @@ pub struct TrajectoryPoint {
     pub reached: [f64; 3],
     /// `|planned - reached|` (mm).
     pub error: f64,
+    /// Tendon shortenings (mm), in the order of `ccrobot tendons` (section by section).
+    pub tendons: Vec<f64>,
+    /// Their rates (mm/s), `J_l qd`, exact.
+    pub tendons_d: Vec<f64>,
+    /// Their accelerations (mm/s^2), `J_l qdd + J_l_dot qd`, exact.
+    pub tendons_dd: Vec<f64>,
 }
 
 /// A planned trajectory.
@@ -86,6 +92,9 @@ pub struct TrajectoryPoint {
 pub struct Trajectory {
     /// Coordinate labels (`phi1, delta1, ...`).
     pub labels: Vec<String>,
+    /// Tendon labels (`l1.1, l1.2, ...`: section.tendon, from 1), the order of the points'
+    /// tendon values.
+    pub tendon_labels: Vec<String>,
     /// The points, in time order.
     pub points: Vec<TrajectoryPoint>,
     /// Whether every IK solve converged (within the limits: every point always is).
@@ -131,24 +140,30 @@ impl Trajectory {
         self.points.iter().map(|p| p.error).fold(0.0, f64::max)
     }
 
-    /// CSV text: `step,t,q1..qn,qd1..qdn,qdd1..qddn,planned_x,planned_y,planned_z,x,y,z,error_mm`.
+    /// CSV text with a header: `step,t`, the coordinates by label (`phi1,delta1,...`), their
+    /// rates (`phi1_d,...`) and accelerations (`phi1_dd,...`), the planned and reached
+    /// positions, `error_mm`, and every tendon's shortening, rate and acceleration
+    /// (`l1.1,...`, `l1.1_d,...`, `l1.1_dd,...`: section.tendon).
     ///
     /// ```
     /// use cc_robot::presets;
     /// use planners::trajectory::{PlanOptions, plan_task_space};
     /// let t = plan_task_space(&presets::paper_robot(), None, &planners::IkTarget::position(presets::PAPER_P2), &PlanOptions::default()).unwrap();
     /// let csv = t.to_csv();
-    /// assert!(csv.starts_with("step,t,q1,q2,q3,q4,qd1"));
+    /// assert!(csv.starts_with("step,t,phi1,delta1,phi2,delta2,phi1_d"));
+    /// assert!(csv.lines().next().unwrap().ends_with("l2.4_dd"));
     /// assert_eq!(csv.lines().count(), 51);
     /// ```
     #[must_use]
     pub fn to_csv(&self) -> String {
-        let n = self.labels.len();
         let mut header = vec!["step".to_owned(), "t".to_owned()];
-        for prefix in ["q", "qd", "qdd"] {
-            header.extend((1..=n).map(|i| format!("{prefix}{i}")));
+        for suffix in ["", "_d", "_dd"] {
+            header.extend(self.labels.iter().map(|l| format!("{l}{suffix}")));
         }
         header.extend(["planned_x", "planned_y", "planned_z", "x", "y", "z", "error_mm"].map(String::from));
+        for suffix in ["", "_d", "_dd"] {
+            header.extend(self.tendon_labels.iter().map(|l| format!("{l}{suffix}")));
+        }
         let mut out = header.join(",");
         out.push('\n');
         for (k, p) in self.points.iter().enumerate() {
@@ -156,11 +171,25 @@ impl Trajectory {
             row.extend(p.q.iter().chain(&p.qd).chain(&p.qdd).map(|v| format!("{v}")));
             row.extend(p.planned.iter().chain(&p.reached).map(|v| format!("{v}")));
             row.push(format!("{:e}", p.error));
+            row.extend(p.tendons.iter().chain(&p.tendons_d).chain(&p.tendons_dd).map(|v| format!("{v}")));
             out.push_str(&row.join(","));
             out.push('\n');
         }
         out
     }
+}
+
+/// The tendon labels `l<section>.<tendon>` (from 1), in the order of the tendon rows.
+fn tendon_labels(space: &cc_robot::ConfigurationSpace) -> Vec<String> {
+    space.tendon_rows().iter().map(|r| format!("l{}.{}", r.section + 1, r.tendon + 1)).collect()
+}
+
+/// Fills a point's tendon shortenings, rates and accelerations from its `q`, `qd`, `qdd`
+/// (`space` is the space of those coordinates).
+fn with_tendons(space: &cc_robot::ConfigurationSpace, p: &mut TrajectoryPoint) -> Result<(), PlanError> {
+    let m = space.tendon_motion(&p.q, &p.qd, &p.qdd)?;
+    (p.tendons, p.tendons_d, p.tendons_dd) = (m.shortening, m.rate, m.acceleration);
+    Ok(())
 }
 
 /// Most points a plan may have (a larger request is refused before anything is allocated).
@@ -182,7 +211,10 @@ fn check(options: &PlanOptions) -> Result<(), PlanError> {
     Ok(())
 }
 
-/// A joint-space quintic from `q0` to `q1` (analytic derivatives).
+/// A joint-space quintic from `q0` to `q1` (analytic derivatives), with the tendons' motion.
+/// A `delta` of a section that bends in every plane takes the short way round (from 3.0 to
+/// -3.0 through pi, 0.28 rad, not 6.0), wrapped into `(-pi, pi]`; with a narrower range it
+/// moves inside the range.
 ///
 /// ```
 /// use cc_robot::presets;
@@ -191,6 +223,7 @@ fn check(options: &PlanOptions) -> Result<(), PlanError> {
 /// let t = plan_joint_space(&robot, &[0.0; 4], &[0.5, 0.8, 1.0, 0.6], &PlanOptions::default()).unwrap();
 /// assert_eq!(t.points.len(), 50);
 /// assert_eq!(t.points[49].qd, vec![0.0; 4]);
+/// assert_eq!(t.points[49].tendons.len(), 8);
 /// ```
 pub fn plan_joint_space<K: Kinematics>(
     model: &K,
@@ -204,21 +237,58 @@ pub fn plan_joint_space<K: Kinematics>(
     check_start(space, q0)?;
     space.check(q1)?;
     let t_total = options.duration;
+    // the change of every coordinate; the short way round for a delta that may take any value
+    let mut change: Vec<f64> = (0..n).map(|i| q1[i] - q0[i]).collect();
+    let mut wraps = vec![false; n];
+    for (at, s) in space.sections() {
+        if s.coordinates == cc_robot::Coordinates::PhiDelta && s.bends_in_every_plane() {
+            let i = at + 1;
+            change[i] = wrap_angle(change[i]);
+            wraps[i] = true;
+        }
+    }
     let mut points = Vec::with_capacity(options.steps);
     for k in 0..options.steps {
         let tau = k as f64 / (options.steps - 1) as f64;
         let (s, sd, sdd) = quintic(tau);
-        let q: Vec<f64> = (0..n).map(|i| q0[i] + (q1[i] - q0[i]) * s).collect();
-        let qd = (0..n).map(|i| (q1[i] - q0[i]) * sd / t_total).collect();
-        let qdd = (0..n).map(|i| (q1[i] - q0[i]) * sdd / (t_total * t_total)).collect();
+        let q: Vec<f64> = (0..n)
+            .map(|i| match (wraps[i], k + 1 == options.steps) {
+                (_, true) => q1[i],
+                (true, false) => wrap_angle(q0[i] + change[i] * s),
+                (false, false) => q0[i] + change[i] * s,
+            })
+            .collect();
+        let qd = (0..n).map(|i| change[i] * sd / t_total).collect();
+        let qdd = (0..n).map(|i| change[i] * sdd / (t_total * t_total)).collect();
         let reached = model.position(&q)?;
-        points.push(TrajectoryPoint { t: tau * t_total, q, qd, qdd, planned: reached, reached, error: 0.0 });
+        let mut p = TrajectoryPoint {
+            t: tau * t_total,
+            q,
+            qd,
+            qdd,
+            planned: reached,
+            reached,
+            error: 0.0,
+            tendons: Vec::new(),
+            tendons_d: Vec::new(),
+            tendons_dd: Vec::new(),
+        };
+        with_tendons(space, &mut p)?;
+        points.push(p);
     }
-    Ok(Trajectory { labels: space.labels().to_vec(), points, converged: true, failure: None })
+    Ok(Trajectory {
+        labels: space.labels().to_vec(),
+        tendon_labels: tendon_labels(space),
+        points,
+        converged: true,
+        failure: None,
+    })
 }
 
 /// The task-space quintic along the dual-quaternion screw path from the pose at `q0`
-/// (default: straight) to `target`, with IK at every point.
+/// (default: straight) to `target`, with IK at every point, and every point's tendon
+/// shortenings, rates and accelerations. A pointing-direction target is planned as the pose
+/// that turns the start's tool axis onto the direction by the shortest rotation.
 ///
 /// Dual-quaternion models are planned in their bending-vector coordinates (where the
 /// minimum-norm rate path is smooth through the straight configuration) and converted back,
@@ -273,7 +343,13 @@ pub fn plan_task_space<K: Kinematics>(
             }
         }
     }
-    Ok(Trajectory { labels: space.labels().to_vec(), points, converged: failure.is_none(), failure })
+    Ok(Trajectory {
+        labels: space.labels().to_vec(),
+        tendon_labels: tendon_labels(space),
+        points,
+        converged: failure.is_none(),
+        failure,
+    })
 }
 
 /// The points of a task-space plan in the coordinates of `model`, and the first failure.
@@ -288,7 +364,8 @@ fn plan_points<K: Kinematics>(
 ) -> Result<(Vec<TrajectoryPoint>, Option<PlanFailure>), PlanError> {
     let x0 = model.pose(start)?;
     // a direction target is planned as the pose that turns the start's tool axis onto it by
-    // the shortest rotation (its rotation about the axis stays the start's)
+    // the shortest rotation (its rotation about the axis stays the start's): a pose path,
+    // which needs six coordinates or more to be followed
     let goal_rotation = match (target.orientation, target.direction) {
         (Some(r), _) => r,
         (None, Some(d)) => {
@@ -348,7 +425,7 @@ fn plan_points<K: Kinematics>(
         let xd: [f64; 6] = std::array::from_fn(|i| dx[i] * sd / t_total);
         let xdd: [f64; 6] = std::array::from_fn(|i| (ddx[i] * sd * sd + dx[i] * sdd) / (t_total * t_total));
         (qd, qdd) = rates(model, &q, rows, &xd, &xdd)?;
-        points.push(TrajectoryPoint {
+        let mut p = TrajectoryPoint {
             t: tau * t_total,
             q: q.clone(),
             qd: qd.clone(),
@@ -356,7 +433,13 @@ fn plan_points<K: Kinematics>(
             planned,
             reached: planned,
             error: 0.0,
-        });
+            tendons: Vec::new(),
+            tendons_d: Vec::new(),
+            tendons_dd: Vec::new(),
+        };
+        // in the planning coordinates (the bending vector for chains): analytic at straight
+        with_tendons(space, &mut p)?;
+        points.push(p);
     }
     Ok((points, failure))
 }

@@ -158,3 +158,69 @@ fn plans_near_the_bending_limit_stay_within_the_limits_and_say_where_they_fail()
         }
     }
 }
+
+#[test]
+fn every_point_carries_the_tendons_motion_exactly() {
+    let robot = presets::paper_robot_through_routing();
+    let target = planners::IkTarget::position(presets::PAPER_P2);
+    let t = plan_task_space(&robot, None, &target, &PlanOptions::default()).unwrap();
+    assert_eq!(t.tendon_labels.len(), 8);
+    for p in t.points.iter().skip(1) {
+        // (computed in (u, v) while planning) equal the model's own tendon motion
+        let m = robot.space().tendon_motion(&p.q, &p.qd, &p.qdd).unwrap();
+        let close =
+            |a: &[f64], b: &[f64], tol: f64| a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol * (1.0 + y.abs()));
+        assert!(close(&p.tendons, &m.shortening, 1e-9), "{:?} vs {:?}", p.tendons, m.shortening);
+        assert!(close(&p.tendons_d, &m.rate, 1e-7), "t = {}: {:?} vs {:?}", p.t, p.tendons_d, m.rate);
+        assert!(close(&p.tendons_dd, &m.acceleration, 1e-6), "t = {}: {:?} vs {:?}", p.t, p.tendons_dd, m.acceleration);
+    }
+    // the rates integrate to the shortenings: trapezoid rule between points
+    for w in t.points.windows(2) {
+        let dt = w[1].t - w[0].t;
+        for i in 0..8 {
+            let predicted = w[0].tendons[i] + 0.5 * dt * (w[0].tendons_d[i] + w[1].tendons_d[i]);
+            assert!((predicted - w[1].tendons[i]).abs() < 0.05, "tendon {i} at t = {}", w[1].t);
+        }
+    }
+}
+
+#[test]
+fn joint_space_plans_take_the_short_way_round_for_delta() {
+    let robot = presets::paper_robot();
+    let t = plan_joint_space(&robot, &[0.5, 3.0, 0.2, 0.0], &[0.5, -3.0, 0.2, 0.0], &PlanOptions::default()).unwrap();
+    let total = 2.0 * std::f64::consts::PI - 6.0;
+    let mid = &t.points[t.points.len() / 2];
+    assert!(mid.qd[1] > 0.0, "turning up through pi");
+    let travelled: f64 = t.points.windows(2).map(|w| cc_robot::wrap_angle(w[1].q[1] - w[0].q[1])).sum();
+    assert!((travelled - total).abs() < 1e-12, "{travelled}");
+    assert!(t.points.iter().all(|p| p.q[1] > -std::f64::consts::PI && p.q[1] <= std::f64::consts::PI));
+    assert_eq!(t.points.last().unwrap().q[1], -3.0);
+    assert_eq!(t.points[0].q[1], 3.0);
+    // the tip moves continuously: no jump where delta wraps
+    let max_step = t.points.windows(2).map(|w| dq_core::vec3::distance(w[0].reached, w[1].reached)).fold(0.0, f64::max);
+    assert!(max_step < 5.0, "{max_step} mm");
+    // a section whose delta range is narrower moves inside its range
+    let narrow = robot.sections().next().unwrap().with_delta(-3.1, 3.1).unwrap();
+    let chain =
+        Chain::builder("narrow").section(narrow.clone()).section(narrow.with_name("b").unwrap()).build().unwrap();
+    let t = plan_joint_space(&chain, &[0.5, 3.0, 0.2, 0.0], &[0.5, -3.0, 0.2, 0.0], &PlanOptions::default()).unwrap();
+    assert!(t.points.iter().all(|p| chain.space().within_limits(&p.q)));
+}
+
+#[test]
+fn a_pointing_target_is_planned_along_the_shortest_turn_of_the_tool_axis() {
+    // a pose path needs six coordinates at least: two extensible sections, one twisting
+    let base = presets::paper_robot().sections().next().unwrap().clone();
+    let a = base.with_extension(400.0, 520.0).unwrap();
+    let b = base.with_name("b").unwrap().with_extension(400.0, 520.0).unwrap().with_twist(-0.8, 0.8).unwrap();
+    let robot = Chain::builder("seven").section(a).section(b).build().unwrap();
+    let x = robot.pose(&[0.5, 0.3, 470.0, 0.8, 1.2, 500.0, 0.1]).unwrap();
+    let axis = x.real.rotate([0.0, 0.0, 1.0]);
+    let target = planners::IkTarget::pointing(x.translation(), axis).unwrap();
+    let t = plan_task_space(&robot, None, &target, &PlanOptions::default()).unwrap();
+    assert!(t.converged, "{:?}", t.failure);
+    let last = t.points.last().unwrap();
+    let z = robot.pose(&last.q).unwrap().real.rotate([0.0, 0.0, 1.0]);
+    assert!(dq_core::vec3::distance(z, axis) < 1e-8);
+    assert!(last.error < 1e-9);
+}

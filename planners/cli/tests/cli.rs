@@ -218,6 +218,29 @@ fn plan_writes_csv_and_png() {
     assert_eq!(v["points"], 20);
     assert!(v["max_error_mm"].as_f64().unwrap() < 1e-9);
     assert!(dir.join("trajectory.csv").exists() && dir.join("trajectory.png").exists());
+    // rows per point: coordinates, their rates, the tendons in the order of `ccrobot tendons`
+    for (key, width) in
+        [("q", 4), ("qd", 4), ("qdd", 4), ("tendons", 8), ("tendons_d", 8), ("tendons_dd", 8), ("position", 3)]
+    {
+        let rows = v[key].as_array().unwrap_or_else(|| panic!("{key}"));
+        assert_eq!(rows.len(), 20, "{key}");
+        assert!(rows.iter().all(|r| r.as_array().unwrap().len() == width), "{key}");
+    }
+    assert_eq!(v["t"].as_array().unwrap().len(), 20);
+    assert_eq!(v["t"][19].as_f64().unwrap(), 1.0);
+    let q_last: Vec<String> = v["q"][19].as_array().unwrap().iter().map(|x| x.as_f64().unwrap().to_string()).collect();
+    let (_, tendons, _) = ccrobot(&["tendons", &format!("--q={}", q_last.join(",")), "--json"]);
+    let flat: Vec<f64> = json(&tendons)["shortening"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|s| s.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()))
+        .collect();
+    let last: Vec<f64> = v["tendons"][19].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    assert!(flat.iter().zip(&last).all(|(a, b)| (a - b).abs() < 1e-9), "{flat:?} vs {last:?}");
+    assert!(!out.contains("null"));
+    let csv = std::fs::read_to_string(dir.join("trajectory.csv")).unwrap();
+    assert!(csv.starts_with("step,t,phi1,delta1,phi2,delta2,phi1_d,"), "{}", csv.lines().next().unwrap());
     let _ = std::fs::remove_dir_all(dir);
 }
 

@@ -50,14 +50,17 @@ fn reproduce_writes_all_files() {
     // Fig. 6: 50 points, zero rates at both ends, tiny tracking error
     let f6 = std::fs::read_to_string(dir.join("figure6.csv")).unwrap();
     let header: Vec<&str> = f6.lines().next().unwrap().split(',').collect();
-    assert_eq!(header.len(), 2 + 12 + 7);
-    assert_eq!(header[header.len() - 1], "error_mm");
+    assert_eq!(header.len(), 2 + 12 + 7 + 24, "coordinates, rates, positions, error, 8 tendons x 3");
+    let error_at = 2 + 12 + 6;
+    assert_eq!(header[error_at], "error_mm");
+    assert_eq!(header[2], "phi1");
+    assert_eq!(header[header.len() - 1], "l2.4_dd");
     let data: Vec<Vec<f64>> = f6.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
     assert_eq!(data.len(), 50);
     for row in [&data[0], &data[49]] {
         assert!(row[6..14].iter().all(|v| v.abs() < 1e-9), "rates at the ends: {row:?}");
     }
-    assert!(data.iter().all(|r| r[r.len() - 1] < 1e-9));
+    assert!(data.iter().all(|r| r[error_at] < 1e-9));
     let f5 = std::fs::read_to_string(dir.join("figure5.csv")).unwrap();
     assert!(f5.starts_with("phi1,delta1,phi2,delta2,err_dq_mm,err_dh_mm,err_dh_taylor_mm"));
     assert!(f5.lines().count() > 5000);

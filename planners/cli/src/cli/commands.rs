@@ -311,8 +311,17 @@ pub fn plan(a: &PlanArgs) -> Result<i32, CliError> {
     crate::reproduce::trajectory_figure(&traj, &png, "to target")?;
     let last = traj.points.last().map(|p| p.reached).unwrap_or_default();
     if a.common.json {
+        let column = |f: fn(&planners::trajectory::TrajectoryPoint) -> &Vec<f64>| -> Vec<&Vec<f64>> {
+            traj.points.iter().map(f).collect()
+        };
         let mut out = json!({"points": traj.points.len(), "converged": traj.converged, "max_error_mm": traj.max_error(),
-                   "final_position": last, "csv": csv, "png": png});
+                   "final_position": last, "csv": csv, "png": png,
+                   "labels": traj.labels, "tendon_labels": traj.tendon_labels,
+                   "t": traj.points.iter().map(|p| p.t).collect::<Vec<_>>(),
+                   "q": column(|p| &p.q), "qd": column(|p| &p.qd), "qdd": column(|p| &p.qdd),
+                   "tendons": column(|p| &p.tendons), "tendons_d": column(|p| &p.tendons_d),
+                   "tendons_dd": column(|p| &p.tendons_dd),
+                   "position": traj.points.iter().map(|p| p.reached).collect::<Vec<_>>()});
         if let Some(f) = &traj.failure {
             out["failure"] = json!({"point": f.point, "t": f.t, "reason": f.reason});
         }
