@@ -42,6 +42,17 @@ fn check_model<K: Kinematics>(model: &K, q: &[f64], straight_defined: bool) {
     if let Ok(dl) = model.tendon_shortening(q) {
         assert!(finite(dl.into_iter().flatten()), "tendons at {q:?}");
     }
+    if let Ok(j) = model.tendon_jacobian(q) {
+        assert!(!inside || finite(j.iter().copied()), "tendon Jacobian at {q:?}");
+    }
+    if let Ok((x, j)) = model.pose_jacobian(q) {
+        assert!(!inside || (x.is_finite() && finite(j.iter().copied())), "pose Jacobian at {q:?}");
+    }
+    for (section, s) in [(0, 0.5), (1, 1.0), (3, 0.5), (0, f64::NAN), (0, -0.0), (1, 1.5)] {
+        if let Ok((p, j)) = model.point_jacobian(q, section, s) {
+            assert!(!inside || (finite(p) && finite(j.iter().copied())), "point Jacobian at {q:?}, {section}, {s}");
+        }
+    }
     let _ = model.check_limits(q);
 }
 
@@ -68,6 +79,22 @@ proptest! {
 
 proptest! {
     #![proptest_config(ProptestConfig { cases: 48, rng_seed: RngSeed::Fixed(13), ..ProptestConfig::default() })]
+
+    #[test]
+    fn pointing_ik_never_panics_and_its_stop_agrees_with_converged(
+        target in prop::array::uniform3(extreme()),
+        direction in prop::array::uniform3(extreme()),
+        solver in prop::sample::select(vec![Solver::Pinv, Solver::Dls, Solver::Qp]),
+    ) {
+        let robot = presets::paper_robot();
+        if let Ok(t) = IkTarget::pointing(target, direction)
+            && let Ok(r) = solve(&robot, &t, None, solver, &IkOptions::default())
+        {
+            prop_assert_eq!(r.converged, r.stop == planners::StopReason::Converged);
+            prop_assert!(!r.converged || (r.within_limits() && r.orientation_error <= 1e-9));
+            prop_assert!(finite(r.q.iter().copied()));
+        }
+    }
 
     #[test]
     fn ik_never_panics_and_converged_means_within_limits(

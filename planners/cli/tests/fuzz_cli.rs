@@ -28,7 +28,8 @@ fn command_line() -> impl Strategy<Value = Vec<String>> {
         ("fk", vec!["--q", "--coords", "--model", "--json"]),
         ("jacobian", vec!["--q", "--coords", "--model", "--json"]),
         ("tendons", vec!["--q", "--shortening", "--json"]),
-        ("ik", vec!["--target", "--solver", "--q0", "--json"]),
+        ("ik", vec!["--target", "--solver", "--q0", "--json", "--direction", "--target-pose", "--orientation-weight"]),
+        ("frames", vec!["--q", "--points", "--jacobian", "--model", "--json"]),
         ("plan", vec!["--target", "--steps", "--json"]),
         ("statics", vec!["--tensions", "--tip-force", "--tip-moment", "--model", "--json"]),
     ];
@@ -39,7 +40,8 @@ fn command_line() -> impl Strategy<Value = Vec<String>> {
                 let f = flags.get(k % (flags.len() + 1)).copied().unwrap_or("--bogus");
                 let word = |words: &[&str]| words[v.len() % words.len()].to_owned();
                 match f {
-                    "--json" => args.push(f.to_owned()),
+                    "--json" | "--jacobian" => args.push(f.to_owned()),
+                    "--points" => args.push(format!("--points={}", ["0", "1", "3", "100001", "-1"][v.len() % 5])),
                     "--steps" => args.push(format!("--steps={}", ["0", "1", "2", "5", "1000001", "-3"][v.len() % 6])),
                     "--coords" => args.push(format!("--coords={}", word(&["uv", "phi-delta", "xyz"]))),
                     "--model" if command == "statics" => {
