@@ -93,8 +93,26 @@ where
             None => Eigen::pseudo_solve(a, rhs),
         }
     } else {
-        Eigen::pseudo_solve(a, rhs)
+        // a well-conditioned J J^T is inverted by Cholesky (the same result as the
+        // pseudo-inverse, several times cheaper); a near-singular one by its eigenvalues
+        match a.cholesky() {
+            Some(ch) if well_conditioned(ch.l_dirty()) => ch.solve(&rhs),
+            _ => Eigen::pseudo_solve(a, rhs),
+        }
     }
+}
+
+/// `true` when the Cholesky factor's diagonal shows a condition number of `L L^T` below
+/// `1e8` (its squared ratio of largest to smallest diagonal entry is a lower bound on the
+/// condition number; far from the eigen path's `1e12` cut-off, so both paths agree).
+fn well_conditioned<const M: usize>(l: &SMatrix<f64, M, M>) -> bool {
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
+    for i in 0..M {
+        let d = l[(i, i)].abs();
+        lo = lo.min(d);
+        hi = hi.max(d);
+    }
+    lo > 0.0 && (hi / lo).powi(2) < 1e8
 }
 
 /// The mean of the diagonal of `J J^T` (sets the scale of the damping).

@@ -38,21 +38,24 @@ pub(crate) fn pinv<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOptio
         min_norm_step(p.rows(), &w.cols, &e, 0.0, &mut w.dq);
         p.unscale(&mut w.dq);
         let mut alpha = 1.0;
+        // the trial's residual, evaluated once and kept when the step is taken
+        let mut accepted = None;
         for _ in 0..30 {
             trial(&q, &w.dq, alpha, &mut w.trial);
-            if p.cost(&w.trial) < cost {
+            let (et, c) = p.residual_and_cost(&w.trial);
+            if c < cost {
+                accepted = et.map(|et| (et, c));
                 break;
             }
             alpha *= 0.5;
         }
         iterations += 1;
-        if p.cost(&w.trial) >= cost {
+        let Some((et, c)) = accepted else {
             stop = StopReason::Stalled; // no descent along the pseudo-inverse direction: a local minimum
             break;
-        }
+        };
         q.copy_from_slice(&w.trial);
-        e = p.residual(&q)?;
-        cost = norm(&e);
+        (e, cost) = (et, c);
     }
     if stop == StopReason::MaxIterations && p.converged(&e) {
         stop = StopReason::Converged;
@@ -110,8 +113,8 @@ pub(crate) fn damped<K: Kinematics>(
         adjust(&q, &cols, &e, lambda2, &mut w)?;
         w.cols = cols;
         iterations += 1;
-        let c = p.cost(&w.trial);
-        if c < cost {
+        let (et, c) = p.residual_and_cost(&w.trial);
+        if let Some(et) = et.filter(|_| c < cost) {
             // a stall: accepted steps that no longer lower the error (a local minimum, often
             // on an active limit) end the solve instead of spending the budget
             stalled = if cost - c <= STALL * cost { stalled + 1 } else { 0 };
@@ -120,7 +123,7 @@ pub(crate) fn damped<K: Kinematics>(
                 stop = StopReason::Stalled;
                 break;
             }
-            e = p.residual(&q)?;
+            e = et;
             cost = c;
             mu = (mu / 3.0).max(1e-15);
             fresh_jacobian = true;

@@ -78,12 +78,17 @@ impl<'a, K: Kinematics> Problem<'a, K> {
 
     /// The norm of the error, `+inf` where the model is undefined (NaN).
     pub fn cost(&self, q: &[f64]) -> f64 {
+        self.residual_and_cost(q).1
+    }
+
+    /// The residual (when the model is defined at `q`) and its norm (`+inf` where not).
+    pub fn residual_and_cost(&self, q: &[f64]) -> (Option<[f64; 6]>, f64) {
         match self.residual(q) {
             Ok(e) => {
                 let c = e.iter().map(|v| v * v).sum::<f64>().sqrt();
-                if c.is_nan() { f64::INFINITY } else { c }
+                if c.is_nan() { (None, f64::INFINITY) } else { (Some(e), c) }
             }
-            Err(_) => f64::INFINITY,
+            Err(_) => (None, f64::INFINITY),
         }
     }
 
