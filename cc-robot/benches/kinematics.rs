@@ -1,4 +1,6 @@
-//! Forward kinematics and Jacobians on the paper's two-section robot.
+//! Forward kinematics and Jacobians on the paper's two-section robot, under the names of
+//! `ccrobot bench` (the references `fk/closed-form`, `jacobian/num-dual` and the batches are
+//! in `planners/cli/benches/reference.rs`).
 
 use std::hint::black_box;
 
@@ -35,11 +37,9 @@ fn benches(c: &mut Criterion) {
     g.bench_function("dh-taylor", |b| b.iter(|| black_box(taylor.tip_matrix(black_box(&Q)).unwrap())));
     g.finish();
     let mut g = c.benchmark_group("jacobian");
-    g.bench_function("ad", |b| b.iter(|| black_box(robot.geometric_jacobian_fixed(black_box(&Q)).unwrap())));
+    g.bench_function("geometric-ad", |b| b.iter(|| black_box(robot.geometric_jacobian_fixed(black_box(&Q)).unwrap())));
     let mut cols = [[0.0; 3]; 4];
-    g.bench_function("ad-position", |b| {
-        b.iter(|| black_box(robot.position_jacobian_into(black_box(&Q), &mut cols).unwrap()))
-    });
+    g.bench_function("ad", |b| b.iter(|| black_box(robot.position_jacobian_into(black_box(&Q), &mut cols).unwrap())));
     g.bench_function("fd", |b| b.iter(|| black_box(fd_position_jacobian(&robot, black_box(&Q)))));
     g.finish();
 }

@@ -31,6 +31,7 @@
 extern crate self as cc_robot;
 
 pub mod arc;
+mod batch;
 mod bending_vector;
 mod chain;
 pub mod codegen;
@@ -59,6 +60,7 @@ mod tendon_map;
 pub use cc_description as description;
 pub use cc_description::{Mechanics, Routing, TendonLayout};
 
+pub use batch::{Parallelism, jacobians_batch, poses_batch, positions_batch};
 pub use bending_vector::InBendingVector;
 pub use chain::{Chain, ChainBuilder, Link};
 pub use coordinates::{CoordinateKind, CoordinateRole, Coordinates, phi_delta_to_uv, uv_to_phi_delta};

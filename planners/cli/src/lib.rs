@@ -20,7 +20,9 @@ pub mod generated {
     include!("generated/paper.rs");
 }
 pub mod plot;
+pub mod reference_fk;
 pub mod reproduce;
 pub mod statics_plot;
+pub mod workspace;
 
 pub use error::AppError;

@@ -11,7 +11,7 @@ use crate::AppError;
 static FONT: Once = Once::new();
 
 /// Registers the bundled DejaVu Sans as `sans-serif` (once).
-fn register_font() {
+pub(crate) fn register_font() {
     FONT.call_once(|| {
         // The bytes are a valid TrueType file shipped with the crate; should registration
         // ever fail, plotters reports a font error when drawing, which is returned as an error.
@@ -203,7 +203,7 @@ pub fn heat_maps(path: &Path, maps: &[HeatMap], lines: &[Panel], size: (u32, u32
 }
 
 /// The viridis colour map (8 stops, linear interpolation), `t` in `[0, 1]`.
-fn viridis(t: f64) -> RGBColor {
+pub(crate) fn viridis(t: f64) -> RGBColor {
     const STOPS: [(f64, f64, f64); 8] = [
         (68.0, 1.0, 84.0),
         (70.0, 50.0, 127.0),

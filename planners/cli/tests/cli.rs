@@ -94,6 +94,38 @@ fn frames_prints_points_per_section_with_jacobians() {
 }
 
 #[test]
+fn workspace_draws_the_density_and_writes_every_position() {
+    let dir = std::env::temp_dir().join(format!("ccrobot-ws-{}", std::process::id()));
+    let (png, csv) = (dir.join("ws.png"), dir.join("ws.csv"));
+    let args =
+        ["workspace", "--samples", "70000", "--json", "--out", png.to_str().unwrap(), "--csv", csv.to_str().unwrap()];
+    let (code, out, err) = ccrobot(&args);
+    assert_eq!(code, 0, "{err}");
+    let v = json(&out);
+    assert_eq!(v["samples"], 70000);
+    assert!(v["samples_per_s"].as_f64().unwrap() > 0.0);
+    assert!(png.exists());
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(text.lines().count(), 70001, "a header and one line per sample");
+    // every sample is reachable: within the paper robot's reach of 960 mm, above the base
+    for line in text.lines().skip(1).step_by(997) {
+        let p: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        assert!(dq_core_norm(&p) <= 960.0 + 1e-9 && p[2] > -960.0, "{line}");
+    }
+    let z = v["z"].as_array().unwrap();
+    assert!(z[1].as_f64().unwrap() <= 960.0 + 1e-9);
+    // seeded: the same samples again, whatever the threads did
+    let (_, again, _) = ccrobot(&args);
+    assert_eq!(json(&again)["x"], v["x"]);
+    assert_eq!(std::fs::read_to_string(&csv).unwrap(), text);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+fn dq_core_norm(p: &[f64]) -> f64 {
+    p.iter().map(|v| v * v).sum::<f64>().sqrt()
+}
+
+#[test]
 fn ik_converges_and_reports_status() {
     let (code, out, _) = ccrobot(&["ik", "--target=369.8146,345.8315,702.9017", "--json"]);
     assert_eq!(code, 0);
@@ -175,6 +207,9 @@ fn bad_input_exits_2_with_one_line() {
         &["codegen", "--lang", "rust", "--what", "everything"],
         &["codegen", "--lang", "c", "--what", "fk", "--robot", "/no/such.toml"],
         &["fk"],
+        &["workspace", "--samples", "0"],
+        &["workspace", "--samples", "2000000000"],
+        &["workspace", "--samples", "10", "--robot", "/no/such.toml"],
         &["frames", "--q=0,0,0,0", "--points", "0"],
         &["frames", "--q=0,0,0"],
         &["frames", "--q=0,0,0,0", "--model", "dh"],

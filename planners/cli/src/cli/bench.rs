@@ -5,7 +5,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use cc_robot::statics::{Load, Statics, StaticsModel, StaticsOptions};
-use cc_robot::{DEFAULT_TAYLOR_ORDER, DhModel, Kinematics, presets};
+use cc_robot::{DEFAULT_TAYLOR_ORDER, DhModel, Kinematics, Parallelism, poses_batch, presets};
 use clap::Args;
 use serde_json::json;
 
@@ -49,6 +49,9 @@ fn median_ns(samples: usize, mut f: impl FnMut()) -> f64 {
     times[times.len() / 2]
 }
 
+/// Configurations per batch of `fk/batch` and `fk/batch-parallel`.
+const BATCH: usize = 65_536;
+
 /// Central-difference 3 x 4 position Jacobian (the `jacobian/fd` baseline).
 fn fd_jacobian<K: Kinematics>(m: &K, q: &[f64; 4]) -> [[f64; 3]; 4] {
     let mut cols = [[0.0; 3]; 4];
@@ -77,6 +80,12 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
             "fk/dq",
             median_ns(n, || {
                 let _ = black_box(robot.pose(black_box(&Q)));
+            }),
+        ),
+        (
+            "fk/closed-form",
+            median_ns(n, || {
+                let _ = black_box(crate::reference_fk::paper_closed_form_f64(black_box(&Q)));
             }),
         ),
         (
@@ -122,12 +131,25 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
             }),
         ),
         (
+            "jacobian/num-dual",
+            median_ns(n, || {
+                let _ = black_box(crate::reference_fk::num_dual_position_jacobian(black_box(&Q)));
+            }),
+        ),
+        (
             "jacobian/fd",
             median_ns(n, || {
                 let _ = black_box(fd_jacobian(&robot, black_box(&Q)));
             }),
         ),
     ];
+    // batches: ns per configuration over BATCH configurations around Q
+    let qs: Vec<f64> = (0..BATCH).flat_map(|k| Q.map(|v| v + 1e-4 * k as f64)).collect();
+    let mut poses = vec![dq_core::DualQuaternion::identity(); BATCH];
+    for (name, p) in [("fk/batch", Parallelism::OneCore), ("fk/batch-parallel", Parallelism::AllCores)] {
+        let per_batch = median_ns(n, || drop(black_box(poses_batch(&robot, black_box(&qs), &mut poses, p))));
+        results.push((name, per_batch / BATCH as f64));
+    }
     for (name, s) in [("ik/pinv", Solver::Pinv), ("ik/dls", Solver::Dls), ("ik/qp", Solver::Qp)] {
         results.push((name, median_ns(n, || drop(black_box(solve(&robot, &target, None, s, &ik))))));
     }
@@ -142,9 +164,20 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
         "plan/50",
         median_ns(n.min(11), || drop(black_box(plan_task_space(&robot, None, &target, &PlanOptions::default())))),
     ));
+    let get = |name: &str| results.iter().find(|(k, _)| *k == name).map_or(f64::NAN, |(_, v)| *v);
+    let ratios: Vec<(&str, f64)> = vec![
+        ("fk/dq / fk/closed-form", get("fk/dq") / get("fk/closed-form")),
+        ("fk/macro / fk/closed-form", get("fk/macro") / get("fk/closed-form")),
+        ("jacobian/ad / jacobian/num-dual", get("jacobian/ad") / get("jacobian/num-dual")),
+        ("jacobian/ad / fk/dq", get("jacobian/ad") / get("fk/dq")),
+        ("jacobian/geometric-ad / fk/dq", get("jacobian/geometric-ad") / get("fk/dq")),
+        ("fk/batch / fk/dq", get("fk/batch") / get("fk/dq")),
+        ("fk/batch / fk/batch-parallel", get("fk/batch") / get("fk/batch-parallel")),
+    ];
     if a.json {
         let list: Vec<_> = results.iter().map(|(k, v)| json!({"name": k, "median_ns": v})).collect();
-        println!("{}", json!({"results": list}));
+        let ratio_list: Vec<_> = ratios.iter().map(|(k, v)| json!({"name": k, "ratio": v})).collect();
+        println!("{}", json!({"results": list, "ratios": ratio_list}));
     } else {
         println!("{:24} {:>14}", "operation", "median");
         for (k, v) in &results {
@@ -156,6 +189,10 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
                 format!("{v:.1} ns")
             };
             println!("{k:24} {shown:>14}");
+        }
+        println!();
+        for (k, v) in &ratios {
+            println!("{k:34} {v:>6.2}x");
         }
     }
     Ok(0)

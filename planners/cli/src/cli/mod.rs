@@ -1,4 +1,4 @@
-//! The `ccrobot` command-line program: `fk`, `jacobian`, `tendons`, `frames`, `ik`, `plan`,
+//! The `ccrobot` command-line program: `fk`, `jacobian`, `tendons`, `frames`, `ik`, `plan`, `workspace`,
 //! `statics`, `reproduce`, `bench`, `codegen`. Bad input exits with status 2 and one line on stderr.
 
 mod args;
@@ -7,6 +7,7 @@ mod codegen;
 mod commands;
 mod frames;
 mod statics;
+mod workspace;
 
 use std::ffi::OsString;
 
@@ -43,6 +44,9 @@ enum Command {
     Ik(commands::IkArgs),
     /// A quintic task-space trajectory to a target: CSV, PNG and a summary.
     Plan(commands::PlanArgs),
+    /// The reachable workspace: seeded samples inside every limit, tip positions in parallel,
+    /// density maps of the x-z, y-z and x-y projections (PNG), throughput.
+    Workspace(workspace::WorkspaceArgs),
     /// Reproduce the paper's Table 1, Fig. 5 and Fig. 6 (CSV, Markdown, PNG).
     Reproduce(commands::ReproduceArgs),
     /// Time the core operations in-process (median of repeated runs).
@@ -112,7 +116,7 @@ where
                 ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
                     // bad input: one line, as everywhere
                     eprintln!(
-                        "ccrobot: a command is needed: fk, jacobian, tendons, frames, ik, plan, statics, reproduce, bench or codegen (see 'ccrobot --help')"
+                        "ccrobot: a command is needed: fk, jacobian, tendons, frames, ik, plan, workspace, statics, reproduce, bench or codegen (see 'ccrobot --help')"
                     );
                     2
                 }
@@ -134,6 +138,7 @@ where
         Command::Frames(a) => frames::frames(&a),
         Command::Ik(a) => commands::ik(&a),
         Command::Plan(a) => commands::plan(&a),
+        Command::Workspace(a) => workspace::workspace(&a),
         Command::Reproduce(a) => commands::reproduce(&a),
         Command::Bench(a) => bench::bench(&a),
         Command::Codegen(a) => codegen::codegen(&a),

@@ -1,0 +1,102 @@
+//! The hand-written closed form of the paper robot's forward kinematics: the reference of
+//! the `fk/closed-form` and `jacobian/num-dual` benches (here and in the criterion benches),
+//! not a code path for users. Written over num-dual's `DualNum`, so the same code runs on
+//! `f64` and on num-dual's duals.
+
+use num_dual::DualNum;
+
+/// The tip of the paper robot (two 480 mm sections in `(phi, delta)`): rotation `[w, x, y,
+/// z]` and position (mm). Per section, with `h = phi / 2`, `k = sin(h) / h`:
+/// `r = (cos h, -sin(delta) sin h, cos(delta) sin h, 0)`, `p = L (sin(h) k cos(delta),
+/// sin(h) k sin(delta), cos(h) k)`; the tip is `r1 r2` and `p1 + r1 p2 r1*`.
+///
+/// ```
+/// use cc_robot::{Kinematics, presets};
+/// let q = [0.50077283, 0.84570048, 1.037373, 0.63563323];
+/// let (r, p) = ccrobot::reference_fk::paper_closed_form(&q);
+/// let x = presets::paper_robot().pose(&q).unwrap();
+/// assert!((p[0] - x.translation()[0]).abs() < 1e-9 && (r[0] - x.real.w).abs() < 1e-12);
+/// ```
+#[must_use]
+pub fn paper_closed_form<T: DualNum<Primitive = f64> + Copy>(q: &[T; 4]) -> ([T; 4], [T; 3]) {
+    let length = cc_robot::presets::PAPER_SECTION_LENGTH;
+    let section = |phi: T, delta: T| {
+        let h = phi * 0.5;
+        let (sh, ch) = h.sin_cos();
+        let (sd, cd) = delta.sin_cos();
+        // sin(h) / h, its series where the quotient loses digits (and at 0)
+        let k = if h.re().abs() < 1e-4 { T::one() - h * h * (1.0 / 6.0) } else { sh / h };
+        let radial = sh * k * length;
+        ([ch, -sd * sh, cd * sh, T::zero()], [radial * cd, radial * sd, ch * k * length])
+    };
+    let (r1, p1) = section(q[0], q[1]);
+    let (r2, p2) = section(q[2], q[3]);
+    let r = [
+        r1[0] * r2[0] - r1[1] * r2[1] - r1[2] * r2[2] - r1[3] * r2[3],
+        r1[0] * r2[1] + r1[1] * r2[0] + r1[2] * r2[3] - r1[3] * r2[2],
+        r1[0] * r2[2] - r1[1] * r2[3] + r1[2] * r2[0] + r1[3] * r2[1],
+        r1[0] * r2[3] + r1[1] * r2[2] - r1[2] * r2[1] + r1[3] * r2[0],
+    ];
+    // p2 rotated by r1: v + 2 w (u x v) + 2 u x (u x v)
+    let cross =
+        |a: [T; 3], b: [T; 3]| [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    let u = [r1[1], r1[2], r1[3]];
+    let t = cross(u, p2);
+    let tt = cross(u, t);
+    let p = std::array::from_fn(|i| p1[i] + p2[i] + (r1[0] * t[i] + tt[i]) * 2.0);
+    (r, p)
+}
+
+/// num-dual's 3 x 4 position Jacobian of [`paper_closed_form`] (the `jacobian/num-dual`
+/// reference), with the position.
+///
+/// ```
+/// let (p, j) = ccrobot::reference_fk::num_dual_position_jacobian(&[0.0; 4]);
+/// assert_eq!(p[2], 960.0);
+/// assert_eq!(j[(0, 0)], 720.0); // d x / d phi_1 at straight
+/// ```
+#[must_use]
+pub fn num_dual_position_jacobian(q: &[f64; 4]) -> (nalgebra::SVector<f64, 3>, nalgebra::SMatrix<f64, 3, 4>) {
+    num_dual::jacobian(
+        |x: nalgebra::SVector<num_dual::DualSVec64<4>, 4>| {
+            let (_, p) = paper_closed_form(&[x[0], x[1], x[2], x[3]]);
+            nalgebra::SVector::from(p)
+        },
+        &nalgebra::SVector::from(*q),
+    )
+}
+
+/// [`paper_closed_form`] written out for `f64` alone, as a hand-written closed form would be
+/// (the `fk/closed-form` reference: no generic code in the way).
+///
+/// ```
+/// let q = [0.50077283, 0.84570048, 1.037373, 0.63563323];
+/// let (r, p) = ccrobot::reference_fk::paper_closed_form_f64(&q);
+/// let (r2, p2) = ccrobot::reference_fk::paper_closed_form(&q);
+/// assert!((p[0] - p2[0]).abs() < 1e-9 && (r[3] - r2[3]).abs() < 1e-15);
+/// ```
+#[must_use]
+#[inline(never)]
+pub fn paper_closed_form_f64(q: &[f64; 4]) -> ([f64; 4], [f64; 3]) {
+    let length = cc_robot::presets::PAPER_SECTION_LENGTH;
+    let section = |phi: f64, delta: f64| {
+        let h = 0.5 * phi;
+        let (sh, ch) = h.sin_cos();
+        let (sd, cd) = delta.sin_cos();
+        let k = if h.abs() < 1e-4 { 1.0 - h * h / 6.0 } else { sh / h };
+        let radial = length * sh * k;
+        ([ch, -sd * sh, cd * sh], [radial * cd, radial * sd, length * ch * k])
+    };
+    let ([w1, x1, y1], p1) = section(q[0], q[1]);
+    let ([w2, x2, y2], p2) = section(q[2], q[3]);
+    // both rotations have z = 0
+    let r = [w1 * w2 - x1 * x2 - y1 * y2, w1 * x2 + x1 * w2, w1 * y2 + y1 * w2, x1 * y2 - y1 * x2];
+    let t = [y1 * p2[2], -x1 * p2[2], x1 * p2[1] - y1 * p2[0]];
+    let tt = [y1 * t[2], -x1 * t[2], x1 * t[1] - y1 * t[0]];
+    let p = [
+        p1[0] + p2[0] + 2.0 * (w1 * t[0] + tt[0]),
+        p1[1] + p2[1] + 2.0 * (w1 * t[1] + tt[1]),
+        p1[2] + p2[2] + 2.0 * (w1 * t[2] + tt[2]),
+    ];
+    (r, p)
+}

@@ -1,0 +1,209 @@
+//! The reachable workspace: seeded samples of the configuration space inside every limit,
+//! their tip positions in parallel batches, and density maps of three projections.
+
+use std::io::Write;
+use std::path::Path;
+
+use cc_robot::{Chain, Kinematics, Link, Parallelism, RobotError, positions_batch};
+use plotters::prelude::*;
+use rayon::prelude::*;
+
+use crate::AppError;
+use planners::Rng;
+
+/// One task's histograms, and its positions when a CSV is written.
+type TaskResult = (Density, Vec<[f64; 3]>);
+
+/// Bins per axis of each density map.
+pub const BINS: usize = 240;
+/// Samples per parallel task (each with its own seeded generator and histograms).
+const TASK: usize = 1 << 16;
+/// Draws per sample before a configuration space is declared too thin to sample.
+const TRIES: usize = 1000;
+
+/// Counts of tip positions on the x-z, y-z and x-y planes, `BINS x BINS` each, over the cube
+/// `center +- half` (mm).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Density {
+    /// Centre of the cube (the base position).
+    pub center: [f64; 3],
+    /// Half its side (mm): the robot's longest reach.
+    pub half: f64,
+    /// `maps[k][i * BINS + j]`: projection `k` (x-z, y-z, x-y), horizontal bin `i`, vertical `j`.
+    pub maps: [Vec<u64>; 3],
+    /// The extreme tip coordinates reached: `[min, max]` per axis.
+    pub range: [[f64; 2]; 3],
+}
+
+impl Density {
+    fn new(center: [f64; 3], half: f64) -> Self {
+        let empty = || vec![0; BINS * BINS];
+        Self { center, half, maps: [empty(), empty(), empty()], range: [[f64::INFINITY, f64::NEG_INFINITY]; 3] }
+    }
+
+    fn bin(&self, v: f64, axis: usize) -> usize {
+        let t = (v - (self.center[axis] - self.half)) / (2.0 * self.half);
+        ((t * BINS as f64) as usize).min(BINS - 1)
+    }
+
+    fn add(&mut self, p: [f64; 3]) {
+        for (axis, r) in self.range.iter_mut().enumerate() {
+            r[0] = r[0].min(p[axis]);
+            r[1] = r[1].max(p[axis]);
+        }
+        let [bx, by, bz] = [self.bin(p[0], 0), self.bin(p[1], 1), self.bin(p[2], 2)];
+        self.maps[0][bx * BINS + bz] += 1;
+        self.maps[1][by * BINS + bz] += 1;
+        self.maps[2][bx * BINS + by] += 1;
+    }
+
+    fn merge(mut self, other: Self) -> Self {
+        for (a, b) in self.maps.iter_mut().zip(&other.maps) {
+            for (x, y) in a.iter_mut().zip(b) {
+                *x += y;
+            }
+        }
+        for (a, b) in self.range.iter_mut().zip(&other.range) {
+            a[0] = a[0].min(b[0]);
+            a[1] = a[1].max(b[1]);
+        }
+        self
+    }
+}
+
+/// The longest distance from the base the tip can reach (mm): every section at its longest,
+/// every offset and the tool at their lengths.
+#[must_use]
+pub fn reach(chain: &Chain) -> f64 {
+    let links: f64 = chain
+        .links()
+        .iter()
+        .map(|l| match l {
+            Link::Section(s) => s.extension.map_or(s.length, |[_, max]| max),
+            Link::Offset(o) => dq_core::vec3::norm(o.translation()),
+        })
+        .sum();
+    links + dq_core::vec3::norm(chain.tool().translation())
+}
+
+/// A configuration inside every limit, drawn uniformly in the coordinate boxes and kept when
+/// it passes every limit (bending discs and wedges, tendon travel).
+fn draw(space: &cc_robot::ConfigurationSpace, rng: &mut Rng, q: &mut [f64]) -> Result<(), RobotError> {
+    for _ in 0..TRIES {
+        for (v, [lo, hi]) in q.iter_mut().zip(space.limits()) {
+            *v = rng.range(*lo, *hi);
+        }
+        if space.within_limits(q) {
+            return Ok(());
+        }
+    }
+    Err(RobotError::InvalidArgument {
+        name: "robot",
+        message: format!(
+            "fewer than 1 in {TRIES} configurations of its coordinate boxes are inside its limits: it cannot be sampled"
+        ),
+    })
+}
+
+/// Samples `samples` configurations (seeded: the same seed gives the same samples on any
+/// number of cores) and bins their tip positions; `csv` gets every position in sample order.
+/// `progress(done)` is called after each block.
+pub fn sample<K: Kinematics + Sync>(
+    model: &K,
+    chain: &Chain,
+    samples: usize,
+    seed: u64,
+    mut csv: Option<&mut dyn Write>,
+    mut progress: impl FnMut(usize),
+) -> Result<Density, AppError> {
+    let space = model.space();
+    if let Some((i, _)) = space.limits().iter().enumerate().find(|(_, [lo, hi])| !(lo.is_finite() && hi.is_finite())) {
+        return Err(RobotError::InvalidArgument {
+            name: "robot",
+            message: format!(
+                "coordinate {} has an unbounded box: the workspace needs finite limits",
+                space.labels()[i]
+            ),
+        }
+        .into());
+    }
+    let dof = model.dof();
+    let mut density = Density::new(chain.base().translation(), reach(chain).max(1e-9));
+    // blocks of tasks, so that the CSV keeps the sample order and memory stays bounded
+    let per_block = TASK * 16;
+    let keep = csv.is_some();
+    let mut done = 0;
+    while done < samples {
+        let block = per_block.min(samples - done);
+        let first_task = done / TASK;
+        let tasks: Vec<usize> = (0..block.div_ceil(TASK)).collect();
+        let results: Result<Vec<TaskResult>, RobotError> = tasks
+            .par_iter()
+            .map(|&t| {
+                let n = TASK.min(block - t * TASK);
+                let mut rng = Rng::new(seed ^ ((first_task + t) as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+                let mut qs = vec![0.0; n * dof];
+                for q in qs.chunks_exact_mut(dof) {
+                    draw(space, &mut rng, q)?;
+                }
+                let mut positions = vec![[0.0; 3]; n];
+                positions_batch(model, &qs, &mut positions, Parallelism::OneCore)?;
+                let mut d = Density::new(density.center, density.half);
+                for p in &positions {
+                    d.add(*p);
+                }
+                Ok((d, if keep { positions } else { Vec::new() }))
+            })
+            .collect();
+        for (d, positions) in results? {
+            density = density.merge(d);
+            if let Some(w) = csv.as_mut() {
+                let io = |e: std::io::Error| AppError::Output { path: "the CSV file".into(), message: e.to_string() };
+                for p in positions {
+                    writeln!(w, "{},{},{}", p[0], p[1], p[2]).map_err(io)?;
+                }
+            }
+        }
+        done += block;
+        progress(done);
+    }
+    Ok(density)
+}
+
+/// Draws the three projections side by side, shaded by `log(1 + count)` (white: never
+/// reached).
+pub fn draw_png(density: &Density, path: &Path, title: &str) -> Result<(), AppError> {
+    let err = |e: &dyn std::fmt::Display| AppError::Output { path: path.display().to_string(), message: e.to_string() };
+    crate::plot::register_font();
+    let root = BitMapBackend::new(path, (1500, 560)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let root = root.titled(title, ("sans-serif", 18)).map_err(|e| err(&e))?;
+    let max = density.maps.iter().flat_map(|m| m.iter()).copied().max().unwrap_or(0).max(1) as f64;
+    let (c, h) = (density.center, density.half);
+    let axes = [(0, 2, "x [mm]", "z [mm]"), (1, 2, "y [mm]", "z [mm]"), (0, 1, "x [mm]", "y [mm]")];
+    for ((map, (a, b, xl, yl)), area) in density.maps.iter().zip(axes).zip(root.split_evenly((1, 3))) {
+        let mut chart = ChartBuilder::on(&area)
+            .margin(10)
+            .x_label_area_size(36)
+            .y_label_area_size(56)
+            .build_cartesian_2d(c[a] - h..c[a] + h, c[b] - h..c[b] + h)
+            .map_err(|e| err(&e))?;
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc(xl)
+            .y_desc(yl)
+            .label_style(("sans-serif", 12))
+            .draw()
+            .map_err(|e| err(&e))?;
+        let cell = 2.0 * h / BINS as f64;
+        let cells = (0..BINS * BINS).filter(|&k| map[k] > 0).map(|k| {
+            let (i, j) = (k / BINS, k % BINS);
+            let (x, y) = (c[a] - h + i as f64 * cell, c[b] - h + j as f64 * cell);
+            let t = (1.0 + map[k] as f64).ln() / (1.0 + max).ln();
+            Rectangle::new([(x, y), (x + cell, y + cell)], crate::plot::viridis(1.0 - t).filled())
+        });
+        chart.draw_series(cells).map_err(|e| err(&e))?;
+    }
+    root.present().map_err(|e| err(&e))
+}
