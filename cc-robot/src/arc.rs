@@ -46,10 +46,9 @@ impl<S: Scalar> ArcPose<S> {
     #[inline(always)]
     #[must_use]
     pub fn uv(u: S, v: S, length: S) -> Self {
-        let half = S::from_f64(0.5);
         // cos(phi/2), sinc(phi/2) as functions of phi^2 / 4, finite where phi^2 overflows
-        let (c, k) = S::cos_sinc_norm(u * half, v * half);
-        let hk = k * half;
+        let (c, k) = S::cos_sinc_norm(u * 0.5, v * 0.5);
+        let hk = k * 0.5;
         Self { c, a: -(v * hk), b: u * hk, e: length * hk }
     }
 
@@ -62,10 +61,10 @@ impl<S: Scalar> ArcPose<S> {
     #[inline(always)]
     #[must_use]
     pub fn phi_delta(phi: S, delta: S, length: S) -> Self {
-        let half_phi = phi * S::from_f64(0.5);
+        let half_phi = phi * 0.5;
         let (sh, ch) = half_phi.sin_cos();
         let (sd, cd) = delta.sin_cos();
-        let e = length * S::from_f64(0.5) * half_phi.sinc_given_sin(sh);
+        let e = length * half_phi.sinc_given_sin_cos(sh, ch) * 0.5;
         Self { c: ch, a: -(sd * sh), b: cd * sh, e }
     }
 
@@ -150,7 +149,7 @@ pub fn arc_pose_phi_delta<S: Scalar>(phi: S, delta: S, length: S) -> DualQuatern
 #[inline(always)]
 #[must_use]
 pub fn twist_pose<S: Scalar>(tau: S) -> DualQuaternion<S> {
-    let (s, c) = (tau * S::from_f64(0.5)).sin_cos();
+    let (s, c) = (tau * 0.5).sin_cos();
     DualQuaternion::from_rotation(Quaternion::new(c, S::zero(), S::zero(), s))
 }
 
@@ -166,5 +165,5 @@ pub fn twist_pose<S: Scalar>(tau: S) -> DualQuaternion<S> {
 #[inline(always)]
 #[must_use]
 pub fn cos_sinc_half_sqrt<S: Scalar>(s: S) -> (S, S) {
-    (s * S::from_f64(0.25)).cos_sinc_sqrt()
+    (s * 0.25).cos_sinc_sqrt()
 }

@@ -363,28 +363,38 @@ impl Kinematics for Chain {
         Some(self)
     }
 
-    /// Forward AD through the chain up to 32 coordinates (no heap); section by section,
-    /// `O(n)`, beyond.
+    /// Section by section: each section differentiated alone by forward AD on its own
+    /// coordinates, its columns carried to the tip by the distal chain (`O(n)`, no heap).
     fn geometric_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 6]]) -> Result<DualQuaternion<f64>, RobotError> {
-        if q.len() > crate::long_chain::SECTIONWISE_DOF {
-            self.sectionwise_geometric_into(q, columns)
-        } else {
-            crate::jacobian::geometric_into(self, q, columns)
-        }
+        self.sectionwise_geometric_into(q, columns)
     }
 
-    /// As [`geometric_jacobian_into`](Self::geometric_jacobian_into), position rows.
+    /// The position rows of [`geometric_jacobian_into`](Self::geometric_jacobian_into)
+    /// (up to 32 coordinates on the stack).
     fn position_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 3]]) -> Result<[f64; 3], RobotError> {
-        if q.len() > crate::long_chain::SECTIONWISE_DOF {
-            let mut full = vec![[0.0; 6]; columns.len()];
-            let x = self.sectionwise_geometric_into(q, &mut full)?;
-            for (c, f) in columns.iter_mut().zip(&full) {
+        let n = q.len();
+        let mut run = |full: &mut [[f64; 6]]| -> Result<[f64; 3], RobotError> {
+            let x = self.sectionwise_geometric_into(q, full)?;
+            crate::jacobian::check_columns(columns.len(), n)?;
+            for (c, f) in columns.iter_mut().zip(full.iter()) {
                 *c = [f[0], f[1], f[2]];
             }
             Ok(x.translation())
-        } else {
-            crate::jacobian::position_into(self, q, columns)
+        };
+        match n {
+            0..=8 => run(&mut [[0.0; 6]; 8][..n]),
+            9..=32 => run(&mut [[0.0; 6]; 32][..n]),
+            _ => run(&mut vec![[0.0; 6]; n]),
         }
+    }
+
+    fn geometric_jacobian_fixed<const N: usize>(
+        &self,
+        q: &[f64; N],
+    ) -> Result<(DualQuaternion<f64>, nalgebra::SMatrix<f64, 6, N>), RobotError> {
+        let mut cols = [[0.0; 6]; N];
+        let x = self.sectionwise_geometric_into(q, &mut cols)?;
+        Ok((x, nalgebra::SMatrix::from_fn(|i, j| cols[j][i])))
     }
 
     #[inline]

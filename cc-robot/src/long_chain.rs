@@ -1,4 +1,4 @@
-//! Jacobians of long chains in `O(n)`: each section differentiated alone by forward AD (its
+//! Jacobians of chains in `O(n)`: each section differentiated alone by forward AD (its
 //! own 2 to 4 coordinates as the tangents), and its twists carried to the tip by the rigid
 //! motion of the distal chain. Forward AD through the whole chain carries every tangent
 //! through every section, `O(n^2)`; this is the same exact derivative, composed.
@@ -15,16 +15,39 @@ use dq_core::{DualQuaternion, DualVec, vec3};
 
 use crate::jacobian::angular;
 use crate::kinematics::check_configuration;
-use crate::{Chain, Kinematics, Link, RobotError};
+use crate::{Chain, Kinematics, Link, RobotError, Section};
 
-/// Chains with more coordinates than this are differentiated section by section.
+/// Chains with more coordinates than this are differentiated section by section by the
+/// generic AD path of other models; chains use the sectionwise path at every size.
+#[allow(dead_code)]
 pub(crate) const SECTIONWISE_DOF: usize = 32;
 
-type D4 = DualVec<f64, 4>;
+/// A section differentiated alone, its `N` coordinates as the tangents: writes, per
+/// coordinate, the section tip's velocity and angular velocity turned into the base frame by
+/// `r` (the rotation of the frame before it); returns the section's pose.
+#[inline(always)]
+fn section_columns<const N: usize>(
+    s: &Section,
+    q: &[f64],
+    r: &dq_core::Quaternion<f64>,
+    columns: &mut [[f64; 6]],
+) -> Result<DualQuaternion<f64>, RobotError> {
+    let d: [DualVec<f64, N>; N] = std::array::from_fn(|i| DualVec::seeded(q[i], i));
+    let local = s.pose(&d)?;
+    let value = DualQuaternion::from_array(local.to_array().map(|c| c.re));
+    let p = local.translation();
+    for (i, column) in columns.iter_mut().enumerate() {
+        let v = r.rotate([p[0].eps[i], p[1].eps[i], p[2].eps[i]]);
+        let w = r.rotate(angular(&local.real, value.real, i));
+        *column = [v[0], v[1], v[2], w[0], w[1], w[2]];
+    }
+    Ok(value)
+}
 
 impl Chain {
-    /// The geometric Jacobian `[J_v; J_w]` by columns, section by section (`O(n)`); returns
-    /// the tip pose.
+    /// The geometric Jacobian `[J_v; J_w]` by columns, section by section (`O(n)`, no heap);
+    /// returns the tip pose. While walking, a column holds `v - w x p_k` (`p_k` its
+    /// section's tip), so that adding `w x p_tool` at the end gives `v + w x (p_tool - p_k)`.
     pub(crate) fn sectionwise_geometric_into(
         &self,
         q: &[f64],
@@ -36,27 +59,24 @@ impl Chain {
         }
         let mut x = *self.base();
         let mut at = 0;
-        // (first coordinate, coordinates, tip position) of each section
-        let mut tips = Vec::with_capacity(self.links().len());
         for link in self.links() {
             match link {
                 Link::Section(s) => {
                     let n = s.dof();
-                    let mut d = [D4::constant(0.0); 4];
-                    for (i, di) in d.iter_mut().enumerate().take(n) {
-                        *di = D4::seeded(q[at + i], i);
-                    }
-                    let local = s.pose(&d[..n])?;
-                    let value = DualQuaternion::from_array(local.to_array().map(|c| c.re));
-                    let p = local.translation();
-                    let r = x.real;
-                    for (i, column) in columns[at..at + n].iter_mut().enumerate() {
-                        let v = r.rotate([p[0].eps[i], p[1].eps[i], p[2].eps[i]]);
-                        let w = r.rotate(angular(&local.real, value.real, i));
-                        *column = [v[0], v[1], v[2], w[0], w[1], w[2]];
-                    }
+                    let (qs, cols) = (&q[at..at + n], &mut columns[at..at + n]);
+                    let value = match n {
+                        2 => section_columns::<2>(s, qs, &x.real, cols)?,
+                        3 => section_columns::<3>(s, qs, &x.real, cols)?,
+                        _ => section_columns::<4>(s, qs, &x.real, cols)?,
+                    };
                     x = x * value;
-                    tips.push((at, n, x.translation()));
+                    let tip = x.translation();
+                    for column in cols.iter_mut() {
+                        let moment = vec3::cross([column[3], column[4], column[5]], tip);
+                        for (c, m) in column[..3].iter_mut().zip(moment) {
+                            *c -= m;
+                        }
+                    }
                     at += n;
                 }
                 Link::Offset(o) => x = x * *o,
@@ -64,13 +84,10 @@ impl Chain {
         }
         let end = x * *self.tool();
         let tool = end.translation();
-        for (at, n, tip) in tips {
-            let lever = vec3::sub(tool, tip);
-            for column in &mut columns[at..at + n] {
-                let carried = vec3::cross([column[3], column[4], column[5]], lever);
-                for (c, e) in column[..3].iter_mut().zip(carried) {
-                    *c += e;
-                }
+        for column in columns.iter_mut() {
+            let carried = vec3::cross([column[3], column[4], column[5]], tool);
+            for (c, e) in column[..3].iter_mut().zip(carried) {
+                *c += e;
             }
         }
         Ok(end)

@@ -129,6 +129,21 @@ pub trait Scalar:
     fn sinc_given_sin(self, sin: Self) -> Self {
         special::sinc_with_sin(self, sin)
     }
+    /// `sinc(x)` given `sin(x)` and `cos(x)` already computed: the same value as
+    /// [`sinc`](Self::sinc), and for duals a derivative that needs no further sine or cosine.
+    ///
+    /// ```
+    /// use dq_core::{Dual, Scalar};
+    /// let x = Dual::variable(0.8_f64);
+    /// let (s, c) = x.sin_cos();
+    /// let (a, b) = (x.sinc_given_sin_cos(s, c), x.sinc());
+    /// assert!((a.re - b.re).abs() < 1e-16 && (a.eps[0] - b.eps[0]).abs() < 1e-16);
+    /// ```
+    #[must_use]
+    fn sinc_given_sin_cos(self, sin: Self, cos: Self) -> Self {
+        let _ = cos;
+        self.sinc_given_sin(sin)
+    }
     /// `cos(sqrt(s))` as an analytic function of `s` (for `s >= 0`); exact at `s = 0`.
     #[must_use]
     fn cos_sqrt(self) -> Self {
@@ -155,6 +170,19 @@ pub trait Scalar:
     #[must_use]
     fn sinc_slope(self) -> Self {
         special::sinc_slope(self)
+    }
+    /// [`sinc_slope`](Self::sinc_slope) given `cos(x)` and `sinc(x)` already computed
+    /// ([`special::sinc_slope_given`]); the derivative rule of
+    /// [`sinc_given_sin_cos`](Self::sinc_given_sin_cos) uses it.
+    ///
+    /// ```
+    /// use dq_core::Scalar;
+    /// let x = 0.8_f64;
+    /// assert!((x.sinc_slope_given(x.cos(), x.sinc()) - x.sinc_slope()).abs() < 1e-16);
+    /// ```
+    #[must_use]
+    fn sinc_slope_given(self, cos: Self, sinc: Self) -> Self {
+        special::sinc_slope_given(self, cos, sinc)
     }
     /// `(cos(r), sinc(r))` of the norm `r = |(a, b)|`, as functions of `r^2 = a^2 + b^2`
     /// (analytic, and exact at 0 in value and derivative, as

@@ -183,6 +183,22 @@ pub fn sinc_slope<S: Scalar>(x: S) -> S {
     if s.re() < SERIES_LIMIT { x * horner(&G, s) } else { (x.cos() - x.sin() / x) / x }
 }
 
+/// [`sinc_slope`] given `cos(x)` and `sinc(x)` already computed: the series near 0, else
+/// `(cos(x) - sinc(x)) / x` with no further trigonometric call.
+///
+/// ```
+/// use dq_core::special::{sinc_slope, sinc_slope_given};
+/// let x = 0.8_f64;
+/// assert!((sinc_slope_given(x, x.cos(), x.sin() / x) - sinc_slope(x)).abs() < 1e-16);
+/// assert_eq!(sinc_slope_given(0.0_f64, 1.0, 1.0), 0.0);
+/// ```
+#[inline]
+#[must_use]
+pub fn sinc_slope_given<S: Scalar>(x: S, cos_x: S, sinc_x: S) -> S {
+    let s = x * x;
+    if s.re() < SERIES_LIMIT { x * horner(&G, s) } else { (cos_x - sinc_x) / x }
+}
+
 /// `atan2(sqrt(s), w) / sqrt(s)`: the angle-over-sine factor of the quaternion logarithm
 /// (`s` the squared norm of the vector part, `w` the scalar part). Analytic at `s = 0` for
 /// `w > 0`, where it equals `1 / w`. Returns `None` at `s = 0, w <= 0` (no unique axis).

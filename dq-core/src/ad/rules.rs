@@ -115,6 +115,12 @@ impl<T: Scalar, const N: usize> Scalar for DualVec<T, N> {
         self.chain(x.sinc_given_sin(sin.re), x.sinc_slope())
     }
     #[inline(always)]
+    fn sinc_given_sin_cos(self, sin: Self, cos: Self) -> Self {
+        let x = self.re;
+        let k = x.sinc_given_sin_cos(sin.re, cos.re);
+        self.chain(k, x.sinc_slope_given(cos.re, k))
+    }
+    #[inline(always)]
     fn cos_sqrt(self) -> Self {
         let s = self.re;
         self.chain(s.cos_sqrt(), -s.sinc_sqrt() * T::from_f64(0.5))

@@ -173,6 +173,9 @@ impl Scalar for Expr {
     fn sinc_given_sin(self, _sin: Self) -> Self {
         unary(Node::Sinc, self)
     }
+    fn sinc_slope_given(self, _cos: Self, _sinc: Self) -> Self {
+        self.sinc_slope()
+    }
     fn cos_sqrt(self) -> Self {
         unary(Node::CosSqrt, self)
     }

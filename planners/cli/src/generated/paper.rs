@@ -10,7 +10,7 @@ pub fn paper_fk(q: &[f64; 4]) -> [f64; 8] {
     let t3 = q[1].sin();
     let t4 = q[1].cos();
     let t5 = sinc_with_sin(t0, t1);
-    let t6 = 240.0 * t5;
+    let t6 = t5 * 240.0;
     let t7 = t1 * t3;
     let t8 = -t7;
     let t9 = t1 * t4;
@@ -62,7 +62,7 @@ pub fn paper_jacobian(q: &[f64; 4]) -> [f64; 24] {
     let t3 = q[1].sin();
     let t4 = q[1].cos();
     let t5 = sinc_with_sin(t0, t1);
-    let t6 = 240.0 * t5;
+    let t6 = t5 * 240.0;
     let t7 = t1 * t3;
     let t8 = -t7;
     let t9 = t1 * t4;
