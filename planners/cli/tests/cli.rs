@@ -87,6 +87,13 @@ fn frames_prints_points_per_section_with_jacobians() {
     assert!(j.iter().all(|r| r.as_array().unwrap().len() == 4));
     assert_eq!(j[0][2].as_f64().unwrap(), 0.0, "a point of section 1 does not move with section 2");
     assert!(!out.contains("null"));
+    // one point: section 1 at s = 0.5
+    let (code, out, _) = ccrobot(&["frames", "--q=0,0,0,0", "--section", "1", "--s=0.5", "--json", "--jacobian"]);
+    assert_eq!(code, 0);
+    let one = json(&out);
+    assert_eq!(one["frames"].as_array().unwrap().len(), 1);
+    assert_eq!(one["frames"][0]["position"], serde_json::json!([0.0, 0.0, 720.0]));
+    assert_eq!(one["frames"][0]["jacobian"][0][0].as_f64().unwrap(), 480.0);
     // at straight the Jacobians are finite
     let (code, out, _) = ccrobot(&["frames", "--q=0,0,0,0", "--points", "1", "--json", "--jacobian"]);
     assert_eq!(code, 0);
@@ -214,6 +221,10 @@ fn bad_input_exits_2_with_one_line() {
         &["frames", "--q=0,0,0"],
         &["frames", "--q=0,0,0,0", "--model", "dh"],
         &["frames", "--q=0,0,0,0", "--points", "-3"],
+        &["frames", "--q=0,0,0,0", "--section", "2"],
+        &["frames", "--q=0,0,0,0", "--s=1.5"],
+        &["frames", "--q=0,0,0,0", "--s=-0.1"],
+        &["frames", "--q=0,0,0,0", "--s=nan"],
     ];
     for args in cases {
         let (code, out, err) = ccrobot(args);

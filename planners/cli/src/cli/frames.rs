@@ -21,6 +21,13 @@ pub struct FramesArgs {
     /// Also print each point's 3 x n position Jacobian (rows x, y, z).
     #[arg(long)]
     jacobian: bool,
+    /// Only this section (from 0), instead of every one.
+    #[arg(long, value_name = "I")]
+    section: Option<usize>,
+    /// Only the point at this arc fraction in [0, 1] (of --section, or of every section),
+    /// instead of --points evenly spaced ones.
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    s: Option<f64>,
 }
 
 /// `ccrobot frames`.
@@ -30,7 +37,24 @@ pub fn frames(a: &FramesArgs) -> Result<i32, CliError> {
     let chain = model.as_chain().ok_or_else(|| {
         CliError::Input(format!("the {} model has no backbone frames: use --model dq", model.model_name()))
     })?;
-    let frames = chain.backbone_frames(&q, a.points)?;
+    let mut frames = chain.backbone_frames(&q, a.points)?;
+    if let Some(i) = a.section {
+        let sections = chain.section_count();
+        if i >= sections {
+            return Err(cc_robot::RobotError::SectionIndex { index: i, sections }.into());
+        }
+        frames.retain(|f| f.section == i);
+    }
+    if let Some(s) = a.s {
+        if !(0.0..=1.0).contains(&s) {
+            return Err(CliError::Input(format!("--s must be an arc fraction in [0, 1], got {s}")));
+        }
+        let sections: Vec<usize> = a.section.map_or_else(|| (0..chain.section_count()).collect(), |i| vec![i]);
+        frames = sections
+            .into_iter()
+            .map(|i| Ok(cc_robot::BackboneFrame { section: i, s, pose: chain.frame(&q, i, s)? }))
+            .collect::<Result<_, cc_robot::RobotError>>()?;
+    }
     let mut out = Vec::with_capacity(frames.len());
     for f in &frames {
         let (p, r) = (f.pose.translation(), f.pose.real.to_array());
