@@ -100,6 +100,26 @@ impl<S: Scalar> ArcPose<S> {
         DualQuaternion::new(self.times(r), re + self.times(d))
     }
 
+    /// `self.pose() * next.pose()`: the product of two arcs, using the zeros of both (14
+    /// multiplications instead of 28).
+    ///
+    /// ```
+    /// use cc_robot::arc::ArcPose;
+    /// let (a, b) = (ArcPose::phi_delta(0.3_f64, 1.0, 200.0), ArcPose::uv(0.2_f64, -0.4, 150.0));
+    /// let (x, y) = (a.then(&b), a.pose() * b.pose());
+    /// assert!(x.to_array().iter().zip(y.to_array()).all(|(p, q)| (p - q).abs() < 1e-12));
+    /// ```
+    #[inline(always)]
+    #[must_use]
+    pub fn then(&self, next: &ArcPose<S>) -> DualQuaternion<S> {
+        let (c1, a1, b1, e1) = (self.c, self.a, self.b, self.e);
+        let (c2, a2, b2, e2) = (next.c, next.a, next.b, next.e);
+        DualQuaternion::new(
+            Quaternion::new(c1 * c2 - a1 * a2 - b1 * b2, c1 * a2 + a1 * c2, c1 * b2 + b1 * c2, a1 * b2 - b1 * a2),
+            Quaternion::new(S::zero(), b1 * e2 - b2 * e1, a2 * e1 - a1 * e2, c1 * e2 + c2 * e1),
+        )
+    }
+
     /// `q (c, a, b, 0)`.
     #[inline(always)]
     fn times(&self, q: &Quaternion<S>) -> Quaternion<S> {

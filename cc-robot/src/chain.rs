@@ -320,18 +320,30 @@ impl Chain {
     ) -> DualQuaternion<S> {
         let mut x = self.base.map(S::from_f64);
         let mut first = self.base_is_identity;
+        // `Some(arc)` while `x` is exactly that untwisted arc: the next section then
+        // composes arc by arc, with the zeros of both
+        let mut pending: Option<crate::arc::ArcPose<S>> = None;
         let mut at = 0;
         for link in &self.links {
             match link {
                 Link::Section(s) => {
                     let n = s.dof();
                     let qs = &q[at..at + n];
-                    let c = coordinates.unwrap_or(s.coordinates);
+                    let (arc, twist) = s.arc(qs, coordinates.unwrap_or(s.coordinates));
                     // skip the product with an identity base (the usual case)
-                    x = if first { s.pose_in(qs, c) } else { s.pose_after_in(&x, qs, c) };
+                    let bent = match (first, pending) {
+                        (true, _) => arc.pose(),
+                        (false, Some(previous)) => previous.then(&arc),
+                        (false, None) => arc.after(&x),
+                    };
+                    pending = if first && twist.is_none() { Some(arc) } else { None };
+                    x = crate::section::twisted(bent, twist);
                     at += n;
                 }
-                Link::Offset(o) => x = x * o.map(S::from_f64),
+                Link::Offset(o) => {
+                    x = x * o.map(S::from_f64);
+                    pending = None;
+                }
             }
             first = false;
             visit(link, &x);
@@ -363,38 +375,28 @@ impl Kinematics for Chain {
         Some(self)
     }
 
-    /// Section by section: each section differentiated alone by forward AD on its own
-    /// coordinates, its columns carried to the tip by the distal chain (`O(n)`, no heap).
+    /// Forward AD through the chain up to 32 coordinates (no heap); section by section,
+    /// `O(n)`, beyond (no heap either).
     fn geometric_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 6]]) -> Result<DualQuaternion<f64>, RobotError> {
-        self.sectionwise_geometric_into(q, columns)
-    }
-
-    /// The position rows of [`geometric_jacobian_into`](Self::geometric_jacobian_into)
-    /// (up to 32 coordinates on the stack).
-    fn position_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 3]]) -> Result<[f64; 3], RobotError> {
-        let n = q.len();
-        let mut run = |full: &mut [[f64; 6]]| -> Result<[f64; 3], RobotError> {
-            let x = self.sectionwise_geometric_into(q, full)?;
-            crate::jacobian::check_columns(columns.len(), n)?;
-            for (c, f) in columns.iter_mut().zip(full.iter()) {
-                *c = [f[0], f[1], f[2]];
-            }
-            Ok(x.translation())
-        };
-        match n {
-            0..=8 => run(&mut [[0.0; 6]; 8][..n]),
-            9..=32 => run(&mut [[0.0; 6]; 32][..n]),
-            _ => run(&mut vec![[0.0; 6]; n]),
+        if q.len() > crate::long_chain::SECTIONWISE_DOF {
+            self.sectionwise_geometric_into(q, columns)
+        } else {
+            crate::jacobian::geometric_into(self, q, columns)
         }
     }
 
-    fn geometric_jacobian_fixed<const N: usize>(
-        &self,
-        q: &[f64; N],
-    ) -> Result<(DualQuaternion<f64>, nalgebra::SMatrix<f64, 6, N>), RobotError> {
-        let mut cols = [[0.0; 6]; N];
-        let x = self.sectionwise_geometric_into(q, &mut cols)?;
-        Ok((x, nalgebra::SMatrix::from_fn(|i, j| cols[j][i])))
+    /// As [`geometric_jacobian_into`](Self::geometric_jacobian_into), position rows.
+    fn position_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 3]]) -> Result<[f64; 3], RobotError> {
+        if q.len() > crate::long_chain::SECTIONWISE_DOF {
+            let mut full = vec![[0.0; 6]; columns.len()];
+            let x = self.sectionwise_geometric_into(q, &mut full)?;
+            for (c, f) in columns.iter_mut().zip(&full) {
+                *c = [f[0], f[1], f[2]];
+            }
+            Ok(x.translation())
+        } else {
+            crate::jacobian::position_into(self, q, columns)
+        }
     }
 
     #[inline]

@@ -1,4 +1,4 @@
-//! Jacobians of chains in `O(n)`: each section differentiated alone by forward AD (its
+//! Jacobians of long chains in `O(n)`: each section differentiated alone by forward AD (its
 //! own 2 to 4 coordinates as the tangents), and its twists carried to the tip by the rigid
 //! motion of the distal chain. Forward AD through the whole chain carries every tangent
 //! through every section, `O(n^2)`; this is the same exact derivative, composed.
@@ -17,9 +17,8 @@ use crate::jacobian::angular;
 use crate::kinematics::check_configuration;
 use crate::{Chain, Kinematics, Link, RobotError, Section};
 
-/// Chains with more coordinates than this are differentiated section by section by the
-/// generic AD path of other models; chains use the sectionwise path at every size.
-#[allow(dead_code)]
+/// Chains with more coordinates than this are differentiated section by section (below,
+/// forward AD through the whole chain measures faster).
 pub(crate) const SECTIONWISE_DOF: usize = 32;
 
 /// A section differentiated alone, its `N` coordinates as the tangents: writes, per
@@ -45,7 +44,8 @@ fn section_columns<const N: usize>(
 }
 
 impl Chain {
-    /// The geometric Jacobian `[J_v; J_w]` by columns, section by section (`O(n)`, no heap);
+    /// The geometric Jacobian `[J_v; J_w]` by columns, section by section (`O(n)`, no heap
+    /// beyond the caller's columns);
     /// returns the tip pose. While walking, a column holds `v - w x p_k` (`p_k` its
     /// section's tip), so that adding `w x p_tool` at the end gives `v + w x (p_tool - p_k)`.
     pub(crate) fn sectionwise_geometric_into(

@@ -226,22 +226,9 @@ impl Section {
         twisted(arc.pose(), twist)
     }
 
-    /// `x * self.pose(q)` with `q` read in `coordinates`, exploiting the zeros of the arc
-    /// (`q.len() == dof()`, checked by the caller).
-    #[inline(always)]
-    pub(crate) fn pose_after_in<S: Scalar>(
-        &self,
-        x: &DualQuaternion<S>,
-        q: &[S],
-        coordinates: Coordinates,
-    ) -> DualQuaternion<S> {
-        let (arc, twist) = self.arc(q, coordinates);
-        twisted(arc.after(x), twist)
-    }
-
     /// The arc of configuration `q` and the twist angle, if the section twists.
     #[inline(always)]
-    fn arc<S: Scalar>(&self, q: &[S], coordinates: Coordinates) -> (ArcPose<S>, Option<S>) {
+    pub(crate) fn arc<S: Scalar>(&self, q: &[S], coordinates: Coordinates) -> (ArcPose<S>, Option<S>) {
         let [a, b] = CoordinateLayout::BENDING.map(|i| q[i]);
         (arc_in(coordinates, a, b, self.length_of(q)), self.layout.twist_index().map(|i| q[i]))
     }
@@ -361,7 +348,7 @@ fn arc_in<S: Scalar>(coordinates: Coordinates, a: S, b: S, length: S) -> ArcPose
 
 /// `x` followed by the section's twist at its tip, if it twists.
 #[inline(always)]
-fn twisted<S: Scalar>(x: DualQuaternion<S>, twist: Option<S>) -> DualQuaternion<S> {
+pub(crate) fn twisted<S: Scalar>(x: DualQuaternion<S>, twist: Option<S>) -> DualQuaternion<S> {
     match twist {
         Some(tau) => x * twist_pose(tau),
         None => x,
