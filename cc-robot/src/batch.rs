@@ -1,8 +1,14 @@
 //! Many configurations at once: tip poses, positions and geometric Jacobians of a flat slice
 //! of configurations (`dof` values each), on one core or on every core (rayon), for any
-//! model. Each call checks its configuration as the single-configuration methods do.
+//! model. For chains and declared robots, poses and positions run four configurations per
+//! instruction: the model's own generic `pose` on SIMD lanes ([`F64x4`]), equal to the
+//! one-by-one results to rounding (`wide`'s vectorised sine and cosine are within a few ulps
+//! of `std`'s). Other models (the DH baselines, whose matrix-to-quaternion conversion
+//! branches on values) run one configuration at a time. Each configuration
+//! is checked as the single-configuration methods do, with the same errors.
 
 use dq_core::DualQuaternion;
+use dq_core::simd::F64x4;
 use rayon::prelude::*;
 
 use crate::{Kinematics, RobotError};
@@ -58,6 +64,57 @@ fn run<T: Send>(
     }
 }
 
+/// Models with up to this many coordinates run on SIMD lanes (a stack buffer of lanes).
+const LANE_DOF: usize = 32;
+
+/// The poses of four configurations (`q4`: four times `dof` values) on SIMD lanes; one by
+/// one where a lane is rejected, so that the error is that configuration's own.
+#[inline]
+fn four_poses<K: Kinematics>(model: &K, q4: &[f64], out: &mut [DualQuaternion<f64>]) -> Result<(), RobotError> {
+    let dof = model.dof();
+    let mut lanes = [F64x4::splat(0.0); LANE_DOF];
+    for (j, lane) in lanes[..dof].iter_mut().enumerate() {
+        *lane = F64x4::new([q4[j], q4[dof + j], q4[2 * dof + j], q4[3 * dof + j]]);
+    }
+    match model.pose(&lanes[..dof]) {
+        Ok(x) => {
+            let parts = x.to_array().map(F64x4::to_array);
+            for (lane, o) in out.iter_mut().enumerate() {
+                *o = DualQuaternion::from_array(parts.map(|p| p[lane]));
+            }
+            Ok(())
+        }
+        Err(_) => {
+            for (q, o) in q4.chunks_exact(dof).zip(out.iter_mut()) {
+                *o = model.pose(q)?;
+            }
+            Ok(())
+        }
+    }
+}
+
+/// `four_poses` over a task: groups of four on lanes, the rest one by one.
+fn poses_in<K: Kinematics>(model: &K, qs: &[f64], out: &mut [DualQuaternion<f64>]) -> Result<(), RobotError> {
+    let dof = model.dof();
+    // lanes need code that does not branch on values: the chains' (and declared robots')
+    // pose; the DH baselines convert a matrix to a quaternion by cases
+    if dof > LANE_DOF || model.as_chain().is_none() {
+        for (q, o) in qs.chunks_exact(dof).zip(out.iter_mut()) {
+            *o = model.pose(q)?;
+        }
+        return Ok(());
+    }
+    let mut q4 = qs.chunks_exact(4 * dof);
+    let mut o4 = out.chunks_exact_mut(4);
+    for (q, o) in (&mut q4).zip(&mut o4) {
+        four_poses(model, q, o)?;
+    }
+    for (q, o) in q4.remainder().chunks_exact(dof).zip(o4.into_remainder()) {
+        *o = model.pose(q)?;
+    }
+    Ok(())
+}
+
 /// The tip pose of every configuration of `qs` (flat, `model.dof()` values each) into `out`.
 ///
 /// Errors: a length that is not a multiple of the DOF, `out` not one entry per
@@ -77,10 +134,13 @@ pub fn poses_batch<K: Kinematics + Sync>(
     out: &mut [DualQuaternion<f64>],
     parallelism: Parallelism,
 ) -> Result<(), RobotError> {
-    run(model.dof(), qs, out, parallelism, |q, o| {
-        *o = model.pose(q)?;
-        Ok(())
-    })
+    let dof = model.dof();
+    check_sizes(qs.len(), dof, out.len())?;
+    let task = |(q, o): (&[f64], &mut [DualQuaternion<f64>])| poses_in(model, q, o);
+    match parallelism {
+        Parallelism::OneCore => qs.chunks(dof * TASK).zip(out.chunks_mut(TASK)).try_for_each(task),
+        Parallelism::AllCores => qs.par_chunks(dof * TASK).zip(out.par_chunks_mut(TASK)).try_for_each(task),
+    }
 }
 
 /// The tip position (mm) of every configuration of `qs` into `out`; see [`poses_batch`].
@@ -97,10 +157,23 @@ pub fn positions_batch<K: Kinematics + Sync>(
     out: &mut [[f64; 3]],
     parallelism: Parallelism,
 ) -> Result<(), RobotError> {
-    run(model.dof(), qs, out, parallelism, |q, o| {
-        *o = model.position(q)?;
+    let dof = model.dof();
+    check_sizes(qs.len(), dof, out.len())?;
+    let task = |(q, o): (&[f64], &mut [[f64; 3]])| -> Result<(), RobotError> {
+        let mut poses = [DualQuaternion::identity(); 64];
+        for (qc, oc) in q.chunks(dof * 64).zip(o.chunks_mut(64)) {
+            let n = oc.len();
+            poses_in(model, qc, &mut poses[..n])?;
+            for (p, x) in oc.iter_mut().zip(&poses[..n]) {
+                *p = x.translation();
+            }
+        }
         Ok(())
-    })
+    };
+    match parallelism {
+        Parallelism::OneCore => qs.chunks(dof * TASK).zip(out.chunks_mut(TASK)).try_for_each(task),
+        Parallelism::AllCores => qs.par_chunks(dof * TASK).zip(out.par_chunks_mut(TASK)).try_for_each(task),
+    }
 }
 
 /// The geometric Jacobian `[J_v; J_w]` of every configuration of `qs`, columns in order,

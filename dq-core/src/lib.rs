@@ -44,6 +44,7 @@ pub mod prelude;
 mod quaternion;
 mod quaternion_exp;
 mod scalar;
+pub mod simd;
 pub mod special;
 pub mod symbolic;
 pub mod vec3;

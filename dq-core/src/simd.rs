@@ -1,0 +1,305 @@
+//! SIMD lanes as a [`Scalar`]: [`F64x4`] holds four `f64`s (four configurations) and runs the
+//! same generic kinematics on all four at once, with vectorised sine and cosine (`wide`).
+//!
+//! Comparisons (`==`, `<`) and [`Scalar::re`] look at lane 0, like a dual number's look at
+//! its value. Generic code must therefore not branch on values; the kinematics does not,
+//! except inside the special functions, which this type evaluates lane by lane (each lane
+//! takes its own series or closed form, exactly as `f64` does).
+//!
+//! ```
+//! use dq_core::{Scalar, simd::F64x4};
+//! let x = F64x4::new([0.0, 0.5, 1.0, 2.0]);
+//! let y = (x * 0.5).sinc();
+//! assert_eq!(y.to_array()[0], 1.0);
+//! assert_eq!(y.to_array()[3], 1.0_f64.sin());
+//! ```
+
+use core::cmp::Ordering;
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAssign, Sub, SubAssign};
+
+use num_traits::{Num, One, Zero};
+use wide::{CmpLt, f64x4};
+
+use crate::Scalar;
+
+/// Four `f64` lanes, a [`Scalar`].
+#[derive(Clone, Copy, Debug)]
+pub struct F64x4(pub f64x4);
+
+impl F64x4 {
+    /// The four lanes.
+    ///
+    /// ```
+    /// let x = dq_core::simd::F64x4::new([1.0, 2.0, 3.0, 4.0]);
+    /// assert_eq!(x.to_array(), [1.0, 2.0, 3.0, 4.0]);
+    /// ```
+    #[inline(always)]
+    #[must_use]
+    pub fn new(lanes: [f64; 4]) -> Self {
+        Self(f64x4::new(lanes))
+    }
+
+    /// The same value in every lane.
+    ///
+    /// ```
+    /// assert_eq!(dq_core::simd::F64x4::splat(2.0).to_array(), [2.0; 4]);
+    /// ```
+    #[inline(always)]
+    #[must_use]
+    pub fn splat(value: f64) -> Self {
+        Self(f64x4::splat(value))
+    }
+
+    /// The lanes as an array.
+    ///
+    /// ```
+    /// assert_eq!(dq_core::simd::F64x4::splat(1.0).to_array()[3], 1.0);
+    /// ```
+    #[inline(always)]
+    #[must_use]
+    pub fn to_array(self) -> [f64; 4] {
+        self.0.to_array()
+    }
+
+    /// `f` applied lane by lane.
+    #[inline(always)]
+    fn lanes(self, f: impl Fn(f64) -> f64) -> Self {
+        Self::new(self.to_array().map(f))
+    }
+
+    /// `f` applied lane by lane to two arguments.
+    #[inline(always)]
+    fn lanes2(self, other: Self, f: impl Fn(f64, f64) -> f64) -> Self {
+        let (a, b) = (self.to_array(), other.to_array());
+        Self::new(std::array::from_fn(|i| f(a[i], b[i])))
+    }
+
+    /// `f` applied lane by lane to three arguments.
+    #[inline(always)]
+    fn lanes3(self, b: Self, c: Self, f: impl Fn(f64, f64, f64) -> f64) -> Self {
+        let (a, b, c) = (self.to_array(), b.to_array(), c.to_array());
+        Self::new(std::array::from_fn(|i| f(a[i], b[i], c[i])))
+    }
+
+    /// `sinc(x)` given `sin(x)`, vectorised: the series of `f64`'s [`Scalar::sinc`] where
+    /// `x^2` is below its limit, `sin(x) / x` elsewhere, lane by lane (the same choice and
+    /// the same values as `f64`).
+    #[inline(always)]
+    fn sinc_from_sin(self, sin: Self) -> Self {
+        let s = self.0 * self.0;
+        let mut series = f64x4::splat(0.0);
+        for c in crate::special::SINC.iter().rev() {
+            series = series * s + f64x4::splat(*c);
+        }
+        let small = s.cmp_lt(f64x4::splat(crate::special::SERIES_LIMIT));
+        // where small, divide by 1 instead (the quotient is discarded)
+        let safe = small.blend(f64x4::splat(1.0), self.0);
+        Self(small.blend(series, sin.0 / safe))
+    }
+
+    /// A pair-valued `f` applied lane by lane.
+    #[inline(always)]
+    fn lanes_pair(self, f: impl Fn(f64) -> (f64, f64)) -> (Self, Self) {
+        let pairs = self.to_array().map(f);
+        (Self::new(pairs.map(|p| p.0)), Self::new(pairs.map(|p| p.1)))
+    }
+}
+
+impl PartialEq for F64x4 {
+    /// Lane 0 (see the module documentation).
+    fn eq(&self, other: &Self) -> bool {
+        self.re() == other.re()
+    }
+}
+
+impl PartialOrd for F64x4 {
+    /// Lane 0 (see the module documentation).
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        self.re().partial_cmp(&other.re())
+    }
+}
+
+impl Zero for F64x4 {
+    fn zero() -> Self {
+        Self::splat(0.0)
+    }
+    fn is_zero(&self) -> bool {
+        self.to_array().iter().all(|v| *v == 0.0)
+    }
+}
+
+impl One for F64x4 {
+    fn one() -> Self {
+        Self::splat(1.0)
+    }
+}
+
+impl Num for F64x4 {
+    type FromStrRadixErr = <f64 as Num>::FromStrRadixErr;
+    fn from_str_radix(str: &str, radix: u32) -> Result<Self, Self::FromStrRadixErr> {
+        f64::from_str_radix(str, radix).map(Self::splat)
+    }
+}
+
+impl Neg for F64x4 {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        Self(-self.0)
+    }
+}
+
+macro_rules! ops {
+    ($($tr:ident $method:ident $assign_tr:ident $assign:ident $op:tt),*) => {$(
+        impl $tr for F64x4 {
+            type Output = Self;
+            #[inline(always)]
+            fn $method(self, rhs: Self) -> Self {
+                Self(self.0 $op rhs.0)
+            }
+        }
+        impl $tr<f64> for F64x4 {
+            type Output = Self;
+            #[inline(always)]
+            fn $method(self, rhs: f64) -> Self {
+                Self(self.0 $op f64x4::splat(rhs))
+            }
+        }
+        impl $tr<F64x4> for f64 {
+            type Output = F64x4;
+            #[inline(always)]
+            fn $method(self, rhs: F64x4) -> F64x4 {
+                F64x4(f64x4::splat(self) $op rhs.0)
+            }
+        }
+        impl $assign_tr for F64x4 {
+            #[inline(always)]
+            fn $assign(&mut self, rhs: Self) {
+                self.0 = self.0 $op rhs.0;
+            }
+        }
+    )*};
+}
+ops!(Add add AddAssign add_assign +, Sub sub SubAssign sub_assign -, Mul mul MulAssign mul_assign *, Div div DivAssign div_assign /);
+
+impl Rem for F64x4 {
+    type Output = Self;
+    fn rem(self, rhs: Self) -> Self {
+        self.lanes2(rhs, |a, b| a % b)
+    }
+}
+
+impl RemAssign for F64x4 {
+    fn rem_assign(&mut self, rhs: Self) {
+        *self = *self % rhs;
+    }
+}
+
+impl Scalar for F64x4 {
+    #[inline(always)]
+    fn from_f64(value: f64) -> Self {
+        Self::splat(value)
+    }
+    /// Lane 0.
+    #[inline(always)]
+    fn re(self) -> f64 {
+        self.to_array()[0]
+    }
+    /// Every lane finite.
+    #[inline(always)]
+    fn is_finite(self) -> bool {
+        self.to_array().iter().all(|v| v.is_finite())
+    }
+    #[inline(always)]
+    fn sin(self) -> Self {
+        Self(self.0.sin())
+    }
+    #[inline(always)]
+    fn cos(self) -> Self {
+        Self(self.0.cos())
+    }
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        let (s, c) = self.0.sin_cos();
+        (Self(s), Self(c))
+    }
+    fn tan(self) -> Self {
+        self.lanes(f64::tan)
+    }
+    fn asin(self) -> Self {
+        self.lanes(f64::asin)
+    }
+    fn acos(self) -> Self {
+        self.lanes(f64::acos)
+    }
+    fn atan(self) -> Self {
+        self.lanes(f64::atan)
+    }
+    fn atan2(self, x: Self) -> Self {
+        self.lanes2(x, f64::atan2)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        Self(self.0.sqrt())
+    }
+    fn exp(self) -> Self {
+        self.lanes(f64::exp)
+    }
+    fn ln(self) -> Self {
+        self.lanes(f64::ln)
+    }
+    fn powi(self, n: i32) -> Self {
+        self.lanes(|v| v.powi(n))
+    }
+    fn powf(self, n: Self) -> Self {
+        self.lanes2(n, f64::powf)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        Self(self.0.abs())
+    }
+    fn hypot(self, other: Self) -> Self {
+        self.lanes2(other, f64::hypot)
+    }
+    // the special functions lane by lane: each lane picks its own series or closed form
+    #[inline(always)]
+    fn sinc(self) -> Self {
+        self.lanes(Scalar::sinc)
+    }
+    #[inline(always)]
+    fn sinc_given_sin(self, sin: Self) -> Self {
+        self.sinc_from_sin(sin)
+    }
+    #[inline(always)]
+    fn sinc_given_sin_cos(self, sin: Self, _cos: Self) -> Self {
+        self.sinc_from_sin(sin)
+    }
+    fn cos_sqrt(self) -> Self {
+        self.lanes(Scalar::cos_sqrt)
+    }
+    fn sinc_sqrt(self) -> Self {
+        self.lanes(Scalar::sinc_sqrt)
+    }
+    #[inline(always)]
+    fn cos_sinc_sqrt(self) -> (Self, Self) {
+        self.lanes_pair(Scalar::cos_sinc_sqrt)
+    }
+    fn sinc_slope(self) -> Self {
+        self.lanes(Scalar::sinc_slope)
+    }
+    fn sinc_slope_given(self, cos: Self, sinc: Self) -> Self {
+        self.lanes3(cos, sinc, Scalar::sinc_slope_given)
+    }
+    #[inline(always)]
+    fn cos_sinc_norm(a: Self, b: Self) -> (Self, Self) {
+        let (a, b) = (a.to_array(), b.to_array());
+        let pairs: [(f64, f64); 4] = std::array::from_fn(|i| f64::cos_sinc_norm(a[i], b[i]));
+        (Self::new(pairs.map(|p| p.0)), Self::new(pairs.map(|p| p.1)))
+    }
+    fn sinc_sqrt_slope(self) -> Self {
+        self.lanes(Scalar::sinc_sqrt_slope)
+    }
+    fn sinc_sqrt_slope_given(self, c: Self, k: Self) -> Self {
+        self.lanes3(c, k, Scalar::sinc_sqrt_slope_given)
+    }
+}
