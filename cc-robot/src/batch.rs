@@ -43,21 +43,17 @@ fn check_sizes(configurations: usize, dof: usize, out: usize) -> Result<usize, R
     Ok(n)
 }
 
-/// Runs `f(q, out)` for every configuration, in tasks of [`TASK`] configurations.
-fn run<T: Send>(
+/// Checks the sizes, then runs `task(configurations, outputs)` on tasks of [`TASK`]
+/// configurations, on one core or on rayon's pool.
+fn dispatch<T: Send>(
     dof: usize,
     qs: &[f64],
     out: &mut [T],
     parallelism: Parallelism,
-    f: impl Fn(&[f64], &mut T) -> Result<(), RobotError> + Sync,
+    task: impl Fn(&[f64], &mut [T]) -> Result<(), RobotError> + Sync,
 ) -> Result<(), RobotError> {
     check_sizes(qs.len(), dof, out.len())?;
-    let task = |(q, o): (&[f64], &mut [T])| -> Result<(), RobotError> {
-        for (qi, oi) in q.chunks_exact(dof).zip(o.iter_mut()) {
-            f(qi, oi)?;
-        }
-        Ok(())
-    };
+    let task = |(q, o): (&[f64], &mut [T])| task(q, o);
     match parallelism {
         Parallelism::OneCore => qs.chunks(dof * TASK).zip(out.chunks_mut(TASK)).try_for_each(task),
         Parallelism::AllCores => qs.par_chunks(dof * TASK).zip(out.par_chunks_mut(TASK)).try_for_each(task),
@@ -134,13 +130,7 @@ pub fn poses_batch<K: Kinematics + Sync>(
     out: &mut [DualQuaternion<f64>],
     parallelism: Parallelism,
 ) -> Result<(), RobotError> {
-    let dof = model.dof();
-    check_sizes(qs.len(), dof, out.len())?;
-    let task = |(q, o): (&[f64], &mut [DualQuaternion<f64>])| poses_in(model, q, o);
-    match parallelism {
-        Parallelism::OneCore => qs.chunks(dof * TASK).zip(out.chunks_mut(TASK)).try_for_each(task),
-        Parallelism::AllCores => qs.par_chunks(dof * TASK).zip(out.par_chunks_mut(TASK)).try_for_each(task),
-    }
+    dispatch(model.dof(), qs, out, parallelism, |q, o| poses_in(model, q, o))
 }
 
 /// The tip position (mm) of every configuration of `qs` into `out`; see [`poses_batch`].
@@ -158,8 +148,7 @@ pub fn positions_batch<K: Kinematics + Sync>(
     parallelism: Parallelism,
 ) -> Result<(), RobotError> {
     let dof = model.dof();
-    check_sizes(qs.len(), dof, out.len())?;
-    let task = |(q, o): (&[f64], &mut [[f64; 3]])| -> Result<(), RobotError> {
+    dispatch(dof, qs, out, parallelism, |q, o| {
         let mut poses = [DualQuaternion::identity(); 64];
         for (qc, oc) in q.chunks(dof * 64).zip(o.chunks_mut(64)) {
             let n = oc.len();
@@ -169,11 +158,7 @@ pub fn positions_batch<K: Kinematics + Sync>(
             }
         }
         Ok(())
-    };
-    match parallelism {
-        Parallelism::OneCore => qs.chunks(dof * TASK).zip(out.chunks_mut(TASK)).try_for_each(task),
-        Parallelism::AllCores => qs.par_chunks(dof * TASK).zip(out.par_chunks_mut(TASK)).try_for_each(task),
-    }
+    })
 }
 
 /// The geometric Jacobian `[J_v; J_w]` of every configuration of `qs`, columns in order,
@@ -197,8 +182,10 @@ pub fn jacobians_batch<K: Kinematics + Sync>(
     }
     // one "entry" per configuration: its dof columns
     let mut grouped: Vec<&mut [[f64; 6]]> = out.chunks_mut(dof).collect();
-    run(dof, qs, &mut grouped, parallelism, |q, cols| {
-        model.geometric_jacobian_into(q, cols)?;
+    dispatch(dof, qs, &mut grouped, parallelism, |q, o| {
+        for (qi, cols) in q.chunks_exact(dof).zip(o.iter_mut()) {
+            model.geometric_jacobian_into(qi, cols)?;
+        }
         Ok(())
     })
 }

@@ -184,12 +184,28 @@ fn tendon_labels(space: &cc_robot::ConfigurationSpace) -> Vec<String> {
     space.tendon_rows().iter().map(|r| format!("l{}.{}", r.section + 1, r.tendon + 1)).collect()
 }
 
-/// Fills a point's tendon shortenings, rates and accelerations from its `q`, `qd`, `qdd`
-/// (`space` is the space of those coordinates).
-fn with_tendons(space: &cc_robot::ConfigurationSpace, p: &mut TrajectoryPoint) -> Result<(), PlanError> {
-    let m = space.tendon_motion(&p.q, &p.qd, &p.qdd)?;
-    (p.tendons, p.tendons_d, p.tendons_dd) = (m.shortening, m.rate, m.acceleration);
-    Ok(())
+/// A point with its tendon shortenings, rates and accelerations from `q`, `qd`, `qdd`
+/// (`space` is the space of those coordinates); `error` is `|planned - reached|`.
+fn point(
+    space: &cc_robot::ConfigurationSpace,
+    t: f64,
+    (q, qd, qdd): (Vec<f64>, Vec<f64>, Vec<f64>),
+    planned: [f64; 3],
+    reached: [f64; 3],
+) -> Result<TrajectoryPoint, PlanError> {
+    let m = space.tendon_motion(&q, &qd, &qdd)?;
+    Ok(TrajectoryPoint {
+        t,
+        q,
+        qd,
+        qdd,
+        planned,
+        reached,
+        error: vec3::distance(planned, reached),
+        tendons: m.shortening,
+        tendons_d: m.rate,
+        tendons_dd: m.acceleration,
+    })
 }
 
 /// Most points a plan may have (a larger request is refused before anything is allocated).
@@ -261,20 +277,7 @@ pub fn plan_joint_space<K: Kinematics>(
         let qd = (0..n).map(|i| change[i] * sd / t_total).collect();
         let qdd = (0..n).map(|i| change[i] * sdd / (t_total * t_total)).collect();
         let reached = model.position(&q)?;
-        let mut p = TrajectoryPoint {
-            t: tau * t_total,
-            q,
-            qd,
-            qdd,
-            planned: reached,
-            reached,
-            error: 0.0,
-            tendons: Vec::new(),
-            tendons_d: Vec::new(),
-            tendons_dd: Vec::new(),
-        };
-        with_tendons(space, &mut p)?;
-        points.push(p);
+        points.push(point(space, tau * t_total, (q, qd, qdd), reached, reached)?);
     }
     Ok(Trajectory {
         labels: space.labels().to_vec(),
@@ -425,21 +428,9 @@ fn plan_points<K: Kinematics>(
         let xd: [f64; 6] = std::array::from_fn(|i| dx[i] * sd / t_total);
         let xdd: [f64; 6] = std::array::from_fn(|i| (ddx[i] * sd * sd + dx[i] * sdd) / (t_total * t_total));
         (qd, qdd) = rates(model, &q, rows, &xd, &xdd)?;
-        let mut p = TrajectoryPoint {
-            t: tau * t_total,
-            q: q.clone(),
-            qd: qd.clone(),
-            qdd: qdd.clone(),
-            planned,
-            reached: planned,
-            error: 0.0,
-            tendons: Vec::new(),
-            tendons_d: Vec::new(),
-            tendons_dd: Vec::new(),
-        };
-        // in the planning coordinates (the bending vector for chains): analytic at straight
-        with_tendons(space, &mut p)?;
-        points.push(p);
+        // tendons in the planning coordinates (the bending vector for chains): analytic at
+        // straight; the reached position is filled in by the caller
+        points.push(point(space, tau * t_total, (q.clone(), qd.clone(), qdd.clone()), planned, planned)?);
     }
     Ok((points, failure))
 }

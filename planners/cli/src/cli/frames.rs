@@ -86,19 +86,7 @@ fn print_table(frames: &[Value], tool: &Value) {
     let num = |v: &Value| v.as_f64().unwrap_or(f64::NAN);
     println!("section      s     x [mm]       y [mm]       z [mm]   rotation [w x y z]");
     for f in frames {
-        let (p, r) = (&f["position"], &f["rotation"]);
-        println!(
-            "{:>7} {:>6.3} {:>10.4} {:>12.4} {:>12.4}   {:.6} {:.6} {:.6} {:.6}",
-            f["section"].as_u64().unwrap_or(0) + 1,
-            num(&f["s"]),
-            num(&p[0]),
-            num(&p[1]),
-            num(&p[2]),
-            num(&r[0]),
-            num(&r[1]),
-            num(&r[2]),
-            num(&r[3])
-        );
+        println!("{:>7} {:>6.3} {}", f["section"].as_u64().unwrap_or(0) + 1, num(&f["s"]), pose_columns(f));
         if let Some(rows) = f["jacobian"].as_array() {
             for (axis, row) in ["x", "y", "z"].iter().zip(rows) {
                 let values: Vec<String> =
@@ -107,9 +95,15 @@ fn print_table(frames: &[Value], tool: &Value) {
             }
         }
     }
-    let (p, r) = (&tool["position"], &tool["rotation"]);
-    println!(
-        "   tool        {:>10.4} {:>12.4} {:>12.4}   {:.6} {:.6} {:.6} {:.6}",
+    println!("   tool        {}", pose_columns(tool));
+}
+
+/// The position and rotation columns of a frame's row.
+fn pose_columns(frame: &Value) -> String {
+    let num = |v: &Value| v.as_f64().unwrap_or(f64::NAN);
+    let (p, r) = (&frame["position"], &frame["rotation"]);
+    format!(
+        "{:>10.4} {:>12.4} {:>12.4}   {:.6} {:.6} {:.6} {:.6}",
         num(&p[0]),
         num(&p[1]),
         num(&p[2]),
@@ -117,5 +111,5 @@ fn print_table(frames: &[Value], tool: &Value) {
         num(&r[1]),
         num(&r[2]),
         num(&r[3])
-    );
+    )
 }
