@@ -1,8 +1,10 @@
 //! A model seen in bending-vector coordinates, where it is analytic at straight.
 
+use std::borrow::Cow;
+
 use dq_core::{DualQuaternion, Scalar};
 
-use crate::{ConfigurationSpace, Coordinates, Kinematics, RobotError};
+use crate::{ConfigurationSpace, Kinematics, RobotError};
 
 /// A model with every section read in `(u, v)`, evaluated by the model's own
 /// [`pose_bending_vector`](Kinematics::pose_bending_vector) (a macro robot's generated code,
@@ -21,16 +23,14 @@ use crate::{ConfigurationSpace, Coordinates, Kinematics, RobotError};
 #[derive(Debug, Clone)]
 pub struct InBendingVector<'a, K> {
     model: &'a K,
-    space: ConfigurationSpace,
+    space: Cow<'a, ConfigurationSpace>,
 }
 
 impl<'a, K: Kinematics> InBendingVector<'a, K> {
     /// The model in `(u, v)`, if it has that form.
     #[must_use]
     pub fn new(model: &'a K) -> Option<Self> {
-        model
-            .has_bending_vector_form()
-            .then(|| Self { model, space: model.space().in_coordinates(Coordinates::BendingVector) })
+        model.has_bending_vector_form().then(|| Self { model, space: model.bending_vector_space() })
     }
 
     /// The wrapped model.

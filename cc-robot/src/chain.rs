@@ -1,5 +1,7 @@
 //! A chain: a base pose, sections and rigid offsets in order, and a tool pose.
 
+use std::borrow::Cow;
+
 use cc_description::{DescriptionError, LinkSpec, PoseSpec, RobotSpec};
 use dq_core::{DualQuaternion, Scalar};
 
@@ -44,6 +46,8 @@ pub struct Chain {
     links: Vec<Link>,
     tool: DualQuaternion<f64>,
     space: ConfigurationSpace,
+    /// `space` with every section in `(u, v)`, built once for the solvers.
+    bending_vector_space: ConfigurationSpace,
     base_is_identity: bool,
     tool_is_identity: bool,
 }
@@ -191,13 +195,15 @@ impl Chain {
                 LinkSpec::Offset(p) => Link::Offset(pose(p)),
             })
             .collect();
+        let space = ConfigurationSpace::new(&spec);
         Self {
             base: pose(&spec.base),
             tool: pose(&spec.tool),
             base_is_identity: spec.base.is_identity(),
             tool_is_identity: spec.tool.is_identity(),
             links,
-            space: ConfigurationSpace::new(&spec),
+            bending_vector_space: space.in_coordinates(crate::Coordinates::BendingVector),
+            space,
             spec,
         }
     }
@@ -359,6 +365,10 @@ impl Kinematics for Chain {
 
     fn space(&self) -> &ConfigurationSpace {
         &self.space
+    }
+
+    fn bending_vector_space(&self) -> Cow<'_, ConfigurationSpace> {
+        Cow::Borrowed(&self.bending_vector_space)
     }
 
     #[inline]

@@ -1,5 +1,7 @@
 //! The one trait every kinematic model implements, with exact AD Jacobians for free.
 
+use std::borrow::Cow;
+
 use dq_core::{DualQuaternion, Scalar};
 use nalgebra::{Matrix6xX, SMatrix};
 
@@ -135,6 +137,22 @@ pub trait Kinematics {
     /// exist only in `(phi, delta)`.
     fn has_bending_vector_form(&self) -> bool {
         false
+    }
+
+    /// [`space`](Self::space) with every section in bending-vector coordinates `(u, v)`:
+    /// the space of [`pose_bending_vector`](Self::pose_bending_vector). Chains (and the
+    /// declared robots, through [`as_chain`](Self::as_chain)) keep it, built once; other
+    /// models build it on each call.
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// assert_eq!(presets::paper_robot().bending_vector_space().labels()[1], "v1");
+    /// ```
+    fn bending_vector_space(&self) -> Cow<'_, ConfigurationSpace> {
+        match self.as_chain() {
+            Some(chain) => chain.bending_vector_space(),
+            None => Cow::Owned(self.space().in_coordinates(crate::Coordinates::BendingVector)),
+        }
     }
 
     /// The tip frame for coordinates `q` read with every section in `(u, v)` (the layout of

@@ -33,6 +33,8 @@ pub struct ConfigurationSpace {
     tendon_rows: Vec<TendonRow>,
     /// The turn about the backbone of the offsets before each section (rad).
     turns: Vec<f64>,
+    /// `[sin, cos]` of each turn, computed once.
+    turn_sin_cos: Vec<[f64; 2]>,
 }
 
 impl ConfigurationSpace {
@@ -66,7 +68,8 @@ impl ConfigurationSpace {
             sections.iter().enumerate().flat_map(|(i, (_, s))| s.coordinate_kinds(i)).collect();
         let labels = kinds.iter().map(|k| k.label()).collect();
         let limits = sections.iter().flat_map(|(_, s)| s.limits()).collect();
-        Self { sections, kinds, labels, limits, tendon_rows, turns }
+        let turn_sin_cos = turns.iter().map(|t| <[f64; 2]>::from(t.sin_cos())).collect();
+        Self { sections, kinds, labels, limits, tendon_rows, turns, turn_sin_cos }
     }
 
     /// Number of coordinates.
@@ -83,6 +86,11 @@ impl ConfigurationSpace {
     /// The turn about the backbone (rad) of the offsets before each section.
     pub(crate) fn turns(&self) -> &[f64] {
         &self.turns
+    }
+
+    /// `[sin, cos]` of each of [`turns`](Self::turns).
+    pub(crate) fn turn_sin_cos(&self) -> &[[f64; 2]] {
+        &self.turn_sin_cos
     }
 
     /// Every section with the index of its first coordinate, base first.
@@ -221,9 +229,11 @@ impl ConfigurationSpace {
         }
         for (k, (_, s)) in self.sections.iter().enumerate() {
             let (u, v, _) = self.bending(q, k);
-            let phi = u.hypot(v);
-            if phi > s.max_bending + tol {
-                return Some(Broken::Bending { section: k, phi });
+            // squares first (no hypot on the common path), with a margin below rounding so
+            // that hypot decides every close case
+            let bound = s.max_bending + tol;
+            if u * u + v * v > bound * bound * (1.0 - 1e-14) && u.hypot(v) > bound {
+                return Some(Broken::Bending { section: k, phi: u.hypot(v) });
             }
             if s.plane_excess(u, v) > tol {
                 return Some(Broken::Plane { section: k, delta: v.atan2(u) });

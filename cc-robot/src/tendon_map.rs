@@ -49,6 +49,8 @@ pub struct TendonRow {
     /// Its angle about the backbone in the frame of the first section's base (rad):
     /// `sigma + T_section`.
     pub angle: f64,
+    /// Where it runs, `radius (cos angle, sin angle)` (mm), computed once.
+    pub position: [f64; 2],
     /// The constant part (mm): the rest lengths of the extensible sections it passes.
     pub constant: f64,
     /// Its travel limit (mm), if any.
@@ -70,12 +72,15 @@ pub(crate) fn rows(sections: &[(usize, Section)], turns: &[f64]) -> Vec<TendonRo
             Routing::Through => 0,
         };
         for (j, sigma) in s.tendons.angles.iter().enumerate() {
+            let angle = sigma + turns[i];
+            let (sin, cos) = angle.sin_cos();
             rows.push(TendonRow {
                 section: i,
                 tendon: j,
                 first,
                 radius: s.tendons.radius,
-                angle: sigma + turns[i],
+                angle,
+                position: [s.tendons.radius * cos, s.tendons.radius * sin],
                 constant: rest[i + 1] - rest[first],
                 max_travel: s.tendons.max_travel,
             });
@@ -183,7 +188,7 @@ impl ConfigurationSpace {
             if at != Some(row.section) {
                 for k in at.map_or(0, |a| a + 1)..=row.section {
                     let (u, v, l) = self.bending(q, k);
-                    let (sn, cs) = self.turns()[k].sin_cos();
+                    let [sn, cs] = self.turn_sin_cos()[k];
                     let s = &self.sections()[k].1;
                     (z_before, e_before) = (z, e);
                     z = [z[0] + u * cs - v * sn, z[1] + u * sn + v * cs];
@@ -193,8 +198,7 @@ impl ConfigurationSpace {
                 }
                 at = Some(row.section);
             }
-            let (sn, cs) = row.angle.sin_cos();
-            let d = [row.radius * cs, row.radius * sn];
+            let d = row.position;
             // `rows` makes `first` the row's own section or the first one
             let (z0, e0) = if row.first == 0 { ([zero; 2], zero) } else { (z_before, e_before) };
             let dl = (z[0] - z0[0]) * d[0] + (z[1] - z0[1]) * d[1] - (e - e0);

@@ -43,6 +43,7 @@ pub fn quintic(t: f64) -> (f64, f64, f64) {
 /// ```
 /// let o = planners::trajectory::PlanOptions::default();
 /// assert_eq!(o.steps, 50);
+/// assert_eq!(o.ik.damping, planners::trajectory::TRACKING_DAMPING);
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlanOptions {
@@ -52,13 +53,20 @@ pub struct PlanOptions {
     pub duration: f64,
     /// IK solver at every point.
     pub solver: Solver,
-    /// IK settings.
+    /// IK settings. The default starts the damping at [`TRACKING_DAMPING`]: every solve
+    /// starts from a second-order prediction of its point, where the undamped step
+    /// converges fastest (the damping still grows after a step that fails).
     pub ik: IkOptions,
 }
 
+/// The initial damping of a plan's IK solves by default (relative, see
+/// [`IkOptions::damping`]): nearly Gauss-Newton, against the stand-alone default `1e-3`.
+pub const TRACKING_DAMPING: f64 = 1e-9;
+
 impl Default for PlanOptions {
     fn default() -> Self {
-        Self { steps: 50, duration: 1.0, solver: Solver::Dls, ik: IkOptions::default() }
+        let ik = IkOptions { damping: TRACKING_DAMPING, ..IkOptions::default() };
+        Self { steps: 50, duration: 1.0, solver: Solver::Dls, ik }
     }
 }
 
@@ -321,7 +329,7 @@ pub fn plan_task_space<K: Kinematics>(
     let space = model.space();
     let start = q0.map_or_else(|| space.straight(), <[f64]>::to_vec);
     check_start(space, &start)?;
-    let (mut points, failure) = match InBendingVector::new(model).filter(|_| space.has_phi_delta()) {
+    let (mut points, failure) = match space.has_phi_delta().then(|| InBendingVector::new(model)).flatten() {
         Some(uv) => {
             let (pts, ok) = plan_points(&uv, &uv.from_model(&start)?, target, options)?;
             let mut converted = Vec::with_capacity(pts.len());
@@ -544,25 +552,34 @@ fn pose_jets(x: &DualQuaternion<D2>) -> ([f64; 3], [f64; 3], [f64; 3], [f64; 3])
 /// is the mixed second derivative of the pose along `e_j` and `qd` (nested duals: exact),
 /// `(d/dqd dp/dq_j, 2 vec(r_jt r* + r_j r_t*))`.
 fn jacobian_rate<K: Kinematics>(model: &K, q: &[f64], qd: &[f64]) -> Result<Vec<[f64; 6]>, PlanError> {
+    // RATE_CHUNK columns per pass: the outer tangents are e_j, the inner one is qd
     let mut out = Vec::with_capacity(q.len());
-    for j in 0..q.len() {
-        let qq: Vec<D2> = q
-            .iter()
-            .zip(qd)
-            .enumerate()
-            .map(|(i, (&a, &b))| DualVec::new(Dual::new(a, [b]), [Dual::new(if i == j { 1.0 } else { 0.0 }, [0.0])]))
-            .collect();
+    let mut qq: Vec<DualVec<Dual<f64>, RATE_CHUNK>> = Vec::with_capacity(q.len());
+    for first in (0..q.len()).step_by(RATE_CHUNK) {
+        qq.clear();
+        qq.extend(q.iter().zip(qd).enumerate().map(|(i, (&a, &b))| {
+            let seed = std::array::from_fn(|k| Dual::constant(if i == first + k { 1.0 } else { 0.0 }));
+            DualVec::new(Dual::new(a, [b]), seed)
+        }));
         let x = model.pose(&qq)?;
-        let p = x.translation().map(|c| c.eps[0].eps[0]);
+        let p = x.translation();
         let r = x.real.to_array();
-        let part = |f: fn(&D2) -> f64| Quaternion::new(f(&r[0]), f(&r[1]), f(&r[2]), f(&r[3]));
-        let (r0, rt) = (part(|c| c.re.re), part(|c| c.re.eps[0]));
-        let (rj, rjt) = (part(|c| c.eps[0].re), part(|c| c.eps[0].eps[0]));
-        let w = (rjt * r0.conj() + rj * rt.conj()).vector();
-        out.push([p[0], p[1], p[2], 2.0 * w[0], 2.0 * w[1], 2.0 * w[2]]);
+        let part = |f: &dyn Fn(&DualVec<Dual<f64>, RATE_CHUNK>) -> f64| {
+            Quaternion::new(f(&r[0]), f(&r[1]), f(&r[2]), f(&r[3]))
+        };
+        let (r0, rt) = (part(&|c| c.re.re), part(&|c| c.re.eps[0]));
+        for k in 0..RATE_CHUNK.min(q.len() - first) {
+            let (rj, rjt) = (part(&|c| c.eps[k].re), part(&|c| c.eps[k].eps[0]));
+            let w = (rjt * r0.conj() + rj * rt.conj()).vector();
+            let pj = p.map(|c| c.eps[k].eps[0]);
+            out.push([pj[0], pj[1], pj[2], 2.0 * w[0], 2.0 * w[1], 2.0 * w[2]]);
+        }
     }
     Ok(out)
 }
+
+/// Columns of `Jd` per nested-dual pass in [`jacobian_rate`].
+const RATE_CHUNK: usize = 4;
 
 /// A pose on the path with its first and second derivatives `[p; w]` in the path parameter.
 type PathJet = (DualQuaternion<f64>, [f64; 6], [f64; 6]);
@@ -571,23 +588,21 @@ type PathJet = (DualQuaternion<f64>, [f64; 6], [f64; 6]);
 /// `s` of the position and the angular velocity `[p; w]` (nested duals through dq-core).
 struct ScrewPath {
     x0: DualQuaternion<f64>,
-    x1: DualQuaternion<f64>,
+    /// `ln(x0* x1)`, half the screw's twist, computed once.
+    log: DualQuaternion<f64>,
 }
 
 impl ScrewPath {
     fn new(x0: DualQuaternion<f64>, x1: DualQuaternion<f64>) -> Result<Self, PlanError> {
-        // validate once that the path exists
-        x0.sclerp(&x1, 0.5)?;
-        Ok(Self { x0, x1 })
+        let log = (x0.conj() * x1).ln()?;
+        Ok(Self { x0, log })
     }
 
     /// `(x(s), [p'; w] per unit s, [p''; w'] per unit s^2)`.
     fn at(&self, s: f64) -> Result<PathJet, PlanError> {
         let ss = DualVec::new(Dual::new(s, [1.0]), [Dual::new(1.0, [0.0])]);
-        let c = |v: f64| D2::constant(Dual::constant(v));
-        let x0 = self.x0.map(c);
-        let x1 = self.x1.map(c);
-        let x = x0.sclerp(&x1, ss)?;
+        // x0 (x0* x1)^s = x0 exp(s ln(x0* x1)), the logarithm taken once in `new`
+        let x = self.x0.map(|v| D2::constant(Dual::constant(v))) * self.log.map(|v| ss * v).exp();
         let value = DualQuaternion::from_array(x.to_array().map(|v| v.re.re));
         let (pd, pdd, w, wd) = pose_jets(&x);
         Ok((value, [pd[0], pd[1], pd[2], w[0], w[1], w[2]], [pdd[0], pdd[1], pdd[2], wd[0], wd[1], wd[2]]))

@@ -86,7 +86,8 @@ pub fn solve<K: Kinematics>(
     // gradient solvers iterate in (u, v), where the Jacobian has no columns that vanish at
     // straight; bending-plane limits are a wedge there (the QP's half-planes)
     let wanted = solver.is_gradient_based() && space.has_phi_delta();
-    let mut outcome = match InBendingVector::new(model).filter(|_| wanted) {
+    // (the bending-vector space is built only when wanted: it allocates)
+    let mut outcome = match wanted.then(|| InBendingVector::new(model)).flatten() {
         Some(uv) => {
             let mut out = run(&uv, target, &uv.from_model(&start)?, solver, options)?;
             out.q = uv.to_model(&out.q)?;

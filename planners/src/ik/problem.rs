@@ -92,10 +92,13 @@ impl<'a, K: Kinematics> Problem<'a, K> {
         }
     }
 
+    /// `true` when the position and orientation errors are within their tolerances
+    /// (compared squared: an overflowing square is infinite, so never within).
     pub fn converged(&self, e: &[f64; 6]) -> bool {
-        let dp = dq_core::vec3::norm([e[0], e[1], e[2]]) / self.target.position_weight;
-        let dr = dq_core::vec3::norm([e[3], e[4], e[5]]) / self.target.orientation_weight;
-        dp <= self.tolerance && dr <= self.orientation_tolerance
+        let squared = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>();
+        let (tp, to) =
+            (self.tolerance * self.target.position_weight, self.orientation_tolerance * self.target.orientation_weight);
+        squared(&e[..3]) <= tp * tp && squared(&e[3..]) <= to * to
     }
 
     /// The scale of coordinate `j` in the solvers' steps: a section's rest length (mm) for
