@@ -31,13 +31,14 @@ use crate::PlanError;
 use cc_robot::{CoordinateRole, Kinematics};
 
 pub(crate) fn solve<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOptions) -> Result<Outcome, PlanError> {
+    let mut qp = StepSolver::default();
     damped(p, start, o, Solver::Qp, |q, cols, e, lambda2, w| {
         if p.feasible(&w.trial) {
             return Ok(()); // the unconstrained step is the QP's solution
         }
         // on a failed QP (e.g. the start sits exactly on a limit) fall back to the
         // unconstrained step, projected and shortened below
-        let dq = qp_step(p, q, cols, e, lambda2).unwrap_or_else(|_| w.dq.clone());
+        let dq = qp_step(p, q, cols, e, lambda2, &mut qp).unwrap_or_else(|_| w.dq.clone());
         trial(q, &dq, 1.0, &mut w.trial);
         p.project(&mut w.trial);
         let mut alpha = 1.0;
@@ -53,6 +54,92 @@ pub(crate) fn solve<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOpti
     })
 }
 
+/// The clarabel solver of one IK solve, set up by its first constrained step and updated
+/// in place (`update_P`, `update_q`, `update_A`, `update_b`) by the next ones while the
+/// QP keeps its sparsity pattern and cones (it does unless a bending-plane wedge changes
+/// half); rebuilt otherwise.
+#[derive(Default)]
+struct StepSolver {
+    solver: Option<(DefaultSolver<f64>, Pattern)>,
+    /// How many times clarabel's solver was set up.
+    setups: usize,
+}
+
+/// What must stay equal for an update in place.
+#[derive(PartialEq)]
+struct Pattern {
+    p: (Vec<usize>, Vec<usize>),
+    a: (Vec<usize>, Vec<usize>),
+    cones: Vec<SupportedConeT<f64>>,
+}
+
+/// The data of a step QP: `min 1/2 x'Px + c'x` subject to `Ax + s = b`, `s` in `cones`.
+struct StepQp {
+    pm: CscMatrix<f64>,
+    c: Vec<f64>,
+    am: CscMatrix<f64>,
+    b: Vec<f64>,
+    cones: Vec<SupportedConeT<f64>>,
+}
+
+impl StepSolver {
+    /// Solves the QP and returns `x`.
+    fn solve(&mut self, qp: StepQp) -> Result<Vec<f64>, PlanError> {
+        let StepQp { pm, c, am, b, cones } = qp;
+        let pattern =
+            Pattern { p: (pm.colptr.clone(), pm.rowval.clone()), a: (am.colptr.clone(), am.rowval.clone()), cones };
+        let mut reusable = self.solver.take().filter(|(_, old)| *old == pattern);
+        if let Some((solver, _)) = &mut reusable
+            && update(solver, &pm, &c, &am, &b).is_err()
+        {
+            reusable = None;
+        }
+        let kept = match reusable {
+            Some(kept) => kept,
+            None => {
+                self.setups += 1;
+                let solver = DefaultSolver::new(&pm, &c, &am, &b, &pattern.cones, settings())
+                    .map_err(|e| PlanError::Qp { status: format!("{e:?}") })?;
+                (solver, pattern)
+            }
+        };
+        let (solver, _) = self.solver.insert(kept);
+        solver.solve();
+        match solver.solution.status {
+            SolverStatus::Solved | SolverStatus::AlmostSolved => Ok(solver.solution.x.clone()),
+            status => Err(PlanError::Qp { status: format!("{status:?}") }),
+        }
+    }
+}
+
+/// Overwrites the data of `solver` (same sparsity pattern and cones).
+fn update(
+    solver: &mut DefaultSolver<f64>,
+    pm: &CscMatrix<f64>,
+    c: &Vec<f64>,
+    am: &CscMatrix<f64>,
+    b: &Vec<f64>,
+) -> Result<(), clarabel::solver::DataUpdateError> {
+    solver.update_P(&pm.nzval)?;
+    solver.update_q(c)?;
+    solver.update_A(&am.nzval)?;
+    solver.update_b(b)
+}
+
+/// clarabel's settings for the step QP. Presolve is off (there are no infinite bounds to
+/// remove, and it would forbid updates in place); so is equilibration: the variables are
+/// the scaled steps (see [`Problem::scale`]), and without it clarabel measured 7 interior-
+/// point iterations instead of 9 on the P2 step.
+fn settings() -> DefaultSettings<f64> {
+    DefaultSettings {
+        verbose: false,
+        max_iter: 100,
+        presolve_enable: false,
+        equilibrate_enable: false,
+        ..DefaultSettings::default()
+    }
+}
+
 /// Builds and solves the step QP in the scaled step `dx` (`cols` are the scaled Jacobian's,
 /// see [`Problem::scale`]) and returns `dq`. Constraints are tightened by a small margin so
 /// that clarabel's tolerance does not leave the true limits.
@@ -62,6 +149,7 @@ fn qp_step<K: Kinematics>(
     cols: &[[f64; 6]],
     e: &[f64; 6],
     lambda2: f64,
+    qp: &mut StepSolver,
 ) -> Result<Vec<f64>, PlanError> {
     let n = q.len();
     let m = p.rows();
@@ -151,18 +239,9 @@ fn qp_step<K: Kinematics>(
     }
     let pm = CscMatrix::new_from_triplets(n, n, pi, pj, pv);
     let am = CscMatrix::new_from_triplets(row, n, ai, aj, av);
-    let settings = DefaultSettings { verbose: false, max_iter: 100, ..DefaultSettings::default() };
-    let mut solver = DefaultSolver::new(&pm, &c, &am, &b, &cones, settings)
-        .map_err(|e| PlanError::Qp { status: format!("{e:?}") })?;
-    solver.solve();
-    match solver.solution.status {
-        SolverStatus::Solved | SolverStatus::AlmostSolved => {
-            let mut dq = solver.solution.x.clone();
-            p.unscale(&mut dq);
-            Ok(dq)
-        }
-        status => Err(PlanError::Qp { status: format!("{status:?}") }),
-    }
+    let mut dq = qp.solve(StepQp { pm, c, am, b, cones })?;
+    p.unscale(&mut dq);
+    Ok(dq)
 }
 
 /// The inward normals of the convex wedge of allowed bending planes that holds the bend
@@ -196,4 +275,33 @@ pub(crate) fn wedge_normals(s: &cc_robot::Section, u: f64, v: f64, towards: (f64
 fn preferred(cols: &[[f64; 6]], e: &[f64; 6], at: usize) -> (f64, f64) {
     let dot = |c: &[f64; 6]| c.iter().zip(e).map(|(a, b)| a * b).sum::<f64>();
     (dot(&cols[at]), dot(&cols[at + 1]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `min 1/2 x'Px + c.x` under `|x - center| <= 1` (a 3-row second-order cone).
+    fn problem(scale: f64, shift: f64) -> StepQp {
+        StepQp {
+            pm: CscMatrix::new_from_triplets(2, 2, vec![0, 0, 1], vec![0, 1, 1], vec![scale, 0.1, 2.0 * scale]),
+            c: vec![-3.0 * scale, 1.0],
+            am: CscMatrix::new_from_triplets(3, 2, vec![1, 2], vec![0, 1], vec![-1.0, -1.0]),
+            b: vec![1.0, shift, -shift],
+            cones: vec![SupportedConeT::SecondOrderConeT(3)],
+        }
+    }
+
+    #[test]
+    fn an_updated_solver_gives_the_fresh_solvers_answer() {
+        let mut kept = StepSolver::default();
+        let first = kept.solve(problem(1.0, 0.0)).unwrap();
+        let updated = kept.solve(problem(4.0, 0.5)).unwrap();
+        let fresh = StepSolver::default().solve(problem(4.0, 0.5)).unwrap();
+        assert_eq!(kept.setups, 1, "the second QP updated the first one's solver");
+        assert!(first.iter().zip(&updated).any(|(a, b)| (a - b).abs() > 1e-3), "the data changed the answer");
+        for (u, f) in updated.iter().zip(&fresh) {
+            assert!((u - f).abs() < 1e-7, "{updated:?} vs {fresh:?}");
+        }
+    }
 }
