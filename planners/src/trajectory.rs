@@ -399,7 +399,7 @@ fn plan_points<K: Kinematics>(
     for k in 0..options.steps {
         let tau = k as f64 / (options.steps - 1) as f64;
         let (s, sd, sdd) = quintic(tau);
-        let (x, dx, ddx) = path.at(s)?;
+        let (x, dx, ddx) = path.at(s);
         let planned = x.translation();
         if k > 0 {
             let point_target = IkTarget {
@@ -585,7 +585,7 @@ const RATE_CHUNK: usize = 4;
 type PathJet = (DualQuaternion<f64>, [f64; 6], [f64; 6]);
 
 /// The ScLERP screw path `x(s) = x0 (x0* x1)^s` with exact first and second derivatives in
-/// `s` of the position and the angular velocity `[p; w]` (nested duals through dq-core).
+/// `s` of the position and the angular velocity `[p; w]` (from `x' = x l`, `x'' = x l l`, `l = ln(x0* x1)`).
 struct ScrewPath {
     x0: DualQuaternion<f64>,
     /// `ln(x0* x1)`, half the screw's twist, computed once.
@@ -599,12 +599,16 @@ impl ScrewPath {
     }
 
     /// `(x(s), [p'; w] per unit s, [p''; w'] per unit s^2)`.
-    fn at(&self, s: f64) -> Result<PathJet, PlanError> {
-        let ss = DualVec::new(Dual::new(s, [1.0]), [Dual::new(1.0, [0.0])]);
-        // x0 (x0* x1)^s = x0 exp(s ln(x0* x1)), the logarithm taken once in `new`
-        let x = self.x0.map(|v| D2::constant(Dual::constant(v))) * self.log.map(|v| ss * v).exp();
-        let value = DualQuaternion::from_array(x.to_array().map(|v| v.re.re));
+    fn at(&self, s: f64) -> PathJet {
+        // x(s) = x0 (x0* x1)^s = x0 exp(s l), l = ln(x0* x1) taken once in `new`; exp(s l)
+        // commutes with l, so x' = x l and x'' = x l l: exact, three products
+        let value = self.x0 * self.log.map(|v| s * v).exp();
+        let first = value * self.log;
+        let second = first * self.log;
+        let (x, xd, xdd) = (value.to_array(), first.to_array(), second.to_array());
+        let jet = |i: usize| DualVec::new(Dual::new(x[i], [xd[i]]), [Dual::new(xd[i], [xdd[i]])]);
+        let x: DualQuaternion<D2> = DualQuaternion::from_array(std::array::from_fn(jet));
         let (pd, pdd, w, wd) = pose_jets(&x);
-        Ok((value, [pd[0], pd[1], pd[2], w[0], w[1], w[2]], [pdd[0], pdd[1], pdd[2], wd[0], wd[1], wd[2]]))
+        (value, [pd[0], pd[1], pd[2], w[0], w[1], w[2]], [pdd[0], pdd[1], pdd[2], wd[0], wd[1], wd[2]])
     }
 }
