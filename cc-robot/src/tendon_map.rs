@@ -59,6 +59,9 @@ pub struct TendonRow {
 
 /// The rows of every tendon, section by section; `turns[k]` is the turn about the backbone
 /// of the offsets before section `k`. `O(sections + tendons)`.
+/// Coordinates up to which [`ConfigurationSpace::tendon_motion`] keeps its jets on the stack.
+const STACK_DOF: usize = 32;
+
 pub(crate) fn rows(sections: &[(usize, Section)], turns: &[f64]) -> Vec<TendonRow> {
     // rest lengths of the extensible sections, summed from the base
     let mut rest = vec![0.0; sections.len() + 1];
@@ -471,16 +474,31 @@ impl ConfigurationSpace {
             check_finite(v, name)?;
         }
         type Hyper = dq_core::DualVec<dq_core::Dual<f64>, 1>;
-        let x: Vec<Hyper> = (0..q.len())
-            .map(|i| Hyper::new(dq_core::Dual::new(q[i], [q_dot[i]]), [dq_core::Dual::new(q_dot[i], [q_ddot[i]])]))
-            .collect();
+        let jet =
+            |i: usize| Hyper::new(dq_core::Dual::new(q[i], [q_dot[i]]), [dq_core::Dual::new(q_dot[i], [q_ddot[i]])]);
+        // the jets on the stack up to STACK_DOF coordinates
+        let mut stack = [Hyper::constant(dq_core::Dual::constant(0.0)); STACK_DOF];
+        let heap: Vec<Hyper>;
+        let x: &[Hyper] = if q.len() <= STACK_DOF {
+            for (i, v) in stack.iter_mut().take(q.len()).enumerate() {
+                *v = jet(i);
+            }
+            &stack[..q.len()]
+        } else {
+            heap = (0..q.len()).map(jet).collect();
+            &heap
+        };
         let n = self.tendon_rows().len();
-        let mut out = vec![Hyper::constant(dq_core::Dual::constant(0.0)); n];
-        self.tendon_shortenings_into(&x, &mut out)?;
-        Ok(TendonMotion {
-            shortening: out.iter().map(|l| l.re.re).collect(),
-            rate: out.iter().map(|l| l.re.eps[0]).collect(),
-            acceleration: out.iter().map(|l| l.eps[0].eps[0]).collect(),
-        })
+        let mut m = TendonMotion {
+            shortening: Vec::with_capacity(n),
+            rate: Vec::with_capacity(n),
+            acceleration: Vec::with_capacity(n),
+        };
+        self.for_each_tendon_shortening(x, |_, _, l| {
+            m.shortening.push(l.re.re);
+            m.rate.push(l.re.eps[0]);
+            m.acceleration.push(l.eps[0].eps[0]);
+        });
+        Ok(m)
     }
 }
