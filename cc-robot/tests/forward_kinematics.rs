@@ -227,3 +227,15 @@ fn overflowing_outputs_and_tiny_tendon_radii_are_errors() {
     assert!(TendonLayout::evenly_spaced(4, 1e-300).is_err());
     assert!(TendonLayout::evenly_spaced(4, cc_robot::description::MIN_TENDON_RADIUS).is_ok());
 }
+
+#[test]
+fn kept_bending_vector_spaces_equal_freshly_built_ones() {
+    use cc_robot::{Coordinates, examples::PaperRobot};
+    let fresh = |space: &cc_robot::ConfigurationSpace| space.in_coordinates(Coordinates::BendingVector);
+    let chain = presets::paper_robot();
+    assert_eq!(*chain.bending_vector_space(), fresh(chain.space()));
+    assert_eq!(*PaperRobot.bending_vector_space(), fresh(PaperRobot.space()));
+    let dh = cc_robot::DhModel::exact(&chain);
+    assert_eq!(*dh.bending_vector_space(), fresh(dh.space()));
+    assert_eq!(chain.bending_vector_space().labels(), ["u1", "v1", "u2", "v2"]);
+}
