@@ -126,16 +126,23 @@ fn update(
     solver.update_b(b)
 }
 
-/// clarabel's settings for the step QP. Presolve is off (there are no infinite bounds to
-/// remove, and it would forbid updates in place); so is equilibration: the variables are
-/// the scaled steps (see [`Problem::scale`]), and without it clarabel measured 7 interior-
-/// point iterations instead of 9 on the P2 step.
+/// clarabel's settings for the step QP, measured on the P2 step (6 interior-point
+/// iterations instead of 9 with the defaults, 24% fewer instructions per IK solve than
+/// with only the first two changes):
+/// - presolve off: there are no infinite bounds to remove, and it would forbid updates in
+///   place;
+/// - equilibration off: the variables are already the scaled steps (see [`Problem::scale`]);
+/// - a step fraction of 0.995 (default 0.99) towards the cones' boundary;
+/// - no iterative refinement of the linear solves: the step is projected onto the limits
+///   and taken only if it lowers the error, so the interior point's own tolerance is enough.
 fn settings() -> DefaultSettings<f64> {
     DefaultSettings {
         verbose: false,
         max_iter: 100,
         presolve_enable: false,
         equilibrate_enable: false,
+        max_step_fraction: 0.995,
+        iterative_refinement_enable: false,
         ..DefaultSettings::default()
     }
 }
