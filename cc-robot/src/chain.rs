@@ -48,6 +48,10 @@ pub struct Chain {
     space: ConfigurationSpace,
     /// `space` with every section in `(u, v)`, built once for the solvers.
     bending_vector_space: ConfigurationSpace,
+    /// `(coordinates, rest length)` of every section when the chain has only sections of
+    /// two coordinates (no offsets, extensions or twists): `pose` then composes the arcs
+    /// without interpreting the links.
+    plain_sections: Option<Vec<(Coordinates, f64)>>,
     base_is_identity: bool,
     tool_is_identity: bool,
 }
@@ -187,7 +191,7 @@ impl Chain {
     /// A chain from a description that passed validation (presets, macro expansions).
     pub(crate) fn from_valid_spec(spec: RobotSpec) -> Self {
         let pose = |p: &PoseSpec| DualQuaternion::from_array(p.components());
-        let links = spec
+        let links: Vec<Link> = spec
             .links
             .iter()
             .map(|l| match l {
@@ -196,7 +200,15 @@ impl Chain {
             })
             .collect();
         let space = ConfigurationSpace::new(&spec);
+        let plain_sections = links
+            .iter()
+            .map(|link| match link {
+                Link::Section(s) if s.dof() == 2 => Some((s.coordinates, s.length)),
+                _ => None,
+            })
+            .collect();
         Self {
+            plain_sections,
             base: pose(&spec.base),
             tool: pose(&spec.tool),
             base_is_identity: spec.base.is_identity(),
@@ -358,6 +370,31 @@ impl Chain {
     }
 }
 
+impl Chain {
+    /// [`fold_links`](Self::fold_links) for a chain of plain sections (see
+    /// `plain_sections`), with the same products in the same order: the first two arcs
+    /// arc by arc, then each arc after the pose so far.
+    #[inline]
+    fn plain_pose<S: Scalar>(&self, q: &[S], plain: &[(Coordinates, f64)]) -> DualQuaternion<S> {
+        let mut arcs = q
+            .chunks_exact(2)
+            .zip(plain)
+            .map(|(qk, &(coordinates, length))| crate::section::arc_in(coordinates, qk[0], qk[1], S::from_f64(length)));
+        let mut x = self.base.map(S::from_f64);
+        if self.base_is_identity {
+            match (arcs.next(), arcs.next()) {
+                (Some(first), Some(second)) => x = first.then(&second),
+                (Some(first), None) => x = first.pose(),
+                _ => {}
+            }
+        }
+        for arc in arcs {
+            x = arc.after(&x);
+        }
+        if self.tool_is_identity { x } else { x * self.tool.map(S::from_f64) }
+    }
+}
+
 impl Kinematics for Chain {
     fn model_name(&self) -> &str {
         "dq"
@@ -374,7 +411,10 @@ impl Kinematics for Chain {
     #[inline]
     fn pose<S: Scalar>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
         check_configuration(q, self.space.dof())?;
-        Ok(self.fold_links(q, None, |_, _| {}))
+        Ok(match &self.plain_sections {
+            Some(plain) => self.plain_pose(q, plain),
+            None => self.fold_links(q, None, |_, _| {}),
+        })
     }
 
     fn has_bending_vector_form(&self) -> bool {

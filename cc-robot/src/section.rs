@@ -339,7 +339,7 @@ impl Section {
 
 /// The arc of the bending pair `(a, b)` read in `coordinates`, with arc length `length`.
 #[inline(always)]
-fn arc_in<S: Scalar>(coordinates: Coordinates, a: S, b: S, length: S) -> ArcPose<S> {
+pub(crate) fn arc_in<S: Scalar>(coordinates: Coordinates, a: S, b: S, length: S) -> ArcPose<S> {
     match coordinates {
         Coordinates::PhiDelta => ArcPose::phi_delta(a, b, length),
         Coordinates::BendingVector => ArcPose::uv(a, b, length),

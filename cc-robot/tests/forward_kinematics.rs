@@ -239,3 +239,42 @@ fn kept_bending_vector_spaces_equal_freshly_built_ones() {
     assert_eq!(*dh.bending_vector_space(), fresh(dh.space()));
     assert_eq!(chain.bending_vector_space().labels(), ["u1", "v1", "u2", "v2"]);
 }
+
+/// Plain chains (sections of two coordinates only) compose their arcs directly; with an
+/// identity offset between sections the same chain takes the general path over its links.
+#[test]
+fn plain_chains_agree_with_the_general_fold_over_links() {
+    use cc_robot::{Chain, Coordinates};
+    let paper = presets::paper_robot();
+    let mut sections: Vec<_> = paper.sections().cloned().collect();
+    let layout = cc_robot::TendonLayout::evenly_spaced(3, 8.0).unwrap();
+    sections.push(cc_robot::Section::new("third", 300.0, layout).unwrap());
+    let base =
+        DualQuaternion::from_rotation_translation(Quaternion::from_axis_angle([0.0, 1.0, 0.0], 0.3), [1.0, 2.0, 3.0]);
+    let tool = DualQuaternion::from_translation([0.0, 5.0, 10.0]);
+    let build = |offset: bool, uv: bool, framed: bool| {
+        let mut b = Chain::builder("check");
+        if framed {
+            b = b.base(base).tool(tool);
+        }
+        for (k, s) in sections.iter().enumerate() {
+            if offset && k > 0 {
+                b = b.offset(DualQuaternion::identity());
+            }
+            b = b.section(if uv && k == 1 { s.with_coordinates(Coordinates::BendingVector) } else { s.clone() });
+        }
+        b.build().unwrap()
+    };
+    let mut rng = Rng(7);
+    for (uv, framed) in [(false, false), (true, false), (false, true), (true, true)] {
+        let (plain, general) = (build(false, uv, framed), build(true, uv, framed));
+        for _ in 0..50 {
+            let q: Vec<f64> = (0..6).map(|_| rng.uniform(-1.5, 1.5)).collect();
+            let (a, b) = (plain.pose(&q).unwrap().to_array(), general.pose(&q).unwrap().to_array());
+            assert!(a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-12), "{a:?} vs {b:?}");
+        }
+        if !framed {
+            assert_eq!(plain.pose(&[0.0; 6]).unwrap().translation(), [0.0, 0.0, 1260.0]);
+        }
+    }
+}
