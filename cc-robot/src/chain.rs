@@ -376,20 +376,20 @@ impl Chain {
     /// arc by arc, then each arc after the pose so far.
     #[inline]
     fn plain_pose<S: Scalar>(&self, q: &[S], plain: &[(Coordinates, f64)]) -> DualQuaternion<S> {
-        let mut arcs = q
-            .chunks_exact(2)
-            .zip(plain)
-            .map(|(qk, &(coordinates, length))| crate::section::arc_in(coordinates, qk[0], qk[1], S::from_f64(length)));
-        let mut x = self.base.map(S::from_f64);
+        let arc = |k: usize| {
+            let (coordinates, length) = plain[k];
+            crate::section::arc_in(coordinates, q[2 * k], q[2 * k + 1], S::from_f64(length))
+        };
+        let (mut x, mut next) = (self.base.map(S::from_f64), 0);
         if self.base_is_identity {
-            match (arcs.next(), arcs.next()) {
-                (Some(first), Some(second)) => x = first.then(&second),
-                (Some(first), None) => x = first.pose(),
-                _ => {}
-            }
+            (x, next) = match plain.len() {
+                0 => (x, 0),
+                1 => (arc(0).pose(), 1),
+                _ => (arc(0).then(&arc(1)), 2),
+            };
         }
-        for arc in arcs {
-            x = arc.after(&x);
+        for k in next..plain.len() {
+            x = arc(k).after(&x);
         }
         if self.tool_is_identity { x } else { x * self.tool.map(S::from_f64) }
     }
