@@ -2,6 +2,8 @@
 
 use std::borrow::Cow;
 
+use crate::plain_jacobian::{angular_rate, translation_rate};
+
 use cc_description::{DescriptionError, LinkSpec, PoseSpec, RobotSpec};
 use dq_core::{DualQuaternion, Scalar};
 
@@ -371,6 +373,21 @@ impl Chain {
 }
 
 impl Chain {
+    /// `(coordinates, rest length)` of every section of a plain chain (see `plain_pose`).
+    pub(crate) fn plain_sections(&self) -> Option<&[(Coordinates, f64)]> {
+        self.plain_sections.as_deref()
+    }
+
+    /// Whether the base is the identity (its product is skipped).
+    pub(crate) fn base_is_identity(&self) -> bool {
+        self.base_is_identity
+    }
+
+    /// Whether the tool is the identity (its product is skipped).
+    pub(crate) fn tool_is_identity(&self) -> bool {
+        self.tool_is_identity
+    }
+
     /// [`fold_links`](Self::fold_links) for a chain of plain sections (see
     /// `plain_sections`), with the same products in the same order: the first two arcs
     /// arc by arc, then each arc after the pose so far.
@@ -428,6 +445,12 @@ impl Kinematics for Chain {
     /// Forward AD through the chain up to 32 coordinates (no heap); section by section,
     /// `O(n)`, beyond (no heap either).
     fn geometric_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 6]]) -> Result<DualQuaternion<f64>, RobotError> {
+        if let Some(plain) = self.plain_jacobian_sections(q, columns.len())? {
+            return Ok(self.plain_columns(plain, q, |j, x, dx| {
+                let (v, w) = (translation_rate(x, dx), angular_rate(&x.real, &dx.real));
+                columns[j] = [v[0], v[1], v[2], w[0], w[1], w[2]];
+            }));
+        }
         if q.len() > crate::long_chain::SECTIONWISE_DOF {
             self.sectionwise_geometric_into(q, columns)
         } else {
@@ -437,6 +460,10 @@ impl Kinematics for Chain {
 
     /// As [`geometric_jacobian_into`](Self::geometric_jacobian_into), position rows.
     fn position_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 3]]) -> Result<[f64; 3], RobotError> {
+        if let Some(plain) = self.plain_jacobian_sections(q, columns.len())? {
+            let x = self.plain_columns(plain, q, |j, x, dx| columns[j] = translation_rate(x, dx));
+            return Ok(x.translation());
+        }
         if q.len() > crate::long_chain::SECTIONWISE_DOF {
             let mut full = vec![[0.0; 6]; columns.len()];
             let x = self.sectionwise_geometric_into(q, &mut full)?;
@@ -446,6 +473,18 @@ impl Kinematics for Chain {
             Ok(x.translation())
         } else {
             crate::jacobian::position_into(self, q, columns)
+        }
+    }
+
+    /// As [`geometric_jacobian_into`](Self::geometric_jacobian_into), the 8 rows of `d x / d q`.
+    fn dual_quaternion_jacobian_into(
+        &self,
+        q: &[f64],
+        columns: &mut [[f64; 8]],
+    ) -> Result<DualQuaternion<f64>, RobotError> {
+        match self.plain_jacobian_sections(q, columns.len())? {
+            Some(plain) => Ok(self.plain_columns(plain, q, |j, _, dx| columns[j] = dx.to_array())),
+            None => crate::jacobian::dual_quaternion_into(self, q, columns),
         }
     }
 

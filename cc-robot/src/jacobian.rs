@@ -178,6 +178,6 @@ pub(crate) fn geometric_fixed<K: Kinematics, const N: usize>(
     Ok((pose, j))
 }
 
-fn check_columns(columns: usize, dof: usize) -> Result<(), RobotError> {
+pub(crate) fn check_columns(columns: usize, dof: usize) -> Result<(), RobotError> {
     if columns == dof { Ok(()) } else { Err(RobotError::OutputSize { expected: dof, got: columns }) }
 }

@@ -45,6 +45,7 @@ mod jacobian;
 mod kinematics;
 mod long_chain;
 pub mod macro_support;
+mod plain_jacobian;
 pub mod prelude;
 pub mod presets;
 pub mod reference;

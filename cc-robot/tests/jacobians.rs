@@ -59,13 +59,17 @@ fn fixed_chunked_and_position_jacobians_agree() {
     let q = [0.3, 1.0, 0.8, -2.0];
     let (pose, fixed) = robot.geometric_jacobian_fixed(&q).unwrap();
     let dynamic = robot.geometric_jacobian(&q).unwrap();
-    assert!((fixed - dynamic).abs().max() < 1e-15);
+    // the same derivative, by AD through the chain (fixed) and arc by arc with the product
+    // rule (dynamic, a plain chain): equal to rounding, relative to the largest entry
+    let scale = fixed.abs().max();
+    let gap = (fixed - &dynamic).abs().max();
+    assert!(gap < 1e-14 * scale, "{gap} of {scale}");
     assert_eq!(pose.to_array(), robot.pose(&q).unwrap().to_array());
     let mut cols = [[0.0; 3]; 4];
     robot.position_jacobian_into(&q, &mut cols).unwrap();
     for (j, c) in cols.iter().enumerate() {
         for i in 0..3 {
-            assert!((c[i] - fixed[(i, j)]).abs() < 1e-15);
+            assert!((c[i] - fixed[(i, j)]).abs() < 1e-14 * scale);
         }
     }
 }
@@ -145,6 +149,73 @@ fn long_chains_are_differentiated_section_by_section_exactly() {
             let fd = (pa[r] - pm[r]) / (2.0 * h);
             assert!((j[(r, c)] - fd).abs() < 1e-5 * (1.0 + fd.abs()), "({r}, {c}): {} vs {fd}", j[(r, c)]);
             assert_eq!(p[c][r], j[(r, c)]);
+        }
+    }
+}
+
+/// Plain chains (sections of two coordinates, no offsets) are differentiated arc by arc
+/// with the product rule; with identity offsets between the sections the same robot takes
+/// forward AD through the whole chain. Both give the same Jacobians: position, geometric
+/// and dual-quaternion, with and without a base and a tool, for one to four sections in
+/// both coordinate systems, at random and straight configurations.
+#[test]
+fn plain_chains_give_the_jacobians_of_ad_through_the_chain() {
+    use cc_robot::{Chain, Coordinates, Section, TendonLayout};
+    let base = DualQuaternion::from_rotation_translation(
+        Quaternion::from_axis_angle([0.0, 1.0, 0.0], 0.7),
+        [10.0, -20.0, 30.0],
+    );
+    let tool =
+        DualQuaternion::from_rotation_translation(Quaternion::from_axis_angle([0.0, 0.0, 1.0], 0.4), [0.0, 5.0, 12.0]);
+    let layout = TendonLayout::evenly_spaced(3, 8.0).unwrap();
+    let build = |n: usize, offsets: bool, framed: bool| {
+        let mut b = Chain::builder("check");
+        if framed {
+            b = b.base(base).tool(tool);
+        }
+        for k in 0..n {
+            if offsets && k > 0 {
+                b = b.offset(DualQuaternion::identity());
+            }
+            let mut s = Section::new(format!("s{k}"), 200.0 + 50.0 * k as f64, layout.clone()).unwrap();
+            if k % 2 == 1 {
+                s = s.with_coordinates(Coordinates::BendingVector);
+            }
+            b = b.section(s);
+        }
+        b.build().unwrap()
+    };
+    let mut rng = Rng(11);
+    for n in 1..=4 {
+        for framed in [false, true] {
+            let (plain, general) = (build(n, false, framed), build(n, true, framed));
+            let mut configurations = vec![vec![0.0; 2 * n]];
+            for _ in 0..20 {
+                configurations.push((0..2 * n).map(|_| rng.uniform(-1.4, 1.4)).collect());
+            }
+            for q in &configurations {
+                let (a, b) = (plain.geometric_jacobian(q).unwrap(), general.geometric_jacobian(q).unwrap());
+                let scale = 1.0 + b.abs().max();
+                assert!((&a - &b).abs().max() < 1e-12 * scale, "geometric, {n} sections, {q:?}\n{a}\n{b}");
+                let (mut pa, mut pb) = (vec![[0.0; 3]; 2 * n], vec![[0.0; 3]; 2 * n]);
+                let xa = plain.position_jacobian_into(q, &mut pa).unwrap();
+                let xb = general.position_jacobian_into(q, &mut pb).unwrap();
+                assert!(xa.iter().zip(&xb).all(|(u, v)| (u - v).abs() < 1e-12 * scale));
+                for (ca, cb) in pa.iter().zip(&pb) {
+                    assert!(ca.iter().zip(cb).all(|(u, v)| (u - v).abs() < 1e-12 * scale), "position {q:?}");
+                }
+                let (mut da, mut db) = (vec![[0.0; 8]; 2 * n], vec![[0.0; 8]; 2 * n]);
+                let ya = plain.dual_quaternion_jacobian_into(q, &mut da).unwrap();
+                let yb = general.dual_quaternion_jacobian_into(q, &mut db).unwrap();
+                assert_eq!(ya, plain.pose(q).unwrap(), "the returned pose is the pose");
+                assert!(ya.to_array().iter().zip(yb.to_array()).all(|(u, v)| (u - v).abs() < 1e-12 * scale));
+                for (ca, cb) in da.iter().zip(&db) {
+                    assert!(ca.iter().zip(cb).all(|(u, v)| (u - v).abs() < 1e-12 * scale), "dq {q:?}");
+                }
+            }
+            // wrong sizes are errors, as on the general path
+            assert!(plain.position_jacobian_into(&vec![0.0; 2 * n], &mut vec![[0.0; 3]; 2 * n + 1]).is_err());
+            assert!(plain.geometric_jacobian(&vec![f64::NAN; 2 * n]).is_err());
         }
     }
 }
