@@ -2,12 +2,12 @@
 
 use std::borrow::Cow;
 
+use crate::plain_jacobian::{angular_rate, translation_rate};
+
 use cc_description::{DescriptionError, LinkSpec, PoseSpec, RobotSpec};
 use dq_core::{DualQuaternion, Scalar};
-use nalgebra::SMatrix;
 
 use crate::kinematics::check_configuration;
-use crate::plain_jacobian::{geometric_column, translation_rate};
 use crate::{ConfigurationSpace, Coordinates, Kinematics, RobotError, Section};
 
 /// One element of a chain.
@@ -446,27 +446,16 @@ impl Kinematics for Chain {
     /// `O(n)`, beyond (no heap either).
     fn geometric_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 6]]) -> Result<DualQuaternion<f64>, RobotError> {
         if let Some(plain) = self.plain_jacobian_sections(q, columns.len())? {
-            return Ok(self.plain_columns(plain, q, |j, x, dx| columns[j] = geometric_column(x, dx)));
+            return Ok(self.plain_columns(plain, q, |j, x, dx| {
+                let (v, w) = (translation_rate(x, dx), angular_rate(&x.real, &dx.real));
+                columns[j] = [v[0], v[1], v[2], w[0], w[1], w[2]];
+            }));
         }
         if q.len() > crate::long_chain::SECTIONWISE_DOF {
             self.sectionwise_geometric_into(q, columns)
         } else {
             crate::jacobian::geometric_into(self, q, columns)
         }
-    }
-
-    /// As the trait's, but a plain chain (sections of two coordinates, no offsets) is
-    /// differentiated arc by arc with the product rule (see `geometric_jacobian_into`).
-    fn geometric_jacobian_fixed<const N: usize>(
-        &self,
-        q: &[f64; N],
-    ) -> Result<(DualQuaternion<f64>, SMatrix<f64, 6, N>), RobotError> {
-        let Some(plain) = self.plain_jacobian_sections(q, N)? else {
-            return crate::jacobian::geometric_fixed(self, q);
-        };
-        let mut j = SMatrix::<f64, 6, N>::zeros();
-        let x = self.plain_columns(plain, q, |k, x, dx| j.set_column(k, &geometric_column(x, dx).into()));
-        Ok((x, j))
     }
 
     /// As [`geometric_jacobian_into`](Self::geometric_jacobian_into), position rows.

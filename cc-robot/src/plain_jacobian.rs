@@ -123,12 +123,6 @@ fn vector_of_product_with_conjugate(p: &Quaternion<f64>, q: &Quaternion<f64>) ->
     std::array::from_fn(|i| q.w * pv[i] - p.w * qv[i] - c[i])
 }
 
-/// The geometric Jacobian's column `[v; w]` of `x` along `dx`.
-pub(crate) fn geometric_column(x: &DualQuaternion<f64>, dx: &DualQuaternion<f64>) -> [f64; 6] {
-    let (v, w) = (translation_rate(x, dx), angular_rate(&x.real, &dx.real));
-    [v[0], v[1], v[2], w[0], w[1], w[2]]
-}
-
 /// The rate of the translation `2 vec(d r*)` of `x` along `dx`.
 pub(crate) fn translation_rate(x: &DualQuaternion<f64>, dx: &DualQuaternion<f64>) -> [f64; 3] {
     let a = vector_of_product_with_conjugate(&dx.dual, &x.real);
@@ -137,6 +131,6 @@ pub(crate) fn translation_rate(x: &DualQuaternion<f64>, dx: &DualQuaternion<f64>
 }
 
 /// The angular velocity `2 vec(dr r*)` of rotation `r` along `dr`.
-fn angular_rate(r: &Quaternion<f64>, dr: &Quaternion<f64>) -> [f64; 3] {
+pub(crate) fn angular_rate(r: &Quaternion<f64>, dr: &Quaternion<f64>) -> [f64; 3] {
     vector_of_product_with_conjugate(dr, r).map(|c| 2.0 * c)
 }

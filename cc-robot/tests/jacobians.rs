@@ -156,8 +156,8 @@ fn long_chains_are_differentiated_section_by_section_exactly() {
 /// Plain chains (sections of two coordinates, no offsets) are differentiated arc by arc
 /// with the product rule; with identity offsets between the sections the same robot takes
 /// forward AD through the whole chain. Both give the same Jacobians: position, geometric
-/// (dynamic and fixed-size) and dual-quaternion, with and without a base and a tool, for
-/// one to four sections in both coordinate systems, at random and straight configurations.
+/// and dual-quaternion, with and without a base and a tool, for one to four sections in
+/// both coordinate systems, at random and straight configurations.
 #[test]
 fn plain_chains_give_the_jacobians_of_ad_through_the_chain() {
     use cc_robot::{Chain, Coordinates, Section, TendonLayout};
@@ -197,13 +197,6 @@ fn plain_chains_give_the_jacobians_of_ad_through_the_chain() {
                 let (a, b) = (plain.geometric_jacobian(q).unwrap(), general.geometric_jacobian(q).unwrap());
                 let scale = 1.0 + b.abs().max();
                 assert!((&a - &b).abs().max() < 1e-12 * scale, "geometric, {n} sections, {q:?}\n{a}\n{b}");
-                if n == 2 {
-                    let q4 = [q[0], q[1], q[2], q[3]];
-                    let (fa, fb) =
-                        (plain.geometric_jacobian_fixed(&q4).unwrap(), general.geometric_jacobian_fixed(&q4).unwrap());
-                    assert_eq!(fa.0, plain.pose(q).unwrap());
-                    assert!((fa.1 - fb.1).abs().max() < 1e-12 * scale, "fixed {q:?}");
-                }
                 let (mut pa, mut pb) = (vec![[0.0; 3]; 2 * n], vec![[0.0; 3]; 2 * n]);
                 let xa = plain.position_jacobian_into(q, &mut pa).unwrap();
                 let xb = general.position_jacobian_into(q, &mut pb).unwrap();
