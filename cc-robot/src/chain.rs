@@ -2,12 +2,11 @@
 
 use std::borrow::Cow;
 
-use crate::plain_jacobian::{angular_rate, translation_rate};
-
 use cc_description::{DescriptionError, LinkSpec, PoseSpec, RobotSpec};
 use dq_core::{DualQuaternion, Scalar};
 
 use crate::kinematics::check_configuration;
+use crate::plain_jacobian::{angular_rate, translation_rate};
 use crate::{ConfigurationSpace, Coordinates, Kinematics, RobotError, Section};
 
 /// One element of a chain.
@@ -442,8 +441,9 @@ impl Kinematics for Chain {
         Some(self)
     }
 
-    /// Forward AD through the chain up to 32 coordinates (no heap); section by section,
-    /// `O(n)`, beyond (no heap either).
+    /// Plain chains (sections of two coordinates, no offsets, up to 16 sections) arc by arc
+    /// with the product rule; other chains by forward AD through the chain up to 32
+    /// coordinates, section by section (`O(n)`) beyond. No heap on any path.
     fn geometric_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 6]]) -> Result<DualQuaternion<f64>, RobotError> {
         if let Some(plain) = self.plain_jacobian_sections(q, columns.len())? {
             return Ok(self.plain_columns(plain, q, |j, x, dx| {

@@ -585,7 +585,8 @@ const RATE_CHUNK: usize = 4;
 type PathJet = (DualQuaternion<f64>, [f64; 6], [f64; 6]);
 
 /// The ScLERP screw path `x(s) = x0 (x0* x1)^s` with exact first and second derivatives in
-/// `s` of the position and the angular velocity `[p; w]` (from `x' = x l`, `x'' = x l l`, `l = ln(x0* x1)`).
+/// `s` of the position and the angular velocity `[p; w]` (from `x' = x l` and `x'' = x l l`,
+/// `l = ln(x0* x1)`).
 struct ScrewPath {
     x0: DualQuaternion<f64>,
     /// `ln(x0* x1)`, half the screw's twist, computed once.
