@@ -367,7 +367,7 @@ impl Chain {
             first = false;
             visit(link, &x);
         }
-        if self.tool_is_identity { x } else { x * self.tool.map(S::from_f64) }
+        self.with_tool(x)
     }
 }
 
@@ -388,25 +388,49 @@ impl Chain {
     }
 
     /// [`fold_links`](Self::fold_links) for a chain of plain sections (see
-    /// `plain_sections`), with the same products in the same order: the first two arcs
-    /// arc by arc, then each arc after the pose so far.
+    /// `plain_sections`), with the same products in the same order.
     #[inline]
     fn plain_pose<S: Scalar>(&self, q: &[S], plain: &[(Coordinates, f64)]) -> DualQuaternion<S> {
         let arc = |k: usize| {
             let (coordinates, length) = plain[k];
             crate::section::arc_in(coordinates, q[2 * k], q[2 * k + 1], S::from_f64(length))
         };
-        let (mut x, mut next) = (self.base.map(S::from_f64), 0);
-        if self.base_is_identity {
-            (x, next) = match plain.len() {
-                0 => (x, 0),
-                1 => (arc(0).pose(), 1),
-                _ => (arc(0).then(&arc(1)), 2),
-            };
+        self.with_tool(self.compose_plain(plain.len(), arc, |_, _| {}))
+    }
+
+    /// The base followed by the `n` arcs `arc(k)` of a plain chain (the tool not yet):
+    /// the first two arc by arc when the base is the identity, then each arc after the
+    /// pose so far. `visit(k, x)` sees the pose after the first `k` arcs.
+    #[inline(always)]
+    pub(crate) fn compose_plain<S: Scalar>(
+        &self,
+        n: usize,
+        arc: impl Fn(usize) -> crate::arc::ArcPose<S>,
+        mut visit: impl FnMut(usize, &DualQuaternion<S>),
+    ) -> DualQuaternion<S> {
+        let (mut x, mut k) = (self.base.map(S::from_f64), 0);
+        if self.base_is_identity && n > 0 {
+            let first = arc(0);
+            x = first.pose();
+            visit(1, &x);
+            k = 1;
+            if n > 1 {
+                x = first.then(&arc(1));
+                visit(2, &x);
+                k = 2;
+            }
         }
-        for k in next..plain.len() {
+        while k < n {
             x = arc(k).after(&x);
+            k += 1;
+            visit(k, &x);
         }
+        x
+    }
+
+    /// `x` followed by the tool (skipped when it is the identity).
+    #[inline(always)]
+    pub(crate) fn with_tool<S: Scalar>(&self, x: DualQuaternion<S>) -> DualQuaternion<S> {
         if self.tool_is_identity { x } else { x * self.tool.map(S::from_f64) }
     }
 }

@@ -78,21 +78,14 @@ impl Chain {
         for (k, &(coordinates, length)) in plain.iter().enumerate() {
             (value[k], tangent[k]) = arc_and_tangents(coordinates, q[2 * k], q[2 * k + 1], length);
         }
-        let (base, tool) = (*self.base(), *self.tool());
         let fused = self.base_is_identity() && n >= 2;
-        // before[k]: the pose before arc k, composed as `plain_pose` does
+        // before[k]: the pose before arc k, composed as `pose` composes it
         let mut before = [DualQuaternion::identity(); P];
-        before[0] = base;
-        for k in 0..n {
-            before[k + 1] = match k {
-                0 if self.base_is_identity() => value[0].pose(),
-                1 if fused => value[0].then(&value[1]),
-                _ => value[k].after(&before[k]),
-            };
-        }
+        before[0] = *self.base();
+        let end = self.compose_plain(n, |k| value[k], |k, x| before[k] = *x);
         // rest[k]: the arcs from k on and the tool (only rest[1..] is used)
         let mut rest = [DualQuaternion::identity(); P];
-        rest[n] = tool;
+        rest[n] = *self.tool();
         for k in (1..n).rev() {
             rest[k] =
                 if k + 1 == n && self.tool_is_identity() { value[k].pose() } else { value[k].pose() * rest[k + 1] };
@@ -100,7 +93,7 @@ impl Chain {
         let then_rest = |y: DualQuaternion<f64>, from: usize| {
             if from == n && self.tool_is_identity() { y } else { y * rest[from] }
         };
-        let x = if self.tool_is_identity() { before[n] } else { before[n] * tool };
+        let x = self.with_tool(end);
         for k in 0..n {
             for (j, t) in tangent[k].iter().enumerate() {
                 let dx = match k {

@@ -232,8 +232,11 @@ impl ConfigurationSpace {
             // squares first (no hypot on the common path), with a margin below rounding so
             // that hypot decides every close case
             let bound = s.max_bending + tol;
-            if u * u + v * v > bound * bound * (1.0 - 1e-14) && u.hypot(v) > bound {
-                return Some(Broken::Bending { section: k, phi: u.hypot(v) });
+            if u * u + v * v > bound * bound * (1.0 - 1e-14) {
+                let phi = u.hypot(v);
+                if phi > bound {
+                    return Some(Broken::Bending { section: k, phi });
+                }
             }
             if s.plane_excess(u, v) > tol {
                 return Some(Broken::Plane { section: k, delta: v.atan2(u) });
