@@ -21,6 +21,7 @@ pub(crate) const PLAIN_SECTIONS: usize = 16;
 type D2 = DualVec<f64, 2>;
 
 /// The arc's value, and its derivatives in its two coordinates.
+#[inline(always)]
 fn arc_and_tangents(coordinates: Coordinates, a: f64, b: f64, length: f64) -> (ArcPose<f64>, [ArcPose<f64>; 2]) {
     let arc = crate::section::arc_in(coordinates, D2::seeded(a, 0), D2::seeded(b, 1), D2::constant(length));
     let value = ArcPose { c: arc.c.re, a: arc.a.re, b: arc.b.re, e: arc.e.re };
@@ -83,10 +84,10 @@ impl Chain {
         let mut before = [DualQuaternion::identity(); P];
         before[0] = *self.base();
         let end = self.compose_plain(n, |k| value[k], |k, x| before[k] = *x);
-        // rest[k]: the arcs from k on and the tool (only rest[1..] is used)
+        // rest[k]: the arcs from k on and the tool (only rest[1..] is used, rest[2..] if fused)
         let mut rest = [DualQuaternion::identity(); P];
         rest[n] = *self.tool();
-        for k in (1..n).rev() {
+        for k in (if fused { 2 } else { 1 }..n).rev() {
             rest[k] =
                 if k + 1 == n && self.tool_is_identity() { value[k].pose() } else { value[k].pose() * rest[k + 1] };
         }
@@ -110,6 +111,7 @@ impl Chain {
 }
 
 /// `vec(p q*) = q_w p_v - p_w q_v - p_v x q_v`, without the scalar part.
+#[inline(always)]
 fn vector_of_product_with_conjugate(p: &Quaternion<f64>, q: &Quaternion<f64>) -> [f64; 3] {
     let (pv, qv) = ([p.x, p.y, p.z], [q.x, q.y, q.z]);
     let c = dq_core::vec3::cross(pv, qv);
@@ -117,6 +119,7 @@ fn vector_of_product_with_conjugate(p: &Quaternion<f64>, q: &Quaternion<f64>) ->
 }
 
 /// The rate of the translation `2 vec(d r*)` of `x` along `dx`.
+#[inline(always)]
 pub(crate) fn translation_rate(x: &DualQuaternion<f64>, dx: &DualQuaternion<f64>) -> [f64; 3] {
     let a = vector_of_product_with_conjugate(&dx.dual, &x.real);
     let b = vector_of_product_with_conjugate(&x.dual, &dx.real);
@@ -124,6 +127,7 @@ pub(crate) fn translation_rate(x: &DualQuaternion<f64>, dx: &DualQuaternion<f64>
 }
 
 /// The angular velocity `2 vec(dr r*)` of rotation `r` along `dr`.
+#[inline(always)]
 pub(crate) fn angular_rate(r: &Quaternion<f64>, dr: &Quaternion<f64>) -> [f64; 3] {
     vector_of_product_with_conjugate(dr, r).map(|c| 2.0 * c)
 }
