@@ -134,7 +134,9 @@ fn update(
 /// - equilibration off: the variables are already the scaled steps (see [`Problem::scale`]);
 /// - a step fraction of 0.995 (default 0.99) towards the cones' boundary;
 /// - no iterative refinement of the linear solves: the step is projected onto the limits
-///   and taken only if it lowers the error, so the interior point's own tolerance is enough.
+///   and taken only if it lowers the error, so the interior point's own tolerance is enough;
+/// - for the same reason, gap and feasibility tolerances of 1e-5 (default 1e-8): the P2
+///   solve ends at the same configuration to 1e-13 with 9% less time per solve.
 fn settings() -> DefaultSettings<f64> {
     DefaultSettings {
         verbose: false,
@@ -143,6 +145,9 @@ fn settings() -> DefaultSettings<f64> {
         equilibrate_enable: false,
         max_step_fraction: 0.995,
         iterative_refinement_enable: false,
+        tol_gap_abs: 1e-5,
+        tol_gap_rel: 1e-5,
+        tol_feas: 1e-5,
         ..DefaultSettings::default()
     }
 }
