@@ -4,7 +4,7 @@ use std::borrow::Cow;
 
 use dq_core::{DualQuaternion, Scalar};
 
-use crate::{ConfigurationSpace, Kinematics, RobotError};
+use crate::{ConfigurationSpace, Coordinates, Kinematics, RobotError};
 
 /// A model with every section read in `(u, v)`, evaluated by the model's own
 /// [`pose_bending_vector`](Kinematics::pose_bending_vector) (a macro robot's generated code,
@@ -68,6 +68,17 @@ impl<'a, K: Kinematics> InBendingVector<'a, K> {
     }
 }
 
+/// Every section read in bending-vector coordinates.
+const UV: Option<Coordinates> = Some(Coordinates::BendingVector);
+
+impl<K: Kinematics> InBendingVector<'_, K> {
+    /// The model's chain, when it is a chain or a declared robot (whose Jacobians take the
+    /// plain chains' path when they can).
+    fn plain_chain(&self) -> Option<&crate::Chain> {
+        self.model.as_chain()
+    }
+}
+
 impl<K: Kinematics> Kinematics for InBendingVector<'_, K> {
     fn model_name(&self) -> &str {
         self.model.model_name()
@@ -89,5 +100,33 @@ impl<K: Kinematics> Kinematics for InBendingVector<'_, K> {
     #[inline]
     fn pose_bending_vector<S: Scalar>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
         self.model.pose_bending_vector(q)
+    }
+
+    /// A plain chain's (or declared robot's) arc by arc, as the chain's own; others by AD.
+    fn geometric_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 6]]) -> Result<DualQuaternion<f64>, RobotError> {
+        match self.plain_chain().map(|c| c.plain_geometric_into(q, columns, UV)).transpose()?.flatten() {
+            Some(x) => Ok(x),
+            None => crate::jacobian::geometric_into(self, q, columns),
+        }
+    }
+
+    /// As [`geometric_jacobian_into`](Self::geometric_jacobian_into), position rows.
+    fn position_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 3]]) -> Result<[f64; 3], RobotError> {
+        match self.plain_chain().map(|c| c.plain_position_into(q, columns, UV)).transpose()?.flatten() {
+            Some(p) => Ok(p),
+            None => crate::jacobian::position_into(self, q, columns),
+        }
+    }
+
+    /// As [`geometric_jacobian_into`](Self::geometric_jacobian_into), the 8 rows of `d x / d q`.
+    fn dual_quaternion_jacobian_into(
+        &self,
+        q: &[f64],
+        columns: &mut [[f64; 8]],
+    ) -> Result<DualQuaternion<f64>, RobotError> {
+        match self.plain_chain().map(|c| c.plain_dual_quaternion_into(q, columns, UV)).transpose()?.flatten() {
+            Some(x) => Ok(x),
+            None => crate::jacobian::dual_quaternion_into(self, q, columns),
+        }
     }
 }

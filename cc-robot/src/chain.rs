@@ -6,7 +6,6 @@ use cc_description::{DescriptionError, LinkSpec, PoseSpec, RobotSpec};
 use dq_core::{DualQuaternion, Scalar};
 
 use crate::kinematics::check_configuration;
-use crate::plain_jacobian::{angular_rate, translation_rate};
 use crate::{ConfigurationSpace, Coordinates, Kinematics, RobotError, Section};
 
 /// One element of a chain.
@@ -390,9 +389,12 @@ impl Chain {
     /// [`fold_links`](Self::fold_links) for a chain of plain sections (see
     /// `plain_sections`), with the same products in the same order.
     #[inline]
-    fn plain_pose<S: Scalar>(&self, q: &[S], plain: &[(Coordinates, f64)]) -> DualQuaternion<S> {
+    /// Every section read in bending-vector coordinates if `UV` (as `fold_links` reads
+    /// them when asked to).
+    fn plain_pose<S: Scalar, const UV: bool>(&self, q: &[S], plain: &[(Coordinates, f64)]) -> DualQuaternion<S> {
         let arc = |k: usize| {
             let (coordinates, length) = plain[k];
+            let coordinates = if UV { Coordinates::BendingVector } else { coordinates };
             crate::section::arc_in(coordinates, q[2 * k], q[2 * k + 1], S::from_f64(length))
         };
         self.with_tool(self.compose_plain(plain.len(), arc, |_, _| {}))
@@ -452,7 +454,7 @@ impl Kinematics for Chain {
     fn pose<S: Scalar>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
         check_configuration(q, self.space.dof())?;
         Ok(match &self.plain_sections {
-            Some(plain) => self.plain_pose(q, plain),
+            Some(plain) => self.plain_pose::<S, false>(q, plain),
             None => self.fold_links(q, None, |_, _| {}),
         })
     }
@@ -469,11 +471,8 @@ impl Kinematics for Chain {
     /// with the product rule; other chains by forward AD through the chain up to 32
     /// coordinates, section by section (`O(n)`) beyond. No heap on any path.
     fn geometric_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 6]]) -> Result<DualQuaternion<f64>, RobotError> {
-        if let Some(plain) = self.plain_jacobian_sections(q, columns.len())? {
-            return Ok(self.plain_columns(plain, q, |j, x, dx| {
-                let (v, w) = (translation_rate(x, dx), angular_rate(&x.real, &dx.real));
-                columns[j] = [v[0], v[1], v[2], w[0], w[1], w[2]];
-            }));
+        if let Some(x) = self.plain_geometric_into(q, columns, None)? {
+            return Ok(x);
         }
         if q.len() > crate::long_chain::SECTIONWISE_DOF {
             self.sectionwise_geometric_into(q, columns)
@@ -484,9 +483,8 @@ impl Kinematics for Chain {
 
     /// As [`geometric_jacobian_into`](Self::geometric_jacobian_into), position rows.
     fn position_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 3]]) -> Result<[f64; 3], RobotError> {
-        if let Some(plain) = self.plain_jacobian_sections(q, columns.len())? {
-            let x = self.plain_columns(plain, q, |j, x, dx| columns[j] = translation_rate(x, dx));
-            return Ok(x.translation());
+        if let Some(p) = self.plain_position_into(q, columns, None)? {
+            return Ok(p);
         }
         if q.len() > crate::long_chain::SECTIONWISE_DOF {
             let mut full = vec![[0.0; 6]; columns.len()];
@@ -506,8 +504,8 @@ impl Kinematics for Chain {
         q: &[f64],
         columns: &mut [[f64; 8]],
     ) -> Result<DualQuaternion<f64>, RobotError> {
-        match self.plain_jacobian_sections(q, columns.len())? {
-            Some(plain) => Ok(self.plain_columns(plain, q, |j, _, dx| columns[j] = dx.to_array())),
+        match self.plain_dual_quaternion_into(q, columns, None)? {
+            Some(x) => Ok(x),
             None => crate::jacobian::dual_quaternion_into(self, q, columns),
         }
     }
@@ -515,6 +513,9 @@ impl Kinematics for Chain {
     #[inline]
     fn pose_bending_vector<S: Scalar>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
         check_configuration(q, self.space.dof())?;
-        Ok(self.fold_links(q, Some(Coordinates::BendingVector), |_, _| {}))
+        Ok(match &self.plain_sections {
+            Some(plain) => self.plain_pose::<S, true>(q, plain),
+            None => self.fold_links(q, Some(Coordinates::BendingVector), |_, _| {}),
+        })
     }
 }

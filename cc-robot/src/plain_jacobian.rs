@@ -32,11 +32,7 @@ fn arc_and_tangents(coordinates: Coordinates, a: f64, b: f64, length: f64) -> (A
 impl Chain {
     /// The plain sections, when the chain's Jacobians are computed by
     /// [`plain_columns`](Self::plain_columns), after checking `q` and the number of columns.
-    pub(crate) fn plain_jacobian_sections(
-        &self,
-        q: &[f64],
-        columns: usize,
-    ) -> Result<Option<&[(Coordinates, f64)]>, RobotError> {
+    fn plain_jacobian_sections(&self, q: &[f64], columns: usize) -> Result<Option<&[(Coordinates, f64)]>, RobotError> {
         match self.plain_sections() {
             Some(plain) if plain.len() <= PLAIN_SECTIONS => {
                 crate::jacobian::check_columns(columns, q.len())?;
@@ -47,21 +43,62 @@ impl Chain {
         }
     }
 
+    /// The geometric Jacobian (and the pose) of a plain chain, every section read in
+    /// `read_as` if given; `None` for other chains.
+    pub(crate) fn plain_geometric_into(
+        &self,
+        q: &[f64],
+        columns: &mut [[f64; 6]],
+        read_as: Option<Coordinates>,
+    ) -> Result<Option<DualQuaternion<f64>>, RobotError> {
+        let Some(plain) = self.plain_jacobian_sections(q, columns.len())? else { return Ok(None) };
+        Ok(Some(self.plain_columns(plain, read_as, q, |j, x, dx| {
+            let (v, w) = (translation_rate(x, dx), angular_rate(&x.real, &dx.real));
+            columns[j] = [v[0], v[1], v[2], w[0], w[1], w[2]];
+        })))
+    }
+
+    /// As [`plain_geometric_into`](Self::plain_geometric_into), the position rows (and the
+    /// position).
+    pub(crate) fn plain_position_into(
+        &self,
+        q: &[f64],
+        columns: &mut [[f64; 3]],
+        read_as: Option<Coordinates>,
+    ) -> Result<Option<[f64; 3]>, RobotError> {
+        let Some(plain) = self.plain_jacobian_sections(q, columns.len())? else { return Ok(None) };
+        let x = self.plain_columns(plain, read_as, q, |j, x, dx| columns[j] = translation_rate(x, dx));
+        Ok(Some(x.translation()))
+    }
+
+    /// As [`plain_geometric_into`](Self::plain_geometric_into), the 8 rows of `d x / d q`.
+    pub(crate) fn plain_dual_quaternion_into(
+        &self,
+        q: &[f64],
+        columns: &mut [[f64; 8]],
+        read_as: Option<Coordinates>,
+    ) -> Result<Option<DualQuaternion<f64>>, RobotError> {
+        let Some(plain) = self.plain_jacobian_sections(q, columns.len())? else { return Ok(None) };
+        Ok(Some(self.plain_columns(plain, read_as, q, |j, _, dx| columns[j] = dx.to_array())))
+    }
+
     /// Calls `column(j, x, d x / d q_j)` for every coordinate `j` and returns the pose `x`
-    /// (the same value as `pose`). `plain` holds at most [`PLAIN_SECTIONS`] sections and
-    /// `q` is two finite coordinates per section.
-    pub(crate) fn plain_columns(
+    /// (the same value as `pose`, or as `pose_bending_vector` when `read_as` is
+    /// `BendingVector`: every section read in `read_as` if given). `plain` holds at most
+    /// [`PLAIN_SECTIONS`] sections and `q` is two finite coordinates per section.
+    fn plain_columns(
         &self,
         plain: &[(Coordinates, f64)],
+        read_as: Option<Coordinates>,
         q: &[f64],
         column: impl FnMut(usize, &DualQuaternion<f64>, &DualQuaternion<f64>),
     ) -> DualQuaternion<f64> {
         // buffers sized to the chain
         match plain.len() {
-            0..=2 => self.plain_columns_in::<2, 3>(plain, q, column),
-            3..=4 => self.plain_columns_in::<4, 5>(plain, q, column),
-            5..=8 => self.plain_columns_in::<8, 9>(plain, q, column),
-            _ => self.plain_columns_in::<PLAIN_SECTIONS, { PLAIN_SECTIONS + 1 }>(plain, q, column),
+            0..=2 => self.plain_columns_in::<2, 3>(plain, read_as, q, column),
+            3..=4 => self.plain_columns_in::<4, 5>(plain, read_as, q, column),
+            5..=8 => self.plain_columns_in::<8, 9>(plain, read_as, q, column),
+            _ => self.plain_columns_in::<PLAIN_SECTIONS, { PLAIN_SECTIONS + 1 }>(plain, read_as, q, column),
         }
     }
 
@@ -70,6 +107,7 @@ impl Chain {
     fn plain_columns_in<const M: usize, const P: usize>(
         &self,
         plain: &[(Coordinates, f64)],
+        read_as: Option<Coordinates>,
         q: &[f64],
         mut column: impl FnMut(usize, &DualQuaternion<f64>, &DualQuaternion<f64>),
     ) -> DualQuaternion<f64> {
@@ -77,6 +115,7 @@ impl Chain {
         let zero = ArcPose { c: 0.0, a: 0.0, b: 0.0, e: 0.0 };
         let (mut value, mut tangent) = ([zero; M], [[zero; 2]; M]);
         for (k, &(coordinates, length)) in plain.iter().enumerate() {
+            let coordinates = read_as.unwrap_or(coordinates);
             (value[k], tangent[k]) = arc_and_tangents(coordinates, q[2 * k], q[2 * k + 1], length);
         }
         let fused = self.base_is_identity() && n >= 2;
@@ -120,7 +159,7 @@ fn vector_of_product_with_conjugate(p: &Quaternion<f64>, q: &Quaternion<f64>) ->
 
 /// The rate of the translation `2 vec(d r*)` of `x` along `dx`.
 #[inline(always)]
-pub(crate) fn translation_rate(x: &DualQuaternion<f64>, dx: &DualQuaternion<f64>) -> [f64; 3] {
+fn translation_rate(x: &DualQuaternion<f64>, dx: &DualQuaternion<f64>) -> [f64; 3] {
     let a = vector_of_product_with_conjugate(&dx.dual, &x.real);
     let b = vector_of_product_with_conjugate(&x.dual, &dx.real);
     std::array::from_fn(|i| 2.0 * (a[i] + b[i]))
@@ -128,6 +167,6 @@ pub(crate) fn translation_rate(x: &DualQuaternion<f64>, dx: &DualQuaternion<f64>
 
 /// The angular velocity `2 vec(dr r*)` of rotation `r` along `dr`.
 #[inline(always)]
-pub(crate) fn angular_rate(r: &Quaternion<f64>, dr: &Quaternion<f64>) -> [f64; 3] {
+fn angular_rate(r: &Quaternion<f64>, dr: &Quaternion<f64>) -> [f64; 3] {
     vector_of_product_with_conjugate(dr, r).map(|c| 2.0 * c)
 }

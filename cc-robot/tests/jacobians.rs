@@ -3,7 +3,7 @@
 mod common;
 
 use cc_robot::prelude::*;
-use cc_robot::presets;
+use cc_robot::{InBendingVector, presets};
 use common::Rng;
 use nalgebra::{DMatrix, Matrix6xX};
 use std::f64::consts::PI;
@@ -153,11 +153,36 @@ fn long_chains_are_differentiated_section_by_section_exactly() {
     }
 }
 
+/// `a` and `b` give the same position, geometric and dual-quaternion Jacobians at `q` (to
+/// rounding), and `a`'s dual-quaternion Jacobian returns its pose.
+fn assert_same_jacobians<A: Kinematics, B: Kinematics>(a: &A, b: &B, q: &[f64], what: &str) {
+    let n = q.len();
+    let (ga, gb) = (a.geometric_jacobian(q).unwrap(), b.geometric_jacobian(q).unwrap());
+    let scale = 1.0 + gb.abs().max();
+    assert!((&ga - &gb).abs().max() < 1e-12 * scale, "geometric, {what}, {q:?}\n{ga}\n{gb}");
+    let (mut pa, mut pb) = (vec![[0.0; 3]; n], vec![[0.0; 3]; n]);
+    let xa = a.position_jacobian_into(q, &mut pa).unwrap();
+    let xb = b.position_jacobian_into(q, &mut pb).unwrap();
+    assert!(xa.iter().zip(&xb).all(|(u, v)| (u - v).abs() < 1e-12 * scale));
+    for (ca, cb) in pa.iter().zip(&pb) {
+        assert!(ca.iter().zip(cb).all(|(u, v)| (u - v).abs() < 1e-12 * scale), "position, {what}, {q:?}");
+    }
+    let (mut da, mut db) = (vec![[0.0; 8]; n], vec![[0.0; 8]; n]);
+    let ya = a.dual_quaternion_jacobian_into(q, &mut da).unwrap();
+    let yb = b.dual_quaternion_jacobian_into(q, &mut db).unwrap();
+    assert_eq!(ya, a.pose(q).unwrap(), "the returned pose is the pose, {what}");
+    assert!(ya.to_array().iter().zip(yb.to_array()).all(|(u, v)| (u - v).abs() < 1e-12 * scale));
+    for (ca, cb) in da.iter().zip(&db) {
+        assert!(ca.iter().zip(cb).all(|(u, v)| (u - v).abs() < 1e-12 * scale), "dq, {what}, {q:?}");
+    }
+}
+
 /// Plain chains (sections of two coordinates, no offsets) are differentiated arc by arc
 /// with the product rule; with identity offsets between the sections the same robot takes
 /// forward AD through the whole chain. Both give the same Jacobians: position, geometric
 /// and dual-quaternion, with and without a base and a tool, for one to four sections in
-/// both coordinate systems, at random and straight configurations.
+/// both coordinate systems, at random and straight configurations; and so do both seen in
+/// bending-vector coordinates (`InBendingVector`, as the IK solvers see them).
 #[test]
 fn plain_chains_give_the_jacobians_of_ad_through_the_chain() {
     use cc_robot::{Chain, Coordinates, Section, TendonLayout};
@@ -193,25 +218,11 @@ fn plain_chains_give_the_jacobians_of_ad_through_the_chain() {
             for _ in 0..20 {
                 configurations.push((0..2 * n).map(|_| rng.uniform(-1.4, 1.4)).collect());
             }
+            let (plain_uv, general_uv) =
+                (InBendingVector::new(&plain).unwrap(), InBendingVector::new(&general).unwrap());
             for q in &configurations {
-                let (a, b) = (plain.geometric_jacobian(q).unwrap(), general.geometric_jacobian(q).unwrap());
-                let scale = 1.0 + b.abs().max();
-                assert!((&a - &b).abs().max() < 1e-12 * scale, "geometric, {n} sections, {q:?}\n{a}\n{b}");
-                let (mut pa, mut pb) = (vec![[0.0; 3]; 2 * n], vec![[0.0; 3]; 2 * n]);
-                let xa = plain.position_jacobian_into(q, &mut pa).unwrap();
-                let xb = general.position_jacobian_into(q, &mut pb).unwrap();
-                assert!(xa.iter().zip(&xb).all(|(u, v)| (u - v).abs() < 1e-12 * scale));
-                for (ca, cb) in pa.iter().zip(&pb) {
-                    assert!(ca.iter().zip(cb).all(|(u, v)| (u - v).abs() < 1e-12 * scale), "position {q:?}");
-                }
-                let (mut da, mut db) = (vec![[0.0; 8]; 2 * n], vec![[0.0; 8]; 2 * n]);
-                let ya = plain.dual_quaternion_jacobian_into(q, &mut da).unwrap();
-                let yb = general.dual_quaternion_jacobian_into(q, &mut db).unwrap();
-                assert_eq!(ya, plain.pose(q).unwrap(), "the returned pose is the pose");
-                assert!(ya.to_array().iter().zip(yb.to_array()).all(|(u, v)| (u - v).abs() < 1e-12 * scale));
-                for (ca, cb) in da.iter().zip(&db) {
-                    assert!(ca.iter().zip(cb).all(|(u, v)| (u - v).abs() < 1e-12 * scale), "dq {q:?}");
-                }
+                assert_same_jacobians(&plain, &general, q, &format!("{n} sections"));
+                assert_same_jacobians(&plain_uv, &general_uv, q, &format!("{n} sections in (u, v)"));
             }
             // wrong sizes are errors, as on the general path
             assert!(plain.position_jacobian_into(&vec![0.0; 2 * n], &mut vec![[0.0; 3]; 2 * n + 1]).is_err());
