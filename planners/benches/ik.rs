@@ -5,7 +5,7 @@ use std::hint::black_box;
 use cc_robot::presets;
 use criterion::{Criterion, criterion_group, criterion_main};
 use planners::trajectory::{PlanOptions, plan_task_space};
-use planners::{IkOptions, IkTarget, Solver, solve};
+use planners::{IkOptions, IkTarget, IkWorkspace, Solver, solve};
 
 fn benches(c: &mut Criterion) {
     let robot = presets::paper_robot();
@@ -15,6 +15,11 @@ fn benches(c: &mut Criterion) {
     for (name, solver) in [("pinv", Solver::Pinv), ("dls", Solver::Dls), ("qp", Solver::Qp)] {
         g.bench_function(name, |b| b.iter(|| black_box(solve(&robot, black_box(&target), None, solver, &options))));
     }
+    // the same QP solve with clarabel's setup kept from the previous one
+    let mut workspace = IkWorkspace::new();
+    g.bench_function("qp-workspace", |b| {
+        b.iter(|| black_box(workspace.solve(&robot, black_box(&target), None, Solver::Qp, &options)))
+    });
     g.finish();
     let mut g = c.benchmark_group("plan");
     g.sample_size(20);

@@ -22,6 +22,6 @@ mod rng;
 pub mod trajectory;
 
 pub use error::PlanError;
-pub use ik::{IkOptions, IkResult, IkTarget, Solver, StopReason, solve};
+pub use ik::{IkOptions, IkResult, IkTarget, IkWorkspace, Solver, StopReason, solve};
 pub use model::{AnyModel, ModelKind};
 pub use rng::Rng;

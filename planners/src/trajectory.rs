@@ -20,7 +20,7 @@ use dq_core::{Dual, DualQuaternion, DualVec, Quaternion, Scalar, vec3};
 
 use cc_robot::{CoordinateRole, InBendingVector, Kinematics, wrap_angle};
 
-use crate::ik::{IkOptions, IkTarget, Solver, check_start, solve};
+use crate::ik::{IkOptions, IkTarget, IkWorkspace, Solver, check_start};
 use crate::{IkResult, PlanError};
 
 /// Quintic time scaling on `t in [0, 1]`: `(s, ds/dt, d2s/dt2)`.
@@ -396,6 +396,8 @@ fn plan_points<K: Kinematics>(
     let (mut qd, mut qdd) = (vec![0.0; q.len()], vec![0.0; q.len()]);
     let mut points = Vec::with_capacity(options.steps);
     let mut failure = None;
+    // one workspace for every point's solve (the QP fallback's clarabel setup is kept)
+    let mut ws = IkWorkspace::new();
     for k in 0..options.steps {
         let tau = k as f64 / (options.steps - 1) as f64;
         let (s, sd, sdd) = quintic(tau);
@@ -412,9 +414,9 @@ fn plan_points<K: Kinematics>(
             if space.violation(&guess).is_some() {
                 guess.clone_from(&q);
             }
-            let mut r: IkResult = solve(model, &point_target, Some(&guess), options.solver, &options.ik)?;
+            let mut r: IkResult = ws.solve(model, &point_target, Some(&guess), options.solver, &options.ik)?;
             if !r.within_limits() {
-                r = solve(model, &point_target, Some(&q), Solver::Qp, &options.ik)?;
+                r = ws.solve(model, &point_target, Some(&q), Solver::Qp, &options.ik)?;
             }
             if !r.converged && failure.is_none() {
                 let reason = match &r.violation {

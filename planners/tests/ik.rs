@@ -244,3 +244,32 @@ fn the_qp_converges_in_few_iterations_with_active_limits() {
         assert!(failed.iter().all(|&i| i < 30), "{name}: {failed:?}");
     }
 }
+
+/// One workspace kept across QP solves (clarabel set up once, then updated in place) gives
+/// exactly the results of fresh solves, on targets with and without active limits, and on
+/// a second robot in between (a different QP pattern: the solver is rebuilt).
+#[test]
+fn a_reused_workspace_gives_the_results_of_fresh_solves() {
+    let paper = presets::paper_robot();
+    let tight = Chain::builder("tight")
+        .section(paper.sections().next().unwrap().clone().with_max_bending(0.6).unwrap())
+        .section(paper.sections().nth(1).unwrap().with_max_bending(0.6).unwrap().with_max_travel(5.0).unwrap())
+        .build()
+        .unwrap();
+    let mut rng = planners::Rng::new(17);
+    let mut ws = planners::IkWorkspace::new();
+    let options = IkOptions::default();
+    for round in 0..12 {
+        let robot = if round % 4 == 2 { &tight } else { &paper };
+        let q: Vec<f64> = robot.space().limits().iter().map(|[lo, hi]| rng.range(*lo, *hi)).collect();
+        let reach = if round % 2 == 0 { presets::PAPER_P2 } else { paper.position(&q).unwrap() };
+        let target = IkTarget::position(reach);
+        let reused = ws.solve(robot, &target, None, Solver::Qp, &options).unwrap();
+        let fresh = solve(robot, &target, None, Solver::Qp, &options).unwrap();
+        assert_eq!(reused.q, fresh.q, "round {round}");
+        assert_eq!((reused.iterations, reused.stop, reused.converged), (fresh.iterations, fresh.stop, fresh.converged));
+    }
+    // set up at most once per stretch of one robot's solves (the tight robot's QP has
+    // tendon rows: another pattern), whatever the number of steps that needed a QP
+    assert!((2..=7).contains(&ws.qp_setups()), "{ws:?}");
+}

@@ -74,6 +74,89 @@ pub fn solve<K: Kinematics>(
     solver: Solver,
     options: &IkOptions,
 ) -> Result<IkResult, PlanError> {
+    IkWorkspace::new().solve(model, target, q0, solver, options)
+}
+
+/// Memory kept from one IK solve to the next: the QP solver's clarabel setup (its KKT
+/// system and factorisation), updated in place by the next solve whose step QP has the
+/// same sparsity pattern and cones (the same robot and limits) and rebuilt otherwise.
+/// For many solves in a row (a trajectory, a servo loop); each result is the one
+/// [`solve`] gives (a test checks that they are identical).
+///
+/// ```
+/// use cc_robot::presets;
+/// use planners::{IkOptions, IkTarget, IkWorkspace, Solver};
+/// let robot = presets::paper_robot();
+/// let mut ws = IkWorkspace::new();
+/// for target in [presets::PAPER_P1, presets::PAPER_P2] {
+///     let r = ws.solve(&robot, &IkTarget::position(target), None, Solver::Qp, &IkOptions::default()).unwrap();
+///     assert!(r.converged);
+/// }
+/// ```
+#[derive(Default)]
+pub struct IkWorkspace {
+    qp: qp::StepSolver,
+}
+
+impl std::fmt::Debug for IkWorkspace {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("IkWorkspace").field("qp_setups", &self.qp_setups()).finish()
+    }
+}
+
+impl IkWorkspace {
+    /// An empty workspace (the first QP solve sets clarabel up).
+    ///
+    /// ```
+    /// let ws = planners::IkWorkspace::new();
+    /// assert_eq!(format!("{ws:?}"), "IkWorkspace { qp_setups: 0 }");
+    /// ```
+    #[must_use]
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// How many times this workspace set clarabel's solver up (the other constrained steps
+    /// updated it in place).
+    ///
+    /// ```
+    /// assert_eq!(planners::IkWorkspace::new().qp_setups(), 0);
+    /// ```
+    #[must_use]
+    pub fn qp_setups(&self) -> usize {
+        self.qp.setups()
+    }
+
+    /// [`solve`], reusing this workspace's memory.
+    ///
+    /// ```
+    /// use cc_robot::presets;
+    /// use planners::{IkOptions, IkTarget, IkWorkspace, Solver};
+    /// let mut ws = IkWorkspace::new();
+    /// let target = IkTarget::position(presets::PAPER_P2);
+    /// let r = ws.solve(&presets::paper_robot(), &target, None, Solver::Qp, &IkOptions::default()).unwrap();
+    /// assert!(r.converged && r.violation.is_none());
+    /// ```
+    pub fn solve<K: Kinematics>(
+        &mut self,
+        model: &K,
+        target: &IkTarget,
+        q0: Option<&[f64]>,
+        solver: Solver,
+        options: &IkOptions,
+    ) -> Result<IkResult, PlanError> {
+        solve_in(self, model, target, q0, solver, options)
+    }
+}
+
+fn solve_in<K: Kinematics>(
+    ws: &mut IkWorkspace,
+    model: &K,
+    target: &IkTarget,
+    q0: Option<&[f64]>,
+    solver: Solver,
+    options: &IkOptions,
+) -> Result<IkResult, PlanError> {
     let started = Instant::now();
     target.validate()?;
     options.validate()?;
@@ -89,11 +172,11 @@ pub fn solve<K: Kinematics>(
     // (the bending-vector space is built only when wanted: it allocates)
     let mut outcome = match wanted.then(|| InBendingVector::new(model)).flatten() {
         Some(uv) => {
-            let mut out = run(&uv, target, &uv.from_model(&start)?, solver, options)?;
+            let mut out = run(ws, &uv, target, &uv.from_model(&start)?, solver, options)?;
             out.q = uv.to_model(&out.q)?;
             out
         }
-        None => run(model, target, &start, solver, options)?,
+        None => run(ws, model, target, &start, solver, options)?,
     };
     space.canonicalize(&mut outcome.q);
     // report the pose as the model itself computes it
@@ -150,6 +233,7 @@ pub(crate) struct Outcome {
 }
 
 fn run<K: Kinematics>(
+    ws: &mut IkWorkspace,
     model: &K,
     target: &IkTarget,
     start: &[f64],
@@ -160,7 +244,7 @@ fn run<K: Kinematics>(
     match solver {
         Solver::Pinv => newton::pinv(&problem, start, options),
         Solver::Dls => newton::dls(&problem, start, options),
-        Solver::Qp => qp::solve(&problem, start, options),
+        Solver::Qp => qp::solve(&problem, start, options, &mut ws.qp),
         Solver::Ga => metaheuristics::genetic(&problem, start, options),
         Solver::Sa => metaheuristics::annealing(&problem, start, options),
         Solver::Pso => metaheuristics::swarm(&problem, start, options),

@@ -30,15 +30,19 @@ use super::{IkOptions, Outcome, Solver};
 use crate::PlanError;
 use cc_robot::{CoordinateRole, Kinematics};
 
-pub(crate) fn solve<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOptions) -> Result<Outcome, PlanError> {
-    let mut qp = StepSolver::default();
+pub(crate) fn solve<K: Kinematics>(
+    p: &Problem<'_, K>,
+    start: &[f64],
+    o: &IkOptions,
+    qp: &mut StepSolver,
+) -> Result<Outcome, PlanError> {
     damped(p, start, o, Solver::Qp, |q, cols, e, lambda2, w| {
         if p.feasible(&w.trial) {
             return Ok(()); // the unconstrained step is the QP's solution
         }
         // on a failed QP (e.g. the start sits exactly on a limit) fall back to the
         // unconstrained step, projected and shortened below
-        let dq = qp_step(p, q, cols, e, lambda2, &mut qp).unwrap_or_else(|_| w.dq.clone());
+        let dq = qp_step(p, q, cols, e, lambda2, qp).unwrap_or_else(|_| w.dq.clone());
         trial(q, &dq, 1.0, &mut w.trial);
         p.project(&mut w.trial);
         let mut alpha = 1.0;
@@ -54,12 +58,13 @@ pub(crate) fn solve<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOpti
     })
 }
 
-/// The clarabel solver of one IK solve, set up by its first constrained step and updated
-/// in place (`update_P`, `update_q`, `update_A`, `update_b`) by the next ones while the
-/// QP keeps its sparsity pattern and cones (it does unless a bending-plane wedge changes
-/// half); rebuilt otherwise.
+/// The clarabel solver of an [`IkWorkspace`](super::IkWorkspace), set up by the first
+/// constrained step and updated in place (`update_P`, `update_q`, `update_A`, `update_b`)
+/// by the next ones, of this solve or later ones, while the QP keeps its sparsity pattern
+/// and cones (it does unless a bending-plane wedge changes half, or the robot changes);
+/// rebuilt otherwise.
 #[derive(Default)]
-struct StepSolver {
+pub(crate) struct StepSolver {
     solver: Option<(DefaultSolver<f64>, Pattern)>,
     /// How many times clarabel's solver was set up.
     setups: usize,
@@ -83,6 +88,11 @@ struct StepQp {
 }
 
 impl StepSolver {
+    /// How many times clarabel's solver was set up.
+    pub(crate) fn setups(&self) -> usize {
+        self.setups
+    }
+
     /// Solves the QP and returns `x`.
     fn solve(&mut self, qp: StepQp) -> Result<Vec<f64>, PlanError> {
         let StepQp { pm, c, am, b, cones } = qp;

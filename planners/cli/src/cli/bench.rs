@@ -11,7 +11,7 @@ use serde_json::json;
 
 use super::CliError;
 use planners::trajectory::{PlanOptions, plan_task_space};
-use planners::{IkOptions, IkTarget, Solver, solve};
+use planners::{IkOptions, IkTarget, IkWorkspace, Solver, solve};
 
 /// `bench`.
 #[derive(Debug, Args)]
@@ -153,6 +153,12 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
     for (name, s) in [("ik/pinv", Solver::Pinv), ("ik/dls", Solver::Dls), ("ik/qp", Solver::Qp)] {
         results.push((name, median_ns(n, || drop(black_box(solve(&robot, &target, None, s, &ik))))));
     }
+    // the same QP solve with clarabel's setup kept from the previous one
+    let mut workspace = IkWorkspace::new();
+    results.push((
+        "ik/qp-workspace",
+        median_ns(n, || drop(black_box(workspace.solve(&robot, &target, None, Solver::Qp, &ik)))),
+    ));
     let statics = Statics::new(&presets::peer_robot())?;
     let load = Load::tensions(vec![2.0, 0.0, 0.0, 0.0, 1.0, 0.0]);
     let options = StaticsOptions::default();
