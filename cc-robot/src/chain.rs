@@ -467,8 +467,8 @@ impl Kinematics for Chain {
         Some(self)
     }
 
-    /// Plain chains (sections of two coordinates, no offsets, up to 16 sections) arc by arc
-    /// with the product rule; other chains by forward AD through the chain up to 32
+    /// Plain chains (sections of two coordinates, no offsets, up to 16 sections) arc by arc,
+    /// from each arc's twist; other chains by forward AD through the chain up to 32
     /// coordinates, section by section (`O(n)`) beyond. No heap on any path.
     fn geometric_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 6]]) -> Result<DualQuaternion<f64>, RobotError> {
         if let Some(x) = self.plain_geometric_into(q, columns, None)? {
@@ -478,6 +478,20 @@ impl Kinematics for Chain {
             self.sectionwise_geometric_into(q, columns)
         } else {
             crate::jacobian::geometric_into(self, q, columns)
+        }
+    }
+
+    /// As the trait's, but a plain chain (sections of two coordinates, no offsets) takes the
+    /// arcs' twists (see `geometric_jacobian_into`).
+    #[inline]
+    fn geometric_jacobian_fixed<const N: usize>(
+        &self,
+        q: &[f64; N],
+    ) -> Result<(DualQuaternion<f64>, nalgebra::SMatrix<f64, 6, N>), RobotError> {
+        let mut m = nalgebra::SMatrix::<f64, 6, N>::zeros();
+        match self.plain_geometric_fixed(q, &mut m)? {
+            Some(x) => Ok((x, m)),
+            None => crate::jacobian::geometric_fixed(self, q),
         }
     }
 

@@ -187,7 +187,7 @@ pub trait Kinematics {
     }
 
     /// The geometric Jacobian of a robot with a compile-time number of coordinates, in one
-    /// AD pass with `N` tangents: no heap at all.
+    /// AD pass with `N` tangents (plain chains: arc by arc), no heap at all.
     fn geometric_jacobian_fixed<const N: usize>(
         &self,
         q: &[f64; N],

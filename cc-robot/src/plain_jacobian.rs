@@ -1,15 +1,26 @@
 //! Jacobians of plain chains (sections of two coordinates each, no offsets): each arc is
-//! differentiated alone by forward AD in its own two coordinates, and the product rule
-//! carries it through the chain, with the zeros of the arcs:
+//! differentiated alone by forward AD in its own two coordinates, and the chain carries
+//! the arc's motion to the tip. For the dual-quaternion Jacobian, by the product rule with
+//! the zeros of the arcs:
 //!
 //! ```text
 //! x = B A_1 ... A_n T,    d x / d q_j = (B A_1 ... A_(k-1)) (d A_k / d q_j) (A_(k+1) ... A_n T)
 //! ```
 //!
-//! for coordinate `j` of section `k`. Forward AD through the whole chain carries all the
-//! tangents through every arc, most of them zero; this is the same exact derivative.
+//! for coordinate `j` of section `k`. For the geometric and position Jacobians, by the
+//! arc's twist (see `arc_twist`): with `P = B A_1 ... A_(k-1) = (R, p)`,
+//!
+//! ```text
+//! w_j = R w_local,    v_j = R v_local + w_j x (tip - p)
+//! ```
+//!
+//! which needs no products after the arc. Forward AD through the whole chain carries all
+//! the tangents through every arc, most of them zero; these are the same exact derivatives
+//! (a test compares them).
 
-use dq_core::{DualQuaternion, DualVec, Quaternion};
+use dq_core::vec3::{add, cross, sub};
+use dq_core::{DualQuaternion, DualVec};
+use nalgebra::SMatrix;
 
 use crate::arc::ArcPose;
 use crate::kinematics::check_configuration;
@@ -52,9 +63,21 @@ impl Chain {
         read_as: Option<Coordinates>,
     ) -> Result<Option<DualQuaternion<f64>>, RobotError> {
         let Some(plain) = self.plain_jacobian_sections(q, columns.len())? else { return Ok(None) };
-        Ok(Some(self.plain_columns(plain, read_as, q, |j, x, dx| {
-            let (v, w) = (translation_rate(x, dx), angular_rate(&x.real, &dx.real));
+        Ok(Some(self.plain_twists(plain, read_as, q, |j, v, w| {
             columns[j] = [v[0], v[1], v[2], w[0], w[1], w[2]];
+        })))
+    }
+
+    /// As [`plain_geometric_into`](Self::plain_geometric_into), into a fixed-size matrix.
+    pub(crate) fn plain_geometric_fixed<const N: usize>(
+        &self,
+        q: &[f64; N],
+        m: &mut SMatrix<f64, 6, N>,
+    ) -> Result<Option<DualQuaternion<f64>>, RobotError> {
+        let Some(plain) = self.plain_jacobian_sections(q, N)? else { return Ok(None) };
+        Ok(Some(self.plain_twists(plain, None, q, |j, v, w| {
+            m.fixed_view_mut::<3, 1>(0, j).copy_from_slice(&v);
+            m.fixed_view_mut::<3, 1>(3, j).copy_from_slice(&w);
         })))
     }
 
@@ -67,7 +90,7 @@ impl Chain {
         read_as: Option<Coordinates>,
     ) -> Result<Option<[f64; 3]>, RobotError> {
         let Some(plain) = self.plain_jacobian_sections(q, columns.len())? else { return Ok(None) };
-        let x = self.plain_columns(plain, read_as, q, |j, x, dx| columns[j] = translation_rate(x, dx));
+        let x = self.plain_twists(plain, read_as, q, |j, v, _| columns[j] = v);
         Ok(Some(x.translation()))
     }
 
@@ -147,26 +170,84 @@ impl Chain {
         }
         x
     }
+    /// Calls `column(j, v, w)` with the tip's linear and angular velocity (base frame) along
+    /// every coordinate `j`, and returns the pose (the same value as `pose`): see
+    /// [`arc_twist`] for the formula. The arguments are those of
+    /// [`plain_columns`](Self::plain_columns).
+    fn plain_twists(
+        &self,
+        plain: &[(Coordinates, f64)],
+        read_as: Option<Coordinates>,
+        q: &[f64],
+        column: impl FnMut(usize, [f64; 3], [f64; 3]),
+    ) -> DualQuaternion<f64> {
+        match plain.len() {
+            0..=2 => self.plain_twists_in::<2, 3>(plain, read_as, q, column),
+            3..=4 => self.plain_twists_in::<4, 5>(plain, read_as, q, column),
+            5..=8 => self.plain_twists_in::<8, 9>(plain, read_as, q, column),
+            _ => self.plain_twists_in::<PLAIN_SECTIONS, { PLAIN_SECTIONS + 1 }>(plain, read_as, q, column),
+        }
+    }
+
+    /// [`plain_twists`](Self::plain_twists) with buffers of `M` arcs and `P = M + 1` poses.
+    #[inline(always)]
+    fn plain_twists_in<const M: usize, const P: usize>(
+        &self,
+        plain: &[(Coordinates, f64)],
+        read_as: Option<Coordinates>,
+        q: &[f64],
+        mut column: impl FnMut(usize, [f64; 3], [f64; 3]),
+    ) -> DualQuaternion<f64> {
+        let n = plain.len();
+        let zero = ArcPose { c: 0.0, a: 0.0, b: 0.0, e: 0.0 };
+        let (mut value, mut tangent) = ([zero; M], [[zero; 2]; M]);
+        for (k, &(coordinates, length)) in plain.iter().enumerate() {
+            let coordinates = read_as.unwrap_or(coordinates);
+            (value[k], tangent[k]) = arc_and_tangents(coordinates, q[2 * k], q[2 * k + 1], length);
+        }
+        let mut before = [DualQuaternion::identity(); P];
+        before[0] = *self.base();
+        let end = self.compose_plain(n, |k| value[k], |k, x| before[k] = *x);
+        let x = self.with_tool(end);
+        let tip = x.translation();
+        for k in 0..n {
+            if k == 0 && self.base_is_identity() {
+                // the base frame itself: no rotation, the origin
+                for (j, t) in tangent[0].iter().enumerate() {
+                    let (v, w) = arc_twist(&value[0], t);
+                    column(j, add(v, cross(w, tip)), w);
+                }
+                continue;
+            }
+            let rotation = before[k].real.to_rotation_matrix();
+            let origin = before[k].translation();
+            let arm = sub(tip, origin);
+            for (j, t) in tangent[k].iter().enumerate() {
+                let (v, w) = arc_twist(&value[k], t);
+                let (v, w) = (times(&rotation, v), times(&rotation, w));
+                column(2 * k + j, add(v, cross(w, arm)), w);
+            }
+        }
+        x
+    }
 }
 
-/// `vec(p q*) = q_w p_v - p_w q_v - p_v x q_v`, without the scalar part.
+/// The twist of an arc `A` moving along its tangent `dA`, in the frame at the arc's base:
+/// `(v, w)` with `w = 2 vec(dA_r A_r*)` and `v = 2 vec(dA A*)_dual`, the velocity of the
+/// point at that frame's origin. A point `t` (in that frame) moving with the arc has the
+/// velocity `v + w x t`; for the tip behind a pose `P = (R, p)` in the base frame that is
+/// `R v + (R w) x (tip - p)`, which [`Chain::plain_twists`] uses. With `A = (c, a, b, 0) +
+/// eps (0, 0, 0, e)` and `dA` alike, only twelve products.
 #[inline(always)]
-fn vector_of_product_with_conjugate(p: &Quaternion<f64>, q: &Quaternion<f64>) -> [f64; 3] {
-    let (pv, qv) = ([p.x, p.y, p.z], [q.x, q.y, q.z]);
-    let c = dq_core::vec3::cross(pv, qv);
-    std::array::from_fn(|i| q.w * pv[i] - p.w * qv[i] - c[i])
+fn arc_twist(arc: &ArcPose<f64>, d: &ArcPose<f64>) -> ([f64; 3], [f64; 3]) {
+    let ArcPose { c, a, b, e } = *arc;
+    let w = [2.0 * (c * d.a - a * d.c), 2.0 * (c * d.b - b * d.c), 2.0 * (a * d.b - b * d.a)];
+    let v = [2.0 * (b * d.e - e * d.b), 2.0 * (e * d.a - a * d.e), 2.0 * (c * d.e - e * d.c)];
+    (v, w)
 }
 
-/// The rate of the translation `2 vec(d r*)` of `x` along `dx`.
+/// `m v` for a row-major 3 x 3 matrix.
 #[inline(always)]
-fn translation_rate(x: &DualQuaternion<f64>, dx: &DualQuaternion<f64>) -> [f64; 3] {
-    let a = vector_of_product_with_conjugate(&dx.dual, &x.real);
-    let b = vector_of_product_with_conjugate(&x.dual, &dx.real);
-    std::array::from_fn(|i| 2.0 * (a[i] + b[i]))
-}
-
-/// The angular velocity `2 vec(dr r*)` of rotation `r` along `dr`.
-#[inline(always)]
-fn angular_rate(r: &Quaternion<f64>, dr: &Quaternion<f64>) -> [f64; 3] {
-    vector_of_product_with_conjugate(dr, r).map(|c| 2.0 * c)
+fn times(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
 }

@@ -178,11 +178,12 @@ fn assert_same_jacobians<A: Kinematics, B: Kinematics>(a: &A, b: &B, q: &[f64], 
 }
 
 /// Plain chains (sections of two coordinates, no offsets) are differentiated arc by arc
-/// with the product rule; with identity offsets between the sections the same robot takes
-/// forward AD through the whole chain. Both give the same Jacobians: position, geometric
-/// and dual-quaternion, with and without a base and a tool, for one to four sections in
-/// both coordinate systems, at random and straight configurations; and so do both seen in
-/// bending-vector coordinates (`InBendingVector`, as the IK solvers see them).
+/// (twists, or the product rule); with identity offsets between the sections the same
+/// robot takes forward AD through the whole chain. Both give the same Jacobians: position,
+/// geometric (dynamic and, for two sections, fixed-size) and dual-quaternion, with and
+/// without a base and a tool, for one to four sections in both coordinate systems, at
+/// random and straight configurations; and so do both seen in bending-vector coordinates
+/// (`InBendingVector`, as the IK solvers see them).
 #[test]
 fn plain_chains_give_the_jacobians_of_ad_through_the_chain() {
     use cc_robot::{Chain, Coordinates, Section, TendonLayout};
@@ -222,6 +223,14 @@ fn plain_chains_give_the_jacobians_of_ad_through_the_chain() {
                 (InBendingVector::new(&plain).unwrap(), InBendingVector::new(&general).unwrap());
             for q in &configurations {
                 assert_same_jacobians(&plain, &general, q, &format!("{n} sections"));
+                if n == 2 {
+                    let q4 = [q[0], q[1], q[2], q[3]];
+                    let (fa, fb) =
+                        (plain.geometric_jacobian_fixed(&q4).unwrap(), general.geometric_jacobian_fixed(&q4).unwrap());
+                    assert_eq!(fa.0, plain.pose(q).unwrap(), "the fixed-size Jacobian's pose is the pose");
+                    let scale = 1.0 + fb.1.abs().max();
+                    assert!((fa.1 - fb.1).abs().max() < 1e-12 * scale, "fixed size, {q:?}");
+                }
                 assert_same_jacobians(&plain_uv, &general_uv, q, &format!("{n} sections in (u, v)"));
             }
             // wrong sizes are errors, as on the general path
