@@ -2,8 +2,8 @@
 //! of configurations (`dof` values each), on one core or on every core (rayon), for any
 //! model. For chains and declared robots, poses and positions run four configurations per
 //! instruction: the model's own generic `pose` on SIMD lanes ([`F64x4`]), equal to the
-//! one-by-one results to rounding (`wide`'s vectorised sine and cosine are within a few ulps
-//! of `std`'s). Other models (the DH baselines, whose matrix-to-quaternion conversion
+//! one-by-one results to rounding (the lanes' sine and cosine are within 2 ulps of
+//! `std`'s). Other models (the DH baselines, whose matrix-to-quaternion conversion
 //! branches on values) run one configuration at a time. Each configuration
 //! is checked as the single-configuration methods do, with the same errors.
 
@@ -65,10 +65,15 @@ const LANE_DOF: usize = 32;
 
 /// The poses of four configurations (`q4`: four times `dof` values) on SIMD lanes; one by
 /// one where a lane is rejected, so that the error is that configuration's own.
+/// `lanes` is scratch of at least `dof` lanes.
 #[inline]
-fn four_poses<K: Kinematics>(model: &K, q4: &[f64], out: &mut [DualQuaternion<f64>]) -> Result<(), RobotError> {
+fn four_poses<K: Kinematics>(
+    model: &K,
+    q4: &[f64],
+    lanes: &mut [F64x4],
+    out: &mut [DualQuaternion<f64>],
+) -> Result<(), RobotError> {
     let dof = model.dof();
-    let mut lanes = [F64x4::splat(0.0); LANE_DOF];
     for (j, lane) in lanes[..dof].iter_mut().enumerate() {
         *lane = F64x4::new([q4[j], q4[dof + j], q4[2 * dof + j], q4[3 * dof + j]]);
     }
@@ -102,8 +107,10 @@ fn poses_in<K: Kinematics>(model: &K, qs: &[f64], out: &mut [DualQuaternion<f64>
     }
     let mut q4 = qs.chunks_exact(4 * dof);
     let mut o4 = out.chunks_exact_mut(4);
+    // one scratch for the task (not one per group of four)
+    let mut lanes = [F64x4::splat(0.0); LANE_DOF];
     for (q, o) in (&mut q4).zip(&mut o4) {
-        four_poses(model, q, o)?;
+        four_poses(model, q, &mut lanes, o)?;
     }
     for (q, o) in q4.remainder().chunks_exact(dof).zip(o4.into_remainder()) {
         *o = model.pose(q)?;

@@ -45,6 +45,7 @@ mod quaternion;
 mod quaternion_exp;
 mod scalar;
 pub mod simd;
+mod simd_trig;
 pub mod special;
 pub mod symbolic;
 pub mod vec3;

@@ -1,5 +1,6 @@
 //! SIMD lanes as a [`Scalar`]: [`F64x4`] holds four `f64`s (four configurations) and runs the
-//! same generic kinematics on all four at once, with vectorised sine and cosine (`wide`).
+//! same generic kinematics on all four at once (`wide`'s lanes), with vectorised sine and
+//! cosine within 2 ulps of `std`'s (a test checks).
 //!
 //! Comparisons (`==`, `<`) and [`Scalar::re`] look at lane 0, like a dual number's look at
 //! its value. Generic code must therefore not branch on values; the kinematics does not,
@@ -87,11 +88,17 @@ impl F64x4 {
     #[inline(always)]
     fn sinc_from_sin(self, sin: Self) -> Self {
         let s = self.0 * self.0;
+        let small = s.cmp_lt(f64x4::splat(crate::special::SERIES_LIMIT));
+        if !small.any() {
+            return Self(sin.0 / self.0); // no lane needs the series
+        }
         let mut series = f64x4::splat(0.0);
         for c in crate::special::SINC.iter().rev() {
             series = series * s + f64x4::splat(*c);
         }
-        let small = s.cmp_lt(f64x4::splat(crate::special::SERIES_LIMIT));
+        if small.all() {
+            return Self(series); // no lane needs the quotient
+        }
         // where small, divide by 1 instead (the quotient is discarded)
         let safe = small.blend(f64x4::splat(1.0), self.0);
         Self(small.blend(series, sin.0 / safe))
@@ -212,15 +219,15 @@ impl Scalar for F64x4 {
     }
     #[inline(always)]
     fn sin(self) -> Self {
-        Self(self.0.sin())
+        self.sin_cos().0
     }
     #[inline(always)]
     fn cos(self) -> Self {
-        Self(self.0.cos())
+        self.sin_cos().1
     }
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
-        let (s, c) = self.0.sin_cos();
+        let (s, c) = crate::simd_trig::sin_cos(self.0);
         (Self(s), Self(c))
     }
     fn tan(self) -> Self {
