@@ -120,6 +120,41 @@ impl<S: Scalar> ArcPose<S> {
         )
     }
 
+    /// The tip's position in the base frame, `2 vec(q_d r*) = 2 e (b, -a, c)`.
+    ///
+    /// ```
+    /// use cc_robot::arc::ArcPose;
+    /// let arc = ArcPose::phi_delta(0.7_f64, 0.4, 480.0);
+    /// let (p, q) = (arc.translation(), arc.pose().translation());
+    /// assert!(p.iter().zip(q).all(|(u, v)| (u - v).abs() < 1e-12));
+    /// ```
+    #[inline(always)]
+    #[must_use]
+    pub fn translation(&self) -> [S; 3] {
+        let twice_e = self.e + self.e;
+        [twice_e * self.b, -(twice_e * self.a), twice_e * self.c]
+    }
+
+    /// The rotation as a row-major 3 x 3 matrix (the quaternion `(c, a, b, 0)`'s).
+    ///
+    /// ```
+    /// use cc_robot::arc::ArcPose;
+    /// let arc = ArcPose::uv(0.3_f64, -0.5, 200.0);
+    /// assert_eq!(arc.rotation_matrix(), arc.pose().real.to_rotation_matrix());
+    /// ```
+    #[inline(always)]
+    #[must_use]
+    pub fn rotation_matrix(&self) -> [[S; 3]; 3] {
+        let (w, x, y) = (self.c, self.a, self.b);
+        let two = S::from_f64(2.0);
+        let one = S::one();
+        [
+            [one - two * (y * y), two * (x * y), two * (w * y)],
+            [two * (x * y), one - two * (x * x), -(two * (w * x))],
+            [-(two * (w * y)), two * (w * x), one - two * (x * x + y * y)],
+        ]
+    }
+
     /// `q (c, a, b, 0)`.
     #[inline(always)]
     fn times(&self, q: &Quaternion<S>) -> Quaternion<S> {

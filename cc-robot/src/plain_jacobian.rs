@@ -219,8 +219,12 @@ impl Chain {
                 }
                 continue;
             }
-            let rotation = before[k].real.to_rotation_matrix();
-            let origin = before[k].translation();
+            // after the first arc alone (a base that is the identity), from its four numbers
+            let (rotation, origin) = if k == 1 && self.base_is_identity() {
+                (value[0].rotation_matrix(), value[0].translation())
+            } else {
+                (before[k].real.to_rotation_matrix(), before[k].translation())
+            };
             let arm = sub(tip, origin);
             for (j, t) in tangent[k].iter().enumerate() {
                 let (v, w) = arc_twist(&value[k], t);
