@@ -41,8 +41,9 @@ fn arc_and_tangents(coordinates: Coordinates, a: f64, b: f64, length: f64) -> (A
 }
 
 impl Chain {
-    /// The plain sections, when the chain's Jacobians are computed by
-    /// [`plain_columns`](Self::plain_columns), after checking `q` and the number of columns.
+    /// The plain sections, when the chain's Jacobians are computed arc by arc
+    /// ([`plain_columns`](Self::plain_columns), [`plain_twists`](Self::plain_twists)), after
+    /// checking `q` and the number of columns.
     fn plain_jacobian_sections(&self, q: &[f64], columns: usize) -> Result<Option<&[(Coordinates, f64)]>, RobotError> {
         match self.plain_sections() {
             Some(plain) if plain.len() <= PLAIN_SECTIONS => {
@@ -170,6 +171,7 @@ impl Chain {
         }
         x
     }
+
     /// Calls `column(j, v, w)` with the tip's linear and angular velocity (base frame) along
     /// every coordinate `j`, and returns the pose (the same value as `pose`): see
     /// [`arc_twist`] for the formula. The arguments are those of
