@@ -71,14 +71,6 @@ impl<'a, K: Kinematics> InBendingVector<'a, K> {
 /// Every section read in bending-vector coordinates.
 const UV: Option<Coordinates> = Some(Coordinates::BendingVector);
 
-impl<K: Kinematics> InBendingVector<'_, K> {
-    /// The model's chain, when it is a chain or a declared robot (whose Jacobians take the
-    /// plain chains' path when they can).
-    fn plain_chain(&self) -> Option<&crate::Chain> {
-        self.model.as_chain()
-    }
-}
-
 impl<K: Kinematics> Kinematics for InBendingVector<'_, K> {
     fn model_name(&self) -> &str {
         self.model.model_name()
@@ -102,9 +94,10 @@ impl<K: Kinematics> Kinematics for InBendingVector<'_, K> {
         self.model.pose_bending_vector(q)
     }
 
-    /// A plain chain's (or declared robot's) arc by arc, as the chain's own; others by AD.
+    /// A chain's or declared robot's (`as_chain`) as the chain computes its own (plain chains
+    /// arc by arc); other models by forward AD.
     fn geometric_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 6]]) -> Result<DualQuaternion<f64>, RobotError> {
-        match self.plain_chain().map(|c| c.plain_geometric_into(q, columns, UV)).transpose()?.flatten() {
+        match self.model.as_chain().map(|c| c.plain_geometric_into(q, columns, UV)).transpose()?.flatten() {
             Some(x) => Ok(x),
             None => crate::jacobian::geometric_into(self, q, columns),
         }
@@ -112,7 +105,7 @@ impl<K: Kinematics> Kinematics for InBendingVector<'_, K> {
 
     /// As [`geometric_jacobian_into`](Self::geometric_jacobian_into), position rows.
     fn position_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 3]]) -> Result<[f64; 3], RobotError> {
-        match self.plain_chain().map(|c| c.plain_position_into(q, columns, UV)).transpose()?.flatten() {
+        match self.model.as_chain().map(|c| c.plain_position_into(q, columns, UV)).transpose()?.flatten() {
             Some(p) => Ok(p),
             None => crate::jacobian::position_into(self, q, columns),
         }
@@ -124,7 +117,7 @@ impl<K: Kinematics> Kinematics for InBendingVector<'_, K> {
         q: &[f64],
         columns: &mut [[f64; 8]],
     ) -> Result<DualQuaternion<f64>, RobotError> {
-        match self.plain_chain().map(|c| c.plain_dual_quaternion_into(q, columns, UV)).transpose()?.flatten() {
+        match self.model.as_chain().map(|c| c.plain_dual_quaternion_into(q, columns, UV)).transpose()?.flatten() {
             Some(x) => Ok(x),
             None => crate::jacobian::dual_quaternion_into(self, q, columns),
         }
