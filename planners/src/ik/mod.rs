@@ -145,73 +145,67 @@ impl IkWorkspace {
         solver: Solver,
         options: &IkOptions,
     ) -> Result<IkResult, PlanError> {
-        solve_in(self, model, target, q0, solver, options)
-    }
-}
-
-fn solve_in<K: Kinematics>(
-    ws: &mut IkWorkspace,
-    model: &K,
-    target: &IkTarget,
-    q0: Option<&[f64]>,
-    solver: Solver,
-    options: &IkOptions,
-) -> Result<IkResult, PlanError> {
-    let started = Instant::now();
-    target.validate()?;
-    options.validate()?;
-    let space = model.space();
-    let start = match q0 {
-        Some(q) => q.to_vec(),
-        None => space.straight(),
-    };
-    check_start(space, &start)?;
-    // gradient solvers iterate in (u, v), where the Jacobian has no columns that vanish at
-    // straight; bending-plane limits are a wedge there (the QP's half-planes)
-    let wanted = solver.is_gradient_based() && space.has_phi_delta();
-    // (the bending-vector space is built only when wanted: it allocates)
-    let mut outcome = match wanted.then(|| InBendingVector::new(model)).flatten() {
-        Some(uv) => {
-            let mut out = run(ws, &uv, target, &uv.from_model(&start)?, solver, options)?;
-            out.q = uv.to_model(&out.q)?;
-            out
+        let started = Instant::now();
+        target.validate()?;
+        options.validate()?;
+        let space = model.space();
+        let start = match q0 {
+            Some(q) => q.to_vec(),
+            None => space.straight(),
+        };
+        check_start(space, &start)?;
+        // gradient solvers iterate in (u, v), where the Jacobian has no columns that vanish at
+        // straight; bending-plane limits are a wedge there (the QP's half-planes)
+        let wanted = solver.is_gradient_based() && space.has_phi_delta();
+        // (the bending-vector space is built only when wanted: it allocates)
+        let mut outcome = match wanted.then(|| InBendingVector::new(model)).flatten() {
+            Some(uv) => {
+                let mut out = run(self, &uv, target, &uv.from_model(&start)?, solver, options)?;
+                out.q = uv.to_model(&out.q)?;
+                out
+            }
+            None => run(self, model, target, &start, solver, options)?,
+        };
+        space.canonicalize(&mut outcome.q);
+        // report the pose as the model itself computes it
+        let pose = model.pose(&outcome.q)?;
+        let (position_error, orientation_error) = target.errors(&pose);
+        if !position_error.is_finite() {
+            return Err(PlanError::InvalidTarget {
+                field: "position",
+                message: format!(
+                    "{:?} mm is too far from the robot to measure (the distance overflows)",
+                    target.position
+                ),
+            });
         }
-        None => run(ws, model, target, &start, solver, options)?,
-    };
-    space.canonicalize(&mut outcome.q);
-    // report the pose as the model itself computes it
-    let pose = model.pose(&outcome.q)?;
-    let (position_error, orientation_error) = target.errors(&pose);
-    if !position_error.is_finite() {
-        return Err(PlanError::InvalidTarget {
-            field: "position",
-            message: format!("{:?} mm is too far from the robot to measure (the distance overflows)", target.position),
-        });
+        let tol = options.tolerance_for(solver);
+        let violation = space.violation(&outcome.q);
+        let met = position_error <= tol && orientation_error <= options.orientation_tolerance_for(solver);
+        let stop = match (met, &violation, outcome.stop) {
+            (true, None, _) => StopReason::Converged,
+            (true, Some(_), _) => StopReason::LimitsActive,
+            (false, _, StopReason::MaxIterations) => StopReason::MaxIterations,
+            (false, _, _) if violation.is_some() || space.on_limit(&outcome.q, ACTIVE_MARGIN) => {
+                StopReason::LimitsActive
+            }
+            (false, _, _) => StopReason::Stalled,
+        };
+        let converged = stop == StopReason::Converged;
+        Ok(IkResult {
+            position: pose.translation(),
+            pose,
+            q: outcome.q,
+            position_error,
+            orientation_error,
+            iterations: outcome.iterations,
+            converged,
+            violation,
+            stop,
+            solver,
+            time: started.elapsed(),
+        })
     }
-    let tol = options.tolerance_for(solver);
-    let violation = space.violation(&outcome.q);
-    let met = position_error <= tol && orientation_error <= options.orientation_tolerance_for(solver);
-    let stop = match (met, &violation, outcome.stop) {
-        (true, None, _) => StopReason::Converged,
-        (true, Some(_), _) => StopReason::LimitsActive,
-        (false, _, StopReason::MaxIterations) => StopReason::MaxIterations,
-        (false, _, _) if violation.is_some() || space.on_limit(&outcome.q, ACTIVE_MARGIN) => StopReason::LimitsActive,
-        (false, _, _) => StopReason::Stalled,
-    };
-    let converged = stop == StopReason::Converged;
-    Ok(IkResult {
-        position: pose.translation(),
-        pose,
-        q: outcome.q,
-        position_error,
-        orientation_error,
-        iterations: outcome.iterations,
-        converged,
-        violation,
-        stop,
-        solver,
-        time: started.elapsed(),
-    })
 }
 
 /// A start configuration of the right length, finite, and inside every limit
