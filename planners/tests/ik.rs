@@ -75,15 +75,21 @@ fn full_pose_targets_are_reached() {
     }
 }
 
-#[test]
-fn qp_stays_inside_tighter_limits() {
-    // bending limited to 0.6 rad per section: P2 needs ~1.04 rad in section 2
+/// The paper's robot with bending limited to 0.6 rad per section and the distal tendons'
+/// travel to 5 mm (P2 needs about 1.04 rad in section 2).
+fn tight_paper_robot() -> Chain {
     let paper = presets::paper_robot();
-    let robot = Chain::builder("tight")
+    Chain::builder("tight")
         .section(paper.sections().next().unwrap().clone().with_max_bending(0.6).unwrap())
         .section(paper.sections().nth(1).unwrap().with_max_bending(0.6).unwrap().with_max_travel(5.0).unwrap())
         .build()
-        .unwrap();
+        .unwrap()
+}
+
+#[test]
+fn qp_stays_inside_tighter_limits() {
+    // bending limited to 0.6 rad per section: P2 needs ~1.04 rad in section 2
+    let robot = tight_paper_robot();
     let r = solve(&robot, &IkTarget::position(presets::PAPER_P2), None, Solver::Qp, &IkOptions::default()).unwrap();
     assert!(!r.converged);
     robot.check_limits(&r.q).unwrap();
@@ -251,11 +257,7 @@ fn the_qp_converges_in_few_iterations_with_active_limits() {
 #[test]
 fn a_reused_workspace_gives_the_results_of_fresh_solves() {
     let paper = presets::paper_robot();
-    let tight = Chain::builder("tight")
-        .section(paper.sections().next().unwrap().clone().with_max_bending(0.6).unwrap())
-        .section(paper.sections().nth(1).unwrap().with_max_bending(0.6).unwrap().with_max_travel(5.0).unwrap())
-        .build()
-        .unwrap();
+    let tight = tight_paper_robot();
     let mut rng = planners::Rng::new(17);
     let mut ws = planners::IkWorkspace::new();
     let options = IkOptions::default();
