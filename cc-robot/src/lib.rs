@@ -36,6 +36,7 @@ mod bending_vector;
 mod chain;
 pub mod codegen;
 mod coordinates;
+mod cpu;
 mod dh;
 mod error;
 pub mod examples;

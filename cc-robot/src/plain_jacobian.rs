@@ -23,6 +23,7 @@ use dq_core::{DualQuaternion, DualVec};
 use nalgebra::SMatrix;
 
 use crate::arc::ArcPose;
+use crate::cpu::has_avx2_fma;
 use crate::kinematics::check_configuration;
 use crate::{Chain, Coordinates, RobotError};
 
@@ -183,6 +184,36 @@ impl Chain {
         q: &[f64],
         column: impl FnMut(usize, [f64; 3], [f64; 3]),
     ) -> DualQuaternion<f64> {
+        #[cfg(target_arch = "x86_64")]
+        if has_avx2_fma() {
+            // SAFETY: the CPU has AVX2 and FMA
+            return unsafe { self.plain_twists_avx2(plain, read_as, q, column) };
+        }
+        self.plain_twists_sized(plain, read_as, q, column)
+    }
+
+    /// [`plain_twists_sized`](Self::plain_twists_sized) compiled for AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn plain_twists_avx2(
+        &self,
+        plain: &[(Coordinates, f64)],
+        read_as: Option<Coordinates>,
+        q: &[f64],
+        column: impl FnMut(usize, [f64; 3], [f64; 3]),
+    ) -> DualQuaternion<f64> {
+        self.plain_twists_sized(plain, read_as, q, column)
+    }
+
+    /// [`plain_twists`](Self::plain_twists) on buffers sized to the chain.
+    #[inline(always)]
+    fn plain_twists_sized(
+        &self,
+        plain: &[(Coordinates, f64)],
+        read_as: Option<Coordinates>,
+        q: &[f64],
+        column: impl FnMut(usize, [f64; 3], [f64; 3]),
+    ) -> DualQuaternion<f64> {
         match plain.len() {
             0..=2 => self.plain_twists_in::<2, 3>(plain, read_as, q, column),
             3..=4 => self.plain_twists_in::<4, 5>(plain, read_as, q, column),
@@ -256,4 +287,67 @@ fn arc_twist(arc: &ArcPose<f64>, d: &ArcPose<f64>) -> ([f64; 3], [f64; 3]) {
 #[inline(always)]
 fn times(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
     std::array::from_fn(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Section, TendonLayout};
+    use dq_core::Quaternion;
+
+    /// Every column and the pose of `plain_twists`, as bits.
+    fn twist_bits(chain: &Chain, q: &[f64], read_as: Option<Coordinates>, avx2: bool) -> Vec<u64> {
+        let plain = chain.plain_sections().unwrap();
+        let mut bits = Vec::new();
+        let column = |j: usize, v: [f64; 3], w: [f64; 3]| {
+            bits.extend([j as f64].iter().chain(&v).chain(&w).map(|x| x.to_bits()))
+        };
+        let x = if avx2 {
+            chain.plain_twists(plain, read_as, q, column)
+        } else {
+            chain.plain_twists_sized(plain, read_as, q, column)
+        };
+        bits.extend(x.to_array().map(f64::to_bits));
+        bits
+    }
+
+    #[test]
+    fn the_avx2_copy_of_the_twists_gives_the_baseline_bits() {
+        if !has_avx2_fma() {
+            return; // nothing to compare on this CPU
+        }
+        let frame = |angle: f64| {
+            DualQuaternion::from_rotation_translation(
+                Quaternion::from_axis_angle([0.6, 0.8, 0.0], angle),
+                [10.0, -20.0, 30.0],
+            )
+        };
+        for n in [1, 2, 3, 5, 9] {
+            for framed in [false, true] {
+                let mut b = Chain::builder("bits");
+                if framed {
+                    b = b.base(frame(0.7)).tool(frame(-0.4));
+                }
+                for k in 0..n {
+                    let layout = TendonLayout::evenly_spaced(3, 8.0).unwrap();
+                    let mut s = Section::new(format!("s{k}"), 200.0 + 50.0 * k as f64, layout).unwrap();
+                    if k % 2 == 1 {
+                        s = s.with_coordinates(Coordinates::BendingVector);
+                    }
+                    b = b.section(s);
+                }
+                let chain = b.build().unwrap();
+                for t in 0..20 {
+                    let q: Vec<f64> = (0..2 * n).map(|i| ((7 * t + 3 * i) as f64 * 0.37).sin() * 1.4).collect();
+                    for read_as in [None, Some(Coordinates::BendingVector)] {
+                        assert_eq!(
+                            twist_bits(&chain, &q, read_as, true),
+                            twist_bits(&chain, &q, read_as, false),
+                            "{n} sections"
+                        );
+                    }
+                }
+            }
+        }
+    }
 }
