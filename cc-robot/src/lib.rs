@@ -36,6 +36,7 @@ mod bending_vector;
 mod chain;
 pub mod codegen;
 mod coordinates;
+#[cfg(target_arch = "x86_64")]
 mod cpu;
 mod dh;
 mod error;

@@ -23,6 +23,7 @@ use dq_core::{DualQuaternion, DualVec};
 use nalgebra::SMatrix;
 
 use crate::arc::ArcPose;
+#[cfg(target_arch = "x86_64")]
 use crate::cpu::has_avx2_fma;
 use crate::kinematics::check_configuration;
 use crate::{Chain, Coordinates, RobotError};
@@ -176,7 +177,8 @@ impl Chain {
     /// Calls `column(j, v, w)` with the tip's linear and angular velocity (base frame) along
     /// every coordinate `j`, and returns the pose (the same value as `pose`): see
     /// [`arc_twist`] for the formula. The arguments are those of
-    /// [`plain_columns`](Self::plain_columns).
+    /// [`plain_columns`](Self::plain_columns). On a CPU with AVX2 and FMA this runs the
+    /// copy compiled for them, with the same bits (see `crate::cpu`).
     fn plain_twists(
         &self,
         plain: &[(Coordinates, f64)],
@@ -289,7 +291,7 @@ fn times(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
     std::array::from_fn(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
 }
 
-#[cfg(test)]
+#[cfg(all(test, target_arch = "x86_64"))]
 mod tests {
     use super::*;
     use crate::{Section, TendonLayout};
