@@ -1,17 +1,19 @@
 //! Many configurations at once: tip poses, positions and geometric Jacobians of a flat slice
 //! of configurations (`dof` values each), on one core or on every core (rayon), for any
 //! model. For chains and declared robots, poses and positions run four configurations per
-//! instruction: the model's own generic `pose` on SIMD lanes ([`F64x4`]), equal to the
-//! one-by-one results to rounding (the lanes' sine and cosine are within 2 ulps of
-//! `std`'s). Other models (the DH baselines, whose matrix-to-quaternion conversion
-//! branches on values) run one configuration at a time. Each configuration
-//! is checked as the single-configuration methods do, with the same errors.
+//! instruction: the chain's generic `pose` (a declared robot's chain) on SIMD lanes, equal
+//! to the one-by-one results to rounding (the lanes' sine and cosine are within 2 ulps of
+//! `std`'s). The lanes are [`F64x4`] (two SSE2 registers), or, on CPUs with AVX2 and FMA,
+//! one AVX register (`avx_lanes`) for chains of plain sections, with the same bits. Other
+//! models (the DH baselines, whose matrix-to-quaternion conversion branches on values) run
+//! one configuration at a time. Each configuration is checked as the single-configuration
+//! methods do, with the same errors.
 
 use dq_core::DualQuaternion;
-use dq_core::simd::F64x4;
+use dq_core::simd::{F64x4, LaneVector, Lanes};
 use rayon::prelude::*;
 
-use crate::{Kinematics, RobotError};
+use crate::{Chain, Kinematics, RobotError};
 
 /// Configurations per parallel task.
 const TASK: usize = 1024;
@@ -60,26 +62,26 @@ fn dispatch<T: Send>(
     }
 }
 
-/// Models with up to this many coordinates run on SIMD lanes (a stack buffer of lanes).
-const LANE_DOF: usize = 32;
+/// Chains with up to this many coordinates run on SIMD lanes (a stack buffer of lanes).
+pub(crate) const LANE_DOF: usize = 32;
 
 /// The poses of four configurations (`q4`: four times `dof` values) on SIMD lanes; one by
 /// one where a lane is rejected, so that the error is that configuration's own.
 /// `lanes` is scratch of at least `dof` lanes.
-#[inline]
-fn four_poses<K: Kinematics>(
-    model: &K,
+#[inline(always)]
+fn four_poses<V: LaneVector>(
+    chain: &Chain,
     q4: &[f64],
-    lanes: &mut [F64x4],
+    lanes: &mut [Lanes<V>],
     out: &mut [DualQuaternion<f64>],
 ) -> Result<(), RobotError> {
-    let dof = model.dof();
+    let dof = chain.dof();
     for (j, lane) in lanes[..dof].iter_mut().enumerate() {
-        *lane = F64x4::new([q4[j], q4[dof + j], q4[2 * dof + j], q4[3 * dof + j]]);
+        *lane = Lanes::new([q4[j], q4[dof + j], q4[2 * dof + j], q4[3 * dof + j]]);
     }
-    match model.pose(&lanes[..dof]) {
+    match chain.pose(&lanes[..dof]) {
         Ok(x) => {
-            let parts = x.to_array().map(F64x4::to_array);
+            let parts = x.to_array().map(Lanes::to_array);
             for (lane, o) in out.iter_mut().enumerate() {
                 *o = DualQuaternion::from_array(parts.map(|p| p[lane]));
             }
@@ -87,33 +89,54 @@ fn four_poses<K: Kinematics>(
         }
         Err(_) => {
             for (q, o) in q4.chunks_exact(dof).zip(out.iter_mut()) {
-                *o = model.pose(q)?;
+                *o = chain.pose(q)?;
             }
             Ok(())
         }
     }
 }
 
-/// `four_poses` over a task: groups of four on lanes, the rest one by one.
+/// [`four_poses`] over every group of four, with `lanes` as scratch.
+#[inline(always)]
+pub(crate) fn groups_of_four<V: LaneVector>(
+    chain: &Chain,
+    q4: std::slice::ChunksExact<'_, f64>,
+    o4: std::slice::ChunksExactMut<'_, DualQuaternion<f64>>,
+    lanes: &mut [Lanes<V>],
+) -> Result<(), RobotError> {
+    for (q, o) in q4.zip(o4) {
+        four_poses(chain, q, lanes, o)?;
+    }
+    Ok(())
+}
+
+/// The poses of a task: for chains (and declared robots, through their chain), groups of
+/// four on lanes (AVX2 registers where the CPU has them) and the rest one by one.
 fn poses_in<K: Kinematics>(model: &K, qs: &[f64], out: &mut [DualQuaternion<f64>]) -> Result<(), RobotError> {
     let dof = model.dof();
-    // lanes need code that does not branch on values: the chains' (and declared robots')
-    // pose; the DH baselines convert a matrix to a quaternion by cases
-    if dof > LANE_DOF || model.as_chain().is_none() {
+    // lanes need code that does not branch on values: the chains' pose; the DH baselines
+    // convert a matrix to a quaternion by cases
+    let Some(chain) = model.as_chain().filter(|_| dof <= LANE_DOF) else {
         for (q, o) in qs.chunks_exact(dof).zip(out.iter_mut()) {
             *o = model.pose(q)?;
         }
         return Ok(());
+    };
+    let q4 = qs.chunks_exact(4 * dof);
+    let rest = q4.remainder();
+    let n4 = out.len() / 4 * 4;
+    let (grouped, tail) = out.split_at_mut(n4);
+    #[cfg(target_arch = "x86_64")]
+    let done = crate::avx_lanes::poses_in_groups(chain, q4.clone(), grouped.chunks_exact_mut(4));
+    #[cfg(not(target_arch = "x86_64"))]
+    let done = None;
+    match done {
+        Some(result) => result?,
+        // one scratch for the task (not one per group of four)
+        None => groups_of_four(chain, q4, grouped.chunks_exact_mut(4), &mut [F64x4::splat(0.0); LANE_DOF])?,
     }
-    let mut q4 = qs.chunks_exact(4 * dof);
-    let mut o4 = out.chunks_exact_mut(4);
-    // one scratch for the task (not one per group of four)
-    let mut lanes = [F64x4::splat(0.0); LANE_DOF];
-    for (q, o) in (&mut q4).zip(&mut o4) {
-        four_poses(model, q, &mut lanes, o)?;
-    }
-    for (q, o) in q4.remainder().chunks_exact(dof).zip(o4.into_remainder()) {
-        *o = model.pose(q)?;
+    for (q, o) in rest.chunks_exact(dof).zip(tail) {
+        *o = chain.pose(q)?;
     }
     Ok(())
 }

@@ -388,16 +388,21 @@ impl Chain {
 
     /// [`fold_links`](Self::fold_links) for a chain of plain sections (see
     /// `plain_sections`), with the same products in the same order.
-    #[inline]
+    #[inline(always)]
     /// Every section read in bending-vector coordinates if `UV` (as `fold_links` reads
     /// them when asked to).
     fn plain_pose<S: Scalar, const UV: bool>(&self, q: &[S], plain: &[(Coordinates, f64)]) -> DualQuaternion<S> {
-        let arc = |k: usize| {
-            let (coordinates, length) = plain[k];
-            let coordinates = if UV { Coordinates::BendingVector } else { coordinates };
-            crate::section::arc_in(coordinates, q[2 * k], q[2 * k + 1], S::from_f64(length))
-        };
-        self.with_tool(self.compose_plain(plain.len(), arc, |_, _| {}))
+        let x = self.compose_plain(
+            plain.len(),
+            #[inline(always)]
+            |k: usize| {
+                let (coordinates, length) = plain[k];
+                let coordinates = if UV { Coordinates::BendingVector } else { coordinates };
+                crate::section::arc_in(coordinates, q[2 * k], q[2 * k + 1], S::from_f64(length))
+            },
+            |_, _| {},
+        );
+        self.with_tool(x)
     }
 
     /// The base followed by the `n` arcs `arc(k)` of a plain chain (the tool not yet):
@@ -450,7 +455,7 @@ impl Kinematics for Chain {
         Cow::Borrowed(&self.bending_vector_space)
     }
 
-    #[inline]
+    #[inline(always)]
     fn pose<S: Scalar>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
         check_configuration(q, self.space.dof())?;
         Ok(match &self.plain_sections {

@@ -31,6 +31,8 @@
 extern crate self as cc_robot;
 
 pub mod arc;
+#[cfg(target_arch = "x86_64")]
+mod avx_lanes;
 mod batch;
 mod bending_vector;
 mod chain;

@@ -1,6 +1,8 @@
 //! SIMD lanes as a [`Scalar`]: [`F64x4`] holds four `f64`s (four configurations) and runs the
 //! same generic kinematics on all four at once (`wide`'s lanes), with vectorised sine and
-//! cosine within 2 ulps of `std`'s (a test checks).
+//! cosine within 2 ulps of `std`'s (a test checks). [`Lanes`] is the same scalar on any
+//! four-lane register type that implements [`LaneVector`]: `cc-robot`'s batches run it on
+//! AVX2 registers where the CPU has them.
 //!
 //! Comparisons (`==`, `<`) and [`Scalar::re`] look at lane 0, like a dual number's look at
 //! its value. Generic code must therefore not branch on values; the kinematics does not,
@@ -19,15 +21,114 @@ use core::cmp::Ordering;
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAssign, Sub, SubAssign};
 
 use num_traits::{Num, One, Zero};
-use wide::{CmpLt, f64x4};
+use wide::{CmpLt, f64x4, i64x4};
 
 use crate::Scalar;
 
-/// Four `f64` lanes, a [`Scalar`].
-#[derive(Clone, Copy, Debug)]
-pub struct F64x4(pub f64x4);
+/// Four `f64` lanes in a register: the operations that [`Lanes`] (and its sine and cosine)
+/// are built from. `wide::f64x4` implements it with baseline x86-64 (SSE2) instructions.
+///
+/// ```
+/// use dq_core::simd::LaneVector;
+/// let x = <wide::f64x4 as LaneVector>::from_array([1.0, -2.0, 3.0, -4.0]);
+/// assert_eq!(x.abs().to_array(), [1.0, 2.0, 3.0, 4.0]);
+/// ```
+pub trait LaneVector:
+    Copy
+    + core::fmt::Debug
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + 'static
+{
+    /// `value` in every lane.
+    fn splat(value: f64) -> Self;
+    /// The register holding `lanes`.
+    fn from_array(lanes: [f64; 4]) -> Self;
+    /// The lanes.
+    fn to_array(self) -> [f64; 4];
+    /// `|x|` lane by lane.
+    #[must_use]
+    fn abs(self) -> Self;
+    /// The square root lane by lane.
+    #[must_use]
+    fn sqrt(self) -> Self;
+    /// Whether `self < other` in some lane.
+    fn any_lt(self, other: Self) -> bool;
+    /// Whether `self < other` in every lane.
+    fn all_lt(self, other: Self) -> bool;
+    /// `t` in the lanes where `self < other`, `f` in the others.
+    #[must_use]
+    fn select_lt(self, other: Self, t: Self, f: Self) -> Self;
+    /// The last step of the sine and cosine of `x` (see `simd_trig`): `t` is the rounding
+    /// sum whose low bits hold the quadrant `k`, `s` and `c` the sine and cosine of the
+    /// reduced argument; returns `(sin x, cos x)`, swapped for odd `k` and signed.
+    fn apply_quadrant(t: Self, x: Self, s: Self, c: Self) -> (Self, Self);
+}
 
-impl F64x4 {
+impl LaneVector for f64x4 {
+    #[inline(always)]
+    fn splat(value: f64) -> Self {
+        f64x4::splat(value)
+    }
+    #[inline(always)]
+    fn from_array(lanes: [f64; 4]) -> Self {
+        f64x4::new(lanes)
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f64; 4] {
+        f64x4::to_array(self)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64x4::abs(self)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64x4::sqrt(self)
+    }
+    #[inline(always)]
+    fn any_lt(self, other: Self) -> bool {
+        self.cmp_lt(other).any()
+    }
+    #[inline(always)]
+    fn all_lt(self, other: Self) -> bool {
+        self.cmp_lt(other).all()
+    }
+    #[inline(always)]
+    fn select_lt(self, other: Self, t: Self, f: Self) -> Self {
+        self.cmp_lt(other).blend(t, f)
+    }
+    #[inline(always)]
+    fn apply_quadrant(t: Self, x: Self, s: Self, c: Self) -> (Self, Self) {
+        // odd k swaps sine and cosine; the sine's sign is bit 1 of k (and the sign of x),
+        // the cosine's is bit 1 of k + 1
+        let bits: i64x4 = bytemuck::cast(t);
+        let swap: f64x4 = bytemuck::cast(i64x4::splat(0) - (bits & i64x4::splat(1)));
+        let sign = i64x4::splat(i64::MIN);
+        let sin_sign: f64x4 = bytemuck::cast(((bits << 62) ^ bytemuck::cast::<f64x4, i64x4>(x)) & sign);
+        let cos_sign: f64x4 = bytemuck::cast(((bits + i64x4::splat(1)) & i64x4::splat(2)) << 62);
+        (swap.blend(c, s) ^ sin_sign, swap.blend(s, c) ^ cos_sign)
+    }
+}
+
+/// Four lanes of a [`LaneVector`] `V`, a [`Scalar`].
+///
+/// ```
+/// use dq_core::{Scalar, simd::Lanes};
+/// let x: Lanes<wide::f64x4> = Lanes::new([0.0, 1.0, 2.0, 3.0]);
+/// assert_eq!((x * 2.0 + 1.0).to_array(), [1.0, 3.0, 5.0, 7.0]);
+/// assert_eq!(x.cos().to_array()[0], 1.0);
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Lanes<V>(pub V);
+
+/// Four `f64` lanes on `wide`'s register type, a [`Scalar`].
+pub type F64x4 = Lanes<f64x4>;
+
+impl<V: LaneVector> Lanes<V> {
     /// The four lanes.
     ///
     /// ```
@@ -37,7 +138,7 @@ impl F64x4 {
     #[inline(always)]
     #[must_use]
     pub fn new(lanes: [f64; 4]) -> Self {
-        Self(f64x4::new(lanes))
+        Self(V::from_array(lanes))
     }
 
     /// The same value in every lane.
@@ -48,7 +149,7 @@ impl F64x4 {
     #[inline(always)]
     #[must_use]
     pub fn splat(value: f64) -> Self {
-        Self(f64x4::splat(value))
+        Self(V::splat(value))
     }
 
     /// The lanes as an array.
@@ -88,20 +189,20 @@ impl F64x4 {
     #[inline(always)]
     fn sinc_from_sin(self, sin: Self) -> Self {
         let s = self.0 * self.0;
-        let small = s.cmp_lt(f64x4::splat(crate::special::SERIES_LIMIT));
-        if !small.any() {
+        let limit = V::splat(crate::special::SERIES_LIMIT);
+        if !s.any_lt(limit) {
             return Self(sin.0 / self.0); // no lane needs the series
         }
-        let mut series = f64x4::splat(0.0);
+        let mut series = V::splat(0.0);
         for c in crate::special::SINC.iter().rev() {
-            series = series * s + f64x4::splat(*c);
+            series = series * s + V::splat(*c);
         }
-        if small.all() {
+        if s.all_lt(limit) {
             return Self(series); // no lane needs the quotient
         }
         // where small, divide by 1 instead (the quotient is discarded)
-        let safe = small.blend(f64x4::splat(1.0), self.0);
-        Self(small.blend(series, sin.0 / safe))
+        let safe = s.select_lt(limit, V::splat(1.0), self.0);
+        Self(s.select_lt(limit, series, sin.0 / safe))
     }
 
     /// A pair-valued `f` applied lane by lane.
@@ -112,21 +213,21 @@ impl F64x4 {
     }
 }
 
-impl PartialEq for F64x4 {
+impl<V: LaneVector> PartialEq for Lanes<V> {
     /// Lane 0 (see the module documentation).
     fn eq(&self, other: &Self) -> bool {
         self.re() == other.re()
     }
 }
 
-impl PartialOrd for F64x4 {
+impl<V: LaneVector> PartialOrd for Lanes<V> {
     /// Lane 0 (see the module documentation).
     fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
         self.re().partial_cmp(&other.re())
     }
 }
 
-impl Zero for F64x4 {
+impl<V: LaneVector> Zero for Lanes<V> {
     fn zero() -> Self {
         Self::splat(0.0)
     }
@@ -135,20 +236,20 @@ impl Zero for F64x4 {
     }
 }
 
-impl One for F64x4 {
+impl<V: LaneVector> One for Lanes<V> {
     fn one() -> Self {
         Self::splat(1.0)
     }
 }
 
-impl Num for F64x4 {
+impl<V: LaneVector> Num for Lanes<V> {
     type FromStrRadixErr = <f64 as Num>::FromStrRadixErr;
     fn from_str_radix(str: &str, radix: u32) -> Result<Self, Self::FromStrRadixErr> {
         f64::from_str_radix(str, radix).map(Self::splat)
     }
 }
 
-impl Neg for F64x4 {
+impl<V: LaneVector> Neg for Lanes<V> {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {
@@ -158,28 +259,28 @@ impl Neg for F64x4 {
 
 macro_rules! ops {
     ($($tr:ident $method:ident $assign_tr:ident $assign:ident $op:tt),*) => {$(
-        impl $tr for F64x4 {
+        impl<V: LaneVector> $tr for Lanes<V> {
             type Output = Self;
             #[inline(always)]
             fn $method(self, rhs: Self) -> Self {
                 Self(self.0 $op rhs.0)
             }
         }
-        impl $tr<f64> for F64x4 {
+        impl<V: LaneVector> $tr<f64> for Lanes<V> {
             type Output = Self;
             #[inline(always)]
             fn $method(self, rhs: f64) -> Self {
-                Self(self.0 $op f64x4::splat(rhs))
+                Self(self.0 $op V::splat(rhs))
             }
         }
-        impl $tr<F64x4> for f64 {
-            type Output = F64x4;
+        impl<V: LaneVector> $tr<Lanes<V>> for f64 {
+            type Output = Lanes<V>;
             #[inline(always)]
-            fn $method(self, rhs: F64x4) -> F64x4 {
-                F64x4(f64x4::splat(self) $op rhs.0)
+            fn $method(self, rhs: Lanes<V>) -> Lanes<V> {
+                Lanes(V::splat(self) $op rhs.0)
             }
         }
-        impl $assign_tr for F64x4 {
+        impl<V: LaneVector> $assign_tr for Lanes<V> {
             #[inline(always)]
             fn $assign(&mut self, rhs: Self) {
                 self.0 = self.0 $op rhs.0;
@@ -189,20 +290,20 @@ macro_rules! ops {
 }
 ops!(Add add AddAssign add_assign +, Sub sub SubAssign sub_assign -, Mul mul MulAssign mul_assign *, Div div DivAssign div_assign /);
 
-impl Rem for F64x4 {
+impl<V: LaneVector> Rem for Lanes<V> {
     type Output = Self;
     fn rem(self, rhs: Self) -> Self {
         self.lanes2(rhs, |a, b| a % b)
     }
 }
 
-impl RemAssign for F64x4 {
+impl<V: LaneVector> RemAssign for Lanes<V> {
     fn rem_assign(&mut self, rhs: Self) {
         *self = *self % rhs;
     }
 }
 
-impl Scalar for F64x4 {
+impl<V: LaneVector> Scalar for Lanes<V> {
     #[inline(always)]
     fn from_f64(value: f64) -> Self {
         Self::splat(value)

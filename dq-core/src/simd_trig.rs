@@ -6,7 +6,9 @@
 //! reduction loses digits) take `std`'s sine and cosine; NaN and infinities give NaN as
 //! `std` does.
 
-use wide::{CmpGt, f64x4, i64x4};
+use crate::simd::LaneVector;
+#[cfg(test)]
+use wide::f64x4;
 
 /// Largest `|x|` reduced here.
 pub(crate) const REDUCTION_LIMIT: f64 = 1.0e6;
@@ -38,13 +40,13 @@ const COS: [f64; 6] = [
 ];
 
 #[inline(always)]
-fn splat(v: f64) -> f64x4 {
-    f64x4::splat(v)
+fn splat<V: LaneVector>(v: f64) -> V {
+    V::splat(v)
 }
 
 /// `c[0] + c[1] z + ... + c[5] z^5`.
 #[inline(always)]
-fn polynomial(z: f64x4, c: &[f64; 6]) -> f64x4 {
+fn polynomial<V: LaneVector>(z: V, c: &[f64; 6]) -> V {
     let mut p = splat(c[5]);
     for k in (0..5).rev() {
         p = p * z + splat(c[k]);
@@ -54,26 +56,20 @@ fn polynomial(z: f64x4, c: &[f64; 6]) -> f64x4 {
 
 /// `(sin x, cos x)` lane by lane.
 #[inline(always)]
-pub(crate) fn sin_cos(x: f64x4) -> (f64x4, f64x4) {
+pub(crate) fn sin_cos<V: LaneVector>(x: V) -> (V, V) {
     let xa = x.abs();
-    if xa.cmp_gt(splat(REDUCTION_LIMIT)).any() {
+    if splat::<V>(REDUCTION_LIMIT).any_lt(xa) {
         let lanes = x.to_array().map(f64::sin_cos);
-        return (f64x4::new(lanes.map(|p| p.0)), f64x4::new(lanes.map(|p| p.1)));
+        return (V::from_array(lanes.map(|p| p.0)), V::from_array(lanes.map(|p| p.1)));
     }
     let t = xa * splat(core::f64::consts::FRAC_2_PI) + splat(ROUNDING);
     let k = t - splat(ROUNDING);
     let r = xa - k * splat(PIO2[0]) - k * splat(PIO2[1]) - k * splat(PIO2[2]);
     let r2 = r * r;
     let s = r + r * r2 * polynomial(r2, &SIN);
-    let c = (splat(1.0) - r2 * splat(0.5)) + r2 * r2 * polynomial(r2, &COS);
-    // quadrant k mod 4: odd swaps sine and cosine; the sine's sign is bit 1 of k (and the
-    // sign of x), the cosine's is bit 1 of k + 1
-    let bits: i64x4 = bytemuck::cast(t);
-    let swap: f64x4 = bytemuck::cast(i64x4::splat(0) - (bits & i64x4::splat(1)));
-    let sign = i64x4::splat(i64::MIN);
-    let sin_sign: f64x4 = bytemuck::cast(((bits << 62) ^ bytemuck::cast::<f64x4, i64x4>(x)) & sign);
-    let cos_sign: f64x4 = bytemuck::cast(((bits + i64x4::splat(1)) & i64x4::splat(2)) << 62);
-    (swap.blend(c, s) ^ sin_sign, swap.blend(s, c) ^ cos_sign)
+    let c = (splat::<V>(1.0) - r2 * splat(0.5)) + r2 * r2 * polynomial(r2, &COS);
+    // quadrant k mod 4, from the low bits of t
+    V::apply_quadrant(t, x, s, c)
 }
 
 #[cfg(test)]
