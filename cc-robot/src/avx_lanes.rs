@@ -133,6 +133,7 @@ pub(crate) fn poses_in_groups<'a>(
     Some(unsafe { poses_avx2(chain, q4, o4) })
 }
 
+/// [`groups_of_four`] on AVX lanes, compiled for AVX2 (the chain's pose inlined into it).
 #[target_feature(enable = "avx2,fma")]
 fn poses_avx2<'a>(
     chain: &Chain,

@@ -387,10 +387,10 @@ impl Chain {
     }
 
     /// [`fold_links`](Self::fold_links) for a chain of plain sections (see
-    /// `plain_sections`), with the same products in the same order.
+    /// `plain_sections`), with the same products in the same order. Every section read in
+    /// bending-vector coordinates if `UV` (as `fold_links` reads them when asked to).
+    /// Inlined whole, arcs included, so that the batches' AVX2 copy compiles all of it.
     #[inline(always)]
-    /// Every section read in bending-vector coordinates if `UV` (as `fold_links` reads
-    /// them when asked to).
     fn plain_pose<S: Scalar, const UV: bool>(&self, q: &[S], plain: &[(Coordinates, f64)]) -> DualQuaternion<S> {
         let x = self.compose_plain(
             plain.len(),

@@ -26,7 +26,9 @@ use wide::{CmpLt, f64x4, i64x4};
 use crate::Scalar;
 
 /// Four `f64` lanes in a register: the operations that [`Lanes`] (and its sine and cosine)
-/// are built from. `wide::f64x4` implements it with baseline x86-64 (SSE2) instructions.
+/// are built from. `wide::f64x4` implements it with baseline x86-64 (SSE2) instructions;
+/// another implementation gives the same bits if every operation is the same IEEE
+/// operation lane by lane (note that `wide` negates as `0 - x`, so `-(+0)` is `+0`).
 ///
 /// ```
 /// use dq_core::simd::LaneVector;
