@@ -163,16 +163,11 @@ mod tests {
         }
         // sine, cosine and sinc over every quadrant, signed zeros, non-finite lanes and
         // lanes beyond the reduction limit
-        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        // points of the golden-ratio sequence in [-1, 1), scaled
+        let point = |i: usize| 2.0 * (i as f64 * 0.618_033_988_749_894_9).fract() - 1.0;
         let mut groups: Vec<[f64; 4]> = vec![[0.0, -0.0, f64::NAN, f64::INFINITY], [1e-9, -3e-5, 0.2, 2e6]];
-        for scale in [1e-3, 1.0, 10.0, 1e4, 1e7] {
-            groups.extend((0..2000).map(|_| std::array::from_fn(|_| (2.0 * next() - 1.0) * scale)));
+        for (k, scale) in [1e-3, 1.0, 10.0, 1e4, 1e7].into_iter().enumerate() {
+            groups.extend((0..2000).map(|g| std::array::from_fn(|l| point(1 + 4 * (2000 * k + g) + l) * scale)));
         }
         for g in groups {
             let (a, b) = (F64x4::new(g), Lanes(Avx::from_array(g)));
