@@ -26,8 +26,10 @@
 use dq_core::symbolic::{Expr, Function, trace};
 use dq_core::{DualVec, Scalar};
 
-use crate::jacobian::angular;
-use crate::{CoordinateRole, Kinematics, RobotError};
+use crate::error::RobotError;
+use crate::kinematics::Kinematics;
+use crate::kinematics::ad::angular;
+use crate::model::CoordinateRole;
 
 fn variables(dof: usize) -> Vec<Expr> {
     (0..dof).map(|i| Expr::variable(u32::try_from(i).unwrap_or(u32::MAX))).collect()

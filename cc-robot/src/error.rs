@@ -183,3 +183,17 @@ pub(crate) fn check_finite(q: &[f64], what: &str) -> Result<(), RobotError> {
 fn short_number(x: f64) -> String {
     if x != 0.0 && !(1e-4..1e9).contains(&x.abs()) { format!("{x:e}") } else { format!("{x}") }
 }
+
+/// Checks the length and finiteness of a configuration (value and derivative parts).
+pub(crate) fn check_configuration<S: dq_core::Scalar>(q: &[S], dof: usize) -> Result<(), RobotError> {
+    if q.len() != dof {
+        return Err(RobotError::WrongDof { expected: dof, got: q.len() });
+    }
+    match q.iter().position(|v| !v.is_finite()) {
+        Some(i) if q[i].re().is_finite() => {
+            Err(RobotError::NonFinite { what: format!("the derivative part of q[{i}]") })
+        }
+        Some(i) => Err(RobotError::NonFinite { what: format!("q[{i}] = {}", q[i].re()) }),
+        None => Ok(()),
+    }
+}

@@ -30,53 +30,40 @@
 // The macro expansion names `::cc_robot::...`; this makes it work inside this crate too.
 extern crate self as cc_robot;
 
-pub mod arc;
-#[cfg(target_arch = "x86_64")]
-mod avx_lanes;
-mod batch;
-mod bending_vector;
-mod chain;
-pub mod codegen;
-mod coordinates;
+// The folders, lowest concern first; each `mod.rs` says what it owns and what it may use,
+// and `ARCHITECTURE.md` draws the map (a test keeps imports pointing down it).
 #[cfg(target_arch = "x86_64")]
 mod cpu;
-mod dh;
 mod error;
-pub mod examples;
-mod frames;
-mod geometry;
-mod jacobian;
+
+mod baselines;
+mod batch;
+mod chain;
+pub mod codegen;
+mod files;
+mod jacobians;
 mod kinematics;
-mod long_chain;
-pub mod macro_support;
-mod plain_jacobian;
-pub mod prelude;
-pub mod presets;
-pub mod reference;
-pub mod robot_file;
-mod section;
+mod model;
 mod space;
 pub mod statics;
-mod task_jacobians;
-mod tendon_map;
+
+pub mod prelude;
 
 /// The robot description shared by the macro, robot files and builders (the
 /// `cc-description` crate).
 pub use cc_description as description;
 pub use cc_description::{Mechanics, Routing, TendonLayout};
 
+pub use baselines::reference;
+pub use baselines::{DEFAULT_TAYLOR_ORDER, DhModel, DhVariant, HomogeneousMatrix};
 pub use batch::{Parallelism, jacobians_batch, poses_batch, positions_batch};
-pub use bending_vector::InBendingVector;
-pub use chain::{Chain, ChainBuilder, Link};
-pub use coordinates::{CoordinateKind, CoordinateRole, Coordinates, phi_delta_to_uv, uv_to_phi_delta};
-pub use dh::{DEFAULT_TAYLOR_ORDER, DhModel, DhVariant, HomogeneousMatrix};
+pub use chain::{BackboneFrame, Chain, ChainBuilder, Link, MAX_BACKBONE_POINTS};
 pub use dq_core;
 pub use dq_macros::continuum_robot;
 pub use error::{LimitViolation, RobotError};
-pub use frames::BackboneFrame;
-pub use geometry::MAX_BACKBONE_POINTS;
-pub use kinematics::Kinematics;
-pub use section::Section;
-pub use space::{ConfigurationSpace, LIMIT_TOLERANCE, wrap_angle};
-pub use task_jacobians::{Jacobians, Matrix8xX};
-pub use tendon_map::{TendonMotion, TendonRow, TendonSolution};
+pub use files::{examples, macro_support, presets, robot_file};
+pub use jacobians::{Jacobians, Matrix8xX};
+pub use kinematics::{InBendingVector, Kinematics};
+pub use model::arc;
+pub use model::{CoordinateKind, CoordinateRole, Coordinates, Section, phi_delta_to_uv, uv_to_phi_delta};
+pub use space::{ConfigurationSpace, LIMIT_TOLERANCE, TendonMotion, TendonRow, TendonSolution, wrap_angle};

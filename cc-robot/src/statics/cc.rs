@@ -10,7 +10,7 @@ use faer::linalg::solvers::Solve as _;
 
 use super::continuation::{Solve, backtrack, solve_with_continuation};
 use super::{Load, Shape, Statics, StaticsError, StaticsModel, StaticsOptions};
-use crate::arc::arc_pose_uv;
+use crate::model::arc::arc_pose_uv;
 
 impl Statics {
     /// The bending vectors `(u_j, v_j)` (rad, all sections in order) that the moments of
@@ -131,7 +131,7 @@ impl Statics {
     fn cc_shape(&self, x: &[f64], iterations: usize, residual: f64) -> Shape {
         let mut local = vec![DualQuaternion::identity()];
         let mut at = DualQuaternion::identity();
-        let mut configuration = Vec::with_capacity(crate::Kinematics::dof(&self.chain));
+        let mut configuration = Vec::with_capacity(crate::kinematics::Kinematics::dof(&self.chain));
         for (j, ((length, mechanics), section)) in self.sections.iter().zip(self.chain.sections()).enumerate() {
             let (u, v) = (x[2 * j], x[2 * j + 1]);
             for f in mechanics.disk_fractions() {

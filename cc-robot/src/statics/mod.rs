@@ -40,7 +40,8 @@ use dq_core::{DualQuaternion, Quaternion};
 pub use error::StaticsError;
 pub use load::Load;
 
-use crate::{Chain, Routing};
+use crate::chain::Chain;
+use cc_description::Routing;
 use rod::{Rod, Segment};
 
 /// Which statics model.

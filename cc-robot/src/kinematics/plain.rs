@@ -22,11 +22,13 @@ use dq_core::vec3::{add, cross, sub};
 use dq_core::{DualQuaternion, DualVec};
 use nalgebra::SMatrix;
 
-use crate::arc::ArcPose;
+use crate::chain::Chain;
 #[cfg(target_arch = "x86_64")]
 use crate::cpu::has_avx2_fma;
-use crate::kinematics::check_configuration;
-use crate::{Chain, Coordinates, RobotError};
+use crate::error::RobotError;
+use crate::error::check_configuration;
+use crate::model::Coordinates;
+use crate::model::arc::ArcPose;
 
 /// Plain chains of up to this many sections are differentiated this way (stack buffers).
 pub(crate) const PLAIN_SECTIONS: usize = 16;
@@ -36,7 +38,7 @@ type D2 = DualVec<f64, 2>;
 /// The arc's value, and its derivatives in its two coordinates.
 #[inline(always)]
 fn arc_and_tangents(coordinates: Coordinates, a: f64, b: f64, length: f64) -> (ArcPose<f64>, [ArcPose<f64>; 2]) {
-    let arc = crate::section::arc_in(coordinates, D2::seeded(a, 0), D2::seeded(b, 1), D2::constant(length));
+    let arc = crate::model::arc_in(coordinates, D2::seeded(a, 0), D2::seeded(b, 1), D2::constant(length));
     let value = ArcPose { c: arc.c.re, a: arc.a.re, b: arc.b.re, e: arc.e.re };
     let tangent = |j: usize| ArcPose { c: arc.c.eps[j], a: arc.a.eps[j], b: arc.b.eps[j], e: arc.e.eps[j] };
     (value, [tangent(0), tangent(1)])
@@ -49,7 +51,7 @@ impl Chain {
     fn plain_jacobian_sections(&self, q: &[f64], columns: usize) -> Result<Option<&[(Coordinates, f64)]>, RobotError> {
         match self.plain_sections() {
             Some(plain) if plain.len() <= PLAIN_SECTIONS => {
-                crate::jacobian::check_columns(columns, q.len())?;
+                crate::kinematics::ad::check_columns(columns, q.len())?;
                 check_configuration(q, 2 * plain.len())?;
                 Ok(Some(plain))
             }
@@ -294,7 +296,8 @@ fn times(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
 #[cfg(all(test, target_arch = "x86_64"))]
 mod tests {
     use super::*;
-    use crate::{Section, TendonLayout};
+    use crate::model::Section;
+    use cc_description::TendonLayout;
     use dq_core::Quaternion;
 
     /// Every column and the pose of `plain_twists`, as bits.

@@ -13,9 +13,12 @@
 
 use dq_core::{DualQuaternion, DualVec, vec3};
 
-use crate::jacobian::angular;
-use crate::kinematics::check_configuration;
-use crate::{Chain, Kinematics, Link, RobotError, Section};
+use crate::chain::{Chain, Link};
+use crate::error::RobotError;
+use crate::error::check_configuration;
+use crate::kinematics::Kinematics;
+use crate::kinematics::ad::angular;
+use crate::model::Section;
 
 /// Chains with more coordinates than this are differentiated section by section (below,
 /// forward AD through the whole chain measures faster).
@@ -96,7 +99,10 @@ impl Chain {
 
 #[cfg(test)]
 mod tests {
-    use crate::{Chain, Kinematics, Section, TendonLayout};
+    use crate::chain::Chain;
+    use crate::kinematics::Kinematics;
+    use crate::model::Section;
+    use cc_description::TendonLayout;
 
     #[test]
     fn sectionwise_jacobians_equal_forward_ad_through_the_chain() {
@@ -111,7 +117,7 @@ mod tests {
                 s = s.with_twist(-1.0, 1.0).unwrap();
             }
             if k % 5 == 3 {
-                s = s.with_coordinates(crate::Coordinates::BendingVector);
+                s = s.with_coordinates(crate::model::Coordinates::BendingVector);
             }
             b = b.section(s);
             if k == 6 {
@@ -130,7 +136,7 @@ mod tests {
         }
         let (mut a, mut b) = (vec![[0.0; 6]; n], vec![[0.0; 6]; n]);
         let xa = chain.sectionwise_geometric_into(&q, &mut a).unwrap();
-        let xb = crate::jacobian::geometric_into(&chain, &q, &mut b).unwrap();
+        let xb = crate::kinematics::ad::geometric_into(&chain, &q, &mut b).unwrap();
         assert_eq!(xa.translation().map(|v| (v * 1e9).round()), xb.translation().map(|v| (v * 1e9).round()));
         for (ca, cb) in a.iter().zip(&b) {
             for (x, y) in ca.iter().zip(cb) {

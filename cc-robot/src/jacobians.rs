@@ -2,12 +2,17 @@
 //! own generic code: pose (the dual-quaternion Jacobian), rotation, translation, a tool
 //! axis as a Pluecker line, the squared distance to a point, the pose Jacobian's time
 //! derivative (nested AD), backbone points and tendons.
+//!
+//! Owns the [`Jacobians`] extension trait (implemented for every [`Kinematics`] model) and
+//! [`Matrix8xX`]. May use: `kinematics` (its AD core) and `error`; it never needs to know
+//! which model it differentiates.
 
 use dq_core::{Dual, DualQuaternion, Line};
 use nalgebra::{DMatrix, Dyn, Matrix3xX, Matrix4xX, OMatrix, RowDVector, U8};
 
-use crate::jacobian::{D, dynamic_rows, vector_columns};
-use crate::{Kinematics, RobotError};
+use crate::error::RobotError;
+use crate::kinematics::Kinematics;
+use crate::kinematics::ad::{D, dynamic_rows, vector_columns};
 
 /// An 8 x n matrix: a dual-quaternion Jacobian, rows `rw, rx, ry, rz, dw, dx, dy, dz`.
 pub type Matrix8xX = OMatrix<f64, U8, Dyn>;

@@ -3,8 +3,8 @@
 
 use dq_core::Line;
 
-use crate::kinematics::check_configuration;
-use crate::{Chain, Kinematics, Link, RobotError};
+use super::{Chain, Link};
+use crate::error::{RobotError, check_configuration};
 
 /// Most backbone points per section that [`Chain::backbone`] draws.
 pub const MAX_BACKBONE_POINTS: usize = 100_000;
@@ -20,7 +20,7 @@ impl Chain {
     /// assert_eq!(pts[8], [0.0, 0.0, 960.0]);
     /// ```
     pub fn backbone(&self, q: &[f64], per_section: usize) -> Result<Vec<[f64; 3]>, RobotError> {
-        check_configuration(q, self.dof())?;
+        check_configuration(q, self.space.dof())?;
         let n = per_section.max(1);
         if n > MAX_BACKBONE_POINTS {
             return Err(RobotError::Description(cc_description::DescriptionError::new(
@@ -60,7 +60,7 @@ impl Chain {
     /// assert_eq!(y.closest_point_to_origin(), [0.0, 0.0, 960.0]);
     /// ```
     pub fn tip_lines(&self, q: &[f64]) -> Result<(Line<f64>, Line<f64>), RobotError> {
-        let x = self.pose(q)?;
+        let x = self.evaluate::<f64, false>(q)?;
         let origin = [0.0; 3];
         let z = Line { direction: [0.0, 0.0, 1.0], moment: origin };
         let y = Line { direction: [0.0, 1.0, 0.0], moment: origin };

@@ -42,7 +42,8 @@ use std::path::Path;
 use cc_description::{LinkSpec, PoseSpec, RawEntry, RawItem, RawRobot, RawValue, RobotSpec, interpret};
 use toml::de::{DeTable, DeValue};
 
-use crate::{Chain, RobotError};
+use crate::chain::Chain;
+use crate::error::RobotError;
 
 type Loc = Range<usize>;
 

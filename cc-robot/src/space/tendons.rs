@@ -19,8 +19,11 @@ use faer::linalg::solvers::SolveLstsq;
 
 use dq_core::Scalar;
 
+use crate::error::RobotError;
 use crate::error::check_finite;
-use crate::{ConfigurationSpace, RobotError, Routing, Section};
+use crate::model::Section;
+use crate::space::ConfigurationSpace;
+use cc_description::Routing;
 
 /// One tendon: which sections it passes, and its place around the backbone. Its shortening
 /// is an affine function of the bending vectors and arc lengths `(u_k, v_k, L_k)` of the
@@ -227,7 +230,7 @@ impl ConfigurationSpace {
     /// assert!((dl[0].re - 5.0).abs() < 1e-12 && (dl[0].eps[0] - 10.0).abs() < 1e-12);
     /// ```
     pub fn tendon_shortenings_into<S: Scalar>(&self, q: &[S], out: &mut [S]) -> Result<(), RobotError> {
-        crate::kinematics::check_configuration(q, self.dof())?;
+        crate::error::check_configuration(q, self.dof())?;
         let n = self.tendon_rows().len();
         if out.len() != n {
             return Err(RobotError::OutputSize { expected: n, got: out.len() });
@@ -400,7 +403,10 @@ impl ConfigurationSpace {
 
 #[cfg(test)]
 mod tests {
-    use crate::{Chain, Kinematics, Routing, Section, TendonLayout};
+    use crate::chain::Chain;
+    use crate::kinematics::Kinematics;
+    use crate::model::Section;
+    use cc_description::{Routing, TendonLayout};
 
     #[test]
     fn sectionwise_and_whole_least_squares_agree_on_noisy_input() {

@@ -1,19 +1,32 @@
 //! Many configurations at once: tip poses, positions and geometric Jacobians of a flat slice
 //! of configurations (`dof` values each), on one core or on every core (rayon), for any
-//! model. For chains and declared robots, poses and positions run four configurations per
+//! model.
+//!
+//! Owns the batch functions and their dispatch (this file), four configurations per
+//! instruction on SSE2 lanes (`lanes`), and the same on AVX2 registers (`avx`, which uses
+//! `lanes`; the dispatch picks it at run time). May use: `kinematics`, `chain`, `error` and
+//! `cpu`.
+//! For chains and declared robots, poses and positions run four configurations per
 //! instruction: the chain's generic `pose` (a declared robot's chain) on SIMD lanes, equal
 //! to the one-by-one results to rounding (the lanes' sine and cosine are within 2 ulps of
 //! `std`'s). The lanes are [`F64x4`] (two SSE2 registers), or, on CPUs with AVX2 and FMA,
-//! one AVX register (`avx_lanes`) for chains of plain sections, with the same bits. Other
+//! one AVX register (`avx`) for chains of plain sections, with the same bits. Other
 //! models (the DH baselines, whose matrix-to-quaternion conversion branches on values) run
 //! one configuration at a time. Each configuration is checked as the single-configuration
 //! methods do, with the same errors.
 
 use dq_core::DualQuaternion;
-use dq_core::simd::{F64x4, LaneVector, Lanes};
+use dq_core::simd::F64x4;
 use rayon::prelude::*;
 
-use crate::{Chain, Kinematics, RobotError};
+#[cfg(target_arch = "x86_64")]
+mod avx;
+mod lanes;
+
+use lanes::{LANE_DOF, groups_of_four};
+
+use crate::error::RobotError;
+use crate::kinematics::Kinematics;
 
 /// Configurations per parallel task.
 const TASK: usize = 1024;
@@ -62,54 +75,6 @@ fn dispatch<T: Send>(
     }
 }
 
-/// Chains with up to this many coordinates run on SIMD lanes (a stack buffer of lanes).
-pub(crate) const LANE_DOF: usize = 32;
-
-/// The poses of four configurations (`q4`: four times `dof` values) on SIMD lanes; one by
-/// one where a lane is rejected, so that the error is that configuration's own.
-/// `lanes` is scratch of at least `dof` lanes.
-#[inline(always)]
-fn four_poses<V: LaneVector>(
-    chain: &Chain,
-    q4: &[f64],
-    lanes: &mut [Lanes<V>],
-    out: &mut [DualQuaternion<f64>],
-) -> Result<(), RobotError> {
-    let dof = chain.dof();
-    for (j, lane) in lanes[..dof].iter_mut().enumerate() {
-        *lane = Lanes::new([q4[j], q4[dof + j], q4[2 * dof + j], q4[3 * dof + j]]);
-    }
-    match chain.pose(&lanes[..dof]) {
-        Ok(x) => {
-            let parts = x.to_array().map(Lanes::to_array);
-            for (lane, o) in out.iter_mut().enumerate() {
-                *o = DualQuaternion::from_array(parts.map(|p| p[lane]));
-            }
-            Ok(())
-        }
-        Err(_) => {
-            for (q, o) in q4.chunks_exact(dof).zip(out.iter_mut()) {
-                *o = chain.pose(q)?;
-            }
-            Ok(())
-        }
-    }
-}
-
-/// [`four_poses`] over every group of four, with `lanes` as scratch.
-#[inline(always)]
-pub(crate) fn groups_of_four<V: LaneVector>(
-    chain: &Chain,
-    q4: std::slice::ChunksExact<'_, f64>,
-    o4: std::slice::ChunksExactMut<'_, DualQuaternion<f64>>,
-    lanes: &mut [Lanes<V>],
-) -> Result<(), RobotError> {
-    for (q, o) in q4.zip(o4) {
-        four_poses(chain, q, lanes, o)?;
-    }
-    Ok(())
-}
-
 /// The poses of a task: for chains (and declared robots, through their chain), groups of
 /// four on lanes (AVX2 registers where the CPU has them) and the rest one by one.
 fn poses_in<K: Kinematics>(model: &K, qs: &[f64], out: &mut [DualQuaternion<f64>]) -> Result<(), RobotError> {
@@ -127,7 +92,7 @@ fn poses_in<K: Kinematics>(model: &K, qs: &[f64], out: &mut [DualQuaternion<f64>
     let n4 = out.len() / 4 * 4;
     let (grouped, tail) = out.split_at_mut(n4);
     #[cfg(target_arch = "x86_64")]
-    let done = crate::avx_lanes::poses_in_groups(chain, q4.clone(), grouped.chunks_exact_mut(4));
+    let done = avx::poses_in_groups(chain, q4.clone(), grouped.chunks_exact_mut(4));
     #[cfg(not(target_arch = "x86_64"))]
     let done = None;
     match done {

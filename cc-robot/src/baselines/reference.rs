@@ -14,7 +14,9 @@
 pub use nalgebra::Matrix4;
 use nalgebra::{Rotation3, Vector3};
 
-use crate::{Chain, Kinematics, Link, RobotError};
+use crate::chain::{Chain, Link};
+use crate::error::RobotError;
+use crate::kinematics::Kinematics;
 
 /// The section transform as a homogeneous matrix (mm, rad).
 ///

@@ -18,9 +18,10 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 use dq_core::DualQuaternion;
 use dq_core::simd::{LaneVector, Lanes};
 
-use crate::batch::{LANE_DOF, groups_of_four};
+use super::lanes::{LANE_DOF, groups_of_four};
+use crate::chain::Chain;
 use crate::cpu::has_avx2_fma;
-use crate::{Chain, RobotError};
+use crate::error::RobotError;
 
 /// An AVX2 instruction, on a CPU that has AVX2 (see the module's soundness note).
 macro_rules! avx {
@@ -146,7 +147,8 @@ fn poses_avx2<'a>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{Coordinates, Section, TendonLayout};
+    use crate::model::{Coordinates, Section};
+    use cc_description::TendonLayout;
     use dq_core::Scalar;
     use dq_core::simd::F64x4;
     use dq_core::{Quaternion, simd};

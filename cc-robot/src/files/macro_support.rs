@@ -7,13 +7,15 @@ pub use std::sync::LazyLock;
 pub use cc_description::{Coordinates, LinkSpec, Mechanics, PoseSpec, RobotSpec, Routing, SectionSpec, TendonLayout};
 pub use dq_core::{DualQuaternion, Scalar};
 
-pub use crate::arc::{ArcPose, twist_pose};
-use crate::{Chain, ConfigurationSpace, RobotError};
+use crate::chain::Chain;
+use crate::error::RobotError;
+pub use crate::model::arc::{ArcPose, twist_pose};
+use crate::space::ConfigurationSpace;
 
 /// Length and finiteness check of a configuration.
 #[inline]
 pub fn check_configuration<S: Scalar>(q: &[S], dof: usize) -> Result<(), RobotError> {
-    crate::kinematics::check_configuration(q, dof)
+    crate::error::check_configuration(q, dof)
 }
 
 /// The chain of a description that the macro validated at compile time (with the same

@@ -19,8 +19,12 @@
 
 use dq_core::{DualQuaternion, Quaternion, Scalar};
 
-use crate::kinematics::check_configuration;
-use crate::{Chain, ConfigurationSpace, Coordinates, Kinematics, Link, RobotError};
+use crate::chain::{Chain, Link};
+use crate::error::RobotError;
+use crate::error::check_configuration;
+use crate::kinematics::Kinematics;
+use crate::model::Coordinates;
+use crate::space::ConfigurationSpace;
 
 /// A homogeneous 4x4 matrix, row-major (named so as not to collide with nalgebra's `Matrix4`).
 pub type HomogeneousMatrix<S> = [[S; 4]; 4];

@@ -4,7 +4,10 @@ use std::borrow::Cow;
 
 use dq_core::{DualQuaternion, Scalar};
 
-use crate::{ConfigurationSpace, Coordinates, Kinematics, RobotError};
+use crate::error::RobotError;
+use crate::kinematics::Kinematics;
+use crate::model::Coordinates;
+use crate::space::ConfigurationSpace;
 
 /// A model with every section read in `(u, v)`, evaluated by the model's own
 /// [`pose_bending_vector`](Kinematics::pose_bending_vector) (a macro robot's generated code,
@@ -99,7 +102,7 @@ impl<K: Kinematics> Kinematics for InBendingVector<'_, K> {
     fn geometric_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 6]]) -> Result<DualQuaternion<f64>, RobotError> {
         match self.model.as_chain().map(|c| c.plain_geometric_into(q, columns, UV)).transpose()?.flatten() {
             Some(x) => Ok(x),
-            None => crate::jacobian::geometric_into(self, q, columns),
+            None => crate::kinematics::ad::geometric_into(self, q, columns),
         }
     }
 
@@ -107,7 +110,7 @@ impl<K: Kinematics> Kinematics for InBendingVector<'_, K> {
     fn position_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 3]]) -> Result<[f64; 3], RobotError> {
         match self.model.as_chain().map(|c| c.plain_position_into(q, columns, UV)).transpose()?.flatten() {
             Some(p) => Ok(p),
-            None => crate::jacobian::position_into(self, q, columns),
+            None => crate::kinematics::ad::position_into(self, q, columns),
         }
     }
 
@@ -119,7 +122,7 @@ impl<K: Kinematics> Kinematics for InBendingVector<'_, K> {
     ) -> Result<DualQuaternion<f64>, RobotError> {
         match self.model.as_chain().map(|c| c.plain_dual_quaternion_into(q, columns, UV)).transpose()?.flatten() {
             Some(x) => Ok(x),
-            None => crate::jacobian::dual_quaternion_into(self, q, columns),
+            None => crate::kinematics::ad::dual_quaternion_into(self, q, columns),
         }
     }
 }

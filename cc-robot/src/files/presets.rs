@@ -2,7 +2,8 @@
 
 use cc_description::{LinkSpec, PoseSpec, RobotSpec, SectionSpec};
 
-use crate::{Chain, Routing, TendonLayout};
+use crate::chain::Chain;
+use cc_description::{Routing, TendonLayout};
 
 /// Backbone length of each section of the paper's robot (mm).
 pub const PAPER_SECTION_LENGTH: f64 = 480.0;

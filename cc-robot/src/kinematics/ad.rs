@@ -3,7 +3,8 @@
 use dq_core::{DualQuaternion, DualVec, Quaternion, Scalar};
 use nalgebra::SMatrix;
 
-use crate::{Kinematics, RobotError};
+use crate::error::RobotError;
+use crate::kinematics::Kinematics;
 
 /// Tangents per AD pass for runtime-sized robots.
 const CHUNK: usize = 4;

@@ -1,12 +1,30 @@
-//! The one trait every kinematic model implements, with exact AD Jacobians for free.
+//! The one trait of every model, and the dual-quaternion model itself.
+//!
+//! Owns [`Kinematics`] (a pose generic over the scalar; exact Jacobians by forward-mode AD
+//! through it, in `ad`), its implementation for [`Chain`](crate::Chain) with the fast
+//! Jacobian walks of chains (`plain`: arc by arc from each arc's twist, with an AVX2 copy;
+//! `long_chain`: section by section, `O(n)`), and [`InBendingVector`], the view of a model in
+//! `(u, v)` that the solvers iterate in.
+//!
+//! May use: `chain`, `space`, `model`, `error` and `cpu`. What is built on the trait (the
+//! DQ Robotics family of Jacobians, batches, baselines, statics, code generation, the
+//! front ends) sits above and is reached from here only in docs.
 
 use std::borrow::Cow;
 
 use dq_core::{DualQuaternion, Scalar};
 use nalgebra::{Matrix6xX, SMatrix};
 
-use crate::jacobian;
-use crate::{ConfigurationSpace, RobotError};
+use crate::error::RobotError;
+use crate::space::ConfigurationSpace;
+
+pub(crate) mod ad;
+mod bending_vector;
+mod chain;
+pub(crate) mod long_chain;
+mod plain;
+
+pub use bending_vector::InBendingVector;
 
 /// A forward-kinematics model of a continuum robot: the dual-quaternion [`Chain`](crate::Chain), robots
 /// declared with [`continuum_robot!`](crate::continuum_robot), and the DH and DH-Taylor
@@ -61,7 +79,7 @@ pub trait Kinematics {
     /// assert!(PaperRobot.as_chain().is_some());
     /// assert!(DhModel::exact(&presets::paper_robot()).as_chain().is_none());
     /// ```
-    fn as_chain(&self) -> Option<&crate::Chain> {
+    fn as_chain(&self) -> Option<&crate::chain::Chain> {
         None
     }
 
@@ -126,7 +144,7 @@ pub trait Kinematics {
     /// let sol = presets::paper_robot().configuration_from_tendons(&[vec![5.0, 0.0, -5.0, 0.0], vec![0.0; 4]]).unwrap();
     /// assert!((sol.q[0] - 0.5).abs() < 1e-12);
     /// ```
-    fn configuration_from_tendons(&self, shortening: &[Vec<f64>]) -> Result<crate::TendonSolution, RobotError> {
+    fn configuration_from_tendons(&self, shortening: &[Vec<f64>]) -> Result<crate::space::TendonSolution, RobotError> {
         self.space().configuration_from_tendons(shortening)
     }
 
@@ -151,7 +169,7 @@ pub trait Kinematics {
     fn bending_vector_space(&self) -> Cow<'_, ConfigurationSpace> {
         match self.as_chain() {
             Some(chain) => chain.bending_vector_space(),
-            None => Cow::Owned(self.space().in_coordinates(crate::Coordinates::BendingVector)),
+            None => Cow::Owned(self.space().in_coordinates(crate::model::Coordinates::BendingVector)),
         }
     }
 
@@ -173,7 +191,7 @@ pub trait Kinematics {
     where
         Self: Sized,
     {
-        jacobian::geometric_into(self, q, columns)
+        ad::geometric_into(self, q, columns)
     }
 
     /// The geometric Jacobian as a 6 x n nalgebra matrix.
@@ -195,7 +213,7 @@ pub trait Kinematics {
     where
         Self: Sized,
     {
-        jacobian::geometric_fixed(self, q)
+        ad::geometric_fixed(self, q)
     }
 
     /// The 3 x n position Jacobian `d p / d q` (columns to `columns`); returns the position.
@@ -203,7 +221,7 @@ pub trait Kinematics {
     where
         Self: Sized,
     {
-        jacobian::position_into(self, q, columns)
+        ad::position_into(self, q, columns)
     }
 
     /// The 8 x n dual-quaternion Jacobian `d x / d q` (the paper's Eq. 24-27 stacked:
@@ -216,20 +234,6 @@ pub trait Kinematics {
     where
         Self: Sized,
     {
-        jacobian::dual_quaternion_into(self, q, columns)
-    }
-}
-
-/// Checks the length and finiteness of a configuration (value and derivative parts).
-pub(crate) fn check_configuration<S: Scalar>(q: &[S], dof: usize) -> Result<(), RobotError> {
-    if q.len() != dof {
-        return Err(RobotError::WrongDof { expected: dof, got: q.len() });
-    }
-    match q.iter().position(|v| !v.is_finite()) {
-        Some(i) if q[i].re().is_finite() => {
-            Err(RobotError::NonFinite { what: format!("the derivative part of q[{i}]") })
-        }
-        Some(i) => Err(RobotError::NonFinite { what: format!("q[{i}] = {}", q[i].re()) }),
-        None => Ok(()),
+        ad::dual_quaternion_into(self, q, columns)
     }
 }

@@ -5,8 +5,10 @@ use std::ops::Deref;
 use cc_description::{CoordinateLayout, Mechanics, SectionSpec};
 use dq_core::{DualQuaternion, Scalar};
 
-use crate::arc::{ArcPose, twist_pose};
-use crate::{CoordinateKind, Coordinates, RobotError, TendonLayout, uv_to_phi_delta};
+use crate::error::RobotError;
+use crate::model::arc::{ArcPose, twist_pose};
+use crate::model::{CoordinateKind, Coordinates, uv_to_phi_delta};
+use cc_description::TendonLayout;
 
 /// A constant-curvature section: an arc of rest length `length` (mm) bent by its tendons.
 ///
@@ -254,7 +256,7 @@ impl Section {
     pub fn partial_pose<S: Scalar>(&self, q: &[S], s: S) -> Result<DualQuaternion<S>, RobotError> {
         self.check_len(q)?;
         if !(s.re() >= 0.0 && s.re() <= 1.0) {
-            return Err(RobotError::OutsideLimits(crate::LimitViolation {
+            return Err(RobotError::OutsideLimits(crate::error::LimitViolation {
                 quantity: "arc fraction s".into(),
                 value: s.re(),
                 min: 0.0,

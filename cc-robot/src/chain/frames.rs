@@ -6,9 +6,9 @@
 
 use dq_core::{DualQuaternion, Scalar};
 
-use crate::geometry::MAX_BACKBONE_POINTS;
-use crate::kinematics::check_configuration;
-use crate::{Chain, Kinematics, Link, RobotError};
+use super::backbone::MAX_BACKBONE_POINTS;
+use super::{Chain, Link};
+use crate::error::{RobotError, check_configuration};
 
 /// One frame on the backbone: section `section` (0-based) at arc fraction `s`.
 ///
@@ -36,7 +36,7 @@ impl Chain {
     /// ```
     #[must_use]
     pub fn section_count(&self) -> usize {
-        self.space().sections().len()
+        self.space.sections().len()
     }
 
     fn check_section(&self, section: usize) -> Result<(), RobotError> {
@@ -60,7 +60,7 @@ impl Chain {
     /// assert!(robot.frame(&[0.0_f64; 4], 0, 1.5).is_err());
     /// ```
     pub fn frame<S: Scalar>(&self, q: &[S], section: usize, s: S) -> Result<DualQuaternion<S>, RobotError> {
-        check_configuration(q, self.dof())?;
+        check_configuration(q, self.space.dof())?;
         self.check_section(section)?;
         let mut x = self.base().map(S::from_f64);
         let (mut at, mut k) = (0, 0);
@@ -90,7 +90,7 @@ impl Chain {
     /// assert_eq!(frames[0].translation(), [0.0, 0.0, 480.0]);
     /// ```
     pub fn section_frames<S: Scalar>(&self, q: &[S]) -> Result<Vec<DualQuaternion<S>>, RobotError> {
-        check_configuration(q, self.dof())?;
+        check_configuration(q, self.space.dof())?;
         let mut frames = Vec::with_capacity(self.section_count());
         self.fold_links(q, None, |link, x| {
             if matches!(link, Link::Section(_)) {
@@ -102,7 +102,7 @@ impl Chain {
 
     /// `points` evenly spaced frames on every section, both ends included (`s = k / (points
     /// - 1)`; one point is the section's tip), section by section from the base. The tool
-    /// frame is [`pose`](Kinematics::pose). Generic over the scalar.
+    /// frame is [`pose`](crate::Kinematics::pose). Generic over the scalar.
     ///
     /// Errors: the configuration's, and `points` outside `1..=100000`
     /// ([`RobotError::InvalidArgument`]).
@@ -115,7 +115,7 @@ impl Chain {
     /// assert!(robot.backbone_frames(&[0.0_f64; 4], 0).is_err());
     /// ```
     pub fn backbone_frames<S: Scalar>(&self, q: &[S], points: usize) -> Result<Vec<BackboneFrame<S>>, RobotError> {
-        check_configuration(q, self.dof())?;
+        check_configuration(q, self.space.dof())?;
         if !(1..=MAX_BACKBONE_POINTS).contains(&points) {
             return Err(RobotError::InvalidArgument {
                 name: "points",
