@@ -31,32 +31,21 @@
 
 #![warn(missing_docs)]
 
+// The folders, lowest first; each `mod.rs` says what it owns and what it may use, and
+// `ARCHITECTURE.md` draws the map (a test keeps imports pointing down it).
 pub mod ad;
-mod approx_eq;
-mod display;
-mod dual_quaternion;
-mod dual_quaternion_exp;
+mod algebra;
 mod error;
-mod hamilton;
 mod interop;
-mod line;
-pub mod prelude;
-mod quaternion;
-mod quaternion_exp;
 mod scalar;
 pub mod simd;
-mod simd_trig;
-pub mod special;
 pub mod symbolic;
-pub mod vec3;
+
+pub mod prelude;
 
 pub use ad::{Dual, DualVec, derivative, gradient, jacobian, variables};
-pub use dual_quaternion::DualQuaternion;
-pub use dual_quaternion_exp::UNIT_TOLERANCE;
+pub use algebra::vec3;
+pub use algebra::{DualQuaternion, Line, Matrix8, Quaternion, UNIT_TOLERANCE, Vec3, Vector8};
 pub use error::DqError;
-pub use hamilton::{Matrix8, Vector8};
-pub use line::Line;
-pub use quaternion::Quaternion;
 pub use scalar::Scalar;
-
-pub use vec3::Vec3;
+pub use scalar::special;

@@ -5,7 +5,7 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAss
 
 use num_traits::{Num, One, Zero};
 
-use crate::Scalar;
+use crate::scalar::Scalar;
 
 /// A dual number with `N` tangents: `re + eps[0] e_0 + ... + eps[N-1] e_{N-1}`, `e_i e_j = 0`.
 ///

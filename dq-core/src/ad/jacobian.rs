@@ -1,6 +1,7 @@
 //! Value-and-derivative helpers on top of [`DualVec`].
 
-use crate::{Dual, DualVec, Scalar};
+use crate::ad::{Dual, DualVec};
+use crate::scalar::Scalar;
 
 /// The `N` independent variables at `x`: `x[i]` seeded with the tangent `e_i`.
 ///

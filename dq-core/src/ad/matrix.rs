@@ -13,7 +13,7 @@
 
 use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 
-use crate::{Dual, DualVec};
+use crate::ad::{Dual, DualVec};
 
 /// Tangents per pass of the dynamic-size helpers.
 pub const DYN_CHUNK: usize = 8;

@@ -5,7 +5,7 @@ use std::collections::{BTreeSet, HashMap, HashSet};
 use std::fmt::Write as _;
 
 use super::expr::{Expr, Node};
-use crate::special::{COS, G, SERIES_LIMIT, SINC};
+use crate::scalar::special::{COS, G, SERIES_LIMIT, SINC};
 
 /// A target language.
 ///

@@ -278,7 +278,7 @@ impl Expr {
 
     /// The value of a node given the values of its children.
     pub(crate) fn evaluate_node(node: Node, value: &mut impl FnMut(Expr) -> f64) -> f64 {
-        use crate::special;
+        use crate::scalar::special;
         use Node::*;
         match node {
             Constant(bits) => f64::from_bits(bits),

@@ -6,7 +6,7 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAss
 use num_traits::{Num, One, Zero};
 
 use super::expr::{Expr, Node, mark_branch};
-use crate::Scalar;
+use crate::scalar::Scalar;
 
 macro_rules! binary {
     ($tr:ident, $method:ident, $assign_tr:ident, $assign:ident, $node:ident) => {

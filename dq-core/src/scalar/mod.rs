@@ -1,12 +1,17 @@
 //! The one scalar trait of the project: `f64`, the forward-mode AD types and the symbolic
 //! expressions (SIMD lanes implement it too).
+//!
+//! Owns [`Scalar`] with its `f32` and `f64` implementations, and the special functions of
+//! the kinematics ([`special`]: `sinc` and functions of a squared angle, exact in value and
+//! derivative at zero), written once on the trait. May use: `error` only; every other
+//! folder of the crate is built on this one.
 
 use core::fmt::Debug;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
 use num_traits::{Num, NumAssignOps};
 
-use crate::special;
+pub mod special;
 
 /// A number the kinematics can compute with: `f64`, a dual number of forward-mode
 /// automatic differentiation ([`DualVec`](crate::DualVec)), nested to any depth, or a

@@ -1,9 +1,11 @@
 //! Exponential, screw logarithm, powers and ScLERP of dual quaternions, finite and exact at
 //! the identity (the converged state of a solver), at tiny angles and at half turns.
 
-use crate::quaternion::{add, dot3, scale};
-use crate::special::cos_minus_sinc_over_sq;
-use crate::{DqError, DualQuaternion, Quaternion, Scalar};
+use crate::algebra::quaternion::{add, dot3, scale};
+use crate::algebra::{DualQuaternion, Quaternion};
+use crate::error::DqError;
+use crate::scalar::Scalar;
+use crate::scalar::special::cos_minus_sinc_over_sq;
 
 /// Tolerance on [`DualQuaternion::unit_deviation`] for the operations defined on rigid motions.
 pub const UNIT_TOLERANCE: f64 = 1e-9;
@@ -61,7 +63,7 @@ impl<S: Scalar> DualQuaternion<S> {
         }
         let x = if self.real.w.re() < 0.0 { -self } else { self };
         let v = x.real.vector();
-        let k = crate::special::atan2_sqrt_over_sqrt(dot3(v, v), x.real.w).ok_or(DqError::ZeroNorm)?;
+        let k = crate::scalar::special::atan2_sqrt_over_sqrt(dot3(v, v), x.real.w).ok_or(DqError::ZeroNorm)?;
         let a = scale(v, k);
         let s = dot3(a, a);
         // with w >= 0, |a| <= pi/2 and sinc|a| >= 2/pi: the divisions below are safe.

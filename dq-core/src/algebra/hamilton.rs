@@ -3,7 +3,8 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::{DualQuaternion, Quaternion, Scalar};
+use crate::algebra::{DualQuaternion, Quaternion};
+use crate::scalar::Scalar;
 
 /// An 8x8 matrix over the scalar.
 pub type Matrix8<S> = SMatrix<S, 8, 8>;

@@ -10,7 +10,9 @@
 
 use core::fmt::{Display, Formatter, Result};
 
-use crate::{DualQuaternion, DualVec, Quaternion, Scalar};
+use crate::ad::DualVec;
+use crate::algebra::{DualQuaternion, Quaternion};
+use crate::scalar::Scalar;
 
 fn component<S: Scalar + Display>(f: &mut Formatter<'_>, v: S, unit: &str, first: bool) -> Result {
     let negative = v < S::zero();

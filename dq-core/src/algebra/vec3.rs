@@ -11,7 +11,7 @@
 //! assert_eq!(vec3::distance([0.0, 3.0, 0.0], [4.0, 0.0, 0.0]), 5.0);
 //! ```
 
-use crate::Scalar;
+use crate::scalar::Scalar;
 
 /// A 3-vector as a plain array.
 pub type Vec3<S> = [S; 3];

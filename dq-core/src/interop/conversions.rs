@@ -6,7 +6,9 @@ use nalgebra::{
     Isometry3, Matrix4, Quaternion as NaQuaternion, RealField, Translation3, UnitDualQuaternion, UnitQuaternion,
 };
 
-use crate::{DqError, DualQuaternion, Quaternion, Scalar};
+use crate::algebra::{DualQuaternion, Quaternion};
+use crate::error::DqError;
+use crate::scalar::Scalar;
 
 impl<S: Scalar + RealField> From<Quaternion<S>> for NaQuaternion<S> {
     fn from(q: Quaternion<S>) -> Self {

@@ -2,8 +2,11 @@
 
 use core::ops::{Add, Mul, Neg, Sub};
 
-use crate::quaternion::{add, cross};
-use crate::{DqError, Dual, Quaternion, Scalar, Vec3};
+use crate::ad::Dual;
+use crate::algebra::quaternion::{add, cross};
+use crate::algebra::{Quaternion, Vec3};
+use crate::error::DqError;
+use crate::scalar::Scalar;
 
 /// A dual quaternion `real + eps dual` (`eps^2 = 0`), the paper's `q = q_r + eps q_d`.
 ///

@@ -1,8 +1,10 @@
 //! Exponential, logarithm, powers, angle and SLERP of quaternions: finite and accurate at
 //! the identity, at tiny angles and at a half turn.
 
-use crate::quaternion::{dot3, scale};
-use crate::{DqError, Quaternion, Scalar, Vec3};
+use crate::algebra::quaternion::{dot3, scale};
+use crate::algebra::{Quaternion, Vec3};
+use crate::error::DqError;
+use crate::scalar::Scalar;
 
 impl<S: Scalar> Quaternion<S> {
     /// `exp(q) = e^w (cos|v|, v sinc|v|)`, exact (value and derivative) at `v = 0`.
@@ -38,7 +40,7 @@ impl<S: Scalar> Quaternion<S> {
         if n2.re() == 0.0 {
             return Err(DqError::ZeroNorm);
         }
-        let k = crate::special::atan2_sqrt_over_sqrt(s, self.w).ok_or(DqError::LogOfNegativeReal)?;
+        let k = crate::scalar::special::atan2_sqrt_over_sqrt(s, self.w).ok_or(DqError::LogOfNegativeReal)?;
         Ok(Self::new(n2.ln() * S::from_f64(0.5), v[0] * k, v[1] * k, v[2] * k))
     }
 
@@ -70,7 +72,7 @@ impl<S: Scalar> Quaternion<S> {
         let q = if self.w.re() < 0.0 { -self } else { self };
         let v = q.vector();
         // w >= 0 here, so the factor exists unless q = 0 (then v = 0 too).
-        let k = crate::special::atan2_sqrt_over_sqrt(dot3(v, v), q.w).unwrap_or(S::zero());
+        let k = crate::scalar::special::atan2_sqrt_over_sqrt(dot3(v, v), q.w).unwrap_or(S::zero());
         scale(v, k * S::from_f64(2.0))
     }
 

@@ -6,7 +6,7 @@
 //! reduction loses digits) take `std`'s sine and cosine; NaN and infinities give NaN as
 //! `std` does.
 
-use crate::simd::LaneVector;
+use super::lane_vector::LaneVector;
 #[cfg(test)]
 use wide::f64x4;
 

@@ -2,7 +2,9 @@
 
 use core::ops::{Add, Mul, Neg, Sub};
 
-use crate::{DqError, Scalar, Vec3};
+use crate::algebra::Vec3;
+use crate::error::DqError;
+use crate::scalar::Scalar;
 
 /// A quaternion `w + x i + y j + z k`, Hamilton convention (`ij = k`), over any scalar.
 ///

@@ -8,7 +8,7 @@
 //! each series is below 1e-18 (relative) and the closed form has lost no accuracy yet: the
 //! branch changes a result by no more than rounding.
 
-use crate::Scalar;
+use crate::scalar::Scalar;
 
 /// Above this value of the squared argument the closed forms are used.
 pub const SERIES_LIMIT: f64 = 0.25;

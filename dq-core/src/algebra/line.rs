@@ -1,8 +1,10 @@
 //! Pluecker lines `l + eps m` (direction `l`, moment `m = p x l`).
 
-use crate::dual_quaternion::moment_shift;
-use crate::quaternion::{cross, dot3, scale};
-use crate::{DqError, DualQuaternion, Quaternion, Scalar, Vec3};
+use crate::algebra::dual_quaternion::moment_shift;
+use crate::algebra::quaternion::{cross, dot3, scale};
+use crate::algebra::{DualQuaternion, Quaternion, Vec3};
+use crate::error::DqError;
+use crate::scalar::Scalar;
 
 /// An oriented line in Pluecker coordinates: unit direction `l` and moment `m = p x l` for
 /// any point `p` on it; as a dual quaternion, the pure `l + eps m` (the paper's `L = l + eps m`).

@@ -12,7 +12,8 @@
 
 use approx::{AbsDiffEq, RelativeEq};
 
-use crate::{DualQuaternion, DualVec, Quaternion};
+use crate::ad::DualVec;
+use crate::algebra::{DualQuaternion, Quaternion};
 
 impl<S: AbsDiffEq> AbsDiffEq for Quaternion<S>
 where
