@@ -15,6 +15,8 @@
 //! cc_robot::Kinematics::check_limits(&robot, &r.q).unwrap();
 //! ```
 
+// Lowest first: `error` and `rng` are leaves, `model` wraps the robot models, `ik` solves,
+// `trajectory` plans with it (ARCHITECTURE.md; a test keeps imports pointing down).
 mod error;
 pub mod ik;
 mod model;

@@ -4,7 +4,8 @@
 
 use super::problem::Problem;
 use super::{IkOptions, Outcome, Solver, StopReason};
-use crate::{PlanError, Rng};
+use crate::error::PlanError;
+use crate::rng::Rng;
 use cc_robot::Kinematics;
 
 /// Cost with a penalty for exceeded tendon travel.

@@ -16,6 +16,12 @@
 //! `(phi, delta)`, the pseudo-inverse is the Moore-Penrose one (rank-revealing), which
 //! equals Eq. 36 wherever `J J^T` is invertible and stays defined where it is not.
 //!
+//! Owns the targets, options and results (`types`), the problem as the solvers see it
+//! (`problem`: residual, Jacobian, cost, limits), the gradient solvers (`newton`: pinv and
+//! DLS, with the small dense solves of `linalg`; `qp`: a clarabel QP per step) and the
+//! metaheuristics (`metaheuristics`). May use: `error`, `rng` and the models of `cc-robot`;
+//! the planner (`trajectory`) is built on it, never the other way round.
+//!
 //! ```
 //! use cc_robot::presets;
 //! use planners::{IkOptions, IkTarget, Solver, solve};
@@ -48,7 +54,7 @@ use std::time::Instant;
 
 use cc_robot::{InBendingVector, Kinematics};
 
-use crate::PlanError;
+use crate::error::PlanError;
 use problem::Problem;
 
 /// Solves the inverse kinematics of `model` for `target`, from `q0` (default: straight).

@@ -3,7 +3,7 @@
 use super::linalg::{mean_diagonal, min_norm_step};
 use super::problem::Problem;
 use super::{IkOptions, Outcome, Solver, StopReason};
-use crate::PlanError;
+use crate::error::PlanError;
 use cc_robot::Kinematics;
 
 /// Working memory of a Newton-type solve, allocated once per solve (never per iteration).

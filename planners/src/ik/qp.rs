@@ -27,7 +27,7 @@ use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, S
 use super::newton::{damped, trial};
 use super::problem::Problem;
 use super::{IkOptions, Outcome, Solver};
-use crate::PlanError;
+use crate::error::PlanError;
 use cc_robot::{CoordinateRole, Kinematics};
 
 pub(crate) fn solve<K: Kinematics>(

@@ -4,7 +4,7 @@ use std::time::Duration;
 
 use dq_core::{DualQuaternion, Quaternion, vec3};
 
-use crate::PlanError;
+use crate::error::PlanError;
 
 /// Where the tip should go: a position (mm), and optionally an orientation (full pose) or a
 /// pointing direction of the tool axis (its z axis; the rotation about it is free), with
@@ -302,8 +302,8 @@ impl IkOptions {
     /// let o = planners::IkOptions { tolerance: Some(-1.0), ..Default::default() };
     /// assert!(o.validate().is_err());
     /// ```
-    pub fn validate(&self) -> Result<(), crate::PlanError> {
-        let bad = |name, message: String| Err(crate::PlanError::InvalidOption { name, message });
+    pub fn validate(&self) -> Result<(), crate::error::PlanError> {
+        let bad = |name, message: String| Err(crate::error::PlanError::InvalidOption { name, message });
         if let Some(t) = self.tolerance
             && !(t.is_finite() && t > 0.0)
         {

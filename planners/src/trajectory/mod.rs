@@ -1,0 +1,101 @@
+//! Quintic trajectory planning (the paper's Fig. 6).
+//!
+//! - [`quintic`]: the time scaling `s = 10 t^3 - 15 t^4 + 6 t^5` (zero velocity and
+//!   acceleration at both ends).
+//! - [`plan_joint_space`]: `q(t) = q0 + (q1 - q0) s(t/T)`, derivatives analytic.
+//! - [`plan_task_space`]: the tip follows the dual-quaternion screw path from the start pose
+//!   to the goal (ScLERP `x0 (x0* x1)^s`; for a position-only goal the straight line, which
+//!   is the ScLERP of the translations), time-scaled by the quintic; IK at every point, warm
+//!   started from the previous one. Joint rates are the minimum-norm rates
+//!   `qd = J+ xd = J^T y` and the accelerations their exact time derivative
+//!   `qdd = J+ (xdd - Jd qd) + (I - J+ J) Jd^T y` (the last term, the derivative of `J+`,
+//!   lies in the null space: it matters on redundant robots), with `xd, xdd` differentiated
+//!   through the ScLERP and `Jd` from the mixed second derivatives of the model (nested dual
+//!   numbers): no finite differences. Where the task Jacobian loses rank (a position task
+//!   at the straight configuration) `J+` has no derivative: the rates there are those of
+//!   the pseudo-inverse at a singular point, and near it the true accelerations grow like
+//!   `t^(-1/2)`.
+//!
+//! Owns the options and the quintic (this file), the points and trajectories (`points`), the
+//! joint-space plan (`joint`), the task-space plan (`task`) along the screw path (`screw`)
+//! with its minimum-norm rates (`rates`). May use: `ik` (each point's solve), `error`, and
+//! the models of `cc-robot`.
+
+use crate::error::PlanError;
+use crate::ik::{IkOptions, Solver};
+
+mod joint;
+mod points;
+mod rates;
+mod screw;
+mod task;
+
+pub use joint::plan_joint_space;
+pub use points::{PlanFailure, Trajectory, TrajectoryPoint};
+pub use task::plan_task_space;
+
+/// Quintic time scaling on `t in [0, 1]`: `(s, ds/dt, d2s/dt2)`.
+///
+/// ```
+/// let (s, v, a) = planners::trajectory::quintic(0.5);
+/// assert_eq!((s, v), (0.5, 1.875));
+/// assert_eq!(a, 0.0);
+/// assert_eq!(planners::trajectory::quintic(1.0), (1.0, 0.0, 0.0));
+/// ```
+#[must_use]
+pub fn quintic(t: f64) -> (f64, f64, f64) {
+    let t = t.clamp(0.0, 1.0);
+    let (t2, t3) = (t * t, t * t * t);
+    (t3 * (10.0 - 15.0 * t + 6.0 * t2), 30.0 * t2 * (1.0 - 2.0 * t + t2), 60.0 * t * (1.0 - 3.0 * t + 2.0 * t2))
+}
+
+/// Settings of a planned trajectory.
+///
+/// ```
+/// let o = planners::trajectory::PlanOptions::default();
+/// assert_eq!(o.steps, 50);
+/// assert_eq!(o.ik.damping, planners::trajectory::TRACKING_DAMPING);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanOptions {
+    /// Number of trajectory points, both ends included (the paper: 50).
+    pub steps: usize,
+    /// Duration (s) of the motion.
+    pub duration: f64,
+    /// IK solver at every point.
+    pub solver: Solver,
+    /// IK settings. The default starts the damping at [`TRACKING_DAMPING`]: every solve
+    /// starts from a second-order prediction of its point, where the undamped step
+    /// converges fastest (the damping still grows after a step that fails).
+    pub ik: IkOptions,
+}
+
+/// The initial damping of a plan's IK solves by default (relative, see
+/// [`IkOptions::damping`]): nearly Gauss-Newton, against the stand-alone default `1e-3`.
+pub const TRACKING_DAMPING: f64 = 1e-9;
+
+impl Default for PlanOptions {
+    fn default() -> Self {
+        let ik = IkOptions { damping: TRACKING_DAMPING, ..IkOptions::default() };
+        Self { steps: 50, duration: 1.0, solver: Solver::Dls, ik }
+    }
+}
+
+/// Most points a plan may have (a larger request is refused before anything is allocated).
+pub const MAX_STEPS: usize = 1_000_000;
+
+fn check(options: &PlanOptions) -> Result<(), PlanError> {
+    if !(2..=MAX_STEPS).contains(&options.steps) {
+        return Err(PlanError::InvalidOption {
+            name: "steps",
+            message: format!("needs 2 to {MAX_STEPS} points, got {}", options.steps),
+        });
+    }
+    if !(options.duration.is_finite() && options.duration > 0.0) {
+        return Err(PlanError::InvalidOption {
+            name: "duration",
+            message: format!("must be positive seconds, got {}", options.duration),
+        });
+    }
+    Ok(())
+}
