@@ -3,7 +3,7 @@
 //! Every rule calls [`DualVec::chain`] with `f(x)` and `f'(x)` computed on the value part,
 //! which is itself a [`Scalar`]; so nested duals (second derivatives) follow for free.
 //! The special functions have rules too, from exact identities (`g(s) = (cos x - sinc x)/x^2`
-//! at `x = sqrt(s)`, itself exact at 0, see [`crate::scalar::special`]):
+//! at `x = sqrt(s)`, itself exact at 0, see [`crate::special`]):
 //!
 //! ```text
 //! sinc'(x) = x g(x^2)      d/ds cos(sqrt s) = -sinc(sqrt s) / 2      d/ds sinc(sqrt s) = g(s) / 2
