@@ -162,3 +162,36 @@ fn io_and_toml_errors_keep_their_source() {
     let e = Chain::from_toml("name = [").unwrap_err();
     assert!(e.source().unwrap().downcast_ref::<toml::de::Error>().is_some());
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+    /// Any chain of sections and turned offsets reads back from its robot file exactly: the
+    /// rotations are written as the reader normalises them.
+    #[test]
+    fn random_chains_with_turned_offsets_read_back_exactly(
+        turns in proptest::collection::vec((-3.2f64..3.2, -1.0f64..1.0, -1.0f64..1.0, 0.1f64..1.0, -50.0f64..50.0), 1..5),
+        base_angle in -3.2f64..3.2,
+    ) {
+        let section = |k: usize| {
+            cc_robot::Section::new(format!("s{k}"), 100.0 + 10.0 * k as f64, cc_robot::TendonLayout::evenly_spaced(4, 5.0).unwrap()).unwrap()
+        };
+        let rotation = |axis: [f64; 3], angle: f64| {
+            let n = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
+            dq_core::Quaternion::from_axis_angle(axis.map(|a| a / n), angle)
+        };
+        let mut b = cc_robot::Chain::builder("random")
+            .base(dq_core::DualQuaternion::from_rotation(rotation([0.3, -0.2, 1.0], base_angle)));
+        for (k, &(angle, ax, ay, az, shift)) in turns.iter().enumerate() {
+            b = b.section(section(k)).offset(dq_core::DualQuaternion::from_rotation_translation(
+                rotation([ax, ay, az], angle),
+                [shift, 0.5 * shift, 10.0],
+            ));
+        }
+        // a turn that is not about z cannot carry through-routed tendons: per-section tendons
+        let chain = b.section(section(99)).build().unwrap();
+        let text = chain.to_toml();
+        let back = cc_robot::Chain::from_toml(&text).unwrap();
+        proptest::prop_assert_eq!(&back, &chain, "{}", text);
+        proptest::prop_assert_eq!(back.to_toml(), text);
+    }
+}

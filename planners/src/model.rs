@@ -1,5 +1,7 @@
 //! A kinematic model chosen at run time (the CLI's `--model`).
 
+use std::borrow::Cow;
+
 use cc_robot::{Chain, ConfigurationSpace, DhModel, Kinematics, RobotError};
 use dq_core::{DualQuaternion, Scalar};
 
@@ -126,6 +128,41 @@ impl Kinematics for AnyModel {
         match self {
             Self::Dq(m) => m.pose_bending_vector(q),
             Self::Dh(m) => m.pose_bending_vector(q),
+        }
+    }
+
+    // the models' own Jacobians (a chain's arc-by-arc and O(n) section-by-section walks),
+    // not the trait's default AD pass through this wrapper
+
+    fn bending_vector_space(&self) -> Cow<'_, ConfigurationSpace> {
+        match self {
+            Self::Dq(m) => m.bending_vector_space(),
+            Self::Dh(m) => m.bending_vector_space(),
+        }
+    }
+
+    fn geometric_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 6]]) -> Result<DualQuaternion<f64>, RobotError> {
+        match self {
+            Self::Dq(m) => m.geometric_jacobian_into(q, columns),
+            Self::Dh(m) => m.geometric_jacobian_into(q, columns),
+        }
+    }
+
+    fn position_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 3]]) -> Result<[f64; 3], RobotError> {
+        match self {
+            Self::Dq(m) => m.position_jacobian_into(q, columns),
+            Self::Dh(m) => m.position_jacobian_into(q, columns),
+        }
+    }
+
+    fn dual_quaternion_jacobian_into(
+        &self,
+        q: &[f64],
+        columns: &mut [[f64; 8]],
+    ) -> Result<DualQuaternion<f64>, RobotError> {
+        match self {
+            Self::Dq(m) => m.dual_quaternion_jacobian_into(q, columns),
+            Self::Dh(m) => m.dual_quaternion_jacobian_into(q, columns),
         }
     }
 }

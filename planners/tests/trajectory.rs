@@ -27,15 +27,15 @@ fn task_space_plan_from_p1_to_p2() {
     let t = plan_task_space(&robot, None, &IkTarget::position(presets::PAPER_P2), &PlanOptions::default()).unwrap();
     assert_eq!(t.points.len(), 50);
     assert!(t.converged);
-    assert!(t.max_error() < 1e-9, "tracking error {}", t.max_error());
+    assert!(t.max_error() < 1e-6, "tracking error {}", t.max_error());
     let (first, last) = (&t.points[0], &t.points[49]);
     assert_eq!(first.reached, presets::PAPER_P1);
     for i in 0..3 {
-        assert!((last.reached[i] - presets::PAPER_P2[i]).abs() < 1e-9);
+        assert!((last.reached[i] - presets::PAPER_P2[i]).abs() < 1e-6);
     }
-    for p in [first, last] {
-        assert!(p.qd.iter().chain(&p.qdd).all(|v| v.abs() < 1e-9), "{p:?}");
-    }
+    // at rest at both ends (at the end only the feedback on a sub-micrometre error moves)
+    assert!(first.qd.iter().chain(&first.qdd).all(|v| v.abs() < 1e-12), "{first:?}");
+    assert!(last.qd.iter().chain(&last.qdd).all(|v| v.abs() < 1e-5), "{last:?}");
     // the planned path is the straight line P1 -> P2
     for p in &t.points {
         let s = (p.planned[2] - 960.0) / (presets::PAPER_P2[2] - 960.0);
@@ -47,7 +47,7 @@ fn task_space_plan_from_p1_to_p2() {
     // in (u, v) the same path is smooth everywhere
     let uv = robot.with_coordinates(Coordinates::BendingVector);
     let t_uv = plan_task_space(&uv, None, &IkTarget::position(presets::PAPER_P2), &PlanOptions::default()).unwrap();
-    assert!(t_uv.max_error() < 1e-9);
+    assert!(t_uv.max_error() < 1e-6);
     assert_rates_match_differences(&t_uv, |_| true);
 }
 
@@ -87,7 +87,7 @@ fn pose_plans_follow_the_screw_path() {
     let t =
         plan_task_space(&robot, Some(&start), &IkTarget::pose(&goal), &PlanOptions { steps: 20, ..Default::default() })
             .unwrap();
-    assert!(t.converged && t.max_error() < 1e-9, "converged {} error {}", t.converged, t.max_error());
+    assert!(t.converged && t.max_error() < 1e-6, "converged {} error {}", t.converged, t.max_error());
     assert!(t.points.iter().all(|p| p.qd.iter().all(|v| v.is_finite())));
     let q = &t.points[19].q;
     let reached = robot.pose(q).unwrap();
@@ -120,9 +120,9 @@ fn accelerations_are_the_time_derivative_of_the_rates_on_a_redundant_robot() {
     let robot = presets::paper_robot().with_coordinates(Coordinates::BendingVector);
     let start = [0.4, -0.3, 0.6, 0.5];
     let target = IkTarget::position([250.0, 150.0, 820.0]);
-    let options = PlanOptions { steps: 2001, solver: planners::Solver::Pinv, ..PlanOptions::default() };
+    let options = PlanOptions { steps: 2001, ..PlanOptions::default() };
     let t = plan_task_space(&robot, Some(&start), &target, &options).unwrap();
-    assert!(t.converged && t.max_error() < 1e-9);
+    assert!(t.converged && t.max_error() < 1e-6);
     let dt = t.points[1].t - t.points[0].t;
     let mut worst = 0.0_f64;
     for k in (50..1950).step_by(25) {
@@ -151,9 +151,10 @@ fn plans_near_the_bending_limit_stay_within_the_limits_and_say_where_they_fail()
         match &t.failure {
             None => assert!(t.converged && t.max_error() < 1e-6),
             Some(f) => {
-                assert!(!t.converged && f.point > 0 && f.point < t.points.len());
+                // the points stop before the one the motion cannot reach, and say why
+                assert!(!t.converged && f.point > 0 && f.point == t.points.len(), "{f}");
                 assert!(f.to_string().starts_with(&format!("point {}", f.point)), "{f}");
-                assert!(t.points[f.point].error > 1e-9, "{f}");
+                assert!(f.reason.contains("off the path"), "{f}");
             }
         }
     }
@@ -222,5 +223,5 @@ fn a_pointing_target_is_planned_along_the_shortest_turn_of_the_tool_axis() {
     let last = t.points.last().unwrap();
     let z = robot.pose(&last.q).unwrap().real.rotate([0.0, 0.0, 1.0]);
     assert!(dq_core::vec3::distance(z, axis) < 1e-8);
-    assert!(last.error < 1e-9);
+    assert!(last.error < 1e-6);
 }

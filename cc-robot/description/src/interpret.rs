@@ -148,8 +148,21 @@ impl<L: Clone> Context<L> {
         match value {
             RawValue::Number(..) | RawValue::Text(..) => {
                 let n = self.number(value, path, "tendons")?;
+                // quote the count as written: a float would round a huge one
+                let shown = match value {
+                    RawValue::Text(t, _) => t.trim().to_owned(),
+                    _ => format!("{n}"),
+                };
                 if !(n >= 0.0 && n.fract() == 0.0) {
-                    self.error(path, format!("a tendon count must be a whole number, got {n}"));
+                    self.error(path, format!("a tendon count must be a whole number, got {shown}"));
+                    return None;
+                }
+                #[allow(clippy::cast_precision_loss)] // a small constant
+                if n > MAX_TENDONS as f64 {
+                    self.error(
+                        path,
+                        format!("a section needs 3 to {MAX_TENDONS} tendons to bend in any plane, got {shown}"),
+                    );
                     return None;
                 }
                 // the saturating cast keeps absurd counts absurd, and they are refused here
@@ -237,18 +250,17 @@ impl<L: Clone> Context<L> {
                 self.error(format!("{path}.rotation"), "give either `rotation` or `axis` + `angle`, not both");
                 return None;
             }
-            (Some(r), false) => {
-                let scale = r.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-                let n = scale * r.iter().map(|v| (v / scale).powi(2)).sum::<f64>().sqrt();
-                if !(scale > 0.0 && (n - 1.0).abs() <= 1e-6) {
+            (Some(r), false) => match PoseSpec::unit_rotation(r) {
+                Some((unit, n)) if (n - 1.0).abs() <= 1e-6 => unit,
+                found => {
+                    let n = found.map_or(0.0, |(_, n)| n);
                     self.error(
                         format!("{path}.rotation"),
                         format!("must be a unit quaternion [w, x, y, z] (norm 1 to 1e-6), got norm {n}"),
                     );
                     return None;
                 }
-                r.map(|v| v / n)
-            }
+            },
             (None, _) => match (axis, angle) {
                 (Some(a), Some(t)) => match PoseSpec::from_axis_angle(translation, a, t) {
                     Ok(p) => p.rotation,

@@ -445,7 +445,53 @@ impl PoseSpec {
         let a = axis.map(|v| v / scale);
         let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
         let (s, c) = (angle / 2.0).sin_cos();
-        Ok(Self { translation, rotation: [c, s * a[0] / n, s * a[1] / n, s * a[2] / n] })
+        let rotation = [c, s * a[0] / n, s * a[1] / n, s * a[2] / n];
+        Ok(Self { translation, rotation: Self::unit_rotation(rotation).map_or(rotation, |(r, _)| r) })
+    }
+
+    /// `r / |r|` (a scaled norm, so tiny and huge `r` work) and `|r|`, the division repeated
+    /// while it still changes the bits (at most a few times): normalising the result again
+    /// gives the same bits, so a rotation written to a robot file reads back exactly.
+    /// `None` unless `r` is finite and non-zero.
+    ///
+    /// ```
+    /// use cc_description::PoseSpec;
+    /// let (r, n) = PoseSpec::unit_rotation([2.0, 0.0, 0.0, 0.0]).unwrap();
+    /// assert_eq!((r, n), ([1.0, 0.0, 0.0, 0.0], 2.0));
+    /// let h = 0.5_f64.sqrt();
+    /// let (once, _) = PoseSpec::unit_rotation([h, 0.0, 0.0, h]).unwrap();
+    /// assert_eq!(PoseSpec::unit_rotation(once).unwrap().0, once);
+    /// assert!(PoseSpec::unit_rotation([0.0; 4]).is_none());
+    /// ```
+    #[must_use]
+    pub fn unit_rotation(r: [f64; 4]) -> Option<([f64; 4], f64)> {
+        let norm = |r: &[f64; 4]| {
+            let scale = r.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            scale * r.iter().map(|v| (v / scale).powi(2)).sum::<f64>().sqrt()
+        };
+        let n = norm(&r);
+        if !(n.is_finite() && n > 0.0) {
+            return None;
+        }
+        let mut unit = r.map(|v| v / n);
+        let mut previous = unit;
+        for _ in 0..8 {
+            let again = unit.map(|v| v / norm(&unit));
+            if again == unit {
+                break;
+            }
+            if again == previous {
+                // a two-cycle of roundings: both ends give the same, smaller, one
+                let smaller = |a: &[f64; 4], b: &[f64; 4]| {
+                    a.iter().zip(b).map(|(x, y)| x.total_cmp(y)).find(|o| o.is_ne()) == Some(std::cmp::Ordering::Less)
+                };
+                unit = if smaller(&again, &unit) { again } else { unit };
+                break;
+            }
+            previous = unit;
+            unit = again;
+        }
+        Some((unit, n))
     }
 
     /// `true` for the identity (exactly).

@@ -3,19 +3,20 @@
 use dq_core::DualQuaternion;
 use dq_core::simd::{LaneVector, Lanes};
 
-use crate::chain::Chain;
 use crate::error::RobotError;
 use crate::kinematics::Kinematics;
 
 /// Chains with up to this many coordinates run on SIMD lanes (a stack buffer of lanes).
 pub(crate) const LANE_DOF: usize = 32;
 
-/// The poses of four configurations (`q4`: four times `dof` values) on SIMD lanes; one by
-/// one where a lane is rejected, so that the error is that configuration's own.
+/// The poses of four configurations (`q4`: four times `dof` values) on SIMD lanes, by a
+/// model whose generic pose does not branch on values (a chain, a declared robot's
+/// generated code); one by one where a lane is rejected, so that the error is that
+/// configuration's own.
 /// `lanes` is scratch of at least `dof` lanes.
 #[inline(always)]
-fn four_poses<V: LaneVector>(
-    chain: &Chain,
+fn four_poses<K: Kinematics, V: LaneVector>(
+    chain: &K,
     q4: &[f64],
     lanes: &mut [Lanes<V>],
     out: &mut [DualQuaternion<f64>],
@@ -43,8 +44,8 @@ fn four_poses<V: LaneVector>(
 
 /// [`four_poses`] over every group of four, with `lanes` as scratch.
 #[inline(always)]
-pub(crate) fn groups_of_four<V: LaneVector>(
-    chain: &Chain,
+pub(crate) fn groups_of_four<K: Kinematics, V: LaneVector>(
+    chain: &K,
     q4: std::slice::ChunksExact<'_, f64>,
     o4: std::slice::ChunksExactMut<'_, DualQuaternion<f64>>,
     lanes: &mut [Lanes<V>],

@@ -25,6 +25,7 @@ mod lanes;
 
 use lanes::{LANE_DOF, groups_of_four};
 
+use crate::chain::Chain;
 use crate::error::RobotError;
 use crate::kinematics::Kinematics;
 
@@ -75,18 +76,23 @@ fn dispatch<T: Send>(
     }
 }
 
-/// The poses of a task: for chains (and declared robots, through their chain), groups of
-/// four on lanes (AVX2 registers where the CPU has them) and the rest one by one.
+/// The poses of a task: for chains and declared robots (whose generic poses do not branch
+/// on values), groups of four on lanes, the rest one by one. A chain of plain sections runs
+/// on AVX2 registers where the CPU has them (a declared robot of plain sections too, through
+/// its chain: the same bits as the chain, and the fastest path measured); otherwise a chain
+/// runs its own pose on SSE2 lanes and a declared robot its generated code.
 fn poses_in<K: Kinematics>(model: &K, qs: &[f64], out: &mut [DualQuaternion<f64>]) -> Result<(), RobotError> {
     let dof = model.dof();
-    // lanes need code that does not branch on values: the chains' pose; the DH baselines
-    // convert a matrix to a quaternion by cases
+    // lanes need code that does not branch on values: the chains' and declared robots'
+    // poses; the DH baselines convert a matrix to a quaternion by cases
     let Some(chain) = model.as_chain().filter(|_| dof <= LANE_DOF) else {
         for (q, o) in qs.chunks_exact(dof).zip(out.iter_mut()) {
             *o = model.pose(q)?;
         }
         return Ok(());
     };
+    // a chain's `as_chain` is itself; a declared robot's is its description's chain
+    let is_the_chain = std::ptr::addr_eq(model as *const K, chain as *const Chain);
     let q4 = qs.chunks_exact(4 * dof);
     let rest = q4.remainder();
     let n4 = out.len() / 4 * 4;
@@ -95,13 +101,15 @@ fn poses_in<K: Kinematics>(model: &K, qs: &[f64], out: &mut [DualQuaternion<f64>
     let done = avx::poses_in_groups(chain, q4.clone(), grouped.chunks_exact_mut(4));
     #[cfg(not(target_arch = "x86_64"))]
     let done = None;
+    // one scratch for the task (not one per group of four)
+    let mut lanes = [F64x4::splat(0.0); LANE_DOF];
     match done {
         Some(result) => result?,
-        // one scratch for the task (not one per group of four)
-        None => groups_of_four(chain, q4, grouped.chunks_exact_mut(4), &mut [F64x4::splat(0.0); LANE_DOF])?,
+        None if is_the_chain => groups_of_four(chain, q4, grouped.chunks_exact_mut(4), &mut lanes)?,
+        None => groups_of_four(model, q4, grouped.chunks_exact_mut(4), &mut lanes)?,
     }
     for (q, o) in rest.chunks_exact(dof).zip(tail) {
-        *o = chain.pose(q)?;
+        *o = model.pose(q)?;
     }
     Ok(())
 }

@@ -23,7 +23,12 @@ pub struct ChainBuilder {
 
 fn pose_spec(x: &DualQuaternion<f64>, path: &str) -> Result<PoseSpec, RobotError> {
     if x.is_unit(1e-9) {
-        Ok(PoseSpec { translation: x.translation(), rotation: x.real.to_array() })
+        // the rotation as a robot file reads it back (see `PoseSpec::unit_rotation`)
+        let rotation = x.real.to_array();
+        Ok(PoseSpec {
+            translation: x.translation(),
+            rotation: PoseSpec::unit_rotation(rotation).map_or(rotation, |(r, _)| r),
+        })
     } else {
         Err(DescriptionError::new(
             path,

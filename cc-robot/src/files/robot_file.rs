@@ -54,8 +54,10 @@ fn raw_value(v: &DeValue<'_>, at: Loc) -> RawValue<Loc> {
             let digits: String = i.as_str().chars().filter(|c| *c != '_').collect();
             let digits = digits.trim_start_matches("0x").trim_start_matches("0o").trim_start_matches("0b");
             match i64::from_str_radix(digits, i.radix()) {
-                #[allow(clippy::cast_precision_loss)] // integers in robot files are small
-                Ok(n) => RawValue::Number(n as f64, at),
+                #[allow(clippy::cast_precision_loss)] // exact: at most 2^53
+                Ok(n) if n.unsigned_abs() <= 1 << 53 => RawValue::Number(n as f64, at),
+                // beyond 2^53 a float would round it: the digits, so that messages quote it
+                Ok(n) => RawValue::Text(n.to_string(), at),
                 Err(_) => RawValue::Other("an integer too large for a number of mm or rad", at),
             }
         }
@@ -214,6 +216,28 @@ fn write(spec: &RobotSpec) -> String {
     out
 }
 
+/// The largest robot file [`Chain::from_file`] reads (bytes): 1 MiB.
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
+
+/// The text of the file at `path`, refused beyond [`MAX_FILE_BYTES`] (read no further).
+fn read_limited(path: &Path) -> Result<String, RobotError> {
+    use std::io::Read as _;
+    let io = |source| RobotError::Io { path: path.display().to_string(), source };
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut bytes = Vec::new();
+    file.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes).map_err(io)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(RobotError::Io {
+            path: path.display().to_string(),
+            source: std::io::Error::new(
+                std::io::ErrorKind::InvalidData,
+                format!("larger than {MAX_FILE_BYTES} bytes, the most a robot file may have"),
+            ),
+        });
+    }
+    String::from_utf8(bytes).map_err(|e| io(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))
+}
+
 impl Chain {
     /// Loads a chain from robot-file text (see [`robot_file`](crate::robot_file)).
     ///
@@ -225,16 +249,18 @@ impl Chain {
         load(text, "<text>")
     }
 
-    /// Loads a chain from a robot file on disk.
+    /// Loads a chain from a robot file on disk, of at most [`MAX_FILE_BYTES`] (a larger
+    /// file, or an endless one such as `/dev/zero`, is refused after reading that much).
     ///
     /// ```
     /// let e = cc_robot::Chain::from_file("/no/such/file.toml").unwrap_err();
     /// assert!(std::error::Error::source(&e).is_some()); // the io error
+    /// # #[cfg(unix)]
+    /// assert!(cc_robot::Chain::from_file("/dev/zero").unwrap_err().to_string().contains("larger than"));
     /// ```
     pub fn from_file(path: impl AsRef<Path>) -> Result<Self, RobotError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| RobotError::Io { path: path.display().to_string(), source: e })?;
+        let text = read_limited(path)?;
         load(&text, &path.display().to_string())
     }
 

@@ -170,6 +170,31 @@ impl ConfigurationSpace {
         (row.first..=row.section).map(move |k| (k, self.tendon_coefficients(row, k)))
     }
 
+    /// `(coordinate index, coefficient)` of `row`'s shortening in this space's coordinates
+    /// when every section it passes is read in `(u, v)`: the shortening is then the row's
+    /// constant plus these terms (affine), and they are its gradient. The constraint rows of
+    /// tendon travel in the QP of IK and in a plan's rate law.
+    ///
+    /// ```
+    /// use cc_robot::{Coordinates, Kinematics, presets};
+    /// let uv = presets::paper_robot_through_routing().with_coordinates(Coordinates::BendingVector);
+    /// let space = uv.space();
+    /// assert_eq!(space.tendon_gradient(&space.tendon_rows()[4]), [(0, 10.0), (1, 0.0), (2, 10.0), (3, 0.0)]);
+    /// ```
+    #[must_use]
+    pub fn tendon_gradient(&self, row: &TendonRow) -> Vec<(usize, f64)> {
+        let mut gradient = Vec::new();
+        for (k, [cu, cv, cl]) in self.tendon_terms(row) {
+            let (at, s) = &self.sections()[k];
+            gradient.push((*at, cu));
+            gradient.push((at + 1, cv));
+            if let Some(i) = s.layout().length_index() {
+                gradient.push((at + i, cl));
+            }
+        }
+        gradient
+    }
+
     /// Calls `f(index, row, shortening)` for every tendon row in order, from running sums of
     /// the sections' bends turned into the base's frame and of their extensions: `O(sections
     /// + tendons)` whatever the routing, and no allocation (it runs in solvers' inner loops).
@@ -286,6 +311,19 @@ impl ConfigurationSpace {
                     tendon: row.tendon + 1,
                     shortening: dl,
                     rest_length: rest,
+                });
+            }
+            // nor can it lengthen by its whole rest length: beyond that no bend explains it
+            // (and squares of such values overflow in the least-squares solve)
+            if dl <= -rest {
+                return Err(RobotError::InvalidArgument {
+                    name: "shortening",
+                    message: format!(
+                        "tendon {} of section {} is lengthened by {} mm, more than its rest length of {rest} mm",
+                        row.tendon + 1,
+                        row.section + 1,
+                        -dl
+                    ),
                 });
             }
         }

@@ -225,6 +225,12 @@ fn bad_input_exits_2_with_one_line() {
         &["frames", "--q=0,0,0,0", "--s=1.5"],
         &["frames", "--q=0,0,0,0", "--s=-0.1"],
         &["frames", "--q=0,0,0,0", "--s=nan"],
+        // inputs that used to fail late, silently or with an internal message
+        &["tendons", "--shortening=-1e308,0,0,0;0,0,0,0"],
+        &["plan", "--target=369.8146,345.8315,702.9017", "--duration", "1e-320"],
+        &["plan", "--target=369.8146,345.8315,702.9017", "--tolerance", "0"],
+        &["workspace", "--samples", "10", "--out", "/tmp/ccrobot-workspace-without-extension"],
+        &["fk", "--q=0,0,0,0", "--robot", "/dev/zero"],
     ];
     for args in cases {
         let (code, out, err) = ccrobot(args);
@@ -262,7 +268,7 @@ fn plan_writes_csv_and_png() {
     assert_eq!(code, 0, "{err}");
     let v = json(&out);
     assert_eq!(v["points"], 20);
-    assert!(v["max_error_mm"].as_f64().unwrap() < 1e-9);
+    assert!(v["max_error_mm"].as_f64().unwrap() < 1e-6);
     assert!(dir.join("trajectory.csv").exists() && dir.join("trajectory.png").exists());
     // rows per point: coordinates, their rates, the tendons in the order of `ccrobot tendons`
     for (key, width) in
@@ -372,9 +378,40 @@ fn a_plan_that_cannot_follow_its_path_exits_3_and_names_the_point() {
     let dir = std::env::temp_dir().join(format!("ccrobot-plan-fail-{}", std::process::id()));
     let (code, out, err) = ccrobot(&["plan", &target, "--out", dir.to_str().unwrap(), "--json"]);
     assert_eq!(code, 3, "{err}");
-    assert!(err.lines().count() == 1 && err.contains("from point"), "{err}");
+    assert!(err.lines().count() == 1 && err.contains("stops at point"), "{err}");
     let v = json(&out);
     assert_eq!(v["converged"], false);
     assert!(v["failure"]["point"].as_u64().unwrap() > 0);
     let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn bad_inputs_name_the_input_and_what_is_allowed() {
+    let (_, _, err) = ccrobot(&["plan", "--target=369.8146,345.8315,702.9017", "--duration", "1e-320"]);
+    assert!(err.contains("duration") && err.contains("1e-6"), "{err}");
+    let (_, _, err) = ccrobot(&["tendons", "--shortening=-1e308,0,0,0;0,0,0,0"]);
+    assert!(err.contains("lengthened") && err.contains("rest length"), "{err}");
+    let (_, _, err) = ccrobot(&["workspace", "--samples", "10", "--out", "/tmp/ccrobot-workspace-without-extension"]);
+    assert!(err.contains(".png"), "{err}");
+    let (_, _, err) = ccrobot(&["fk", "--q=0,0,0,0", "--robot", "/dev/zero"]);
+    assert!(err.contains("larger than"), "{err}");
+}
+
+#[test]
+fn a_reader_that_closes_early_ends_the_program_quietly() {
+    use std::io::Read as _;
+    use std::process::Stdio;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ccrobot"))
+        .args(["frames", "--q=0.5,0,0.3,1", "--points", "2000", "--json"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 100];
+    child.stdout.as_mut().unwrap().read_exact(&mut first).unwrap();
+    drop(child.stdout.take()); // the reader goes, as `| head -c 100` does
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(141), "stderr: {err}");
+    assert!(!err.contains("panicked"), "{err}");
 }

@@ -57,10 +57,10 @@ fn reproduce_writes_all_files() {
     assert_eq!(header[header.len() - 1], "l2.4_dd");
     let data: Vec<Vec<f64>> = f6.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
     assert_eq!(data.len(), 50);
-    for row in [&data[0], &data[49]] {
-        assert!(row[6..14].iter().all(|v| v.abs() < 1e-9), "rates at the ends: {row:?}");
-    }
-    assert!(data.iter().all(|r| r[error_at] < 1e-9));
+    // at rest at the start; at the end only the feedback on the sub-micrometre error moves
+    assert!(data[0][6..14].iter().all(|v| v.abs() < 1e-12), "rates at the start: {:?}", data[0]);
+    assert!(data[49][6..14].iter().all(|v| v.abs() < 1e-5), "rates at the end: {:?}", data[49]);
+    assert!(data.iter().all(|r| r[error_at] < 1e-6));
     let f5 = std::fs::read_to_string(dir.join("figure5.csv")).unwrap();
     assert!(f5.starts_with("phi1,delta1,phi2,delta2,err_dq_mm,err_dh_mm,err_dh_taylor_mm"));
     assert!(f5.lines().count() > 5000);

@@ -50,6 +50,30 @@ impl PseudoInverse<6> for Eigen {
     }
 }
 
+/// `true` when `J J^T` (3x3 or 6x6) has an eigenvalue below `1e-12` of its largest: the
+/// pseudo-inverse drops a direction there.
+pub(crate) fn rank_deficient(rows: usize, cols: &[[f64; 6]]) -> bool {
+    macro_rules! check {
+        ($m:literal) => {{
+            let mut a = SMatrix::<f64, $m, $m>::zeros();
+            for c in cols {
+                for i in 0..$m {
+                    for j in 0..$m {
+                        a[(i, j)] += c[i] * c[j];
+                    }
+                }
+            }
+            let eig = a.symmetric_eigen();
+            let max = eig.eigenvalues.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            eig.eigenvalues.iter().any(|v| *v <= 1e-12 * max)
+        }};
+    }
+    match rows {
+        3 => check!(3),
+        _ => check!(6),
+    }
+}
+
 /// The multipliers `y = (J J^T + lambda2 I)^+ e` of the minimum-norm step `dq = J^T y`
 /// (padded to 6 entries).
 pub(crate) fn min_norm_multipliers(rows: usize, cols: &[[f64; 6]], e: &[f64; 6], lambda2: f64) -> [f64; 6] {

@@ -37,12 +37,20 @@ mod problem;
 mod qp;
 mod types;
 
+pub(crate) use problem::Problem;
+pub(crate) use qp::{StepSolver, constrained_step};
 pub(crate) use types::pointing_error;
 pub use types::{IkOptions, IkResult, IkTarget, Solver, StopReason};
 
 /// `J^T (J J^T)^+ v` for a 3- or 6-row Jacobian given by columns (Moore-Penrose).
 pub(crate) fn min_norm_step_public(rows: usize, cols: &[[f64; 6]], v: &[f64; 6], out: &mut [f64]) {
     linalg::min_norm_step(rows, cols, v, 0.0, out);
+}
+
+/// `true` when the 3- or 6-row Jacobian given by columns has a singular value below 1e-6
+/// of its largest (`J J^T` an eigenvalue below 1e-12 of its largest).
+pub(crate) fn rank_deficient(rows: usize, cols: &[[f64; 6]]) -> bool {
+    linalg::rank_deficient(rows, cols)
 }
 
 /// `(J J^T)^+ v`: the multipliers `y` of the minimum-norm solution `J^T y` of `J dq = v`.
@@ -55,7 +63,6 @@ use std::time::Instant;
 use cc_robot::{InBendingVector, Kinematics};
 
 use crate::error::PlanError;
-use problem::Problem;
 
 /// Solves the inverse kinematics of `model` for `target`, from `q0` (default: straight).
 ///
@@ -221,6 +228,56 @@ pub(crate) fn check_start(space: &cc_robot::ConfigurationSpace, q: &[f64]) -> Re
     space.violation(q).map_or(Ok(()), |v| Err(PlanError::StartOutsideLimits(v)))
 }
 
+/// The QP solve, restarted where a bending-plane range can hold it at a feasible local
+/// minimum on the range's edge: when the first solve does not converge and some section's
+/// `delta` is limited, the solve is repeated from straight and from the start with each such
+/// section's bend turned onto the other edge of its wedge, and the best end (converged
+/// first, then the smallest error) is returned, with every solve's iterations counted.
+fn qp_with_restarts<K: Kinematics>(
+    p: &Problem<'_, K>,
+    start: &[f64],
+    options: &IkOptions,
+    qp: &mut qp::StepSolver,
+) -> Result<Outcome, PlanError> {
+    let first = qp::solve(p, start, options, qp)?;
+    let limited: Vec<(usize, [f64; 2], f64)> = p
+        .sections()
+        .iter()
+        .filter(|(_, s)| s.coordinates == cc_robot::Coordinates::BendingVector && !s.bends_in_every_plane())
+        .map(|(at, s)| (*at, s.delta, s.max_bending))
+        .collect();
+    if first.stop == StopReason::Converged || limited.is_empty() {
+        return Ok(first);
+    }
+    let mut starts = vec![p.space().straight()];
+    let mut turned = first.q.clone();
+    for &(at, [lo, hi], max) in &limited {
+        let (u, v) = (first.q[at], first.q[at + 1]);
+        let angle = v.atan2(u);
+        let gap = |bound: f64| cc_robot::wrap_angle(angle - bound).abs();
+        let other = if gap(lo) <= gap(hi) { hi } else { lo };
+        let phi = u.hypot(v).max(0.25 * max).min(max);
+        turned[at] = phi * other.cos();
+        turned[at + 1] = phi * other.sin();
+    }
+    p.project(&mut turned);
+    if p.feasible(&turned) {
+        starts.push(turned);
+    }
+    let rank = |o: &Outcome| (o.stop != StopReason::Converged, p.cost(&o.q));
+    let mut best = first;
+    let mut iterations = best.iterations;
+    for s in starts {
+        let o = qp::solve(p, &s, options, qp)?;
+        iterations += o.iterations;
+        if rank(&o) < rank(&best) {
+            best = o;
+        }
+    }
+    best.iterations = iterations;
+    Ok(best)
+}
+
 /// How close to a limit (rad or mm) counts as on it, for [`StopReason::LimitsActive`].
 const ACTIVE_MARGIN: f64 = 1e-6;
 
@@ -244,7 +301,7 @@ fn run<K: Kinematics>(
     match solver {
         Solver::Pinv => newton::pinv(&problem, start, options),
         Solver::Dls => newton::dls(&problem, start, options),
-        Solver::Qp => qp::solve(&problem, start, options, &mut ws.qp),
+        Solver::Qp => qp_with_restarts(&problem, start, options, &mut ws.qp),
         Solver::Ga => metaheuristics::genetic(&problem, start, options),
         Solver::Sa => metaheuristics::annealing(&problem, start, options),
         Solver::Pso => metaheuristics::swarm(&problem, start, options),

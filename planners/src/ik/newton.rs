@@ -20,8 +20,9 @@ impl Workspace {
     }
 }
 
-/// `q += J+ e` until converged. A step that would increase the error is halved (at most
-/// 30 times) before it is taken; steps that decrease it are the paper's iteration unchanged.
+/// `q += J+ e` until converged. A step that would increase the error, or make an arc length
+/// zero or negative, is halved (at most 30 times) before it is taken; steps that decrease
+/// it are the paper's iteration unchanged.
 pub(crate) fn pinv<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOptions) -> Result<Outcome, PlanError> {
     let mut q = start.to_vec();
     let mut w = Workspace::new(q.len());
@@ -43,7 +44,7 @@ pub(crate) fn pinv<K: Kinematics>(p: &Problem<'_, K>, start: &[f64], o: &IkOptio
         for _ in 0..30 {
             trial(&q, &w.dq, alpha, &mut w.trial);
             let (et, c) = p.residual_and_cost(&w.trial);
-            if c < cost {
+            if c < cost && p.lengths_positive(&w.trial) {
                 accepted = et.map(|et| (et, c));
                 break;
             }
@@ -114,7 +115,9 @@ pub(crate) fn damped<K: Kinematics>(
         w.cols = cols;
         iterations += 1;
         let (et, c) = p.residual_and_cost(&w.trial);
-        if let Some(et) = et.filter(|_| c < cost) {
+        // a step that makes an arc length zero or negative fails like one that raises the
+        // error: the damping grows and the step shrinks
+        if let Some(et) = et.filter(|_| c < cost && p.lengths_positive(&w.trial)) {
             // a stall: accepted steps that no longer lower the error (a local minimum, often
             // on an active limit) end the solve instead of spending the budget
             stalled = if cost - c <= STALL * cost { stalled + 1 } else { 0 };

@@ -210,6 +210,13 @@ impl<'a, K: Kinematics> Problem<'a, K> {
         excess
     }
 
+    /// `true` when every arc length of `q` is positive: a configuration a section can
+    /// take. The gradient solvers keep every iterate there (a step that leaves it is
+    /// shortened or damped), whether or not they enforce the limits.
+    pub fn lengths_positive(&self, q: &[f64]) -> bool {
+        self.kinds().iter().zip(q).all(|(k, v)| k.role != cc_robot::CoordinateRole::Length || *v > 0.0)
+    }
+
     /// The configuration space.
     pub fn space(&self) -> &ConfigurationSpace {
         self.space

@@ -58,6 +58,44 @@ pub(crate) fn solve<K: Kinematics>(
     })
 }
 
+/// One step under every limit: the `dq` (in the model's coordinates) that best achieves the
+/// task change `e` (rows of `p`) in the least-squares sense with the relative damping
+/// `damping`, such that `q + dq` satisfies every limit (boxes, bending discs and wedges,
+/// tendon travel). The planner's velocity-level law near limits: `qd = dq / h` for the
+/// task change `e` over a sub-step `h`. The step is the QP's, projected onto the limits and
+/// shortened while a tendon limit is still exceeded; zero if nothing feasible is found.
+pub(crate) fn constrained_step<K: Kinematics>(
+    p: &Problem<'_, K>,
+    q: &[f64],
+    e: &[f64; 6],
+    damping: f64,
+    qp: &mut StepSolver,
+) -> Result<Vec<f64>, PlanError> {
+    let n = q.len();
+    let mut cols = vec![[0.0; 6]; n];
+    let mut scratch = vec![[0.0; 3]; n];
+    p.jacobian(q, &mut cols, &mut scratch)?;
+    let m = p.rows();
+    let mean_diagonal = cols.iter().map(|c| c[..m].iter().map(|v| v * v).sum::<f64>()).sum::<f64>() / n.max(1) as f64;
+    let lambda2 = damping * mean_diagonal.max(f64::MIN_POSITIVE);
+    let dq = qp_step(p, q, &cols, e, lambda2, qp)?;
+    let mut trial = vec![0.0; n];
+    let mut alpha = 1.0;
+    loop {
+        for ((t, a), d) in trial.iter_mut().zip(q).zip(&dq) {
+            *t = a + alpha * d;
+        }
+        p.project(&mut trial);
+        if p.feasible(&trial) {
+            return Ok(trial.iter().zip(q).map(|(t, a)| t - a).collect());
+        }
+        if alpha < 1e-12 {
+            return Ok(vec![0.0; n]);
+        }
+        alpha *= 0.5;
+    }
+}
+
 /// The clarabel solver of an [`IkWorkspace`](super::IkWorkspace), set up by the first
 /// constrained step and updated in place (`update_P`, `update_q`, `update_A`, `update_b`)
 /// by the next ones, of this solve or later ones, while the QP keeps its sparsity pattern
@@ -68,6 +106,10 @@ pub(crate) struct StepSolver {
     solver: Option<(DefaultSolver<f64>, Pattern)>,
     /// How many times clarabel's solver was set up.
     setups: usize,
+    /// Solve to clarabel's default tolerances (1e-8) with iterative refinement, for steps
+    /// that are taken as they are (the planner's velocity-level QP), instead of the IK's
+    /// looser ones (its steps are projected and accepted only when they lower the error).
+    precise: bool,
 }
 
 /// What must stay equal for an update in place.
@@ -88,6 +130,11 @@ struct StepQp {
 }
 
 impl StepSolver {
+    /// A solver of precise steps (see the field `precise`).
+    pub(crate) fn precise() -> Self {
+        Self { precise: true, ..Self::default() }
+    }
+
     /// How many times clarabel's solver was set up.
     pub(crate) fn setups(&self) -> usize {
         self.setups
@@ -108,8 +155,15 @@ impl StepSolver {
             Some(kept) => kept,
             None => {
                 self.setups += 1;
-                let solver = DefaultSolver::new(&pm, &c, &am, &b, &pattern.cones, settings())
-                    .map_err(|e| PlanError::Qp { status: format!("{e:?}") })?;
+                let solver = DefaultSolver::new(
+                    &pm,
+                    &c,
+                    &am,
+                    &b,
+                    &pattern.cones,
+                    if self.precise { precise_settings() } else { settings() },
+                )
+                .map_err(|e| PlanError::Qp { status: format!("{e:?}") })?;
                 (solver, pattern)
             }
         };
@@ -159,6 +213,18 @@ fn settings() -> DefaultSettings<f64> {
         tol_gap_rel: 1e-5,
         tol_feas: 1e-5,
         ..DefaultSettings::default()
+    }
+}
+
+/// [`settings`] with clarabel's default tolerances and iterative refinement back on.
+fn precise_settings() -> DefaultSettings<f64> {
+    let d = DefaultSettings::<f64>::default();
+    DefaultSettings {
+        iterative_refinement_enable: true,
+        tol_gap_abs: d.tol_gap_abs,
+        tol_gap_rel: d.tol_gap_rel,
+        tol_feas: d.tol_feas,
+        ..settings()
     }
 }
 
@@ -220,15 +286,7 @@ fn qp_step<K: Kinematics>(
         space.for_each_tendon_shortening(q, |i, _, dl| shortenings[i] = dl);
         for (r, now) in space.tendon_rows().iter().zip(shortenings) {
             let Some(max) = r.max_travel.map(|m| m * (1.0 - margin)) else { continue };
-            let mut coeffs = Vec::new();
-            for (k, [cu, cv, cl]) in space.tendon_terms(r) {
-                let (at, s) = &p.sections()[k];
-                coeffs.push((*at, cu));
-                coeffs.push((at + 1, cv));
-                if let Some(i) = s.layout().length_index() {
-                    coeffs.push((at + i, cl));
-                }
-            }
+            let coeffs = space.tendon_gradient(r);
             push(&coeffs, max - now, &mut row);
             let neg: Vec<(usize, f64)> = coeffs.iter().map(|&(j, v)| (j, -v)).collect();
             push(&neg, max + now, &mut row);

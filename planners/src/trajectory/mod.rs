@@ -22,9 +22,9 @@
 //! the models of `cc-robot`.
 
 use crate::error::PlanError;
-use crate::ik::{IkOptions, Solver};
 
 mod joint;
+mod limits;
 mod points;
 mod rates;
 mod screw;
@@ -32,7 +32,7 @@ mod task;
 
 pub use joint::plan_joint_space;
 pub use points::{PlanFailure, Trajectory, TrajectoryPoint};
-pub use task::plan_task_space;
+pub use task::{MAX_SUBSTEPS, plan_task_space};
 
 /// Quintic time scaling on `t in [0, 1]`: `(s, ds/dt, d2s/dt2)`.
 ///
@@ -53,8 +53,7 @@ pub fn quintic(t: f64) -> (f64, f64, f64) {
 ///
 /// ```
 /// let o = planners::trajectory::PlanOptions::default();
-/// assert_eq!(o.steps, 50);
-/// assert_eq!(o.ik.damping, planners::trajectory::TRACKING_DAMPING);
+/// assert_eq!((o.steps, o.duration, o.tolerance, o.gain), (50, 1.0, 1e-6, 50.0));
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlanOptions {
@@ -62,27 +61,31 @@ pub struct PlanOptions {
     pub steps: usize,
     /// Duration (s) of the motion.
     pub duration: f64,
-    /// IK solver at every point.
-    pub solver: Solver,
-    /// IK settings. The default starts the damping at [`TRACKING_DAMPING`]: every solve
-    /// starts from a second-order prediction of its point, where the undamped step
-    /// converges fastest (the damping still grows after a step that fails).
-    pub ik: IkOptions,
+    /// How far (mm) the tip may be from the task-space path at a reported point; the
+    /// integration takes sub-steps until it is within.
+    pub tolerance: f64,
+    /// The same for the orientation (rad), for pose and pointing targets.
+    pub orientation_tolerance: f64,
+    /// The closed-loop gain of a task-space plan, per duration: the rate law pulls the tip
+    /// back to the path with `K = gain / duration` (1/s).
+    pub gain: f64,
 }
-
-/// The initial damping of a plan's IK solves by default (relative, see
-/// [`IkOptions::damping`]): nearly Gauss-Newton, against the stand-alone default `1e-3`.
-pub const TRACKING_DAMPING: f64 = 1e-9;
 
 impl Default for PlanOptions {
     fn default() -> Self {
-        let ik = IkOptions { damping: TRACKING_DAMPING, ..IkOptions::default() };
-        Self { steps: 50, duration: 1.0, solver: Solver::Dls, ik }
+        Self { steps: 50, duration: 1.0, tolerance: 1e-6, orientation_tolerance: 1e-6, gain: 50.0 }
     }
 }
 
 /// Most points a plan may have (a larger request is refused before anything is allocated).
 pub const MAX_STEPS: usize = 1_000_000;
+
+/// The shortest duration of a plan (s): rates and accelerations divide by it and its square.
+pub const MIN_DURATION: f64 = 1e-6;
+/// The longest duration of a plan (s), a bit over 31 years.
+pub const MAX_DURATION: f64 = 1e9;
+/// The largest closed-loop gain (per duration); more needs more sub-steps than it helps.
+pub const MAX_GAIN: f64 = 1e4;
 
 fn check(options: &PlanOptions) -> Result<(), PlanError> {
     if !(2..=MAX_STEPS).contains(&options.steps) {
@@ -91,10 +94,27 @@ fn check(options: &PlanOptions) -> Result<(), PlanError> {
             message: format!("needs 2 to {MAX_STEPS} points, got {}", options.steps),
         });
     }
-    if !(options.duration.is_finite() && options.duration > 0.0) {
+    // the duration's square divides accelerations: it must stay a normal number
+    if !(options.duration.is_finite() && options.duration >= MIN_DURATION && options.duration <= MAX_DURATION) {
         return Err(PlanError::InvalidOption {
             name: "duration",
-            message: format!("must be positive seconds, got {}", options.duration),
+            message: format!("must be {MIN_DURATION:e} to {MAX_DURATION:e} s, got {}", options.duration),
+        });
+    }
+    for (name, value, unit) in
+        [("tolerance", options.tolerance, "mm"), ("orientation tolerance", options.orientation_tolerance, "rad")]
+    {
+        if !(value.is_finite() && value > 0.0) {
+            return Err(PlanError::InvalidOption {
+                name,
+                message: format!("must be a positive number of {unit}, got {value}"),
+            });
+        }
+    }
+    if !(options.gain.is_finite() && options.gain > 0.0 && options.gain <= MAX_GAIN) {
+        return Err(PlanError::InvalidOption {
+            name: "gain",
+            message: format!("must be positive and at most {MAX_GAIN} (per duration), got {}", options.gain),
         });
     }
     Ok(())

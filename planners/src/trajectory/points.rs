@@ -75,7 +75,7 @@ impl Trajectory {
     /// use planners::trajectory::{PlanOptions, plan_task_space};
     /// let robot = presets::paper_robot();
     /// let t = plan_task_space(&robot, None, &planners::IkTarget::position(presets::PAPER_P2), &PlanOptions::default()).unwrap();
-    /// assert!(t.max_error() < 1e-9);
+    /// assert!(t.max_error() < 1e-6);
     /// ```
     #[must_use]
     pub fn max_error(&self) -> f64 {

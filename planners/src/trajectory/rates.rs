@@ -21,41 +21,90 @@ pub(super) fn jacobian_columns<K: Kinematics>(model: &K, q: &[f64], rows: usize)
     Ok(cols)
 }
 
-/// The minimum-norm rate law `qd = J+ xd` and its exact time derivative along itself,
+/// The minimum-norm rate law `qd = S (J S)+ v` in the coordinates scaled by `scales` (`S`,
+/// a section's rest length for its arc length, 1 for angles: the solvers' pricing of a
+/// millimetre against a radian), and its exact time derivative along itself for a task
+/// rate `v(t)` with derivative `vd`,
 ///
-/// `qdd = J+ (xdd - Jd qd) + (I - J+ J) Jd^T y`, with `qd = J^T y`, `y = (J J^T)^+ xd`,
+/// `qdd = S [ (J S)+ (vd - Jd qd) + (I - (J S)+ (J S)) (Jd S)^T y ]`, `y = ((J S)(J S)^T)+ v`,
 ///
 /// where `Jd` is the time derivative of the Jacobian along `qd` (nested duals: exact). The
-/// second term is the derivative of `J+` itself; it lies in the null space of `J`, so it is
-/// zero on a non-redundant task and the tip's acceleration is the same with or without it.
-/// Both are exact where `J` keeps its rank; at a point where the rank drops (a position task
-/// at the straight configuration) `J+` has no derivative.
+/// second term is the derivative of the pseudo-inverse itself; it lies in the null space of
+/// `J`, so it is zero on a non-redundant task. Both are exact where `J` keeps its rank; at a
+/// point where the rank drops (a position task at the straight configuration) the
+/// pseudo-inverse has no derivative.
 pub(super) fn rates<K: Kinematics>(
     model: &K,
     q: &[f64],
     rows: usize,
-    xd: &[f64; 6],
-    xdd: &[f64; 6],
+    scales: &[f64],
+    v: &[f64; 6],
+    vd: &[f64; 6],
 ) -> Result<(Vec<f64>, Vec<f64>), PlanError> {
     let n = q.len();
-    let cols = jacobian_columns(model, q, rows)?;
-    let y = crate::ik::min_norm_multipliers_public(rows, &cols, xd);
-    let qd: Vec<f64> = cols.iter().map(|c| (0..rows).map(|i| c[i] * y[i]).sum()).collect();
-    let jd = jacobian_rate(model, q, &qd)?;
-    // Jd qd, and Jd^T y
+    let mut cols = jacobian_columns(model, q, rows)?;
+    scale_columns(&mut cols, scales);
+    let y = crate::ik::min_norm_multipliers_public(rows, &cols, v);
+    let qd: Vec<f64> = cols.iter().zip(scales).map(|(c, s)| s * (0..rows).map(|i| c[i] * y[i]).sum::<f64>()).collect();
+    let mut jd = jacobian_rate(model, q, &qd)?;
+    // Jd qd (unscaled columns), then Jd S for the null-space term
     let bias: [f64; 6] = std::array::from_fn(|i| (0..n).map(|j| jd[j][i] * qd[j]).sum());
+    scale_columns(&mut jd, scales);
     let z: Vec<f64> = jd.iter().map(|c| (0..rows).map(|i| c[i] * y[i]).sum()).collect();
-    let corrected: [f64; 6] = std::array::from_fn(|i| xdd[i] - bias[i]);
+    let corrected: [f64; 6] = std::array::from_fn(|i| vd[i] - bias[i]);
     let mut qdd = vec![0.0; n];
     crate::ik::min_norm_step_public(rows, &cols, &corrected, &mut qdd);
-    // (I - J+ J) z
+    // (I - J+ J) z, in the scaled coordinates
     let jz: [f64; 6] = std::array::from_fn(|i| if i < rows { (0..n).map(|j| cols[j][i] * z[j]).sum() } else { 0.0 });
     let mut projected = vec![0.0; n];
     crate::ik::min_norm_step_public(rows, &cols, &jz, &mut projected);
-    for ((a, zi), p) in qdd.iter_mut().zip(&z).zip(&projected) {
-        *a += zi - p;
+    for (((a, zi), p), s) in qdd.iter_mut().zip(&z).zip(&projected).zip(scales) {
+        *a = s * (*a + zi - p);
     }
     Ok((qd, qdd))
+}
+
+/// The rate `qd = S (J S)+ v` alone (no second derivatives), into `qd`; `cols` is scratch.
+pub(super) fn rate<K: Kinematics>(
+    model: &K,
+    q: &[f64],
+    rows: usize,
+    scales: &[f64],
+    v: &[f64; 6],
+    cols: &mut [[f64; 6]],
+    qd: &mut [f64],
+) -> Result<(), PlanError> {
+    if rows == 3 {
+        let mut p = [[0.0; 3]; 32];
+        if q.len() <= p.len() {
+            let p = &mut p[..q.len()];
+            model.position_jacobian_into(q, p)?;
+            for (c, s) in cols.iter_mut().zip(p.iter()) {
+                *c = [s[0], s[1], s[2], 0.0, 0.0, 0.0];
+            }
+        } else {
+            cols.copy_from_slice(&jacobian_columns(model, q, rows)?);
+        }
+    } else {
+        model.geometric_jacobian_into(q, cols)?;
+    }
+    scale_columns(cols, scales);
+    crate::ik::min_norm_step_public(rows, cols, v, qd);
+    for (d, s) in qd.iter_mut().zip(scales) {
+        *d *= s;
+    }
+    Ok(())
+}
+
+/// Multiplies column `j` by `scales[j]`.
+fn scale_columns(cols: &mut [[f64; 6]], scales: &[f64]) {
+    for (c, s) in cols.iter_mut().zip(scales) {
+        if *s != 1.0 {
+            for v in c.iter_mut() {
+                *v *= s;
+            }
+        }
+    }
 }
 
 pub(super) type D2 = DualVec<Dual<f64>, 1>;

@@ -1,27 +1,62 @@
-//! Task-space quintics along the screw path, IK at every point, exact rates.
+//! Task-space quintics along the screw path, as one motion: the integral of the rate law
+//! that the plan reports.
 
 use dq_core::{Dual, DualQuaternion, DualVec, Quaternion, Scalar, vec3};
 
 use cc_robot::{CoordinateRole, InBendingVector, Kinematics};
 
+use super::limits;
 use super::points::{PlanFailure, Trajectory, TrajectoryPoint, point, tendon_labels};
-use super::rates::{D2, rates};
+use super::rates::{D2, jacobian_columns, rate, rates};
 use super::screw::ScrewPath;
 use super::{PlanOptions, check, quintic};
 use crate::error::PlanError;
-use crate::ik::{IkResult, IkTarget, IkWorkspace, Solver, check_start};
+use crate::ik::{IkOptions, IkTarget, IkWorkspace, Problem, Solver, StepSolver, check_start, constrained_step};
+
+/// Most sub-steps between two reported points; where the integration with this many still
+/// leaves the tip off the path (at a singularity of the task, such as the straight start
+/// of a position task), the point is corrected onto the path by the QP's IK from the
+/// integrated configuration, and the plan stops if that fails too.
+pub const MAX_SUBSTEPS: usize = 256;
+
+/// The velocity damper of the limits, relative to the plan's gain: a limit at distance `d`
+/// is approached at most at `LIMIT_GAIN K d`. A fifth of the tracking gain makes the motion
+/// slow down over several reported points of a default plan before it lands on a limit.
+const LIMIT_GAIN: f64 = 1.0;
+
+/// The relative damping of the velocity-level QP near limits (nearly undamped: the task
+/// change it is asked for is one sub-step's).
+const QP_DAMPING: f64 = 1e-4;
 
 /// The task-space quintic along the dual-quaternion screw path from the pose at `q0`
-/// (default: straight) to `target`, with IK at every point, and every point's tendon
-/// shortenings, rates and accelerations. A pointing-direction target is planned as the pose
-/// that turns the start's tool axis onto the direction by the shortest rotation.
+/// (default: straight) to `target`, as one motion, with every point's tendon shortenings,
+/// rates and accelerations. A pointing-direction target is planned as the pose that turns
+/// the start's tool axis onto the direction by the shortest rotation.
 ///
-/// Dual-quaternion models are planned in their bending-vector coordinates (where the
-/// minimum-norm rate path is smooth through the straight configuration) and converted back,
-/// positions and their time derivatives exactly; each IK solve is warm-started from the
-/// second-order prediction `q + qd dt + qdd dt^2 / 2`, so the discrete IK path follows the
-/// rate path whose derivatives are reported. A `delta` at a straight section (undefined)
-/// is shown as the value it takes at the next point, with zero rates.
+/// **One motion.** The configuration path is the solution of closed-loop inverse kinematics,
+/// `qd = S (J S)+ (xd_path + K e)` (`e` the tip's error from the path, `K` =
+/// [`PlanOptions::gain`] / duration, `S` the solvers' scales: a section's rest length for its
+/// arc length), integrated by the classical Runge-Kutta method with sub-steps between the
+/// reported points, as many as keep the tip within [`PlanOptions::tolerance`] of the path
+/// at every point (doubled where it is not, up to [`MAX_SUBSTEPS`]; where even that many
+/// leave it off, at a singularity of the task such as the straight start of a position task,
+/// the point is corrected onto the path by the QP's IK from the integrated configuration).
+/// Where a sub-step of that
+/// law would leave the limits, the sub-step is the velocity-level QP instead: the step that
+/// best reaches the path's next pose with every coordinate box, bending disc, bending-plane
+/// wedge and tendon travel kept. The reported `q` are samples of that integral, `qd` the law
+/// at them and `qdd` its exact time derivative (nested duals; after a QP sub-step, the
+/// difference of its last two rates), so positions, rates and tendon motion agree at
+/// every point. A plan that cannot follow its path (a limit or a singularity holds the tip
+/// off it) stops there: the points so far, `converged = false`, and the failure's point,
+/// time and reason; it never jumps.
+///
+/// Dual-quaternion models are planned in their bending-vector coordinates (where the rate
+/// law is smooth through the straight configuration) and converted back, positions and
+/// their time derivatives exactly. At the straight start of a position task the Jacobian has
+/// rank 2 (the tip's z moves only at second order), so the rates there grow from zero like
+/// `t^(1/2)`. A `delta` at a straight section (undefined) is shown as the value it takes at
+/// the next point, with zero rates.
 ///
 /// ```
 /// use cc_robot::presets;
@@ -29,9 +64,10 @@ use crate::ik::{IkResult, IkTarget, IkWorkspace, Solver, check_start};
 /// let robot = presets::paper_robot();
 /// let target = planners::IkTarget::position(presets::PAPER_P2);
 /// let t = plan_task_space(&robot, None, &target, &PlanOptions::default()).unwrap();
+/// assert!(t.converged);
 /// let last = t.points.last().unwrap();
-/// assert!((last.reached[0] - presets::PAPER_P2[0]).abs() < 1e-9);
-/// assert!(last.qd.iter().chain(&last.qdd).all(|v| v.abs() < 1e-9));
+/// assert!((last.reached[0] - presets::PAPER_P2[0]).abs() < 1e-6);
+/// assert!(t.max_error() < 1e-6);
 /// ```
 pub fn plan_task_space<K: Kinematics>(
     model: &K,
@@ -46,14 +82,14 @@ pub fn plan_task_space<K: Kinematics>(
     check_start(space, &start)?;
     let (mut points, failure) = match space.has_phi_delta().then(|| InBendingVector::new(model)).flatten() {
         Some(uv) => {
-            let (pts, ok) = plan_points(&uv, &uv.from_model(&start)?, target, options)?;
+            let (pts, failure) = Motion::new(&uv, &uv.from_model(&start)?, target, options)?.run()?;
             let mut converted = Vec::with_capacity(pts.len());
             for p in pts {
                 converted.push(to_model_coordinates(&uv, p)?);
             }
-            (converted, ok)
+            (converted, failure)
         }
-        None => plan_points(model, &start, target, options)?,
+        None => Motion::new(model, &start, target, options)?.run()?,
     };
     for p in &mut points {
         p.reached = model.position(&p.q)?;
@@ -78,86 +114,353 @@ pub fn plan_task_space<K: Kinematics>(
     })
 }
 
-/// The points of a task-space plan in the coordinates of `model`, and the first failure.
-/// Every point lies within the limits: where the plan's solver returns a configuration
-/// outside them (`pinv` and `dls` do not enforce limits), the point is solved again by the
-/// QP from the last point.
-fn plan_points<K: Kinematics>(
-    model: &K,
-    start: &[f64],
-    target: &IkTarget,
-    options: &PlanOptions,
-) -> Result<(Vec<TrajectoryPoint>, Option<PlanFailure>), PlanError> {
-    let x0 = model.pose(start)?;
-    // a direction target is planned as the pose that turns the start's tool axis onto it by
-    // the shortest rotation (its rotation about the axis stays the start's): a pose path,
-    // which needs six coordinates or more to be followed
-    let goal_rotation = match (target.orientation, target.direction) {
-        (Some(r), _) => r,
-        (None, Some(d)) => {
-            let w = crate::ik::pointing_error(&x0.real, d);
-            Quaternion::from_rotation_vector(w) * x0.real
-        }
-        (None, None) => x0.real,
-    };
-    let oriented = target.orientation.is_some() || target.direction.is_some();
-    let goal = DualQuaternion::from_rotation_translation(goal_rotation, target.position);
-    let path = ScrewPath::new(x0, goal)?;
-    let t_total = options.duration;
-    let dt = t_total / (options.steps - 1) as f64;
-    let rows = if oriented { 6 } else { 3 };
-    let space = model.space();
-    let mut q = start.to_vec();
-    let (mut qd, mut qdd) = (vec![0.0; q.len()], vec![0.0; q.len()]);
-    let mut points = Vec::with_capacity(options.steps);
-    let mut failure = None;
-    // one workspace for every point's solve (the QP fallback's clarabel setup is kept)
-    let mut ws = IkWorkspace::new();
-    for k in 0..options.steps {
-        let tau = k as f64 / (options.steps - 1) as f64;
-        let (s, sd, sdd) = quintic(tau);
-        let (x, dx, ddx) = path.at(s);
-        let planned = x.translation();
-        if k > 0 {
-            let point_target = IkTarget {
-                position: planned,
-                orientation: oriented.then_some(x.real),
-                direction: None,
-                ..target.clone()
-            };
-            let mut guess: Vec<f64> = (0..q.len()).map(|i| q[i] + qd[i] * dt + 0.5 * qdd[i] * dt * dt).collect();
-            if space.violation(&guess).is_some() {
-                guess.clone_from(&q);
+/// The closed-loop rate law of a task-space plan on `model` (in its own coordinates), and
+/// its integration.
+struct Motion<'a, K> {
+    model: &'a K,
+    start: Vec<f64>,
+    path: ScrewPath,
+    /// Whether the orientation is planned too (6 task rows, else 3).
+    oriented: bool,
+    rows: usize,
+    /// The orientation the target asks for, for the position-only path's IK targets.
+    target: IkTarget,
+    options: PlanOptions,
+    /// The feedback gain `K` (1/s).
+    gain: f64,
+    scales: Vec<f64>,
+    cols: Vec<[f64; 6]>,
+    qp: StepSolver,
+    /// The corrector's IK (its clarabel setup kept across points).
+    ik: IkWorkspace,
+    /// How many points the corrector moved onto the path, and the largest move (in the
+    /// scaled coordinates).
+    corrections: (usize, f64),
+}
+
+/// `(xd_path + K e, xd_path, xdd_path)`, each `[p; w]`.
+type TaskRate = ([f64; 6], [f64; 6], [f64; 6]);
+
+/// Where a sub-step integration ended: the configuration, and the rates of its last two
+/// sub-steps if the last one was a QP sub-step (the rate law there is the QP's).
+struct Advanced {
+    q: Vec<f64>,
+    limited: Option<(Vec<f64>, Vec<f64>)>,
+}
+
+impl<'a, K: Kinematics> Motion<'a, K> {
+    fn new(model: &'a K, start: &[f64], target: &IkTarget, options: &PlanOptions) -> Result<Self, PlanError> {
+        let x0 = model.pose(start)?;
+        // a direction target is planned as the pose that turns the start's tool axis onto it
+        // by the shortest rotation (its rotation about the axis stays the start's): a pose
+        // path, which needs six coordinates or more to be followed
+        let goal_rotation = match (target.orientation, target.direction) {
+            (Some(r), _) => r,
+            (None, Some(d)) => {
+                let w = crate::ik::pointing_error(&x0.real, d);
+                Quaternion::from_rotation_vector(w) * x0.real
             }
-            let mut r: IkResult = ws.solve(model, &point_target, Some(&guess), options.solver, &options.ik)?;
-            if !r.within_limits() {
-                r = ws.solve(model, &point_target, Some(&q), Solver::Qp, &options.ik)?;
-            }
-            if !r.converged && failure.is_none() {
-                let reason = match &r.violation {
-                    Some(v) => format!("no configuration within the limits found ({v})"),
-                    None if oriented => format!(
-                        "the closest configuration within the limits found is {:.3e} mm and {:.3e} rad from the path",
-                        r.position_error, r.orientation_error
-                    ),
-                    None => format!(
-                        "the closest configuration within the limits found is {:.3e} mm from the path",
-                        r.position_error
-                    ),
-                };
-                failure = Some(PlanFailure { point: k, t: tau * t_total, reason });
-            }
-            q = r.q;
-        }
-        // task velocity and acceleration in time: d/dt = sd/T d/ds
-        let xd: [f64; 6] = std::array::from_fn(|i| dx[i] * sd / t_total);
-        let xdd: [f64; 6] = std::array::from_fn(|i| (ddx[i] * sd * sd + dx[i] * sdd) / (t_total * t_total));
-        (qd, qdd) = rates(model, &q, rows, &xd, &xdd)?;
-        // tendons in the planning coordinates (the bending vector for chains): analytic at
-        // straight; the reached position is filled in by the caller
-        points.push(point(space, tau * t_total, (q.clone(), qd.clone(), qdd.clone()), planned, planned)?);
+            (None, None) => x0.real,
+        };
+        let oriented = target.orientation.is_some() || target.direction.is_some();
+        let goal = DualQuaternion::from_rotation_translation(goal_rotation, target.position);
+        let space = model.space();
+        let scales = (0..start.len())
+            .map(|j| match space.kinds()[j].role {
+                CoordinateRole::Length => space.sections()[space.kinds()[j].section].1.length,
+                _ => 1.0,
+            })
+            .collect();
+        Ok(Self {
+            model,
+            start: start.to_vec(),
+            path: ScrewPath::new(x0, goal)?,
+            oriented,
+            rows: if oriented { 6 } else { 3 },
+            target: IkTarget { direction: None, ..target.clone() },
+            gain: options.gain / options.duration,
+            options: options.clone(),
+            scales,
+            cols: vec![[0.0; 6]; start.len()],
+            qp: StepSolver::precise(),
+            ik: IkWorkspace::new(),
+            corrections: (0, 0.0),
+        })
     }
-    Ok((points, failure))
+
+    /// The path's pose at time `t` and its velocity and acceleration `[p; w]` in time.
+    fn desired(&self, t: f64) -> (DualQuaternion<f64>, [f64; 6], [f64; 6]) {
+        let total = self.options.duration;
+        let (s, sd, sdd) = quintic(t / total);
+        let (x, dx, ddx) = self.path.at(s);
+        let xd = std::array::from_fn(|i| dx[i] * sd / total);
+        let xdd = std::array::from_fn(|i| (ddx[i] * sd * sd + dx[i] * sdd) / (total * total));
+        (x, xd, xdd)
+    }
+
+    /// The tip's error from the path's pose `goal`: `[p* - p; rotvec(r* r^-1)]` (the
+    /// rotation rows zero for a position task).
+    fn error(&self, goal: &DualQuaternion<f64>, q: &[f64]) -> Result<[f64; 6], PlanError> {
+        let mut e = [0.0; 6];
+        let p = if self.oriented {
+            let x = self.model.pose(q)?;
+            let w = (goal.real * x.real.conj()).rotation_vector();
+            e[3..].copy_from_slice(&w);
+            x.translation()
+        } else {
+            self.model.position(q)?
+        };
+        let pd = goal.translation();
+        for i in 0..3 {
+            e[i] = pd[i] - p[i];
+        }
+        Ok(e)
+    }
+
+    /// The task rate the law asks for at `(t, q)`, `xd_path + K e`, with the path's velocity
+    /// and acceleration.
+    fn task_rate(&self, t: f64, q: &[f64]) -> Result<TaskRate, PlanError> {
+        let (x, xd, xdd) = self.desired(t);
+        let e = self.error(&x, q)?;
+        Ok((std::array::from_fn(|i| xd[i] + self.gain * e[i]), xd, xdd))
+    }
+
+    /// The rate law at `(t, q)`, into `qd`; `true` when a limit binds it (see `limits`).
+    fn law(&mut self, t: f64, q: &[f64], qd: &mut [f64]) -> Result<bool, PlanError> {
+        Ok(self.bound_law(t, q, qd)?.is_some())
+    }
+
+    /// [`law`](Self::law), with the limits that bind it (their descriptions).
+    fn bound_law(&mut self, t: f64, q: &[f64], qd: &mut [f64]) -> Result<Option<Vec<String>>, PlanError> {
+        let (v, _, _) = self.task_rate(t, q)?;
+        rate(self.model, q, self.rows, &self.scales, &v, &mut self.cols, qd)?;
+        let near = limits::near(self.model.space(), q, &self.scales, f64::INFINITY);
+        if near.is_empty() {
+            return Ok(None);
+        }
+        let free: Vec<f64> = qd.iter().zip(&self.scales).map(|(d, s)| d / s).collect();
+        match limits::constrained_rate(self.rows, &self.cols, &v, &near, LIMIT_GAIN * self.gain, &free) {
+            Some((x, active)) => {
+                for ((d, x), s) in qd.iter_mut().zip(x).zip(&self.scales) {
+                    *d = x * s;
+                }
+                Ok(Some(active.into_iter().map(|i| near[i].what.clone()).collect()))
+            }
+            None => Ok(None),
+        }
+    }
+
+    fn feasible(&self, q: &[f64]) -> bool {
+        let space = self.model.space();
+        q.iter().all(|v| v.is_finite()) && space.within_limits(q) && {
+            let mut ok = true;
+            space.for_each_tendon_shortening(q, |_, row, dl| {
+                ok &= row.max_travel.is_none_or(|m| dl.abs() <= m + cc_robot::LIMIT_TOLERANCE);
+            });
+            ok
+        }
+    }
+
+    /// Integrates from `(t0, q0)` to `t1` in `m` sub-steps.
+    fn advance(&mut self, t0: f64, q0: &[f64], t1: f64, m: usize) -> Result<Advanced, PlanError> {
+        let n = q0.len();
+        let h = (t1 - t0) / m as f64;
+        let mut q = q0.to_vec();
+        let (mut k1, mut k2, mut k3, mut k4) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let mut stage = vec![0.0; n];
+        let mut next = vec![0.0; n];
+        let mut last_rate = vec![0.0; n];
+        let mut limited = None;
+        for i in 0..m {
+            let t = t0 + i as f64 * h;
+            self.law(t, &q, &mut k1)?;
+            for j in 0..n {
+                stage[j] = q[j] + 0.5 * h * k1[j];
+            }
+            self.law(t + 0.5 * h, &stage, &mut k2)?;
+            for j in 0..n {
+                stage[j] = q[j] + 0.5 * h * k2[j];
+            }
+            self.law(t + 0.5 * h, &stage, &mut k3)?;
+            for j in 0..n {
+                stage[j] = q[j] + h * k3[j];
+            }
+            self.law(t + h, &stage, &mut k4)?;
+            for j in 0..n {
+                next[j] = q[j] + h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+            }
+            let rate_now: Vec<f64>;
+            if self.feasible(&next) {
+                rate_now = (0..n).map(|j| (next[j] - q[j]) / h).collect();
+                limited = None;
+            } else {
+                // the velocity-level QP: the step that best reaches the path's next pose
+                let (goal, _, _) = self.desired(t + h);
+                let target = IkTarget {
+                    position: goal.translation(),
+                    orientation: self.oriented.then_some(goal.real),
+                    ..self.target.clone()
+                };
+                let problem =
+                    Problem::new(self.model, &target, self.options.tolerance, self.options.orientation_tolerance);
+                let e = problem.residual(&q)?;
+                let dq = constrained_step(&problem, &q, &e, QP_DAMPING, &mut self.qp)?;
+                for j in 0..n {
+                    next[j] = q[j] + dq[j];
+                }
+                rate_now = dq.iter().map(|d| d / h).collect();
+                limited = Some((last_rate.clone(), rate_now.clone()));
+            }
+            last_rate = rate_now;
+            q.copy_from_slice(&next);
+        }
+        Ok(Advanced { q, limited })
+    }
+
+    /// Whether the tip at `q` is within the plan's tolerances of the path's pose at `t`.
+    fn on_path(&self, t: f64, q: &[f64]) -> Result<(bool, f64, f64), PlanError> {
+        let (x, _, _) = self.desired(t);
+        let e = self.error(&x, q)?;
+        let position = vec3::norm([e[0], e[1], e[2]]);
+        let rotation = vec3::norm([e[3], e[4], e[5]]);
+        let ok = position <= self.options.tolerance && rotation <= self.options.orientation_tolerance;
+        Ok((ok, position, rotation))
+    }
+
+    /// The reported point at `(t, q)`: the rate law and its exact derivative there, or the
+    /// QP's last rates after a QP sub-step.
+    fn point_at(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        limited: Option<(Vec<f64>, Vec<f64>)>,
+        h: f64,
+    ) -> Result<TrajectoryPoint, PlanError> {
+        let (qd, qdd) = match limited {
+            Some((before, last)) => {
+                let qdd = last.iter().zip(&before).map(|(a, b)| (a - b) / h).collect();
+                (last, qdd)
+            }
+            None if self.law(t, q, &mut vec![0.0; q.len()])? => {
+                // a limit binds the law here: its rate, and the derivative of the law along
+                // the motion by a central difference (the bound law has no exact one)
+                let n = q.len();
+                let mut qd = vec![0.0; n];
+                self.law(t, q, &mut qd)?;
+                let delta = 1e-6 * self.options.duration;
+                let (mut after, mut before) = (vec![0.0; n], vec![0.0; n]);
+                let ahead: Vec<f64> = q.iter().zip(&qd).map(|(a, d)| a + d * delta).collect();
+                let behind: Vec<f64> = q.iter().zip(&qd).map(|(a, d)| a - d * delta).collect();
+                self.law(t + delta, &ahead, &mut after)?;
+                self.law(t - delta, &behind, &mut before)?;
+                let qdd = after.iter().zip(&before).map(|(a, b)| (a - b) / (2.0 * delta)).collect();
+                (qd, qdd)
+            }
+            None => {
+                let (v, xd, xdd) = self.task_rate(t, q)?;
+                let mut qd = vec![0.0; q.len()];
+                rate(self.model, q, self.rows, &self.scales, &v, &mut self.cols, &mut qd)?;
+                // d/dt (xd + K e) = xdd + K (xd - J qd)
+                let cols = jacobian_columns(self.model, q, self.rows)?;
+                let jqd: [f64; 6] = std::array::from_fn(|i| cols.iter().zip(&qd).map(|(c, d)| c[i] * d).sum());
+                let vd: [f64; 6] = std::array::from_fn(|i| xdd[i] + self.gain * (xd[i] - jqd[i]));
+                rates(self.model, q, self.rows, &self.scales, &v, &vd)?
+            }
+        };
+        let (x, _, _) = self.desired(t);
+        let planned = x.translation();
+        point(self.model.space(), t, (q.to_vec(), qd, qdd), planned, planned)
+    }
+
+    /// The reported points and the first failure (the points stop there).
+    fn run(mut self) -> Result<(Vec<TrajectoryPoint>, Option<PlanFailure>), PlanError> {
+        let steps = self.options.steps;
+        let total = self.options.duration;
+        let time = |k: usize| total * k as f64 / (steps - 1) as f64;
+        // enough sub-steps that K h <= 1/2 (the closed loop is then well inside the
+        // Runge-Kutta method's stability region)
+        let least = ((2.0 * self.options.gain / (steps - 1) as f64).ceil() as usize).clamp(1, MAX_SUBSTEPS);
+        let mut m = least;
+        let mut q = self.start.clone();
+        let mut points = Vec::with_capacity(steps);
+        points.push(self.point_at(0.0, &q, None, total)?);
+        for k in 1..steps {
+            let (t0, t1) = (time(k - 1), time(k));
+            loop {
+                let advanced = self.advance(t0, &q, t1, m)?;
+                let (ok, position, rotation) = self.on_path(t1, &advanced.q)?;
+                if ok {
+                    let h = (t1 - t0) / m as f64;
+                    points.push(self.point_at(t1, &advanced.q, advanced.limited, h)?);
+                    q = advanced.q;
+                    // try fewer sub-steps next time when well within the tolerance
+                    if position <= 0.01 * self.options.tolerance
+                        && rotation <= 0.01 * self.options.orientation_tolerance
+                    {
+                        m = (m / 2).max(least);
+                    }
+                    break;
+                }
+                if m >= MAX_SUBSTEPS {
+                    // leaving a singular start, the rates grow like t^(1/2): the first point
+                    // is corrected onto the path (nowhere else: there a failure is reported)
+                    let leaving_singular_start = k == 1 && self.start_is_singular()?;
+                    if let Some(corrected) = self.correct(t1, &advanced.q)?.filter(|_| leaving_singular_start) {
+                        let h = (t1 - t0) / m as f64;
+                        points.push(self.point_at(t1, &corrected, None, h)?);
+                        q = corrected;
+                        break;
+                    }
+                    let why = if self.oriented {
+                        format!("the tip stays {position:.3e} mm and {rotation:.3e} rad off the path")
+                    } else {
+                        format!("the tip stays {position:.3e} mm off the path")
+                    };
+                    let held = match self.bound_law(t1, &advanced.q, &mut vec![0.0; advanced.q.len()])? {
+                        Some(bound) => format!("a limit holds it ({})", bound.join(", ")),
+                        None => "the rate law cannot follow it (a singularity or the edge of the workspace)".to_owned(),
+                    };
+                    let failure =
+                        PlanFailure { point: k, t: t1, reason: format!("{why} with {MAX_SUBSTEPS} sub-steps: {held}") };
+                    return Ok((points, Some(failure)));
+                }
+                m = (m * 2).min(MAX_SUBSTEPS);
+            }
+        }
+        Ok((points, None))
+    }
+
+    /// Whether the task Jacobian at the start loses rank (a position task at the straight
+    /// configuration: the tip's z moves only at second order).
+    fn start_is_singular(&self) -> Result<bool, PlanError> {
+        let cols = jacobian_columns(self.model, &self.start, self.rows)?;
+        let scaled: Vec<[f64; 6]> = cols.iter().zip(&self.scales).map(|(c, s)| c.map(|v| v * s)).collect();
+        Ok(crate::ik::rank_deficient(self.rows, &scaled))
+    }
+
+    /// The configuration on the path at `t` nearest `q` (the QP's IK from `q`, every limit
+    /// kept), or `None` if the IK does not reach it.
+    fn correct(&mut self, t: f64, q: &[f64]) -> Result<Option<Vec<f64>>, PlanError> {
+        let (goal, _, _) = self.desired(t);
+        let target = IkTarget {
+            position: goal.translation(),
+            orientation: self.oriented.then_some(goal.real),
+            ..self.target.clone()
+        };
+        let options = IkOptions {
+            tolerance: Some(0.1 * self.options.tolerance),
+            orientation_tolerance: Some(0.1 * self.options.orientation_tolerance),
+            damping: 1e-9,
+            ..IkOptions::default()
+        };
+        let r = self.ik.solve(self.model, &target, Some(q), Solver::Qp, &options)?;
+        if !r.converged {
+            return Ok(None);
+        }
+        let moved = r.q.iter().zip(q).zip(&self.scales).map(|((a, b), s)| ((a - b) / s).abs()).fold(0.0, f64::max);
+        self.corrections = (self.corrections.0 + 1, self.corrections.1.max(moved));
+        Ok(Some(r.q))
+    }
 }
 
 /// Converts a point planned in the bending-vector form `uv` to the model's coordinates,

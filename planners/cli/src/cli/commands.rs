@@ -287,9 +287,9 @@ pub struct PlanArgs {
     /// Start configuration (default: straight).
     #[arg(long, allow_hyphen_values = true, value_name = "v1,v2,...")]
     q0: Option<String>,
-    /// IK solver at every point.
-    #[arg(long, default_value = "dls")]
-    solver: String,
+    /// How far the tip may be from the path at a point (mm); the integration refines until it is.
+    #[arg(long, default_value_t = PlanOptions::default().tolerance)]
+    tolerance: f64,
     /// Output folder for trajectory.csv and trajectory.png.
     #[arg(long, default_value = "results")]
     out: PathBuf,
@@ -301,7 +301,7 @@ pub fn plan(a: &PlanArgs) -> Result<i32, CliError> {
     let t = target(&a.goal)?;
     let q0 = a.q0.as_ref().map(|q| exactly(q, model.dof(), "--q0")).transpose()?;
     let options =
-        PlanOptions { steps: a.steps, duration: a.duration, solver: solver(&a.solver)?, ..PlanOptions::default() };
+        PlanOptions { steps: a.steps, duration: a.duration, tolerance: a.tolerance, ..PlanOptions::default() };
     let traj = plan_task_space(&model, q0.as_deref(), &t, &options)?;
     std::fs::create_dir_all(&a.out).map_err(|e| CliError::Failed(format!("cannot create {}: {e}", a.out.display())))?;
     let csv = a.out.join("trajectory.csv");
@@ -330,7 +330,7 @@ pub fn plan(a: &PlanArgs) -> Result<i32, CliError> {
         println!(
             "{} points, {}, max tracking error {:.3e} mm, final position [{:.6}, {:.6}, {:.6}] mm",
             traj.points.len(),
-            if traj.converged { "every IK converged" } else { "some IK did NOT converge" },
+            if traj.converged { "on the path at every point" } else { "STOPPED before the end" },
             traj.max_error(),
             last[0],
             last[1],
@@ -339,7 +339,7 @@ pub fn plan(a: &PlanArgs) -> Result<i32, CliError> {
         println!("wrote {}\nwrote {}", csv.display(), png.display());
     }
     if let Some(f) = &traj.failure {
-        eprintln!("ccrobot: the plan does not follow its path from {f}");
+        eprintln!("ccrobot: the plan stops at {f}");
     }
     Ok(if traj.converged { 0 } else { 3 })
 }

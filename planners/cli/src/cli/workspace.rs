@@ -37,6 +37,10 @@ pub fn workspace(a: &WorkspaceArgs) -> Result<i32, CliError> {
     if !(1..=MAX_SAMPLES).contains(&a.samples) {
         return Err(CliError::Input(format!("--samples must be 1 to {MAX_SAMPLES}, got {}", a.samples)));
     }
+    // the image format comes from the extension: check it before the sampling
+    if !a.out.extension().is_some_and(|e| e.eq_ignore_ascii_case("png")) {
+        return Err(CliError::Input(format!("--out must name a .png file, got {}", a.out.display())));
+    }
     let chain = a.common.chain()?;
     let model = a.common.model_of(&chain)?;
     let failed =
