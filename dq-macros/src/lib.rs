@@ -47,7 +47,8 @@ pub fn continuum_robot(input: TokenStream) -> TokenStream {
             Err(errors) => {
                 let mut all: Option<syn::Error> = None;
                 for e in errors {
-                    let message = e.sentence();
+                    // the field's path first, as robot files print it: the key and its item
+                    let message = e.to_string();
                     let error = match locations.of_error(&e) {
                         Some(tokens) => syn::Error::new_spanned(tokens, message),
                         None => syn::Error::new(d.name.span(), message),

@@ -493,19 +493,23 @@ pub fn interpret<L: Clone>(raw: &RawRobot<L>) -> (Result<RobotSpec, Vec<Descript
         let index = links.len();
         match item.kind.as_str() {
             "base" => {
-                cx.at("base", &item.location);
                 if base.is_some() {
-                    cx.error("base", "`base` is given twice");
-                } else if !links.is_empty() || tool.is_some() {
+                    // at the second `base` (the first keeps the path's location)
+                    cx.error_at("base", "`base` is given twice", &item.location);
+                    continue;
+                }
+                cx.at("base", &item.location);
+                if !links.is_empty() || tool.is_some() {
                     cx.error("base", "`base` must come first, before every section and offset");
                 }
                 base = Some(cx.pose(item, "base"));
             }
             "tool" => {
-                cx.at("tool", &item.location);
                 if tool.is_some() {
-                    cx.error("tool", "`tool` is given twice");
+                    cx.error_at("tool", "`tool` is given twice", &item.location);
+                    continue;
                 }
+                cx.at("tool", &item.location);
                 tool = Some(cx.pose(item, "tool"));
             }
             "section" | "offset" => {
@@ -584,6 +588,34 @@ mod tests {
 
     fn message(items: Vec<RawItem<()>>) -> String {
         robot(items).unwrap_err().iter().map(ToString::to_string).collect::<Vec<_>>().join("; ")
+    }
+
+    #[test]
+    fn a_repeated_base_or_tool_is_located_at_the_second_one() {
+        for kind in ["base", "tool"] {
+            let items = |k: &str| {
+                let second = RawItem::new(k, 2u8, vec![]);
+                let first = RawItem::new(k, 1u8, vec![]);
+                let mut s = RawItem::new("section", 0u8, vec![]);
+                for (key, v) in [("name", "s"), ("length", "100"), ("tendons", "4"), ("radius", "5")] {
+                    s.entries.push(RawEntry::new(key, RawValue::Text(v.to_owned(), 0u8)));
+                }
+                if k == "base" { vec![first, second, s] } else { vec![s, first, second] }
+            };
+            let (spec, locations) =
+                interpret(&RawRobot { name: Some(("r".into(), 0u8)), items: items(kind), extra: vec![] });
+            let errors = spec.unwrap_err();
+            let twice = errors.iter().find(|e| e.message.contains("given twice")).unwrap();
+            assert_eq!(locations.of_error(twice), Some(&2), "{kind}: {errors:?}");
+        }
+    }
+
+    #[test]
+    fn a_huge_tendon_count_is_quoted_as_written() {
+        let entries = [("name", "s"), ("length", "100"), ("tendons", "9223372036854775807"), ("radius", "5")];
+        let item = RawItem::new("section", (), entries.iter().map(|(k, v)| RawEntry::new(*k, text(v))).collect());
+        let m = message(vec![item]);
+        assert!(m.contains("got 9223372036854775807"), "{m}");
     }
 
     #[test]

@@ -449,10 +449,10 @@ impl PoseSpec {
         Ok(Self { translation, rotation: Self::unit_rotation(rotation).map_or(rotation, |(r, _)| r) })
     }
 
-    /// `r / |r|` (a scaled norm, so tiny and huge `r` work) and `|r|`, the division repeated
-    /// while it still changes the bits (at most a few times): normalising the result again
-    /// gives the same bits, so a rotation written to a robot file reads back exactly.
-    /// `None` unless `r` is finite and non-zero.
+    /// `r / |r|` (a scaled norm, so tiny and huge `r` work) and `|r|`; an `r` whose norm is
+    /// within 8 ulps of 1 is returned as it is. The result's norm is within that window, so
+    /// normalising it again gives the same bits: a rotation written to a robot file reads
+    /// back exactly. `None` unless `r` is finite and non-zero.
     ///
     /// ```
     /// use cc_description::PoseSpec;
@@ -473,24 +473,12 @@ impl PoseSpec {
         if !(n.is_finite() && n > 0.0) {
             return None;
         }
-        let mut unit = r.map(|v| v / n);
-        let mut previous = unit;
-        for _ in 0..8 {
-            let again = unit.map(|v| v / norm(&unit));
-            if again == unit {
-                break;
-            }
-            if again == previous {
-                // a two-cycle of roundings: both ends give the same, smaller, one
-                let smaller = |a: &[f64; 4], b: &[f64; 4]| {
-                    a.iter().zip(b).map(|(x, y)| x.total_cmp(y)).find(|o| o.is_ne()) == Some(std::cmp::Ordering::Less)
-                };
-                unit = if smaller(&again, &unit) { again } else { unit };
-                break;
-            }
-            previous = unit;
-            unit = again;
+        // a quaternion that is unit to rounding is kept as it is: dividing by a norm of
+        // 1 +- a few ulps would only move its last bits (and do so again on every read)
+        if (n - 1.0).abs() <= 8.0 * f64::EPSILON {
+            return Some((r, n));
         }
+        let unit = r.map(|v| v / n);
         Some((unit, n))
     }
 
