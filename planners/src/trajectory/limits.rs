@@ -15,8 +15,39 @@ use nalgebra::{DMatrix, DVector};
 pub(super) struct Limit {
     value: f64,
     gradient: Vec<(usize, f64)>,
-    /// Which limit, for messages.
-    pub what: String,
+    which: Which,
+}
+
+/// Which limit (described only for messages: the rate law runs without formatting).
+#[derive(Clone, Copy)]
+enum Which {
+    Upper(usize),
+    Lower(usize),
+    Bend(usize),
+    Plane(usize),
+    Travel(usize),
+}
+
+impl Limit {
+    /// The limit in words (`space` is the space it was found in).
+    pub(super) fn describe(&self, space: &ConfigurationSpace) -> String {
+        match self.which {
+            Which::Upper(j) => format!("the upper limit {} of {}", space.limits()[j][1], space.labels()[j]),
+            Which::Lower(j) => format!("the lower limit {} of {}", space.limits()[j][0], space.labels()[j]),
+            Which::Bend(k) => {
+                format!("the largest bend {} rad of section {}", space.sections()[k].1.max_bending, k + 1)
+            }
+            Which::Plane(k) => {
+                let [lo, hi] = space.sections()[k].1.delta;
+                format!("the bending-plane range [{lo}, {hi}] rad of section {}", k + 1)
+            }
+            Which::Travel(r) => {
+                let row = &space.tendon_rows()[r];
+                let max = row.max_travel.unwrap_or(f64::INFINITY);
+                format!("the travel {max} mm of tendon {} of section {}", row.tendon + 1, row.section + 1)
+            }
+        }
+    }
 }
 
 impl Limit {
@@ -25,25 +56,26 @@ impl Limit {
     }
 }
 
-/// The limits of `space` at `q` with `c(q) >= -reach` (within reach of binding, or beyond).
-pub(super) fn near(space: &ConfigurationSpace, q: &[f64], scales: &[f64], reach: f64) -> Vec<Limit> {
+/// The limits of `space` at `q` that the scaled rate `x` could push faster than `gain`
+/// times their distance (`|grad c| |x| >= -gain c`): the only ones that can bind. No
+/// allocation when none can (the usual case away from limits).
+pub(super) fn near(space: &ConfigurationSpace, q: &[f64], scales: &[f64], x: &[f64], gain: f64) -> Vec<Limit> {
+    let speed = x.iter().map(|v| v * v).sum::<f64>().sqrt();
     let mut out = Vec::new();
-    let mut push = |value: f64, gradient: Vec<(usize, f64)>, what: &dyn Fn() -> String| {
-        if value >= -reach {
-            let gradient = gradient.into_iter().map(|(j, g)| (j, g * scales[j])).collect();
-            out.push(Limit { value, gradient, what: what() });
+    let mut push = |value: f64, gradient: &[(usize, f64)], which: Which| {
+        let size = gradient.iter().map(|&(j, g)| (g * scales[j]).powi(2)).sum::<f64>().sqrt();
+        if size * speed >= -gain * value {
+            let gradient = gradient.iter().map(|&(j, g)| (j, g * scales[j])).collect();
+            out.push(Limit { value, gradient, which });
         }
     };
-    let labels = space.labels();
     for (j, (kind, [lo, hi])) in space.kinds().iter().zip(space.limits()).enumerate() {
         match kind.role {
             CoordinateRole::Length | CoordinateRole::Twist => {
-                push(q[j] - hi, vec![(j, 1.0)], &|| format!("the upper limit {hi} of {}", labels[j]));
-                push(lo - q[j], vec![(j, -1.0)], &|| format!("the lower limit {lo} of {}", labels[j]));
+                push(q[j] - hi, &[(j, 1.0)], Which::Upper(j));
+                push(lo - q[j], &[(j, -1.0)], Which::Lower(j));
             }
-            CoordinateRole::Phi => {
-                push(q[j] - hi, vec![(j, 1.0)], &|| format!("the upper limit {hi} of {}", labels[j]))
-            }
+            CoordinateRole::Phi => push(q[j] - hi, &[(j, 1.0)], Which::Upper(j)),
             _ => {}
         }
     }
@@ -55,30 +87,26 @@ pub(super) fn near(space: &ConfigurationSpace, q: &[f64], scales: &[f64], reach:
         let (u, v) = (q[*at], q[at + 1]);
         let phi = u.hypot(v);
         if phi > 0.0 {
-            push(phi - s.max_bending, vec![(*at, u / phi), (at + 1, v / phi)], &|| {
-                format!("the largest bend {} rad of section {}", s.max_bending, k + 1)
-            });
+            push(phi - s.max_bending, &[(*at, u / phi), (at + 1, v / phi)], Which::Bend(k));
         }
         if !s.bends_in_every_plane() && s.delta[1] - s.delta[0] <= std::f64::consts::PI {
             // inside: left of the ray at delta_min and right of the ray at delta_max
             let [lo, hi] = s.delta;
             let (sl, cl) = lo.sin_cos();
             let (sh, ch) = hi.sin_cos();
-            let plane = || format!("the bending-plane range [{lo}, {hi}] rad of section {}", k + 1);
-            push(-(-sl * u + cl * v), vec![(*at, sl), (at + 1, -cl)], &plane);
-            push(-(sh * u - ch * v), vec![(*at, -sh), (at + 1, ch)], &plane);
+            push(-(-sl * u + cl * v), &[(*at, sl), (at + 1, -cl)], Which::Plane(k));
+            push(-(sh * u - ch * v), &[(*at, -sh), (at + 1, ch)], Which::Plane(k));
         }
     }
-    if all_uv {
+    if all_uv && space.tendon_rows().iter().any(|r| r.max_travel.is_some()) {
         let mut shortenings = vec![0.0; space.tendon_rows().len()];
         space.for_each_tendon_shortening(q, |i, _, dl| shortenings[i] = dl);
-        for (row, dl) in space.tendon_rows().iter().zip(shortenings) {
+        for (r, (row, dl)) in space.tendon_rows().iter().zip(shortenings).enumerate() {
             let Some(max) = row.max_travel else { continue };
             let sign = dl.signum();
-            let gradient = space.tendon_gradient(row).into_iter().map(|(j, g)| (j, sign * g)).collect();
-            push(dl.abs() - max, gradient, &|| {
-                format!("the travel {max} mm of tendon {} of section {}", row.tendon + 1, row.section + 1)
-            });
+            let gradient: Vec<(usize, f64)> =
+                space.tendon_gradient(row).into_iter().map(|(j, g)| (j, sign * g)).collect();
+            push(dl.abs() - max, &gradient, Which::Travel(r));
         }
     }
     out

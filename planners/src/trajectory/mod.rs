@@ -5,21 +5,21 @@
 //! - [`plan_joint_space`]: `q(t) = q0 + (q1 - q0) s(t/T)`, derivatives analytic.
 //! - [`plan_task_space`]: the tip follows the dual-quaternion screw path from the start pose
 //!   to the goal (ScLERP `x0 (x0* x1)^s`; for a position-only goal the straight line, which
-//!   is the ScLERP of the translations), time-scaled by the quintic; IK at every point, warm
-//!   started from the previous one. Joint rates are the minimum-norm rates
-//!   `qd = J+ xd = J^T y` and the accelerations their exact time derivative
-//!   `qdd = J+ (xdd - Jd qd) + (I - J+ J) Jd^T y` (the last term, the derivative of `J+`,
-//!   lies in the null space: it matters on redundant robots), with `xd, xdd` differentiated
-//!   through the ScLERP and `Jd` from the mixed second derivatives of the model (nested dual
-//!   numbers): no finite differences. Where the task Jacobian loses rank (a position task
-//!   at the straight configuration) `J+` has no derivative: the rates there are those of
-//!   the pseudo-inverse at a singular point, and near it the true accelerations grow like
-//!   `t^(-1/2)`.
+//!   is the ScLERP of the translations), time-scaled by the quintic, as one motion: the
+//!   integral of closed-loop IK `qd = S (J S)+ (xd + K e)` (RK4 with sub-steps), whose rates
+//!   are reported with their exact time derivative
+//!   `qdd = J+ (vd - Jd qd) + (I - J+ J) Jd^T y` (the last term, the derivative of `J+`, lies
+//!   in the null space: it matters on redundant robots), `Jd` from the mixed second
+//!   derivatives of the model (nested dual numbers): no finite differences. Where the task
+//!   Jacobian loses rank (a position task at the straight configuration) `J+` has no
+//!   derivative: the rates there are those of the pseudo-inverse at a singular point, and
+//!   near it the true accelerations grow like `t^(-1/2)`.
 //!
 //! Owns the options and the quintic (this file), the points and trajectories (`points`), the
-//! joint-space plan (`joint`), the task-space plan (`task`) along the screw path (`screw`)
-//! with its minimum-norm rates (`rates`). May use: `ik` (each point's solve), `error`, and
-//! the models of `cc-robot`.
+//! joint-space plan (`joint`), the task-space plan (`task`) along the screw path (`screw`) as
+//! the integral of its rate law (`rates`: the minimum-norm law and its exact derivative;
+//! `limits`: the limits that bind it). May use: `ik` (the velocity-level QP, the corrector
+//! at a singular start), `error`, and the models of `cc-robot`.
 
 use crate::error::PlanError;
 

@@ -64,36 +64,13 @@ pub(super) fn rates<K: Kinematics>(
     Ok((qd, qdd))
 }
 
-/// The rate `qd = S (J S)+ v` alone (no second derivatives), into `qd`; `cols` is scratch.
-pub(super) fn rate<K: Kinematics>(
-    model: &K,
-    q: &[f64],
-    rows: usize,
-    scales: &[f64],
-    v: &[f64; 6],
-    cols: &mut [[f64; 6]],
-    qd: &mut [f64],
-) -> Result<(), PlanError> {
-    if rows == 3 {
-        let mut p = [[0.0; 3]; 32];
-        if q.len() <= p.len() {
-            let p = &mut p[..q.len()];
-            model.position_jacobian_into(q, p)?;
-            for (c, s) in cols.iter_mut().zip(p.iter()) {
-                *c = [s[0], s[1], s[2], 0.0, 0.0, 0.0];
-            }
-        } else {
-            cols.copy_from_slice(&jacobian_columns(model, q, rows)?);
-        }
-    } else {
-        model.geometric_jacobian_into(q, cols)?;
-    }
+/// `qd = S (J S)+ v` from the unscaled Jacobian columns `cols` (scaled in place).
+pub(super) fn scaled_min_norm(rows: usize, scales: &[f64], cols: &mut [[f64; 6]], v: &[f64; 6], qd: &mut [f64]) {
     scale_columns(cols, scales);
     crate::ik::min_norm_step_public(rows, cols, v, qd);
     for (d, s) in qd.iter_mut().zip(scales) {
         *d *= s;
     }
-    Ok(())
 }
 
 /// Multiplies column `j` by `scales[j]`.

@@ -7,7 +7,7 @@ use cc_robot::{CoordinateRole, InBendingVector, Kinematics};
 
 use super::limits;
 use super::points::{PlanFailure, Trajectory, TrajectoryPoint, point, tendon_labels};
-use super::rates::{D2, jacobian_columns, rate, rates};
+use super::rates::{D2, jacobian_columns, rates, scaled_min_norm};
 use super::screw::ScrewPath;
 use super::{PlanOptions, check, quintic};
 use crate::error::PlanError;
@@ -130,6 +130,11 @@ struct Motion<'a, K> {
     gain: f64,
     scales: Vec<f64>,
     cols: Vec<[f64; 6]>,
+    /// Scratch of the position Jacobian.
+    position_cols: Vec<[f64; 3]>,
+    /// For a position task: the straight line `p0 + s (p1 - p0)` and the start's rotation
+    /// (the screw path's translation; evaluated without the path's exponential).
+    line: Option<([f64; 3], [f64; 3], Quaternion<f64>)>,
     qp: StepSolver,
     /// The corrector's IK (its clarabel setup kept across points).
     ik: IkWorkspace,
@@ -182,6 +187,11 @@ impl<'a, K: Kinematics> Motion<'a, K> {
             options: options.clone(),
             scales,
             cols: vec![[0.0; 6]; start.len()],
+            position_cols: vec![[0.0; 3]; start.len()],
+            line: (!oriented).then(|| {
+                let p0 = x0.translation();
+                (p0, std::array::from_fn(|i| target.position[i] - p0[i]), x0.real)
+            }),
             qp: StepSolver::precise(),
             ik: IkWorkspace::new(),
             corrections: (0, 0.0),
@@ -192,6 +202,12 @@ impl<'a, K: Kinematics> Motion<'a, K> {
     fn desired(&self, t: f64) -> (DualQuaternion<f64>, [f64; 6], [f64; 6]) {
         let total = self.options.duration;
         let (s, sd, sdd) = quintic(t / total);
+        if let Some((p0, delta, r0)) = &self.line {
+            let p = std::array::from_fn(|i| p0[i] + s * delta[i]);
+            let xd = std::array::from_fn(|i| if i < 3 { delta[i] * sd / total } else { 0.0 });
+            let xdd = std::array::from_fn(|i| if i < 3 { delta[i] * sdd / (total * total) } else { 0.0 });
+            return (DualQuaternion::from_rotation_translation(*r0, p), xd, xdd);
+        }
         let (x, dx, ddx) = self.path.at(s);
         let xd = std::array::from_fn(|i| dx[i] * sd / total);
         let xdd = std::array::from_fn(|i| (ddx[i] * sd * sd + dx[i] * sdd) / (total * total));
@@ -225,6 +241,32 @@ impl<'a, K: Kinematics> Motion<'a, K> {
         Ok((std::array::from_fn(|i| xd[i] + self.gain * e[i]), xd, xdd))
     }
 
+    /// The law without limits at `(t, q)`, `qd = S (J S)+ v`, into `qd`; returns the task
+    /// rate `v = xd_path + K e` and leaves the scaled Jacobian in `self.cols`. One Jacobian
+    /// walk gives both the Jacobian and the tip (for the error).
+    fn free_law(&mut self, t: f64, q: &[f64], qd: &mut [f64]) -> Result<[f64; 6], PlanError> {
+        let (goal, xd, _) = self.desired(t);
+        let mut e = [0.0; 6];
+        let p = if self.oriented {
+            let x = self.model.geometric_jacobian_into(q, &mut self.cols)?;
+            e[3..].copy_from_slice(&(goal.real * x.real.conj()).rotation_vector());
+            x.translation()
+        } else {
+            let p = self.model.position_jacobian_into(q, &mut self.position_cols)?;
+            for (c, s) in self.cols.iter_mut().zip(&self.position_cols) {
+                *c = [s[0], s[1], s[2], 0.0, 0.0, 0.0];
+            }
+            p
+        };
+        let pd = goal.translation();
+        for i in 0..3 {
+            e[i] = pd[i] - p[i];
+        }
+        let v: [f64; 6] = std::array::from_fn(|i| xd[i] + self.gain * e[i]);
+        scaled_min_norm(self.rows, &self.scales, &mut self.cols, &v, qd);
+        Ok(v)
+    }
+
     /// The rate law at `(t, q)`, into `qd`; `true` when a limit binds it (see `limits`).
     fn law(&mut self, t: f64, q: &[f64], qd: &mut [f64]) -> Result<bool, PlanError> {
         Ok(self.bound_law(t, q, qd)?.is_some())
@@ -232,19 +274,19 @@ impl<'a, K: Kinematics> Motion<'a, K> {
 
     /// [`law`](Self::law), with the limits that bind it (their descriptions).
     fn bound_law(&mut self, t: f64, q: &[f64], qd: &mut [f64]) -> Result<Option<Vec<String>>, PlanError> {
-        let (v, _, _) = self.task_rate(t, q)?;
-        rate(self.model, q, self.rows, &self.scales, &v, &mut self.cols, qd)?;
-        let near = limits::near(self.model.space(), q, &self.scales, f64::INFINITY);
+        let v = self.free_law(t, q, qd)?;
+        let free: Vec<f64> = qd.iter().zip(&self.scales).map(|(d, s)| d / s).collect();
+        let gain = LIMIT_GAIN * self.gain;
+        let near = limits::near(self.model.space(), q, &self.scales, &free, gain);
         if near.is_empty() {
             return Ok(None);
         }
-        let free: Vec<f64> = qd.iter().zip(&self.scales).map(|(d, s)| d / s).collect();
-        match limits::constrained_rate(self.rows, &self.cols, &v, &near, LIMIT_GAIN * self.gain, &free) {
+        match limits::constrained_rate(self.rows, &self.cols, &v, &near, gain, &free) {
             Some((x, active)) => {
                 for ((d, x), s) in qd.iter_mut().zip(x).zip(&self.scales) {
                     *d = x * s;
                 }
-                Ok(Some(active.into_iter().map(|i| near[i].what.clone()).collect()))
+                Ok(Some(active.into_iter().map(|i| near[i].describe(self.model.space())).collect()))
             }
             None => Ok(None),
         }
@@ -359,7 +401,7 @@ impl<'a, K: Kinematics> Motion<'a, K> {
             None => {
                 let (v, xd, xdd) = self.task_rate(t, q)?;
                 let mut qd = vec![0.0; q.len()];
-                rate(self.model, q, self.rows, &self.scales, &v, &mut self.cols, &mut qd)?;
+                self.free_law(t, q, &mut qd)?;
                 // d/dt (xd + K e) = xdd + K (xd - J qd)
                 let cols = jacobian_columns(self.model, q, self.rows)?;
                 let jqd: [f64; 6] = std::array::from_fn(|i| cols.iter().zip(&qd).map(|(c, d)| c[i] * d).sum());
@@ -381,6 +423,9 @@ impl<'a, K: Kinematics> Motion<'a, K> {
         // Runge-Kutta method's stability region)
         let least = ((2.0 * self.options.gain / (steps - 1) as f64).ceil() as usize).clamp(1, MAX_SUBSTEPS);
         let mut m = least;
+        // leaving a singular start the rates grow like t^(1/2): the first point is corrected
+        // onto the path after a few sub-step doublings (nowhere else: a failure is reported)
+        let singular_start = self.start_is_singular()?;
         let mut q = self.start.clone();
         let mut points = Vec::with_capacity(steps);
         points.push(self.point_at(0.0, &q, None, total)?);
@@ -401,10 +446,9 @@ impl<'a, K: Kinematics> Motion<'a, K> {
                     }
                     break;
                 }
-                if m >= MAX_SUBSTEPS {
-                    // leaving a singular start, the rates grow like t^(1/2): the first point
-                    // is corrected onto the path (nowhere else: there a failure is reported)
-                    let leaving_singular_start = k == 1 && self.start_is_singular()?;
+                let leaving_singular_start = k == 1 && singular_start;
+                let cap = if leaving_singular_start { (4 * least).min(MAX_SUBSTEPS) } else { MAX_SUBSTEPS };
+                if m >= cap {
                     if let Some(corrected) = self.correct(t1, &advanced.q)?.filter(|_| leaving_singular_start) {
                         let h = (t1 - t0) / m as f64;
                         points.push(self.point_at(t1, &corrected, None, h)?);
@@ -420,8 +464,7 @@ impl<'a, K: Kinematics> Motion<'a, K> {
                         Some(bound) => format!("a limit holds it ({})", bound.join(", ")),
                         None => "the rate law cannot follow it (a singularity or the edge of the workspace)".to_owned(),
                     };
-                    let failure =
-                        PlanFailure { point: k, t: t1, reason: format!("{why} with {MAX_SUBSTEPS} sub-steps: {held}") };
+                    let failure = PlanFailure { point: k, t: t1, reason: format!("{why} with {m} sub-steps: {held}") };
                     return Ok((points, Some(failure)));
                 }
                 m = (m * 2).min(MAX_SUBSTEPS);
