@@ -287,22 +287,25 @@ fn file_cycles(layers: &Layers) -> Vec<String> {
     problems
 }
 
+/// Fails with every problem that `check` finds in any crate, one a line.
+fn assert_every_crate_passes(check: fn(&Layers) -> Vec<String>) {
+    let problems: Vec<String> = CRATES.iter().flat_map(check).collect();
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
 #[test]
 fn imports_point_down_the_map_in_every_crate() {
-    let problems: Vec<String> = CRATES.iter().flat_map(layer_violations).collect();
-    assert!(problems.is_empty(), "{}", problems.join("\n"));
+    assert_every_crate_passes(layer_violations);
 }
 
 #[test]
 fn every_module_of_every_crate_is_on_the_map() {
-    let problems: Vec<String> = CRATES.iter().flat_map(unranked_modules).collect();
-    assert!(problems.is_empty(), "{}", problems.join("\n"));
+    assert_every_crate_passes(unranked_modules);
 }
 
 #[test]
 fn no_two_files_of_a_folder_import_each_other() {
-    let problems: Vec<String> = CRATES.iter().flat_map(file_cycles).collect();
-    assert!(problems.is_empty(), "{}", problems.join("\n"));
+    assert_every_crate_passes(file_cycles);
 }
 
 #[test]
