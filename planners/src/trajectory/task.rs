@@ -138,13 +138,7 @@ struct Motion<'a, K> {
     qp: StepSolver,
     /// The corrector's IK (its clarabel setup kept across points).
     ik: IkWorkspace,
-    /// How many points the corrector moved onto the path, and the largest move (in the
-    /// scaled coordinates).
-    corrections: (usize, f64),
 }
-
-/// `(xd_path + K e, xd_path, xdd_path)`, each `[p; w]`.
-type TaskRate = ([f64; 6], [f64; 6], [f64; 6]);
 
 /// Where a sub-step integration ended: the configuration, and the rates of its last two
 /// sub-steps if the last one was a QP sub-step (the rate law there is the QP's).
@@ -194,7 +188,6 @@ impl<'a, K: Kinematics> Motion<'a, K> {
             }),
             qp: StepSolver::precise(),
             ik: IkWorkspace::new(),
-            corrections: (0, 0.0),
         })
     }
 
@@ -231,14 +224,6 @@ impl<'a, K: Kinematics> Motion<'a, K> {
             e[i] = pd[i] - p[i];
         }
         Ok(e)
-    }
-
-    /// The task rate the law asks for at `(t, q)`, `xd_path + K e`, with the path's velocity
-    /// and acceleration.
-    fn task_rate(&self, t: f64, q: &[f64]) -> Result<TaskRate, PlanError> {
-        let (x, xd, xdd) = self.desired(t);
-        let e = self.error(&x, q)?;
-        Ok((std::array::from_fn(|i| xd[i] + self.gain * e[i]), xd, xdd))
     }
 
     /// The law without limits at `(t, q)`, `qd = S (J S)+ v`, into `qd`; returns the task
@@ -399,12 +384,14 @@ impl<'a, K: Kinematics> Motion<'a, K> {
                 (qd, qdd)
             }
             None => {
-                let (v, xd, xdd) = self.task_rate(t, q)?;
                 let mut qd = vec![0.0; q.len()];
-                self.free_law(t, q, &mut qd)?;
-                // d/dt (xd + K e) = xdd + K (xd - J qd)
-                let cols = jacobian_columns(self.model, q, self.rows)?;
-                let jqd: [f64; 6] = std::array::from_fn(|i| cols.iter().zip(&qd).map(|(c, d)| c[i] * d).sum());
+                let v = self.free_law(t, q, &mut qd)?;
+                let (_, xd, xdd) = self.desired(t);
+                // d/dt (xd + K e) = xdd + K (xd - J qd); `cols` holds J S
+                let cols = &self.cols;
+                let jqd: [f64; 6] = std::array::from_fn(|i| {
+                    cols.iter().zip(&qd).zip(&self.scales).map(|((c, d), s)| c[i] * d / s).sum()
+                });
                 let vd: [f64; 6] = std::array::from_fn(|i| xdd[i] + self.gain * (xd[i] - jqd[i]));
                 rates(self.model, q, self.rows, &self.scales, &v, &vd)?
             }
@@ -500,8 +487,6 @@ impl<'a, K: Kinematics> Motion<'a, K> {
         if !r.converged {
             return Ok(None);
         }
-        let moved = r.q.iter().zip(q).zip(&self.scales).map(|((a, b), s)| ((a - b) / s).abs()).fold(0.0, f64::max);
-        self.corrections = (self.corrections.0 + 1, self.corrections.1.max(moved));
         Ok(Some(r.q))
     }
 }
