@@ -55,15 +55,7 @@ impl PseudoInverse<6> for Eigen {
 pub(crate) fn rank_deficient(rows: usize, cols: &[[f64; 6]]) -> bool {
     macro_rules! check {
         ($m:literal) => {{
-            let mut a = SMatrix::<f64, $m, $m>::zeros();
-            for c in cols {
-                for i in 0..$m {
-                    for j in 0..$m {
-                        a[(i, j)] += c[i] * c[j];
-                    }
-                }
-            }
-            let eig = a.symmetric_eigen();
+            let eig = gram::<$m>(cols).symmetric_eigen();
             let max = eig.eigenvalues.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
             eig.eigenvalues.iter().any(|v| *v <= 1e-12 * max)
         }};
@@ -95,10 +87,8 @@ where
     }
 }
 
-fn multipliers<const M: usize>(cols: &[[f64; 6]], e: &[f64; 6], lambda2: f64) -> SVector<f64, M>
-where
-    Eigen: PseudoInverse<M>,
-{
+/// `J J^T` (M x M) of the first `M` rows of the Jacobian given by columns.
+fn gram<const M: usize>(cols: &[[f64; 6]]) -> SMatrix<f64, M, M> {
     let mut a = SMatrix::<f64, M, M>::zeros();
     for c in cols {
         for i in 0..M {
@@ -107,6 +97,14 @@ where
             }
         }
     }
+    a
+}
+
+fn multipliers<const M: usize>(cols: &[[f64; 6]], e: &[f64; 6], lambda2: f64) -> SVector<f64, M>
+where
+    Eigen: PseudoInverse<M>,
+{
+    let mut a = gram::<M>(cols);
     let rhs = SVector::<f64, M>::from_fn(|i, _| e[i]);
     if lambda2 > 0.0 {
         for i in 0..M {

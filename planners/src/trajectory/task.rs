@@ -278,14 +278,8 @@ impl<'a, K: Kinematics> Motion<'a, K> {
     }
 
     fn feasible(&self, q: &[f64]) -> bool {
-        let space = self.model.space();
-        q.iter().all(|v| v.is_finite()) && space.within_limits(q) && {
-            let mut ok = true;
-            space.for_each_tendon_shortening(q, |_, row, dl| {
-                ok &= row.max_travel.is_none_or(|m| dl.abs() <= m + cc_robot::LIMIT_TOLERANCE);
-            });
-            ok
-        }
+        // finiteness, boxes, bending discs, plane ranges and tendon travel, to the tolerance
+        self.model.space().within_limits(q)
     }
 
     /// Integrates from `(t0, q0)` to `t1` in `m` sub-steps.
