@@ -184,7 +184,8 @@ pub trait Jacobians: Kinematics + Sized {
 
     /// The tendon Jacobian `d l / d q` (mm per coordinate unit): one row per tendon in the
     /// order of [`ConfigurationSpace::tendon_rows`](crate::ConfigurationSpace::tendon_rows)
-    /// (section by section), one column per coordinate.
+    /// (section by section), one column per coordinate; dense, from the sparse rows of
+    /// [`ConfigurationSpace::tendon_jacobian_rows`](crate::ConfigurationSpace::tendon_jacobian_rows).
     ///
     /// ```
     /// use cc_robot::{Jacobians, presets};
@@ -193,13 +194,14 @@ pub trait Jacobians: Kinematics + Sized {
     /// assert_eq!(j[(0, 0)], 10.0); // d l_1 / d u_1 = R: exact at straight
     /// ```
     fn tendon_jacobian(&self, q: &[f64]) -> Result<DMatrix<f64>, RobotError> {
-        let n = self.space().tendon_rows().len();
-        let (_, rows) = dynamic_rows(self, q, |m, d| {
-            let mut out = vec![D::constant(0.0); n];
-            m.space().tendon_shortenings_into(d, &mut out)?;
-            Ok(out)
-        })?;
-        Ok(DMatrix::from_fn(n, q.len(), |i, j| rows[i][j]))
+        let rows = self.space().tendon_jacobian_rows(q)?;
+        let mut j = DMatrix::zeros(rows.len(), q.len());
+        for (i, row) in rows.iter().enumerate() {
+            for &(c, value) in row {
+                j[(i, c)] = value;
+            }
+        }
+        Ok(j)
     }
 
     /// The time derivative of the tendon Jacobian along `q_dot`, by nested forward AD.

@@ -63,6 +63,7 @@ pub use dq_macros::continuum_robot;
 pub use error::{LimitViolation, RobotError};
 pub use files::{examples, macro_support, presets, robot_file};
 pub use jacobians::{Jacobians, Matrix8xX};
+pub use kinematics::long_chain::PointJacobian;
 pub use kinematics::{InBendingVector, Kinematics};
 pub use model::arc;
 pub use model::{CoordinateKind, CoordinateRole, Coordinates, Section, phi_delta_to_uv, uv_to_phi_delta};

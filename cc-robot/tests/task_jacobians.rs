@@ -8,6 +8,7 @@ use cc_robot::examples::{Gripper, Snake};
 use cc_robot::prelude::*;
 use cc_robot::reference::section_matrix;
 use common::Rng;
+use dq_core::Dual;
 use nalgebra::{DMatrix, Matrix4};
 
 /// A configuration inside the box limits (the straight one when `straight`).
@@ -189,6 +190,16 @@ fn tendon_jacobians_match_central_differences_for_both_routings() {
             let flat: Vec<f64> = robot.tendon_shortening(&q).unwrap().concat();
             assert_eq!(tendons_of(&robot, &q), flat);
             let j = robot.tendon_jacobian(&q).unwrap();
+            // the sparse chain rule equals forward AD through the whole tendon map, column by column
+            for c in 0..q.len() {
+                let seeded: Vec<Dual<f64>> =
+                    q.iter().enumerate().map(|(i, &x)| Dual::new(x, [f64::from(u8::from(i == c))])).collect();
+                let mut column = vec![Dual::constant(0.0); j.nrows()];
+                robot.space().tendon_shortenings_into(&seeded, &mut column).unwrap();
+                for (r, d) in column.iter().enumerate() {
+                    assert!((j[(r, c)] - d.eps[0]).abs() <= 1e-13 * (1.0 + d.eps[0].abs()), "{}", robot.name());
+                }
+            }
             let fd = central(&q, 1e-6, |x| tendons_of(&robot, x));
             assert_close(&format!("{} tendons", robot.name()), &j, &fd, 1e-6);
             let qd: Vec<f64> = q.iter().map(|_| rng.uniform(-1.0, 1.0)).collect();

@@ -4,6 +4,8 @@
 //! through them gives the Jacobian of any backbone point
 //! ([`Jacobians::point_jacobian`](crate::Jacobians::point_jacobian)).
 
+use std::ops::Range;
+
 use dq_core::{DualQuaternion, Scalar};
 
 use super::backbone::MAX_BACKBONE_POINTS;
@@ -116,31 +118,116 @@ impl Chain {
     /// ```
     pub fn backbone_frames<S: Scalar>(&self, q: &[S], points: usize) -> Result<Vec<BackboneFrame<S>>, RobotError> {
         check_configuration(q, self.space.dof())?;
+        self.frames_at(q, &self.backbone_points(points, None)?)
+    }
+
+    /// The `(section, s)` of `points` evenly spaced points on every section (or only on
+    /// `section`), both ends included (`s = k / (points - 1)`; one point is the section's
+    /// tip), base first: the points of [`backbone_frames`](Self::backbone_frames).
+    ///
+    /// Errors: `points` outside `1..=100000` ([`RobotError::InvalidArgument`]) and
+    /// [`RobotError::SectionIndex`].
+    ///
+    /// ```
+    /// let robot = cc_robot::presets::paper_robot();
+    /// assert_eq!(robot.backbone_points(3, Some(1)).unwrap(), [(1, 0.0), (1, 0.5), (1, 1.0)]);
+    /// assert_eq!(robot.backbone_points(1, None).unwrap(), [(0, 1.0), (1, 1.0)]);
+    /// ```
+    pub fn backbone_points(&self, points: usize, section: Option<usize>) -> Result<Vec<(usize, f64)>, RobotError> {
         if !(1..=MAX_BACKBONE_POINTS).contains(&points) {
             return Err(RobotError::InvalidArgument {
                 name: "points",
                 message: format!("must be 1 to {MAX_BACKBONE_POINTS} points per section, got {points}"),
             });
         }
+        let sections = match section {
+            Some(i) => {
+                self.check_section(i)?;
+                i..i + 1
+            }
+            None => 0..self.section_count(),
+        };
         let fraction = |k: usize| if points == 1 { 1.0 } else { k as f64 / (points - 1) as f64 };
-        let mut frames = Vec::with_capacity(points * self.section_count());
-        let mut x = self.base().map(S::from_f64);
-        let (mut at, mut section) = (0, 0);
-        for link in self.links() {
-            match link {
-                Link::Section(sec) => {
-                    let qs = &q[at..at + sec.dof()];
-                    for k in 0..points {
-                        let s = fraction(k);
-                        frames.push(BackboneFrame { section, s, pose: x * sec.partial_pose(qs, S::from_f64(s))? });
-                    }
-                    x = x * sec.pose(qs)?;
-                    at += sec.dof();
-                    section += 1;
-                }
-                Link::Offset(o) => x = x * o.map(S::from_f64),
+        Ok(sections.flat_map(|i| (0..points).map(move |k| (i, fraction(k)))).collect())
+    }
+
+    /// Checks backbone points `(section, s)`: a section of this chain, `s` in `[0, 1]`.
+    pub(crate) fn check_points(&self, at: &[(usize, f64)]) -> Result<(), RobotError> {
+        for &(section, s) in at {
+            self.check_section(section)?;
+            if !(0.0..=1.0).contains(&s) {
+                return Err(RobotError::InvalidArgument {
+                    name: "s",
+                    message: format!("an arc fraction must be in [0, 1], got {s}"),
+                });
             }
         }
-        Ok(frames)
+        Ok(())
+    }
+
+    /// The frames of the backbone points `at`, each `(section, s)` as in
+    /// [`frame`](Self::frame), in one walk along the chain (`O(links + points)`, whatever
+    /// their order), in the order given. Generic over the scalar.
+    ///
+    /// Errors: the configuration's, [`RobotError::SectionIndex`], and `s` outside `[0, 1]`.
+    ///
+    /// ```
+    /// let robot = cc_robot::presets::paper_robot();
+    /// let frames = robot.frames_at(&[0.0_f64; 4], &[(1, 0.5), (0, 1.0)]).unwrap();
+    /// assert_eq!(frames[0].pose.translation(), [0.0, 0.0, 720.0]);
+    /// assert_eq!((frames[1].section, frames[1].s), (0, 1.0));
+    /// assert!(robot.frames_at(&[0.0_f64; 4], &[(0, 2.0)]).is_err());
+    /// ```
+    pub fn frames_at<S: Scalar>(&self, q: &[S], at: &[(usize, f64)]) -> Result<Vec<BackboneFrame<S>>, RobotError> {
+        check_configuration(q, self.space.dof())?;
+        self.check_points(at)?;
+        let mut out = vec![None; at.len()];
+        self.walk_points(
+            at,
+            self.base().map(S::from_f64),
+            |i, x, section, qs| {
+                let (k, s) = at[i];
+                out[i] =
+                    Some(BackboneFrame { section: k, s, pose: *x * section.partial_pose(&q[qs], S::from_f64(s))? });
+                Ok(())
+            },
+            |x, section, qs| Ok(x * section.pose(&q[qs])?),
+            |x, o| x * o.map(S::from_f64),
+        )?;
+        Ok(out.into_iter().flatten().collect())
+    }
+
+    /// Walks the links once from the base with a state `x` (the frame so far, and what else
+    /// the caller carries): `point(i, x, section, coordinates)` for every point `at[i]` on a
+    /// section, with `x` at the section's base, then `past` carries `x` across the section
+    /// and `offset` across an offset. Points are visited section by section, each section's
+    /// in the order given (`O(links + points)`).
+    pub(crate) fn walk_points<X>(
+        &self,
+        at: &[(usize, f64)],
+        mut x: X,
+        mut point: impl FnMut(usize, &X, &crate::model::Section, Range<usize>) -> Result<(), RobotError>,
+        mut past: impl FnMut(X, &crate::model::Section, Range<usize>) -> Result<X, RobotError>,
+        offset: impl Fn(X, &DualQuaternion<f64>) -> X,
+    ) -> Result<(), RobotError> {
+        let mut order: Vec<usize> = (0..at.len()).collect();
+        order.sort_by_key(|&i| at[i].0);
+        let mut next = order.into_iter().peekable();
+        let (mut start, mut k) = (0, 0);
+        for link in self.links() {
+            match link {
+                Link::Section(section) => {
+                    let range = start..start + section.dof();
+                    while let Some(i) = next.next_if(|&i| at[i].0 == k) {
+                        point(i, &x, section, range.clone())?;
+                    }
+                    x = past(x, section, range.clone())?;
+                    start = range.end;
+                    k += 1;
+                }
+                Link::Offset(o) => x = offset(x, o),
+            }
+        }
+        Ok(())
     }
 }

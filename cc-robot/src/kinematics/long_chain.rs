@@ -13,7 +13,9 @@
 
 use dq_core::{DualQuaternion, DualVec, vec3};
 
-use crate::chain::{Chain, Link};
+use nalgebra::Matrix3xX;
+
+use crate::chain::{BackboneFrame, Chain, Link};
 use crate::error::RobotError;
 use crate::error::check_configuration;
 use crate::kinematics::Kinematics;
@@ -46,6 +48,17 @@ fn section_columns<const N: usize>(
     Ok(value)
 }
 
+/// Turns columns `(v, w)`, the velocity of point `p` and the angular velocity, into spatial
+/// twists `(v - w x p, w)`: the velocity of the point at the origin.
+fn to_origin(columns: &mut [[f64; 6]], p: [f64; 3]) {
+    for column in columns {
+        let moment = vec3::cross([column[3], column[4], column[5]], p);
+        for (c, m) in column[..3].iter_mut().zip(moment) {
+            *c -= m;
+        }
+    }
+}
+
 impl Chain {
     /// The geometric Jacobian `[J_v; J_w]` by columns, section by section (`O(n)`, no heap
     /// beyond the caller's columns);
@@ -73,13 +86,7 @@ impl Chain {
                         _ => section_columns::<4>(s, qs, &x.real, cols)?,
                     };
                     x = x * value;
-                    let tip = x.translation();
-                    for column in cols.iter_mut() {
-                        let moment = vec3::cross([column[3], column[4], column[5]], tip);
-                        for (c, m) in column[..3].iter_mut().zip(moment) {
-                            *c -= m;
-                        }
-                    }
+                    to_origin(cols, x.translation());
                     at += n;
                 }
                 Link::Offset(o) => x = x * *o,
@@ -94,6 +101,108 @@ impl Chain {
             }
         }
         Ok(end)
+    }
+}
+
+/// The frame of the point at arc fraction `s` of `section`, in the section's base frame, and
+/// its position's derivatives by the section's `N` coordinates.
+#[inline(always)]
+fn local_point<const N: usize>(
+    section: &Section,
+    q: &[f64],
+    s: f64,
+) -> Result<(DualQuaternion<f64>, [[f64; 3]; 4]), RobotError> {
+    let d: [DualVec<f64, N>; N] = std::array::from_fn(|i| DualVec::seeded(q[i], i));
+    let local = section.partial_pose(&d, DualVec::constant(s))?;
+    let p = local.translation();
+    let mut columns = [[0.0; 3]; 4];
+    for (i, column) in columns.iter_mut().enumerate().take(N) {
+        *column = [p[0].eps[i], p[1].eps[i], p[2].eps[i]];
+    }
+    Ok((DualQuaternion::from_array(local.to_array().map(|c| c.re)), columns))
+}
+
+/// A backbone point's frame and its 3 x n position Jacobian (rows x, y, z), as
+/// [`Chain::point_jacobians`] returns them.
+///
+/// ```
+/// let robot = cc_robot::presets::paper_robot();
+/// let points: Vec<cc_robot::PointJacobian> = robot.point_jacobians(&[0.0; 4], &[(0, 1.0)]).unwrap();
+/// assert_eq!(points[0].1.shape(), (3, 4));
+/// ```
+pub type PointJacobian = (BackboneFrame<f64>, Matrix3xX<f64>);
+
+/// The frame so far and the spatial twists `(v - w x p_k, w)` of the coordinates passed.
+struct Walk {
+    x: DualQuaternion<f64>,
+    twists: Vec<[f64; 6]>,
+}
+
+impl Chain {
+    /// The frames of the backbone points `at` (each `(section, s)` as in
+    /// [`frame`](Chain::frame)) and their 3 x n position Jacobians, in the order given, in one
+    /// walk: each section differentiated alone, the coordinates before it through their
+    /// twists (`dp / dq_j = v_j + w_j x p`). `O(links + points n)`: the size of the output.
+    /// Equal to [`Jacobians::point_jacobian`](crate::Jacobians::point_jacobian) point by point
+    /// (which costs `O(n^2)` each on a long chain).
+    ///
+    /// Errors: the configuration's, [`RobotError::SectionIndex`], and `s` outside `[0, 1]`.
+    ///
+    /// ```
+    /// use cc_robot::{Jacobians, presets};
+    /// let robot = presets::paper_robot();
+    /// let q = [0.3, 0.2, 0.5, -0.1];
+    /// let points = robot.point_jacobians(&q, &[(1, 0.5), (0, 0.25)]).unwrap();
+    /// let (p, j) = robot.point_jacobian(&q, 1, 0.5).unwrap();
+    /// assert_eq!(points[0].0.pose.translation().map(|v| (v * 1e9).round()), p.map(|v| (v * 1e9).round()));
+    /// assert!((&points[0].1 - j).abs().max() < 1e-9);
+    /// ```
+    pub fn point_jacobians(&self, q: &[f64], at: &[(usize, f64)]) -> Result<Vec<PointJacobian>, RobotError> {
+        check_configuration(q, self.space().dof())?;
+        self.check_points(at)?;
+        let mut out = vec![None; at.len()];
+        let start = Walk { x: *self.base(), twists: Vec::with_capacity(q.len()) };
+        self.walk_points(
+            at,
+            start,
+            |i, walk, section, range| {
+                let (k, s) = at[i];
+                let qs = &q[range.clone()];
+                let (local, own) = match section.dof() {
+                    2 => local_point::<2>(section, qs, s)?,
+                    3 => local_point::<3>(section, qs, s)?,
+                    _ => local_point::<4>(section, qs, s)?,
+                };
+                let pose = walk.x * local;
+                let p = pose.translation();
+                let mut j = Matrix3xX::zeros(q.len());
+                for (c, t) in walk.twists.iter().enumerate() {
+                    let d = vec3::add([t[0], t[1], t[2]], vec3::cross([t[3], t[4], t[5]], p));
+                    j.column_mut(c).copy_from_slice(&d);
+                }
+                for (c, d) in range.zip(own) {
+                    j.column_mut(c).copy_from_slice(&walk.x.real.rotate(d));
+                }
+                out[i] = Some((BackboneFrame { section: k, s, pose }, j));
+                Ok(())
+            },
+            |mut walk, section, range| {
+                let n = range.len();
+                walk.twists.resize(range.end, [0.0; 6]);
+                let (qs, columns) = (&q[range.clone()], &mut walk.twists[range]);
+                let value = match n {
+                    2 => section_columns::<2>(section, qs, &walk.x.real, columns)?,
+                    3 => section_columns::<3>(section, qs, &walk.x.real, columns)?,
+                    _ => section_columns::<4>(section, qs, &walk.x.real, columns)?,
+                };
+                walk.x = walk.x * value;
+                let tip = walk.x.translation();
+                to_origin(columns, tip);
+                Ok(walk)
+            },
+            |walk, o| Walk { x: walk.x * *o, ..walk },
+        )?;
+        Ok(out.into_iter().flatten().collect())
     }
 }
 
@@ -133,6 +242,18 @@ mod tests {
             if let Some(i) = s.layout().length_index() {
                 q[at + i] = 55.0;
             }
+        }
+        // every backbone point's Jacobian, in one walk, equals forward AD through the chain
+        let at: Vec<(usize, f64)> =
+            (0..chain.section_count()).rev().flat_map(|k| [(k, 0.0), (k, 0.37), (k, 1.0)]).collect();
+        let frames = chain.frames_at(&q, &at).unwrap();
+        for (((k, s), (frame, j)), f) in at.iter().zip(chain.point_jacobians(&q, &at).unwrap()).zip(&frames) {
+            let (p, expected) = crate::Jacobians::point_jacobian(&chain, &q, *k, *s).unwrap();
+            assert_eq!((frame.section, frame.s), (*k, *s));
+            assert_eq!(frame.pose, chain.frame(&q, *k, *s).unwrap());
+            assert_eq!(f.pose, frame.pose);
+            assert!(dq_core::vec3::distance(frame.pose.translation(), p) < 1e-9);
+            assert!((&j - &expected).abs().max() < 1e-9 * (1.0 + expected.abs().max()), "section {k} at {s}");
         }
         let (mut a, mut b) = (vec![[0.0; 6]; n], vec![[0.0; 6]; n]);
         let xa = chain.sectionwise_geometric_into(&q, &mut a).unwrap();

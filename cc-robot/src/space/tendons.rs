@@ -17,7 +17,7 @@
 use faer::Mat;
 use faer::linalg::solvers::SolveLstsq;
 
-use dq_core::Scalar;
+use dq_core::{DualVec, Scalar};
 
 use crate::error::RobotError;
 use crate::error::check_finite;
@@ -58,6 +58,21 @@ pub struct TendonRow {
     pub constant: f64,
     /// Its travel limit (mm), if any.
     pub max_travel: Option<f64>,
+}
+
+impl TendonRow {
+    /// The tendon's label `l<section>.<tendon>` (both from 1), as in plans and `ccrobot
+    /// tendons`.
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// let space = presets::paper_robot().space().clone();
+    /// assert_eq!(space.tendon_rows()[5].label(), "l2.2");
+    /// ```
+    #[must_use]
+    pub fn label(&self) -> String {
+        format!("l{}.{}", self.section + 1, self.tendon + 1)
+    }
 }
 
 /// The rows of every tendon, section by section; `turns[k]` is the turn about the backbone
@@ -262,6 +277,49 @@ impl ConfigurationSpace {
         }
         self.for_each_tendon_shortening(q, |i, _, dl| out[i] = dl);
         Ok(())
+    }
+
+    /// The tendon Jacobian `d l / d q` by rows, sparse: for each tendon in the order of
+    /// [`tendon_rows`](Self::tendon_rows), `(coordinate, d l / d q_coordinate)` for every
+    /// coordinate of the sections it passes (the others are exactly 0), by the chain rule
+    /// through each section's bending vector (forward AD on its own coordinates). `O(sections
+    /// + entries)`: linear in the sections for tendons routed per section.
+    ///
+    /// Errors: the configuration's ([`RobotError::WrongDof`], [`RobotError::NonFinite`]).
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// let space = presets::paper_robot().space().clone();
+    /// let rows = space.tendon_jacobian_rows(&[0.5, 0.0, 0.0, 0.0]).unwrap();
+    /// assert_eq!(rows[0], [(0, 10.0), (1, 0.0)]); // d l_1 / d phi_1 = R cos(delta_1)
+    /// assert_eq!(rows[4][0].0, 2); // section 2's tendons depend on section 2 only
+    /// ```
+    pub fn tendon_jacobian_rows(&self, q: &[f64]) -> Result<Vec<Vec<(usize, f64)>>, RobotError> {
+        self.check_configuration(q)?;
+        // d (u, v, L) / d (the section's own coordinates), per section
+        let local: Vec<[[f64; 4]; 3]> = self
+            .sections()
+            .iter()
+            .map(|(at, s)| {
+                let d: [DualVec<f64, 4>; 4] =
+                    std::array::from_fn(|i| DualVec::seeded(if i < s.dof() { q[at + i] } else { 0.0 }, i));
+                let (u, v, l) = s.bending_vector_of(&d[..s.dof()]);
+                [u.eps, v.eps, l.eps]
+            })
+            .collect();
+        Ok(self
+            .tendon_rows()
+            .iter()
+            .map(|row| {
+                let mut entries = Vec::new();
+                for (k, c) in self.tendon_terms(row) {
+                    let (at, s) = &self.sections()[k];
+                    let [du, dv, dl] = &local[k];
+                    entries.extend((0..s.dof()).map(|i| (at + i, c[0] * du[i] + c[1] * dv[i] + c[2] * dl[i])));
+                }
+                entries
+            })
+            .collect())
     }
 
     /// The configuration whose tendon shortenings best match `shortening` (mm, grouped by

@@ -57,16 +57,71 @@ fn tendons_both_ways() {
 }
 
 #[test]
-fn tendons_json_has_the_tendon_jacobian_row_per_tendon() {
+fn tendons_json_has_the_sparse_tendon_jacobian_row_per_tendon() {
     let (code, out, _) = ccrobot(&["tendons", "--q=0.5,0.3,0.2,-1", "--json"]);
     assert_eq!(code, 0);
     let v = json(&out);
     let rows = v["jacobian"].as_array().unwrap();
     assert_eq!(rows.len(), 8, "one row per tendon, section by section");
-    assert!(rows.iter().all(|r| r.as_array().unwrap().len() == 4));
+    assert_eq!(rows[5]["tendon"], "l2.2");
+    // a per-section tendon depends only on its own section's coordinates
+    assert_eq!(rows[0]["columns"], serde_json::json!([0, 1]));
+    assert_eq!(rows[4]["columns"], serde_json::json!([2, 3]));
     // d l_1 / d phi_1 = R cos(delta_1 - 0)
-    assert!((rows[0][0].as_f64().unwrap() - 10.0 * 0.3_f64.cos()).abs() < 1e-12);
-    assert_eq!(rows[0][2].as_f64().unwrap(), 0.0, "a per-section tendon does not feel section 2");
+    assert!((rows[0]["values"][0].as_f64().unwrap() - 10.0 * 0.3_f64.cos()).abs() < 1e-12);
+    let (code, table, _) = ccrobot(&["tendons", "--q=0.5,0.3,0.2,-1"]);
+    assert_eq!(code, 0);
+    assert!(table.contains("  l2.1  phi2="), "{table}");
+}
+
+/// A robot file of `n` sections of 4 tendons each, routed per section.
+fn long_robot(n: usize) -> std::path::PathBuf {
+    let mut text = format!("name = \"long {n}\"\n");
+    for k in 0..n {
+        text.push_str(&format!(
+            "[[links]]\nkind = \"section\"\nname = \"s{k}\"\nlength = 10\ntendons = 4\nradius = 2\n"
+        ));
+    }
+    let path = std::env::temp_dir().join(format!("ccrobot-long-{n}-{}.toml", std::process::id()));
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+/// Every command's output grows linearly with the sections (4x from 1000 to 4000): its size,
+/// and with it the work, which is one walk along the chain. Sizes, not times, so the test
+/// cannot be fooled by a loaded machine.
+#[test]
+fn every_command_scales_linearly_with_the_sections() {
+    let size = |n: usize, args: &[&str]| {
+        let robot = long_robot(n);
+        let q: Vec<String> = (0..2 * n).map(|i| format!("{:.3}", 0.001 + 0.002 * (i % 7) as f64)).collect();
+        let q = format!("--q={}", q.join(","));
+        let last = (n - 1).to_string();
+        let mut all: Vec<&str> = args.iter().map(|a| if *a == "LAST" { last.as_str() } else { a }).collect();
+        all.extend(["--robot", robot.to_str().unwrap(), &q, "--json"]);
+        let (code, out, err) = ccrobot(&all);
+        let _ = std::fs::remove_file(&robot);
+        assert_eq!(code, 0, "{args:?} at {n} sections: {err}");
+        out.len() as f64
+    };
+    for args in [
+        &["fk"][..],
+        &["jacobian"],
+        &["tendons"],
+        &["frames"],
+        &["frames", "--jacobian", "--section", "LAST", "--s=0.5"],
+        &["frames", "--jacobian", "--section", "0"],
+    ] {
+        let ratio = size(4000, args) / size(1000, args);
+        assert!(ratio < 4.6, "{args:?}: the output grew {ratio:.2}x from 1000 to 4000 sections");
+    }
+    // every point's dense Jacobian on a long chain is quadratic output: refused with one line
+    let robot = long_robot(4000);
+    let q = format!("--q={}", vec!["0.1"; 8000].join(","));
+    let (code, out, err) = ccrobot(&["frames", "--jacobian", "--robot", robot.to_str().unwrap(), &q]);
+    let _ = std::fs::remove_file(&robot);
+    assert_eq!(code, 2);
+    assert!(out.is_empty() && err.contains("--jacobian would print 192000000 numbers"), "{err}");
 }
 
 #[test]
@@ -337,6 +392,11 @@ fn statics_prints_the_documented_json() {
     let (code, out, _) = ccrobot(&["statics", "--robot", file, "--tensions=1,0,0,0,0,0", "--tip-force=0.01,0,0"]);
     assert_eq!(code, 0);
     assert!(out.contains("tip position") && out.contains("base force"));
+    // tensions by label, the others 0 N: the same shape as the flat vector
+    let (_, flat, _) = ccrobot(&["statics", "--tensions=2,0,0,0,1.5,0", "--model", "cc", "--json"]);
+    let (code, named, err) = ccrobot(&["statics", "--tensions=l2.2=1.5, l1.1=2", "--model", "cc", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(json(&flat)["tip_position"], json(&named)["tip_position"]);
 }
 
 #[test]
@@ -348,6 +408,11 @@ fn statics_bad_input_exits_2_and_failure_exits_3() {
         vec!["statics", "--tensions=1,0,0,0,0,0", "--model", "rod"],
         vec!["statics", "--tensions=1,0,0,0,0,0", "--tip-force=1,2"],
         vec!["statics", "--tensions=1,0,0,0,0,0", "--robot", "/no/such.toml"],
+        vec!["statics", "--tensions=l3.1=1"],
+        vec!["statics", "--tensions=l1.1=1,l1.1=2"],
+        vec!["statics", "--tensions=l1.1=1,2"],
+        vec!["statics", "--tensions=l1.1=-1"],
+        vec!["statics", "--tensions=l1.1=x"],
     ] {
         let (code, out, err) = ccrobot(&args);
         assert_eq!(code, 2, "{args:?}: {err}");
@@ -366,7 +431,7 @@ fn statics_bad_input_exits_2_and_failure_exits_3() {
     std::fs::write(&paper, cc_robot::presets::paper_robot().to_toml()).unwrap();
     let (code, _, err) = ccrobot(&["statics", "--robot", paper.to_str().unwrap(), "--tensions=1,0,0,0,0,0,0,0"]);
     assert_eq!(code, 2);
-    assert!(err.contains("no mechanics"), "{err}");
+    assert!(err.contains("no mechanics") && err.contains("per_section"), "{err}");
     let _ = std::fs::remove_file(paper);
 }
 

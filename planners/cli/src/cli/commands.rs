@@ -2,10 +2,10 @@
 
 use std::path::PathBuf;
 
-use cc_robot::{Jacobians, Kinematics};
+use cc_robot::Kinematics;
 use clap::Args;
 use dq_core::Quaternion;
-use serde_json::json;
+use serde_json::{Value, json};
 
 use super::CliError;
 use super::args::{Common, exactly, numbers};
@@ -104,24 +104,33 @@ pub fn tendons(a: &TendonArgs) -> Result<i32, CliError> {
             let q = exactly(q, chain.dof(), "--q")?;
             let dl = chain.tendon_shortening(&q)?;
             let radius: Vec<f64> = chain.sections().map(|s| s.tendons.radius).collect();
-            let j = chain.tendon_jacobian(&q)?;
-            if j.iter().any(|v| !v.is_finite()) {
+            // sparse by rows: a tendon depends only on the sections it passes, so the output
+            // grows linearly with the sections (a dense matrix would grow quadratically)
+            let rows = chain.space().tendon_jacobian_rows(&q)?;
+            if rows.iter().flatten().any(|(_, v)| !v.is_finite()) {
                 return Err(CliError::Input("the tendon Jacobian is not finite at this configuration".into()));
             }
-            let rows: Vec<Vec<f64>> = j.row_iter().map(|r| r.iter().copied().collect()).collect();
+            let tendons = chain.space().tendon_rows();
             if a.common.json {
-                println!("{}", json!({"shortening": dl, "tendon_radius": radius, "jacobian": rows}));
+                let jacobian: Vec<Value> = rows
+                    .iter()
+                    .zip(tendons)
+                    .map(|(row, t)| {
+                        let (columns, values): (Vec<usize>, Vec<f64>) = row.iter().copied().unzip();
+                        json!({"tendon": t.label(), "columns": columns, "values": values})
+                    })
+                    .collect();
+                println!("{}", json!({"shortening": dl, "tendon_radius": radius, "jacobian": jacobian}));
             } else {
                 for (i, (d, r)) in dl.iter().zip(&radius).enumerate() {
                     let values: Vec<String> = d.iter().map(|v| format!("{v:.6}")).collect();
                     println!("section {} (R = {r} mm): shortening [mm] {}", i + 1, values.join(", "));
                 }
-                let labels = chain.space().labels().to_vec();
-                println!("tendon Jacobian d l / d q, one row per tendon, section by section");
-                println!("     {}", labels.iter().map(|l| format!("{l:>13}")).collect::<String>());
-                for (row, tendon) in rows.iter().zip(chain.space().tendon_rows()) {
-                    let name = format!("{}.{}", tendon.section + 1, tendon.tendon + 1);
-                    println!("{name:>4} {}", row.iter().map(|v| format!("{v:>13.6}")).collect::<String>());
+                let labels = chain.space().labels();
+                println!("tendon Jacobian d l / d q, one row per tendon (the coordinates of the sections it passes)");
+                for (row, tendon) in rows.iter().zip(tendons) {
+                    let entries: Vec<String> = row.iter().map(|&(c, v)| format!("{}={v:.6}", labels[c])).collect();
+                    println!("{:>6}  {}", tendon.label(), entries.join("  "));
                 }
             }
         }

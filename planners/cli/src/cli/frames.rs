@@ -1,11 +1,15 @@
 //! `ccrobot frames`: frames evenly spaced along the backbone, with their position Jacobians.
 
-use cc_robot::{Jacobians, Kinematics};
+use cc_robot::Kinematics;
 use clap::Args;
 use serde_json::{Value, json};
 
 use super::CliError;
 use super::args::{Common, exactly};
+
+/// The most numbers `--jacobian` prints (dense 3 x n Jacobians of every point: 1000 sections
+/// with 2 points each print 12 million, about 140 MB of JSON).
+const MAX_JACOBIAN_NUMBERS: usize = 20_000_000;
 
 /// `frames`.
 #[derive(Debug, Args)]
@@ -37,33 +41,42 @@ pub fn frames(a: &FramesArgs) -> Result<i32, CliError> {
     let chain = model.as_chain().ok_or_else(|| {
         CliError::Input(format!("the {} model has no backbone frames: use --model dq", model.model_name()))
     })?;
-    let mut frames = chain.backbone_frames(&q, a.points)?;
-    if let Some(i) = a.section {
-        let sections = chain.section_count();
-        if i >= sections {
-            return Err(cc_robot::RobotError::SectionIndex { index: i, sections }.into());
+    let at = match a.s {
+        Some(s) => {
+            if !(0.0..=1.0).contains(&s) {
+                return Err(CliError::Input(format!("--s must be an arc fraction in [0, 1], got {s}")));
+            }
+            match a.section {
+                Some(i) => vec![(i, s)],
+                None => (0..chain.section_count()).map(|i| (i, s)).collect(),
+            }
         }
-        frames.retain(|f| f.section == i);
+        None => chain.backbone_points(a.points, a.section)?,
+    };
+    let numbers = at.len().saturating_mul(3).saturating_mul(q.len());
+    if a.jacobian && numbers > MAX_JACOBIAN_NUMBERS {
+        return Err(CliError::Input(format!(
+            "--jacobian would print {numbers} numbers ({} points x 3 x {} coordinates), at most {MAX_JACOBIAN_NUMBERS}: \
+             choose the points with --section and --s, or fewer --points",
+            at.len(),
+            q.len()
+        )));
     }
-    if let Some(s) = a.s {
-        if !(0.0..=1.0).contains(&s) {
-            return Err(CliError::Input(format!("--s must be an arc fraction in [0, 1], got {s}")));
-        }
-        let sections: Vec<usize> = a.section.map_or_else(|| (0..chain.section_count()).collect(), |i| vec![i]);
-        frames = sections
-            .into_iter()
-            .map(|i| Ok(cc_robot::BackboneFrame { section: i, s, pose: chain.frame(&q, i, s)? }))
-            .collect::<Result<_, cc_robot::RobotError>>()?;
-    }
+    // one walk along the chain for all points: linear in the sections (and, with --jacobian,
+    // in the size of the output, points x 3 x n numbers)
+    let frames: Vec<(cc_robot::BackboneFrame<f64>, Option<nalgebra::Matrix3xX<f64>>)> = if a.jacobian {
+        chain.point_jacobians(&q, &at)?.into_iter().map(|(f, j)| (f, Some(j))).collect()
+    } else {
+        chain.frames_at(&q, &at)?.into_iter().map(|f| (f, None)).collect()
+    };
     let mut out = Vec::with_capacity(frames.len());
-    for f in &frames {
+    for (f, j) in &frames {
         let (p, r) = (f.pose.translation(), f.pose.real.to_array());
         if p.iter().chain(&r).any(|v| !v.is_finite()) {
             return Err(CliError::Input("the frames are not finite at this configuration".into()));
         }
         let mut entry = json!({"section": f.section, "s": f.s, "position": p, "rotation": r});
-        if a.jacobian {
-            let (_, j) = chain.point_jacobian(&q, f.section, f.s)?;
+        if let Some(j) = j {
             if j.iter().any(|v| !v.is_finite()) {
                 return Err(CliError::Input("the point Jacobians are not finite at this configuration".into()));
             }
