@@ -5,7 +5,7 @@ use cc_robot::examples::PeerRobot;
 use cc_robot::prelude::*;
 use cc_robot::presets;
 use cc_robot::statics::{Load, Shape, Statics, StaticsError, StaticsModel, StaticsOptions};
-use dq_core::vec3;
+use dq_core::{Quaternion, vec3};
 
 mod common;
 
@@ -210,7 +210,7 @@ fn bad_loads_and_robots_are_typed_errors() {
     assert!(matches!(run(tensions([0.0, -1.0, 0.0, 0.0, 0.0, 0.0])), StaticsError::Tension { index: 2, .. }));
     assert!(matches!(run(tensions([f64::NAN, 0.0, 0.0, 0.0, 0.0, 0.0])), StaticsError::Tension { index: 1, .. }));
     assert!(matches!(run(tensions([0.0; 6]).with_tip_force([f64::INFINITY, 0.0, 0.0])), StaticsError::Load { .. }));
-    assert!(matches!(Statics::new(&presets::paper_robot()), Err(StaticsError::NoMechanics { .. })));
+    assert!(matches!(Statics::new(&presets::paper_robot()), Err(StaticsError::Unsupported { .. })));
     let per_section = PEER_TOML.replace("routing = \"through\"\n", "");
     let e = Statics::new(&Chain::from_toml(&per_section).unwrap()).unwrap_err();
     assert!(e.to_string().contains("per_section"), "{e}");
@@ -236,4 +236,83 @@ fn mechanics_errors_name_the_field() {
     assert!(error("disks = 10", "disks = 0").contains("1 to 10000 disks"));
     assert!(error("backbone_radius = 0.7", "backbone_radius = 0.7\nbackbone_inner_radius = 0.8").contains("less than"));
     assert!(error("youngs_modulus = 54000", "youngs_modulus = \"54 deg\"").contains("is in MPa"));
+}
+
+/// The peer robot with a turn of `angle` about the backbone between its sections, the distal
+/// tendons turned back by it: physically the same robot, the distal frames turned.
+fn peer_with_turn(angle_deg: f64, shift: f64) -> String {
+    let distal = PEER_TOML.rfind("[[links]]").unwrap();
+    let turned = PEER_TOML[distal..].replace(
+        "tendons = [\"90 deg\", \"-30 deg\", \"210 deg\"]",
+        &format!(
+            "tendons = [\"{} deg\", \"{} deg\", \"{} deg\"]",
+            90.0 - angle_deg,
+            -30.0 - angle_deg,
+            210.0 - angle_deg
+        ),
+    );
+    let offset = format!(
+        "[[links]]\nkind = \"offset\"\ntranslation = [0.0, 0.0, {shift}]\naxis = [0.0, 0.0, 1.0]\nangle = \"{angle_deg} deg\"\n\n"
+    );
+    format!("{}{offset}{turned}", &PEER_TOML[..distal])
+}
+
+#[test]
+fn a_turn_between_sections_turns_the_frames_and_not_the_shape() {
+    let plain = peer();
+    let chain = Chain::from_toml(&peer_with_turn(40.0, 0.0)).unwrap();
+    let turned = Statics::new(&chain).unwrap();
+    let load = tensions([1.0, 0.0, 0.5, 0.0, 2.0, 0.3]).with_tip_force([0.02, -0.01, 0.005]);
+    let turn = Quaternion::from_axis_angle([0.0, 0.0, 1.0], 40f64.to_radians());
+    for model in [StaticsModel::ConstantCurvature, StaticsModel::Cosserat] {
+        let (a, b) = (
+            plain.solve(&load, model, &StaticsOptions::default()).unwrap(),
+            turned.solve(&load, model, &StaticsOptions::default()).unwrap(),
+        );
+        assert_eq!(a.disks.len(), b.disks.len());
+        for (k, (x, y)) in a.disks.iter().zip(&b.disks).enumerate() {
+            assert!(distance(x.translation(), y.translation()) < 1e-9, "{model:?} disk {k}");
+            // the distal disks (after the base disk and 10 proximal ones) are turned
+            let expected = if k > 10 { x.rotation() * turn } else { x.rotation() };
+            let r = y.rotation();
+            let gap = (0..4).map(|i| (r.to_array()[i] - expected.to_array()[i]).abs()).fold(0.0, f64::max);
+            assert!(gap < 1e-9, "{model:?} disk {k}: {r:?} vs {expected:?}");
+        }
+        assert!(distance(a.tip_position(), b.tip_position()) < 1e-9);
+    }
+    // the cc configuration, in each section's own frame, is the robot's kinematics of the shape
+    let cc = turned.solve(&load, StaticsModel::ConstantCurvature, &StaticsOptions::default()).unwrap();
+    let tip = chain.pose(&cc.configuration.clone().unwrap()).unwrap();
+    assert!(distance(tip.translation(), cc.tip_position()) < 1e-9);
+    assert!((tip.rotation().to_array().iter().zip(cc.tip.rotation().to_array()).all(|(x, y)| (x - y).abs() < 1e-12)));
+}
+
+#[test]
+fn every_unmet_precondition_of_statics_is_reported_at_once() {
+    let shifted = peer_with_turn(40.0, 5.0);
+    let distal = shifted.rfind("[[links]]").unwrap();
+    let bare: String = shifted[distal..]
+        .lines()
+        .filter(|l| !["youngs_modulus", "poisson", "backbone_radius", "disks"].iter().any(|k| l.starts_with(k)))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let shifted = format!("{}{bare}", &shifted[..distal]);
+    let e = Statics::new(&Chain::from_toml(&shifted).unwrap()).unwrap_err();
+    let StaticsError::Unsupported { problems } = &e else { panic!("{e:?}") };
+    assert_eq!(problems.len(), 2, "{problems:?}");
+    assert!(problems[0].contains("links[1] is an offset between sections"), "{e}");
+    assert!(problems[1].contains("section `distal` has no mechanics"), "{e}");
+    // offsets before the first section and after the last one are the base's and the tool's
+    let ends = format!(
+        "[[links]]\nkind = \"offset\"\ntranslation = [3.0, 0.0, 10.0]\n\n{}\n[[links]]\nkind = \"offset\"\ntranslation = [0.0, 1.0, 5.0]\n",
+        PEER_TOML
+    );
+    let ends = ends.replacen("name = \"peer (Rao et al. 2021)\"\n", "", 1);
+    let chain = Chain::from_toml(&format!("name = \"ends\"\n{ends}")).unwrap();
+    let shape = Statics::new(&chain)
+        .unwrap()
+        .solve(&tensions([0.0; 6]), StaticsModel::Cosserat, &StaticsOptions::default())
+        .unwrap();
+    assert_eq!(shape.tip_position(), [3.0, 1.0, 415.0]);
+    assert_eq!(shape.disk_positions()[0], [3.0, 0.0, 10.0]);
 }

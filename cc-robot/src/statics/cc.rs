@@ -138,7 +138,9 @@ impl Statics {
                 local.push(at * arc_pose_uv(u * f, v * f, length * f));
             }
             at = at * arc_pose_uv(u, v, *length);
-            section.push_from_bending_vector(u, v, *length, 0.0, &mut configuration);
+            // the bending vector in the section's own frame, turned back from the rod's
+            let (sin, cos) = self.turns[j].sin_cos();
+            section.push_from_bending_vector(cos * u + sin * v, cos * v - sin * u, *length, 0.0, &mut configuration);
         }
         let (disks, tip) = self.place(local, at);
         Shape {

@@ -12,17 +12,13 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum StaticsError {
-    /// A section without mechanics (`youngs_modulus`, `backbone_radius`, `disks`, ...).
-    #[error(
-        "section `{section}` has no mechanics: statics needs `youngs_modulus`, `poisson` or `shear_modulus`, `backbone_radius` and `disks` on every section"
-    )]
-    NoMechanics {
-        /// The section's name.
-        section: String,
+    /// A robot the statics models do not describe: every unmet condition of
+    /// [`Statics::new`](super::Statics::new), each naming its link or section.
+    #[error("statics cannot model this robot: {}", problems.join("; "))]
+    Unsupported {
+        /// One sentence per unmet condition.
+        problems: Vec<String>,
     },
-    /// A robot the statics models do not describe.
-    #[error("{0}")]
-    Unsupported(String),
     /// Tensions for the wrong number of tendons.
     #[error("the robot has {expected} tendons, got {got} tensions")]
     TensionCount {
@@ -30,6 +26,16 @@ pub enum StaticsError {
         expected: usize,
         /// Tensions given.
         got: usize,
+    },
+    /// A tension given by a label the robot does not have, or given twice.
+    #[error("{problem} tendon label `{label}` in the tensions: the robot's tendons are {}", known.join(", "))]
+    TendonLabel {
+        /// `unknown` or `repeated`.
+        problem: &'static str,
+        /// The label given.
+        label: String,
+        /// The robot's labels, in order.
+        known: Vec<String>,
     },
     /// A negative or non-finite tension.
     #[error("tension {index} = {value} N: tensions must be finite and at least 0 N (a tendon cannot push)")]

@@ -34,7 +34,7 @@ mod linalg;
 mod load;
 mod rod;
 
-use cc_description::{LinkSpec, Mechanics};
+use cc_description::{LinkSpec, Mechanics, PoseSpec};
 use dq_core::{DualQuaternion, Quaternion};
 
 pub use error::StaticsError;
@@ -177,70 +177,114 @@ impl Shape {
 /// use cc_robot::statics::{Statics, StaticsError};
 /// assert_eq!(Statics::new(&cc_robot::presets::peer_robot()).unwrap().tendons(), 6);
 /// // the paper's robot describes kinematics only
-/// assert!(matches!(Statics::new(&cc_robot::presets::paper_robot()), Err(StaticsError::NoMechanics { .. })));
+/// assert!(matches!(Statics::new(&cc_robot::presets::paper_robot()), Err(StaticsError::Unsupported { .. })));
 /// ```
 #[derive(Debug, Clone)]
 pub struct Statics {
     rod: Rod,
     /// Per section: rest length, `E I`, mechanics.
     sections: Vec<(f64, Mechanics)>,
+    /// Per section: the turn about the backbone (rad) of the offsets between the first
+    /// section and it; the rod's frame is continuous, each section's own frame turned by this.
+    turns: Vec<f64>,
+    /// The turn of the offsets between the first section and the end of the last one.
+    end_turn: f64,
     chain: Chain,
+    /// The robot's base followed by the offsets before the first section.
     base: DualQuaternion<f64>,
+    /// The offsets after the last section followed by the robot's tool.
     tool: DualQuaternion<f64>,
 }
 
+/// The turn of `offset` about the backbone if it is one, with no shift (1e-9 mm).
+fn pure_turn(offset: &PoseSpec) -> Option<f64> {
+    offset.turn_about_backbone().filter(|_| offset.translation[2].abs() <= 1e-9)
+}
+
 impl Statics {
-    /// Prepares `chain`: every section needs [`Mechanics`]; the sections must be joined end
-    /// to end (no offsets), and the tendons of every section after the first routed
-    /// `through` the proximal sections (a `per_section` tendon's path through them is not
-    /// described). The shape does not depend on the kinematic coordinates; `cc` reports its
-    /// configuration with extensible sections at their rest length and no twist.
+    /// Prepares `chain`. Statics models sections joined end to end, so:
+    ///
+    /// - every section needs [`Mechanics`];
+    /// - offsets between sections must be turns about the backbone (z) with no shift, which
+    ///   the tendons follow (offsets before the first section move the base, offsets after
+    ///   the last one belong to the tool: any pose);
+    /// - the tendons of every section after the first are routed `through` the proximal
+    ///   sections (a `per_section` tendon's path through them is not described).
+    ///
+    /// Every unmet condition is reported at once, in [`StaticsError::Unsupported`]. The shape
+    /// does not depend on the kinematic coordinates; `cc` reports its configuration with
+    /// extensible sections at their rest length and no twist.
     ///
     /// ```
-    /// let s = cc_robot::statics::Statics::new(&cc_robot::presets::peer_robot()).unwrap();
+    /// use cc_robot::statics::{Statics, StaticsError};
+    /// let s = Statics::new(&cc_robot::presets::peer_robot()).unwrap();
     /// assert_eq!(s.length(), 400.0);
+    /// let e = Statics::new(&cc_robot::presets::paper_robot()).unwrap_err();
+    /// assert!(matches!(&e, StaticsError::Unsupported { problems } if problems.len() == 3)); // 2 mechanics, 1 routing
     /// ```
     pub fn new(chain: &Chain) -> Result<Self, StaticsError> {
         let spec = chain.spec();
-        let mut segments = Vec::new();
-        let mut tendons = Vec::new();
-        let mut sections = Vec::new();
+        let is_section = |l: &LinkSpec| matches!(l, LinkSpec::Section(_));
+        let first = spec.links.iter().position(is_section).unwrap_or(0);
+        let last = spec.links.iter().rposition(is_section).unwrap_or(0);
+        let pose = |p: &PoseSpec| DualQuaternion::from_array(p.components());
+        let (mut base, mut tool) = (*chain.base(), *chain.tool());
+        let (mut segments, mut tendons, mut sections, mut turns) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        let mut problems = Vec::new();
+        let mut turn = 0.0;
         for (k, link) in spec.links.iter().enumerate() {
             let s = match link {
-                LinkSpec::Section(s) => s,
-                LinkSpec::Offset(_) => {
-                    return Err(StaticsError::Unsupported(format!(
-                        "statics needs the sections joined end to end, and links[{k}] is an offset"
-                    )));
+                LinkSpec::Offset(p) if k < first => {
+                    base = base * pose(p);
+                    continue;
                 }
+                LinkSpec::Offset(p) if k > last => {
+                    tool = pose(p) * tool;
+                    continue;
+                }
+                LinkSpec::Offset(p) => {
+                    match pure_turn(p) {
+                        Some(t) => turn += t,
+                        None => problems.push(format!(
+                            "links[{k}] is an offset between sections that is not a turn about the backbone (z) with no shift: statics models sections joined end to end"
+                        )),
+                    }
+                    continue;
+                }
+                LinkSpec::Section(s) => s,
             };
-            let m = s.mechanics.ok_or_else(|| StaticsError::NoMechanics { section: s.name.clone() })?;
-            if !segments.is_empty() && s.tendons.routing == Routing::PerSection {
-                return Err(StaticsError::Unsupported(format!(
-                    "statics models tendons routed through the proximal sections, and section `{}` routes its tendons per_section",
+            if k > first && s.tendons.routing == Routing::PerSection {
+                problems.push(format!(
+                    "section `{}` routes its tendons per_section: statics models the tendons of every section after the first routed through the proximal sections (routing = \"through\")",
                     s.name
-                )));
+                ));
             }
-            let first = tendons.len();
-            tendons.extend(s.tendons.coefficients().map(|(x, y)| [x, y]));
+            let Some(m) = s.mechanics else {
+                problems.push(format!(
+                    "section `{}` has no mechanics: statics needs `youngs_modulus`, `poisson` or `shear_modulus`, `backbone_radius` and `disks` on every section",
+                    s.name
+                ));
+                continue;
+            };
+            let first_tendon = tendons.len();
+            let (sin, cos) = f64::sin_cos(turn);
+            tendons.extend(s.tendons.coefficients().map(|(x, y)| [cos * x - sin * y, sin * x + cos * y]));
             let (kse, kbt) = m.stiffness();
             segments.push(Segment {
                 length: s.length,
                 disks: m.disks,
                 kse,
                 kbt,
-                first_tendon: first,
+                first_tendon,
                 end_tendon: tendons.len(),
             });
             sections.push((s.length, m));
+            turns.push(turn);
         }
-        Ok(Self {
-            rod: Rod { segments, tendons },
-            sections,
-            chain: chain.clone(),
-            base: *chain.base(),
-            tool: *chain.tool(),
-        })
+        if !problems.is_empty() {
+            return Err(StaticsError::Unsupported { problems });
+        }
+        Ok(Self { rod: Rod { segments, tendons }, sections, turns, end_turn: turn, chain: chain.clone(), base, tool })
     }
 
     /// The number of tendons (the length of [`Load::tensions`]).
@@ -251,6 +295,51 @@ impl Statics {
     #[must_use]
     pub fn tendons(&self) -> usize {
         self.rod.tendons.len()
+    }
+
+    /// The tendons' labels `l<section>.<tendon>` (from 1), in the order of
+    /// [`Load::tensions`].
+    ///
+    /// ```
+    /// let s = cc_robot::statics::Statics::new(&cc_robot::presets::peer_robot()).unwrap();
+    /// assert_eq!(s.tendon_labels()[3], "l2.1");
+    /// ```
+    #[must_use]
+    pub fn tendon_labels(&self) -> Vec<String> {
+        crate::kinematics::Kinematics::space(&self.chain)
+            .tendon_rows()
+            .iter()
+            .map(crate::space::TendonRow::label)
+            .collect()
+    }
+
+    /// The tension vector (in the order of [`Load::tensions`]) with `named` tensions by
+    /// tendon label and 0 N for the tendons not named.
+    ///
+    /// Errors: [`StaticsError::TendonLabel`] for a label the robot does not have or one given
+    /// twice (the values themselves are checked by [`Load::check`]).
+    ///
+    /// ```
+    /// use cc_robot::statics::{Statics, StaticsError};
+    /// let s = Statics::new(&cc_robot::presets::peer_robot()).unwrap();
+    /// assert_eq!(s.tensions_by_label(&[("l1.1", 2.0), ("l2.2", 1.0)]).unwrap(), [2.0, 0.0, 0.0, 0.0, 1.0, 0.0]);
+    /// let e = s.tensions_by_label(&[("l3.1", 1.0)]).unwrap_err();
+    /// assert!(e.to_string().starts_with("unknown tendon label `l3.1`"));
+    /// ```
+    pub fn tensions_by_label(&self, named: &[(&str, f64)]) -> Result<Vec<f64>, StaticsError> {
+        let known = self.tendon_labels();
+        let mut tensions = vec![0.0; known.len()];
+        let mut given = vec![false; known.len()];
+        for &(label, value) in named {
+            let problem =
+                |problem| StaticsError::TendonLabel { problem, label: label.to_owned(), known: known.clone() };
+            let i = known.iter().position(|k| k == label).ok_or_else(|| problem("unknown"))?;
+            if std::mem::replace(&mut given[i], true) {
+                return Err(problem("repeated"));
+            }
+            tensions[i] = value;
+        }
+        Ok(tensions)
     }
 
     /// The rest length of the backbone (mm).
@@ -296,13 +385,18 @@ impl Statics {
         (r.rotate(load.tip_force), r.rotate(load.tip_moment))
     }
 
-    /// Base, local frames, tool: the frames in the base frame and the tip pose.
+    /// The rod's frames at the base disk and at every disk after it, and its end, placed in
+    /// the base frame: each disk in its section's own frame (the rod's frame turned by the
+    /// section's turn), then the tool.
     fn place(
         &self,
-        local: Vec<DualQuaternion<f64>>,
+        rod_frames: Vec<DualQuaternion<f64>>,
         end: DualQuaternion<f64>,
     ) -> (Vec<DualQuaternion<f64>>, DualQuaternion<f64>) {
-        let disks = local.into_iter().map(|x| self.base * x).collect();
-        (disks, self.base * end * self.tool)
+        let turn = |angle: f64| DualQuaternion::from_rotation(Quaternion::from_axis_angle([0.0, 0.0, 1.0], angle));
+        let owner = std::iter::once(0)
+            .chain(self.sections.iter().enumerate().flat_map(|(j, (_, m))| std::iter::repeat_n(j, m.disks)));
+        let disks = rod_frames.into_iter().zip(owner).map(|(x, j)| self.base * x * turn(self.turns[j])).collect();
+        (disks, self.base * end * turn(self.end_turn) * self.tool)
     }
 }

@@ -123,7 +123,7 @@ impl Trajectory {
 
 /// The tendon labels `l<section>.<tendon>` (from 1), in the order of the tendon rows.
 pub(super) fn tendon_labels(space: &cc_robot::ConfigurationSpace) -> Vec<String> {
-    space.tendon_rows().iter().map(|r| format!("l{}.{}", r.section + 1, r.tendon + 1)).collect()
+    space.tendon_rows().iter().map(cc_robot::TendonRow::label).collect()
 }
 
 /// A point with its tendon shortenings, rates and accelerations from `q`, `qd`, `qdd`

@@ -18,8 +18,9 @@ pub struct StaticsArgs {
     /// `cc-robot/robots/peer.toml`).
     #[arg(long, value_name = "FILE")]
     robot: Option<PathBuf>,
-    /// Tendon tensions (N, at least 0), in the order of `ccrobot tendons`.
-    #[arg(long, allow_hyphen_values = true, value_name = "t1,t2,...")]
+    /// Tendon tensions (N, at least 0): every tendon's in the order of `ccrobot tendons`
+    /// (`2,0,0,0,1,0`), or some by label, the others 0 N (`l1.1=2,l2.2=1`).
+    #[arg(long, allow_hyphen_values = true, value_name = "t1,t2,...|l1.1=t,...")]
     tensions: String,
     /// Force at the end of the backbone (N, base frame).
     #[arg(long, allow_hyphen_values = true, value_name = "fx,fy,fz")]
@@ -54,6 +55,24 @@ fn vector(text: Option<&str>, what: &str) -> Result<[f64; 3], CliError> {
     }
 }
 
+/// `--tensions`: a flat list, or `label=value` pairs.
+fn tensions(statics: &Statics, text: &str) -> Result<Vec<f64>, CliError> {
+    if !text.contains('=') {
+        return numbers(text, "--tensions");
+    }
+    let mut named = Vec::new();
+    for item in text.split(',') {
+        let (label, value) = item.split_once('=').ok_or_else(|| {
+            CliError::Input(format!(
+                "--tensions: {item:?} has no `=`: give every tension by label (l1.1=2,l2.2=1) or none (2,0,0,...)"
+            ))
+        })?;
+        let label = label.trim();
+        named.push((label, exactly(value, 1, &format!("--tensions {label}="))?[0]));
+    }
+    Ok(statics.tensions_by_label(&named)?)
+}
+
 /// `ccrobot statics`.
 pub fn statics(a: &StaticsArgs) -> Result<i32, CliError> {
     let model = StaticsModel::parse(&a.model)
@@ -63,7 +82,7 @@ pub fn statics(a: &StaticsArgs) -> Result<i32, CliError> {
         None => presets::peer_robot(),
     };
     let statics = Statics::new(&chain)?;
-    let load = Load::tensions(numbers(&a.tensions, "--tensions")?)
+    let load = Load::tensions(tensions(&statics, &a.tensions)?)
         .with_tip_force(vector(a.tip_force.as_deref(), "--tip-force")?)
         .with_tip_moment(vector(a.tip_moment.as_deref(), "--tip-moment")?);
     load.check(statics.tendons())?;
