@@ -20,8 +20,11 @@ use crate::ik::{IkOptions, IkTarget, IkWorkspace, Problem, Solver, StepSolver, c
 pub const MAX_SUBSTEPS: usize = 256;
 
 /// The velocity damper of the limits, relative to the plan's gain: a limit at distance `d`
-/// is approached at most at `LIMIT_GAIN K d`. A fifth of the tracking gain makes the motion
-/// slow down over several reported points of a default plan before it lands on a limit.
+/// is approached at most at `LIMIT_GAIN K d`. The tracking gain itself: a softer damper (a
+/// fifth of it) holds limits so early that the Snake, whose three distal tendons reach their
+/// travel together on the way to a reachable target, can no longer follow the path (the test
+/// `a_tendon_limit_that_engages_mid_motion_is_followed_within_the_limits`). With it the rates
+/// turn within about `1 / (K LIMIT_GAIN)` (0.04 s in a 2 s plan) where a limit engages.
 const LIMIT_GAIN: f64 = 1.0;
 
 /// The relative damping of the velocity-level QP near limits (nearly undamped: the task
