@@ -66,5 +66,5 @@ pub use jacobians::{Jacobians, Matrix8xX};
 pub use kinematics::long_chain::PointJacobian;
 pub use kinematics::{InBendingVector, Kinematics};
 pub use model::arc;
-pub use model::{CoordinateKind, CoordinateRole, Coordinates, Section, phi_delta_to_uv, uv_to_phi_delta};
+pub use model::{CoordinateKind, CoordinateRole, Coordinates, Joint, Section, phi_delta_to_uv, uv_to_phi_delta};
 pub use space::{ConfigurationSpace, LIMIT_TOLERANCE, TendonMotion, TendonRow, TendonSolution, wrap_angle};

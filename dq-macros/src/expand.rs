@@ -154,6 +154,8 @@ fn pose_steps(spec: &RobotSpec, coordinates: Option<Coordinates>) -> Vec<TokenSt
                 steps.push(quote!(let x = #pose;));
                 at += layout.dof();
             }
+            // refused before expansion (see `continuum_robot`)
+            LinkSpec::Joint(_) => {}
             LinkSpec::Offset(o) => {
                 let v = pose_value(o);
                 steps.push(if first {
@@ -199,6 +201,7 @@ pub fn expand(d: &Declaration, spec: &RobotSpec) -> TokenStream {
     let straight_tokens = straight.iter().map(|v| lit(*v));
     let links = spec.links.iter().map(|l| match l {
         LinkSpec::Section(s) => section_spec(s),
+        LinkSpec::Joint(_) => quote!(),
         LinkSpec::Offset(p) => {
             let p = pose_spec(p);
             quote!(::cc_robot::macro_support::LinkSpec::Offset(#p))

@@ -3,12 +3,13 @@
 
 use crate::expr::evaluate;
 use crate::vocabulary::{
-    ANGLE_KEYS, ITEMS, MECHANICS_KEYS, OLD_ROBOT_COORDINATES, OLD_TENDON_TABLE, POSE_KEYS, SECTION_KEYS, old_spelling,
-    one_of, unit_of,
+    ANGLE_KEYS, ITEMS, JOINT_KEYS, MECHANICS_KEYS, OLD_ROBOT_COORDINATES, OLD_TENDON_TABLE, POSE_KEYS, SECTION_KEYS,
+    old_spelling, one_of, unit_of,
 };
 use crate::{
-    Coordinates, DescriptionError, LinkSpec, MAX_TENDONS, Mechanics, PoseSpec, RawEntry, RawItem, RawRobot, RawValue,
-    RobotSpec, Routing, SectionSpec, TendonLayout, evenly_spaced_angles, shear_from_poisson,
+    Coordinates, DescriptionError, DhRow, JointMotion, JointPlacement, JointSpec, LinkSpec, MAX_TENDONS, Mechanics,
+    PoseSpec, RawEntry, RawItem, RawRobot, RawValue, RobotSpec, Routing, SectionSpec, TendonLayout,
+    evenly_spaced_angles, shear_from_poisson,
 };
 
 /// Where each field of a description was written: field path -> location.
@@ -82,6 +83,11 @@ impl<L: Clone> Context<L> {
     }
 
     fn number(&mut self, value: &RawValue<L>, path: &str, key: &str) -> Option<f64> {
+        self.number_in(value, path, key, ANGLE_KEYS.contains(&key))
+    }
+
+    /// A number, `deg` allowed if `angle`.
+    fn number_in(&mut self, value: &RawValue<L>, path: &str, key: &str, angle: bool) -> Option<f64> {
         self.at(path, value.location());
         match value {
             RawValue::Number(v, _) if v.is_finite() => Some(*v),
@@ -90,8 +96,9 @@ impl<L: Clone> Context<L> {
                 None
             }
             RawValue::Text(t, _) => match evaluate(t) {
-                Ok(q) if q.degrees && !ANGLE_KEYS.contains(&key) => {
-                    self.error(path, format!("`deg` applies only to angles; `{key}` is in {}", unit_of(key)));
+                Ok(q) if q.degrees && !angle => {
+                    let unit = if ANGLE_KEYS.contains(&key) { "mm here" } else { unit_of(key) };
+                    self.error(path, format!("`deg` applies only to angles; `{key}` is in {unit}"));
                     None
                 }
                 Ok(q) => Some(q.value),
@@ -108,13 +115,18 @@ impl<L: Clone> Context<L> {
     }
 
     fn list<const N: usize>(&mut self, value: &RawValue<L>, path: &str, key: &str) -> Option<[f64; N]> {
+        self.list_in(value, path, key, ANGLE_KEYS.contains(&key))
+    }
+
+    /// A list of `N` numbers, `deg` allowed if `angle`.
+    fn list_in<const N: usize>(&mut self, value: &RawValue<L>, path: &str, key: &str, angle: bool) -> Option<[f64; N]> {
         self.at(path, value.location());
         match value {
             RawValue::List(items, _) if items.len() == N => {
                 let mut out = [0.0; N];
                 let mut ok = true;
                 for (j, (o, item)) in out.iter_mut().zip(items).enumerate() {
-                    match self.number(item, &format!("{path}[{j}]"), key) {
+                    match self.number_in(item, &format!("{path}[{j}]"), key, angle) {
                         Some(v) => *o = v,
                         None => ok = false,
                     }
@@ -366,6 +378,90 @@ impl<L: Clone> Context<L> {
         ok.then_some(spec)
     }
 
+    fn joint(&mut self, item: &RawItem<L>, path: &str) -> Option<JointSpec> {
+        let entries = self.entries(item, path, &JOINT_KEYS);
+        let get = |k: &str| entries.iter().find(|e| e.key == k).map(|e| &e.value);
+        let name = match get("name") {
+            Some(v) => self.word_free(v, &format!("{path}.name")),
+            None => {
+                self.error(path, "a joint needs a `name`");
+                None
+            }
+        };
+        let label = name.clone().unwrap_or_default();
+        let words = [JointMotion::Revolute.word(), JointMotion::Prismatic.word()];
+        let motion = match get("motion") {
+            Some(v) => self.word(v, &format!("{path}.motion"), "motion", &words).and_then(|w| JointMotion::parse(&w)),
+            None => {
+                self.error(path, format!("joint `{label}` needs a `motion` ({})", one_of(&words)));
+                None
+            }
+        };
+        let revolute = motion == Some(JointMotion::Revolute);
+        let limits = match get("limits") {
+            Some(v) => self.list_in::<2>(v, &format!("{path}.limits"), "limits", revolute),
+            None => {
+                let unit = motion.map_or("rad or mm", JointMotion::unit);
+                self.error(path, format!("joint `{label}` needs `limits = [min, max]` ({unit})"));
+                None
+            }
+        };
+        let axis = get("axis").map(|v| self.list::<3>(v, &format!("{path}.axis"), "axis"));
+        let dh_keys = ["theta", "d", "a", "alpha"];
+        let given: Vec<&str> = dh_keys.iter().copied().filter(|k| get(k).is_some()).collect();
+        let conventions = ["dh", "mdh"];
+        let convention =
+            get("convention").map(|v| self.word(v, &format!("{path}.convention"), "convention", &conventions));
+        let placement = match (axis, convention) {
+            (Some(_), Some(_)) => {
+                self.error(
+                    format!("{path}.axis"),
+                    "give either `axis` or a DH row (`convention`, `theta`, `d`, `a`, `alpha`), not both",
+                );
+                None
+            }
+            (Some(_), None) if !given.is_empty() => {
+                self.error(
+                    format!("{path}.{}", given[0]),
+                    format!(
+                        "`{}` belongs to a DH row: give `convention = \"dh\"` or `\"mdh\"` instead of `axis`",
+                        given[0]
+                    ),
+                );
+                None
+            }
+            (Some(axis), None) => axis.map(JointPlacement::Axis),
+            (None, Some(word)) => {
+                let mut row = [0.0; 4];
+                let mut ok = word.is_some();
+                for (value, key) in row.iter_mut().zip(dh_keys) {
+                    if let Some(v) = get(key) {
+                        match self.number(v, &format!("{path}.{key}"), key) {
+                            Some(x) => *value = x,
+                            None => ok = false,
+                        }
+                    }
+                }
+                let [theta, d, a, alpha] = row;
+                let row = DhRow { theta, d, a, alpha };
+                match word.as_deref() {
+                    Some("dh") if ok => Some(JointPlacement::Dh(row)),
+                    Some(_) if ok => Some(JointPlacement::ModifiedDh(row)),
+                    _ => None,
+                }
+            }
+            (None, None) if !given.is_empty() => {
+                self.error(
+                    format!("{path}.{}", given[0]),
+                    "a DH row needs its `convention`: `dh` (standard) or `mdh` (modified, Craig)",
+                );
+                None
+            }
+            (None, None) => Some(JointPlacement::Axis([0.0, 0.0, 1.0])),
+        };
+        Some(JointSpec { name: name?, motion: motion?, placement: placement?, limits: limits? })
+    }
+
     /// A section's mechanics: none of its keys, or a complete set (`Some(None)`: none given).
     fn mechanics(&mut self, entries: &[&RawEntry<L>], path: &str, label: &str) -> Option<Option<Mechanics>> {
         if !entries.iter().any(|e| MECHANICS_KEYS.contains(&e.key.as_str())) {
@@ -500,7 +596,7 @@ pub fn interpret<L: Clone>(raw: &RawRobot<L>) -> (Result<RobotSpec, Vec<Descript
                 }
                 cx.at("base", &item.location);
                 if !links.is_empty() || tool.is_some() {
-                    cx.error("base", "`base` must come first, before every section and offset");
+                    cx.error("base", "`base` must come first, before every section, joint and offset");
                 }
                 base = Some(cx.pose(item, "base"));
             }
@@ -512,16 +608,16 @@ pub fn interpret<L: Clone>(raw: &RawRobot<L>) -> (Result<RobotSpec, Vec<Descript
                 cx.at("tool", &item.location);
                 tool = Some(cx.pose(item, "tool"));
             }
-            "section" | "offset" => {
+            "section" | "offset" | "joint" => {
                 let path = format!("links[{index}]");
                 cx.at(&path, &item.location);
                 if tool.is_some() {
                     cx.error(&path, format!("`{}` comes after `tool`: `tool` must come last", item.kind));
                 }
-                let link = if item.kind == "section" {
-                    cx.section(item, &path).map(LinkSpec::Section)
-                } else {
-                    cx.pose(item, &path).map(LinkSpec::Offset)
+                let link = match item.kind.as_str() {
+                    "section" => cx.section(item, &path).map(LinkSpec::Section),
+                    "joint" => cx.joint(item, &path).map(LinkSpec::Joint),
+                    _ => cx.pose(item, &path).map(LinkSpec::Offset),
                 };
                 match link {
                     Some(l) => links.push(l),

@@ -37,6 +37,7 @@
 mod error;
 pub mod expr;
 mod interpret;
+mod joint;
 mod layout;
 mod mechanics;
 mod raw;
@@ -46,6 +47,7 @@ pub mod vocabulary;
 
 pub use error::DescriptionError;
 pub use interpret::{Locations, interpret};
+pub use joint::{DhRow, JointMotion, JointPlacement, JointSpec, MAX_PRISMATIC_TRAVEL, MAX_REVOLUTE_SPAN};
 pub use layout::{CoordinateLayout, CoordinateRole};
 pub use mechanics::{MAX_DISKS, Mechanics, shear_from_poisson};
 pub use raw::{RawEntry, RawItem, RawRobot, RawValue};

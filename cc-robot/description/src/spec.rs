@@ -1,7 +1,7 @@
 //! The description itself: plain data, every number resolved (mm, rad).
 
 use crate::vocabulary::{DEFAULT_DELTA, DEFAULT_MAX_BENDING};
-use crate::{CoordinateLayout, DescriptionError, Mechanics};
+use crate::{CoordinateLayout, DescriptionError, JointSpec, Mechanics};
 
 /// How a section's bending is parametrised.
 ///
@@ -538,6 +538,8 @@ pub enum LinkSpec {
     Section(SectionSpec),
     /// A rigid offset (spacer, connector).
     Offset(PoseSpec),
+    /// An actuated rigid joint (an insertion stage, a roll joint, an arm's axis).
+    Joint(JointSpec),
 }
 
 /// A whole robot: `x_tip = base x_1 x_2 ... x_n tool`.
@@ -572,7 +574,23 @@ impl RobotSpec {
     pub fn sections(&self) -> impl Iterator<Item = &SectionSpec> + '_ {
         self.links.iter().filter_map(|l| match l {
             LinkSpec::Section(s) => Some(s),
-            LinkSpec::Offset(_) => None,
+            LinkSpec::Offset(_) | LinkSpec::Joint(_) => None,
+        })
+    }
+
+    /// The joints, base first.
+    ///
+    /// ```
+    /// # use cc_description::*;
+    /// let stage = JointSpec::new("insertion", JointMotion::Prismatic, [0.0, 250.0]);
+    /// let r = RobotSpec { name: "x".into(), base: PoseSpec::IDENTITY, links: vec![LinkSpec::Joint(stage)], tool: PoseSpec::IDENTITY };
+    /// assert_eq!(r.joints().count(), 1);
+    /// assert_eq!(r.dof(), 1);
+    /// ```
+    pub fn joints(&self) -> impl Iterator<Item = &JointSpec> + '_ {
+        self.links.iter().filter_map(|l| match l {
+            LinkSpec::Joint(j) => Some(j),
+            LinkSpec::Offset(_) | LinkSpec::Section(_) => None,
         })
     }
 
@@ -585,7 +603,7 @@ impl RobotSpec {
     /// ```
     #[must_use]
     pub fn dof(&self) -> usize {
-        self.sections().map(|s| s.layout().dof()).sum()
+        self.sections().map(|s| s.layout().dof()).sum::<usize>() + self.joints().count()
     }
 
     /// Every rule, every error (empty when valid): sections, unique names, at least one

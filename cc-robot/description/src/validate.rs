@@ -4,7 +4,8 @@
 use std::f64::consts::PI;
 
 use crate::{
-    DescriptionError, LinkSpec, MAX_DISKS, Mechanics, PoseSpec, RobotSpec, Routing, SectionSpec, TendonLayout,
+    DescriptionError, JointMotion, JointPlacement, JointSpec, LinkSpec, MAX_DISKS, MAX_PRISMATIC_TRAVEL,
+    MAX_REVOLUTE_SPAN, Mechanics, PoseSpec, RobotSpec, Routing, SectionSpec, TendonLayout,
 };
 
 /// Most tendons a section may have (a larger count is refused before anything is allocated).
@@ -160,35 +161,107 @@ pub(crate) fn pose(p: &PoseSpec, path: &str) -> Vec<DescriptionError> {
     out
 }
 
+/// The joint rules: a name, a unit axis, limits in range, a finite DH row.
+pub(crate) fn joint(j: &JointSpec, path: &str) -> Vec<DescriptionError> {
+    let mut out = Vec::new();
+    if j.name.is_empty() {
+        err(&mut out, format!("{path}.name"), "must not be empty");
+    }
+    let unit = j.motion.unit();
+    if range(&mut out, j.limits, format!("{path}.limits"), unit) {
+        let [lo, hi] = j.limits;
+        match j.motion {
+            JointMotion::Revolute if hi - lo > MAX_REVOLUTE_SPAN => err(
+                &mut out,
+                format!("{path}.limits"),
+                format!("a revolute joint may span at most four turns ({MAX_REVOLUTE_SPAN:.4} rad), got [{lo}, {hi}]"),
+            ),
+            JointMotion::Prismatic if lo.abs().max(hi.abs()) > MAX_PRISMATIC_TRAVEL => err(
+                &mut out,
+                format!("{path}.limits"),
+                format!("a prismatic joint's limits must be within +-{MAX_PRISMATIC_TRAVEL} mm, got [{lo}, {hi}]"),
+            ),
+            _ => {}
+        }
+    }
+    match j.placement {
+        JointPlacement::Axis(a) => {
+            let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+            if !((n - 1.0).abs() <= 1e-9) {
+                err(
+                    &mut out,
+                    format!("{path}.axis"),
+                    format!("must be a finite unit vector [x, y, z] (norm 1 to 1e-9), got {a:?}"),
+                );
+            }
+        }
+        JointPlacement::Dh(row) | JointPlacement::ModifiedDh(row) => {
+            for (key, v) in [("theta", row.theta), ("d", row.d), ("a", row.a), ("alpha", row.alpha)] {
+                if !v.is_finite() {
+                    err(&mut out, format!("{path}.{key}"), format!("must be finite, got {v}"));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Through-routed tendons run from the first section to their own: no joint may sit between
+/// (a tendon cannot follow a joint's motion, and a rigid stage or arm has no tendon path).
+fn through_joints(r: &RobotSpec, out: &mut Vec<DescriptionError>) {
+    let Some(first) = r.links.iter().position(|l| matches!(l, LinkSpec::Section(_))) else { return };
+    let mut joint_since_first = None;
+    for (k, link) in r.links.iter().enumerate().skip(first) {
+        match link {
+            LinkSpec::Joint(_) => joint_since_first = joint_since_first.or(Some(k)),
+            LinkSpec::Section(s) if s.tendons.routing == Routing::Through => {
+                if let Some(at) = joint_since_first {
+                    err(
+                        out,
+                        format!("links[{k}].routing"),
+                        format!(
+                            "the through-routed tendons of section `{}` would cross the joint links[{at}]: a tendon \
+                             cannot follow a joint; route them per_section",
+                            s.name
+                        ),
+                    );
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
 /// The robot rules.
 pub(crate) fn robot(r: &RobotSpec) -> Vec<DescriptionError> {
     let mut out = Vec::new();
     out.extend(pose(&r.base, "base"));
     out.extend(pose(&r.tool, "tool"));
     let sections = r.sections().count();
-    if sections == 0 {
-        err(&mut out, "links", "a robot needs at least one section");
+    if sections == 0 && r.joints().count() == 0 {
+        err(&mut out, "links", "a robot needs at least one section or joint");
     }
     if sections > MAX_SECTIONS {
         err(&mut out, "links", format!("a robot may have at most {MAX_SECTIONS} sections, got {sections}"));
         return out;
     }
     through_offsets(r, &mut out);
+    through_joints(r, &mut out);
     let mut names: std::collections::HashSet<&str> = std::collections::HashSet::new();
     for (i, link) in r.links.iter().enumerate() {
         let path = format!("links[{i}]");
         match link {
             LinkSpec::Offset(p) => out.extend(pose(p, &path)),
-            LinkSpec::Section(s) => {
-                out.extend(section(s, &path));
-                if !names.insert(s.name.as_str()) {
-                    err(
-                        &mut out,
-                        format!("{path}.name"),
-                        format!("section name {:?} is used twice; names must be unique", s.name),
-                    );
-                }
-            }
+            LinkSpec::Section(s) => out.extend(section(s, &path)),
+            LinkSpec::Joint(j) => out.extend(joint(j, &path)),
+        }
+        let name = match link {
+            LinkSpec::Section(s) => &s.name,
+            LinkSpec::Joint(j) => &j.name,
+            LinkSpec::Offset(_) => continue,
+        };
+        if !names.insert(name.as_str()) {
+            err(&mut out, format!("{path}.name"), format!("the name {name:?} is used twice; names must be unique"));
         }
     }
     out

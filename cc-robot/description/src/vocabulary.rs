@@ -6,6 +6,7 @@
 //! | item | keys |
 //! |---|---|
 //! | `section` | `name`, `length` (mm), `tendons` (a count or a list of angles), `radius` (mm), `routing` (`per_section` \| `through`), `coordinates` (`phi_delta` \| `uv`), `max_bending` (rad), `delta` (`[min, max]` rad), `extension` (`[min, max]` mm), `twist` (`[min, max]` rad), `max_travel` (mm); for statics `youngs_modulus` (MPa), `poisson` or `shear_modulus` (MPa), `backbone_radius` (mm), `backbone_inner_radius` (mm, default 0), `disks` (a count) |
+//! | `joint` | `name`, `motion` (`revolute` \| `prismatic`), `limits` (`[min, max]`, rad or mm), `axis` (`[x, y, z]`, default z) or a DH row: `convention` (`dh` \| `mdh`), `theta` (rad), `d` (mm), `a` (mm), `alpha` (rad) |
 //! | `offset`, `base`, `tool` | `translation` (`[x, y, z]` mm), `rotation` (`[w, x, y, z]`) or `axis` (`[x, y, z]`) with `angle` (rad) |
 
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -16,7 +17,7 @@ pub const DEFAULT_MAX_BENDING: f64 = FRAC_PI_2;
 pub const DEFAULT_DELTA: [f64; 2] = [-PI, PI];
 
 /// The item kinds, in the order they may appear: `base` first, `tool` last.
-pub const ITEMS: [&str; 4] = ["base", "section", "offset", "tool"];
+pub const ITEMS: [&str; 5] = ["base", "section", "joint", "offset", "tool"];
 /// The keys of a section.
 pub const SECTION_KEYS: [&str; 17] = [
     "name",
@@ -40,10 +41,14 @@ pub const SECTION_KEYS: [&str; 17] = [
 /// The section keys of its mechanics (statics); a section gives all or none of them.
 pub const MECHANICS_KEYS: [&str; 6] =
     ["youngs_modulus", "poisson", "shear_modulus", "backbone_radius", "backbone_inner_radius", "disks"];
+/// The keys of a joint: an `axis` (default `[0, 0, 1]`) or a DH row (`convention` = `dh` or
+/// `mdh`, with `theta`, `d`, `a`, `alpha`, each 0 when not given).
+pub const JOINT_KEYS: [&str; 9] = ["name", "motion", "limits", "axis", "convention", "theta", "d", "a", "alpha"];
 /// The keys of a pose (`offset`, `base`, `tool`).
 pub const POSE_KEYS: [&str; 4] = ["translation", "rotation", "axis", "angle"];
 /// Keys whose values are angles, and so may use `deg`.
-pub const ANGLE_KEYS: [&str; 5] = ["max_bending", "delta", "twist", "angle", "tendons"];
+/// (A joint's `limits` too when it is revolute.)
+pub const ANGLE_KEYS: [&str; 7] = ["max_bending", "delta", "twist", "angle", "tendons", "theta", "alpha"];
 
 /// The unit of a key's value, for messages.
 ///

@@ -84,7 +84,20 @@ impl Chain {
         if let Some(e) = spec.validate().into_iter().next() {
             return Err(e.into());
         }
+        if let Some(e) = Self::unmodelled_joint(&spec) {
+            return Err(e.into());
+        }
         Ok(Self::from_valid_spec(spec))
+    }
+
+    /// Work in progress (branch `joints`): the error for the first joint of `spec`, which
+    /// the description reads and validates and the chain does not model yet.
+    pub(crate) fn unmodelled_joint(spec: &RobotSpec) -> Option<cc_description::DescriptionError> {
+        let k = spec.links.iter().position(|l| matches!(l, LinkSpec::Joint(_)))?;
+        Some(cc_description::DescriptionError::new(
+            format!("links[{k}]"),
+            "the chain does not model joints yet (the description reads and validates them)",
+        ))
     }
 
     /// A chain from a description that passed validation (presets, macro expansions).
@@ -96,6 +109,9 @@ impl Chain {
             .map(|l| match l {
                 LinkSpec::Section(s) => Link::Section(Section::from_valid(s.clone())),
                 LinkSpec::Offset(p) => Link::Offset(pose(p)),
+                // work in progress (branch `joints`): `from_spec` refuses joints until the
+                // chain's walks, the space and the solvers take them
+                LinkSpec::Joint(_) => Link::Offset(DualQuaternion::identity()),
             })
             .collect();
         let space = ConfigurationSpace::new(&spec);

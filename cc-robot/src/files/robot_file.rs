@@ -128,6 +128,10 @@ fn load(text: &str, file: &str) -> Result<Chain, RobotError> {
     let table = DeTable::parse(text).map_err(|e| RobotError::Toml { file: file.to_owned(), source: e })?;
     let raw = raw_robot(table.get_ref());
     let (spec, locations) = interpret(&raw);
+    let spec = spec.and_then(|spec| match Chain::unmodelled_joint(&spec) {
+        Some(e) => Err(vec![e]),
+        None => Ok(spec),
+    });
     match spec {
         Ok(spec) => Ok(Chain::from_valid_spec(spec)),
         Err(errors) => {
@@ -176,6 +180,22 @@ fn write(spec: &RobotSpec) -> String {
             LinkSpec::Offset(p) => {
                 out.push_str("kind = \"offset\"\n");
                 pose_lines(&mut out, p);
+            }
+            LinkSpec::Joint(j) => {
+                let _ = writeln!(out, "kind = \"joint\"\nname = {}\nmotion = \"{}\"", text(&j.name), j.motion.word());
+                let _ = writeln!(out, "limits = {}", numbers(&j.limits));
+                match &j.placement {
+                    cc_description::JointPlacement::Axis(a) => {
+                        let _ = writeln!(out, "axis = {}", numbers(a));
+                    }
+                    cc_description::JointPlacement::Dh(row) | cc_description::JointPlacement::ModifiedDh(row) => {
+                        let convention = j.placement.convention().unwrap_or("dh");
+                        let _ = writeln!(out, "convention = \"{convention}\"");
+                        for (key, v) in [("theta", row.theta), ("d", row.d), ("a", row.a), ("alpha", row.alpha)] {
+                            let _ = writeln!(out, "{key} = {}", number(v));
+                        }
+                    }
+                }
             }
             LinkSpec::Section(s) => {
                 let _ = writeln!(out, "kind = \"section\"\nname = {}\nlength = {}", text(&s.name), number(s.length));

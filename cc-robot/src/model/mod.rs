@@ -10,8 +10,10 @@
 
 pub mod arc;
 mod coordinates;
+mod joint;
 mod section;
 
 pub use coordinates::{CoordinateKind, CoordinateRole, Coordinates, phi_delta_to_uv, uv_to_phi_delta};
+pub use joint::Joint;
 pub use section::Section;
 pub(crate) use section::{arc_in, twisted};

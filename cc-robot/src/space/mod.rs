@@ -69,6 +69,8 @@ impl ConfigurationSpace {
                     start += dof;
                 }
                 LinkSpec::Offset(p) => turn += p.turn_about_backbone().unwrap_or(0.0),
+                // work in progress (branch `joints`): chains refuse joints for now
+                LinkSpec::Joint(_) => {}
             }
         }
         let tendon_rows = crate::space::tendons::rows(&sections, &turns);

@@ -251,6 +251,10 @@ impl Statics {
                     }
                     continue;
                 }
+                LinkSpec::Joint(j) => {
+                    problems.push(format!("links[{k}] is the joint `{}`: statics models sections only", j.name));
+                    continue;
+                }
                 LinkSpec::Section(s) => s,
             };
             if k > first && s.tendons.routing == Routing::PerSection {

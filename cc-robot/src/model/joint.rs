@@ -1,0 +1,118 @@
+//! An actuated rigid joint as a dual quaternion: `x(q) = before exp(q s / 2) after`, with `s`
+//! the joint's screw (a line through the origin for a revolute joint, a direction for a
+//! prismatic one) and the fixed parts of its DH row before and after it.
+
+use cc_description::{DhRow, JointMotion, JointPlacement, JointSpec};
+use dq_core::{DualQuaternion, Quaternion, Scalar};
+
+/// A validated joint with its fixed poses, computed once.
+///
+/// ```
+/// use cc_description::{JointMotion, JointSpec};
+/// let stage = cc_robot::Joint::new(JointSpec::new("insertion", JointMotion::Prismatic, [0.0, 250.0])).unwrap();
+/// assert_eq!(stage.pose(120.0_f64).translation(), [0.0, 0.0, 120.0]);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Joint {
+    spec: JointSpec,
+    axis: [f64; 3],
+    before: Option<DualQuaternion<f64>>,
+    after: Option<DualQuaternion<f64>>,
+}
+
+fn rotation_about(axis: [f64; 3], angle: f64) -> DualQuaternion<f64> {
+    DualQuaternion::from_rotation(Quaternion::from_axis_angle(axis, angle))
+}
+
+fn translation_along(axis: [f64; 3], length: f64) -> DualQuaternion<f64> {
+    DualQuaternion::from_translation(axis.map(|v| v * length))
+}
+
+const X: [f64; 3] = [1.0, 0.0, 0.0];
+const Z: [f64; 3] = [0.0, 0.0, 1.0];
+
+/// `Some(x)` unless `x` is exactly the identity (its product is skipped).
+fn unless_identity(x: DualQuaternion<f64>) -> Option<DualQuaternion<f64>> {
+    (x != DualQuaternion::identity()).then_some(x)
+}
+
+impl Joint {
+    /// A joint from its description, validated.
+    ///
+    /// ```
+    /// use cc_description::{JointMotion, JointPlacement, JointSpec};
+    /// let bad = JointSpec::new("j", JointMotion::Revolute, [1.0, -1.0]);
+    /// assert!(cc_robot::Joint::new(bad).is_err());
+    /// ```
+    pub fn new(spec: JointSpec) -> Result<Self, crate::error::RobotError> {
+        spec.validate("joint")?;
+        Ok(Self::from_valid(spec))
+    }
+
+    /// A joint whose description passed validation.
+    pub(crate) fn from_valid(spec: JointSpec) -> Self {
+        let fixed = |row: &DhRow| rotation_about(Z, row.theta) * translation_along(Z, row.d);
+        let arm = |row: &DhRow| translation_along(X, row.a) * rotation_about(X, row.alpha);
+        let (axis, before, after) = match &spec.placement {
+            JointPlacement::Axis(a) => (*a, None, None),
+            JointPlacement::Dh(row) => (Z, None, unless_identity(fixed(row) * arm(row))),
+            JointPlacement::ModifiedDh(row) => (Z, unless_identity(arm(row)), unless_identity(fixed(row))),
+        };
+        Self { spec, axis, before, after }
+    }
+
+    /// The description.
+    ///
+    /// ```
+    /// use cc_description::{JointMotion, JointSpec};
+    /// let j = cc_robot::Joint::new(JointSpec::new("roll", JointMotion::Revolute, [-3.0, 3.0])).unwrap();
+    /// assert_eq!(j.spec().name, "roll");
+    /// ```
+    #[must_use]
+    pub fn spec(&self) -> &JointSpec {
+        &self.spec
+    }
+
+    /// The joint's motion (revolute or prismatic).
+    ///
+    /// ```
+    /// use cc_description::{JointMotion, JointSpec};
+    /// let j = cc_robot::Joint::new(JointSpec::new("roll", JointMotion::Revolute, [-3.0, 3.0])).unwrap();
+    /// assert_eq!(j.motion(), JointMotion::Revolute);
+    /// ```
+    #[must_use]
+    pub fn motion(&self) -> JointMotion {
+        self.spec.motion
+    }
+
+    /// The pose of the joint's link at coordinate `q` (rad or mm), generic over the scalar:
+    /// `before exp(q s / 2) after`. Exact for every `q`: a rotation `(cos(q/2), sin(q/2) e)` or
+    /// a translation `q e`.
+    ///
+    /// ```
+    /// use cc_description::{DhRow, JointMotion, JointPlacement, JointSpec};
+    /// let row = DhRow { theta: 0.0, d: 310.0, a: 0.0, alpha: std::f64::consts::FRAC_PI_2 };
+    /// let j = cc_robot::Joint::new(JointSpec::new("a1", JointMotion::Revolute, [-3.0, 3.0]).with_placement(JointPlacement::Dh(row))).unwrap();
+    /// assert_eq!(j.pose(0.0_f64).translation(), [0.0, 0.0, 310.0]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn pose<S: Scalar>(&self, q: S) -> DualQuaternion<S> {
+        let e = self.axis.map(S::from_f64);
+        let moved = match self.spec.motion {
+            JointMotion::Revolute => {
+                let (s, c) = (q * S::from_f64(0.5)).sin_cos();
+                DualQuaternion::from_rotation(Quaternion::new(c, s * e[0], s * e[1], s * e[2]))
+            }
+            JointMotion::Prismatic => DualQuaternion::from_translation([q * e[0], q * e[1], q * e[2]]),
+        };
+        let moved = match &self.before {
+            Some(b) => b.map(S::from_f64) * moved,
+            None => moved,
+        };
+        match &self.after {
+            Some(a) => moved * a.map(S::from_f64),
+            None => moved,
+        }
+    }
+}

@@ -1,0 +1,142 @@
+//! Rigid joints (work in progress): the description's joint items and DH rows, and each
+//! joint's dual quaternion against homogeneous DH matrices written out here.
+
+use std::f64::consts::FRAC_PI_2;
+
+use cc_description::{DhRow, JointMotion, JointPlacement, JointSpec};
+use cc_robot::Joint;
+use cc_robot::prelude::*;
+use nalgebra::Matrix4;
+
+/// Standard DH: `Rz(theta) Tz(d) Tx(a) Rx(alpha)`.
+fn dh(theta: f64, d: f64, a: f64, alpha: f64) -> Matrix4<f64> {
+    let (st, ct) = theta.sin_cos();
+    let (sa, ca) = alpha.sin_cos();
+    Matrix4::new(ct, -st * ca, st * sa, a * ct, st, ct * ca, -ct * sa, a * st, 0.0, sa, ca, d, 0.0, 0.0, 0.0, 1.0)
+}
+
+/// Modified DH (Craig): `Rx(alpha) Tx(a) Rz(theta) Tz(d)`.
+fn mdh(theta: f64, d: f64, a: f64, alpha: f64) -> Matrix4<f64> {
+    let (st, ct) = theta.sin_cos();
+    let (sa, ca) = alpha.sin_cos();
+    Matrix4::new(ct, -st, 0.0, a, st * ca, ct * ca, -sa, -d * sa, st * sa, ct * sa, ca, d * ca, 0.0, 0.0, 0.0, 1.0)
+}
+
+fn matrix(x: &dq_core::DualQuaternion<f64>) -> Matrix4<f64> {
+    x.to_matrix4()
+}
+
+/// The KUKA LWR4 table of DQ Robotics (standard DH, mm).
+const LWR4_D: [f64; 7] = [310.0, 0.0, 400.0, 0.0, 390.0, 0.0, 0.0];
+const LWR4_ALPHA: [f64; 7] = [FRAC_PI_2, -FRAC_PI_2, -FRAC_PI_2, FRAC_PI_2, FRAC_PI_2, -FRAC_PI_2, 0.0];
+/// The Franka Panda table of DQ Robotics (modified DH, mm).
+const PANDA_D: [f64; 7] = [333.0, 0.0, 316.0, 0.0, 384.0, 0.0, 0.0];
+const PANDA_A: [f64; 7] = [0.0, 0.0, 0.0, 82.5, -82.5, 0.0, 88.0];
+const PANDA_ALPHA: [f64; 7] = [0.0, -FRAC_PI_2, FRAC_PI_2, FRAC_PI_2, -FRAC_PI_2, FRAC_PI_2, FRAC_PI_2];
+
+fn arm(modified: bool, motion: JointMotion) -> Vec<(Joint, DhRow)> {
+    (0..7)
+        .map(|i| {
+            let row = if modified {
+                DhRow { theta: 0.1 * i as f64, d: PANDA_D[i], a: PANDA_A[i], alpha: PANDA_ALPHA[i] }
+            } else {
+                DhRow { theta: -0.2 * i as f64, d: LWR4_D[i], a: 10.0 * i as f64, alpha: LWR4_ALPHA[i] }
+            };
+            let placement = if modified { JointPlacement::ModifiedDh(row) } else { JointPlacement::Dh(row) };
+            let spec = JointSpec::new(format!("j{i}"), motion, [-3.0, 3.0]).with_placement(placement);
+            (Joint::new(spec).unwrap(), row)
+        })
+        .collect()
+}
+
+#[test]
+fn dh_rows_in_both_conventions_match_homogeneous_matrices() {
+    let q = [0.3, -0.7, 1.1, -1.9, 0.4, 2.2, -0.5];
+    for modified in [false, true] {
+        for motion in [JointMotion::Revolute, JointMotion::Prismatic] {
+            let joints = arm(modified, motion);
+            let (mut x, mut m, mut other) =
+                (dq_core::DualQuaternion::identity(), Matrix4::identity(), Matrix4::identity());
+            for ((joint, row), &qi) in joints.iter().zip(&q) {
+                let value = if motion == JointMotion::Revolute { qi } else { 40.0 * qi };
+                let (theta, d) = match motion {
+                    JointMotion::Revolute => (row.theta + value, row.d),
+                    JointMotion::Prismatic => (row.theta, row.d + value),
+                };
+                x = x * joint.pose(value);
+                type Row = fn(f64, f64, f64, f64) -> Matrix4<f64>;
+                let (this, that): (Row, Row) = if modified { (mdh, dh) } else { (dh, mdh) };
+                m *= this(theta, d, row.a, row.alpha);
+                other *= that(theta, d, row.a, row.alpha);
+            }
+            let gap = (matrix(&x) - m).abs().max();
+            assert!(gap <= 1e-12 * m.abs().max(), "modified {modified}, {motion:?}: {gap}");
+            // a row read in the other convention is another arm
+            assert!((matrix(&x) - other).abs().max() > 1.0, "modified {modified}, {motion:?}");
+        }
+    }
+}
+
+#[test]
+fn an_axis_joint_turns_or_slides_along_its_unit_axis() {
+    let h = 0.5_f64.sqrt();
+    let spec =
+        JointSpec::new("roll", JointMotion::Revolute, [-3.0, 3.0]).with_placement(JointPlacement::Axis([h, h, 0.0]));
+    let roll = Joint::new(spec).unwrap();
+    let r = roll.pose(0.8_f64).rotation().to_array();
+    let (s, c) = 0.4_f64.sin_cos();
+    assert!((r[0] - c).abs() < 1e-15 && (r[1] - s * h).abs() < 1e-15 && (r[2] - s * h).abs() < 1e-15 && r[3] == 0.0);
+    let stage = Joint::new(JointSpec::new("insertion", JointMotion::Prismatic, [0.0, 250.0])).unwrap();
+    assert_eq!(stage.pose(120.0_f64).translation(), [0.0, 0.0, 120.0]);
+    // exact derivative at zero by forward AD: d/dq of a revolute pose is half the axis
+    let d = roll.pose(dq_core::Dual::variable(0.0));
+    assert_eq!(d.real.to_array().map(|c| c.eps[0]), [0.0, 0.5 * h, 0.5 * h, 0.0]);
+}
+
+const CATHETER: &str = r#"
+name = "catheter"
+[[links]]
+kind = "joint"
+name = "insertion"
+motion = "prismatic"
+limits = [0, 250]
+[[links]]
+kind = "joint"
+name = "roll"
+motion = "revolute"
+limits = ["-180 deg", "180 deg"]
+[[links]]
+kind = "section"
+name = "proximal"
+length = 480
+tendons = 4
+radius = 10
+"#;
+
+fn file_error(text: &str) -> String {
+    Chain::from_toml(text).unwrap_err().to_string()
+}
+
+#[test]
+fn joint_items_are_read_and_validated_with_their_line() {
+    // read and validated; the chain refuses them for now, at the first joint's line
+    let e = file_error(CATHETER);
+    assert!(e.starts_with("<text>:4: links[0]") && e.contains("does not model joints yet"), "{e}");
+    let bad = |from: &str, to: &str| file_error(&CATHETER.replacen(from, to, 1));
+    assert!(bad("limits = [0, 250]", "limits = [\"0 deg\", 250]").contains("`deg` applies only to angles"));
+    assert!(bad("limits = [0, 250]", "limits = [250, 0]").contains("min <= max"));
+    assert!(bad("limits = [0, 250]", "limits = [0, 1e9]").contains("within +-100000 mm"));
+    assert!(bad("motion = \"prismatic\"", "motion = \"rotary\"").contains("`revolute` or `prismatic`"));
+    assert!(bad("motion = \"prismatic\"\n", "").contains("needs a `motion`"));
+    assert!(bad("limits = [0, 250]", "limits = [0, 250]\naxis = [1, 1, 0]").contains("unit vector"));
+    assert!(bad("limits = [0, 250]", "limits = [0, 250]\ntheta = 1").contains("needs its `convention`"));
+    assert!(bad("limits = [0, 250]", "limits = [0, 250]\naxis = [1, 0, 0]\nconvention = \"dh\"").contains("not both"));
+    assert!(bad("name = \"roll\"", "name = \"insertion\"").contains("used twice"));
+    assert!(bad("\"180 deg\"]", "\"2000 deg\"]").contains("four turns"));
+    // a through-routed tendon cannot cross a joint
+    let through = format!(
+        "{CATHETER}\n[[links]]\nkind = \"joint\"\nname = \"wrist\"\nmotion = \"revolute\"\nlimits = [-1, 1]\n\
+         [[links]]\nkind = \"section\"\nname = \"distal\"\nlength = 480\ntendons = 4\nradius = 10\nrouting = \"through\"\n"
+    );
+    assert!(file_error(&through).contains("would cross the joint links[3]"), "{}", file_error(&through));
+}
