@@ -111,7 +111,8 @@ pub fn jacobian_at<K: Kinematics>(model: &K, name: &str, q: &[Expr]) -> Result<F
     Ok(Function::new(name, dof, outputs))
 }
 
-/// LaTeX names of the coordinates of `model` (`\varphi_{1}`, `\delta_{1}`, `u_{2}`, `L_{2}`, `\tau_{1}`).
+/// LaTeX names of the coordinates of `model` (`\varphi_{1}`, `\delta_{1}`, `u_{2}`, `L_{2}`, `\tau_{1}`;
+/// `\theta_{k}` and `d_{k}` for the `k`-th joint, revolute or prismatic).
 ///
 /// ```
 /// let names = cc_robot::codegen::latex_names(&cc_robot::presets::paper_robot());
@@ -131,6 +132,9 @@ pub fn latex_names<K: Kinematics>(model: &K) -> Vec<String> {
                 CoordinateRole::V => "v",
                 CoordinateRole::Length => "L",
                 CoordinateRole::Twist => r"\tau",
+                // joints numbered among joints, as in a DH table
+                CoordinateRole::Angle => r"\theta",
+                CoordinateRole::Displacement => "d",
             };
             format!("{symbol}_{{{}}}", k.section + 1)
         })

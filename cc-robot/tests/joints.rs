@@ -93,35 +93,15 @@ fn an_axis_joint_turns_or_slides_along_its_unit_axis() {
     assert_eq!(d.real.to_array().map(|c| c.eps[0]), [0.0, 0.5 * h, 0.5 * h, 0.0]);
 }
 
-const CATHETER: &str = r#"
-name = "catheter"
-[[links]]
-kind = "joint"
-name = "insertion"
-motion = "prismatic"
-limits = [0, 250]
-[[links]]
-kind = "joint"
-name = "roll"
-motion = "revolute"
-limits = ["-180 deg", "180 deg"]
-[[links]]
-kind = "section"
-name = "proximal"
-length = 480
-tendons = 4
-radius = 10
-"#;
+const CATHETER: &str = include_str!("../robots/catheter.toml");
+const LWR4_TDCR: &str = include_str!("../robots/lwr4_tdcr.toml");
 
 fn file_error(text: &str) -> String {
     Chain::from_toml(text).unwrap_err().to_string()
 }
 
 #[test]
-fn joint_items_are_read_and_validated_with_their_line() {
-    // read and validated; the chain refuses them for now, at the first joint's line
-    let e = file_error(CATHETER);
-    assert!(e.starts_with("<text>:4: links[0]") && e.contains("does not model joints yet"), "{e}");
+fn joint_items_are_validated_with_their_line() {
     let bad = |from: &str, to: &str| file_error(&CATHETER.replacen(from, to, 1));
     assert!(bad("limits = [0, 250]", "limits = [\"0 deg\", 250]").contains("`deg` applies only to angles"));
     assert!(bad("limits = [0, 250]", "limits = [250, 0]").contains("min <= max"));
@@ -133,10 +113,47 @@ fn joint_items_are_read_and_validated_with_their_line() {
     assert!(bad("limits = [0, 250]", "limits = [0, 250]\naxis = [1, 0, 0]\nconvention = \"dh\"").contains("not both"));
     assert!(bad("name = \"roll\"", "name = \"insertion\"").contains("used twice"));
     assert!(bad("\"180 deg\"]", "\"2000 deg\"]").contains("four turns"));
+    let e = bad("limits = [0, 250]", "limits = [250, 0]");
+    assert!(e.starts_with("<text>:"), "{e}");
     // a through-routed tendon cannot cross a joint
-    let through = format!(
-        "{CATHETER}\n[[links]]\nkind = \"joint\"\nname = \"wrist\"\nmotion = \"revolute\"\nlimits = [-1, 1]\n\
-         [[links]]\nkind = \"section\"\nname = \"distal\"\nlength = 480\ntendons = 4\nradius = 10\nrouting = \"through\"\n"
+    let through = CATHETER.replacen("name = \"distal\"", "name = \"distal\"\nrouting = \"through\"", 1).replacen(
+        "[[links]]\nkind = \"section\"\nname = \"distal\"",
+        "[[links]]\nkind = \"joint\"\nname = \"wrist\"\nmotion = \"revolute\"\nlimits = [-1, 1]\n\n[[links]]\nkind = \"section\"\nname = \"distal\"",
+        1,
     );
     assert!(file_error(&through).contains("would cross the joint links[3]"), "{}", file_error(&through));
+}
+
+#[test]
+fn hybrid_chains_match_the_product_of_homogeneous_matrices_and_read_back_exactly() {
+    let mut rng = 0.37_f64;
+    let mut next = || {
+        rng = (rng * 9301.0 + 0.49297).fract();
+        rng
+    };
+    for text in [CATHETER, LWR4_TDCR] {
+        let chain = Chain::from_toml(text).unwrap();
+        assert_eq!(Chain::from_toml(&chain.to_toml()).unwrap(), chain);
+        for _ in 0..20 {
+            let q: Vec<f64> = chain
+                .space()
+                .limits()
+                .iter()
+                .map(|[lo, hi]| lo.max(-2.0) + next() * (hi.min(2.0) - lo.max(-2.0)))
+                .collect();
+            let m = cc_robot::reference::tip_matrix(&chain, &q).unwrap();
+            let x = chain.pose(&q).unwrap().to_matrix4();
+            let gap = (x - m).abs().max();
+            assert!(gap <= 1e-12 * m.abs().max(), "{}: {gap}", chain.name());
+        }
+    }
+    let catheter = Chain::from_toml(CATHETER).unwrap();
+    assert_eq!(catheter.space().labels(), ["insertion", "roll", "phi1", "delta1", "phi2", "delta2"]);
+    assert_eq!(catheter.position(&[100.0, 0.3, 0.0, 0.0, 0.0, 0.0]).unwrap(), [0.0, 0.0, 1060.0]);
+    assert_eq!(catheter.space().straight(), vec![0.0; 6]);
+    assert!(catheter.space().check(&[-1.0, 0.0, 0.0, 0.0, 0.0, 0.0]).unwrap_err().to_string().contains("insertion"));
+    let lwr4 = Chain::from_toml(LWR4_TDCR).unwrap();
+    assert_eq!(lwr4.dof(), 11);
+    // straight up: 310 + 400 + 390 mm of arm, then 960 mm of sections
+    assert!((lwr4.position(&[0.0; 11]).unwrap()[2] - 2060.0).abs() < 1e-9);
 }

@@ -69,6 +69,10 @@ fn reference_frame(chain: &Chain, q: &[f64], section: usize, s: f64) -> Matrix4<
                 k += 1;
             }
             Link::Offset(o) => m *= o.to_matrix4(),
+            Link::Joint(j) => {
+                m *= cc_robot::reference::joint_matrix(j.spec(), q[at]);
+                at += 1;
+            }
         }
     }
     unreachable!("section {section} out of range")
@@ -83,6 +87,8 @@ fn robots() -> Vec<Chain> {
         Gripper.to_chain(),
         presets::peer_robot(),
         twisting(),
+        Chain::from_toml(include_str!("../robots/catheter.toml")).unwrap(),
+        Chain::from_toml(include_str!("../robots/lwr4_tdcr.toml")).unwrap(),
     ]
 }
 

@@ -44,6 +44,20 @@ impl JointMotion {
         }
     }
 
+    /// The role of the joint's coordinate.
+    ///
+    /// ```
+    /// use cc_description::{CoordinateRole, JointMotion};
+    /// assert_eq!(JointMotion::Prismatic.role(), CoordinateRole::Displacement);
+    /// ```
+    #[must_use]
+    pub fn role(self) -> crate::CoordinateRole {
+        match self {
+            Self::Revolute => crate::CoordinateRole::Angle,
+            Self::Prismatic => crate::CoordinateRole::Displacement,
+        }
+    }
+
     /// The unit of the coordinate and of the limits: `rad` or `mm`.
     ///
     /// ```

@@ -24,6 +24,10 @@ pub enum CoordinateRole {
     Length,
     /// Twist `tau` about the backbone (rad).
     Twist,
+    /// The angle of a revolute joint (rad).
+    Angle,
+    /// The displacement of a prismatic joint (mm).
+    Displacement,
 }
 
 impl CoordinateRole {
@@ -41,6 +45,8 @@ impl CoordinateRole {
             Self::V => "v",
             Self::Length => "length",
             Self::Twist => "twist",
+            Self::Angle => "angle",
+            Self::Displacement => "displacement",
         }
     }
 
@@ -54,18 +60,30 @@ impl CoordinateRole {
         match self {
             Self::Length => "L",
             Self::Twist => "tau",
+            Self::Angle | Self::Displacement => "q",
             other => other.word(),
         }
     }
 
-    /// `mm` for the arc length, `rad` for the others.
+    /// `mm` for an arc length or a joint's displacement, `rad` for the others.
     ///
     /// ```
     /// assert_eq!(cc_description::CoordinateRole::U.unit(), "rad");
+    /// assert_eq!(cc_description::CoordinateRole::Displacement.unit(), "mm");
     /// ```
     #[must_use]
     pub fn unit(self) -> &'static str {
-        if self == Self::Length { "mm" } else { "rad" }
+        if matches!(self, Self::Length | Self::Displacement) { "mm" } else { "rad" }
+    }
+
+    /// `true` for the coordinates of a joint.
+    ///
+    /// ```
+    /// assert!(cc_description::CoordinateRole::Angle.is_joint());
+    /// ```
+    #[must_use]
+    pub fn is_joint(self) -> bool {
+        matches!(self, Self::Angle | Self::Displacement)
     }
 }
 

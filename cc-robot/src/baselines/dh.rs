@@ -183,6 +183,11 @@ impl DhModel {
                     at += s.dof();
                 }
                 Link::Offset(o) => m = mul(&m, &to_matrix(o)),
+                // a rigid joint has no DH approximation to make: its exact transform
+                Link::Joint(j) => {
+                    m = mul(&m, &dq_matrix(j.pose(q[at])));
+                    at += 1;
+                }
             }
         }
         Ok(mul(&m, &to_matrix(self.chain.tool())))
@@ -195,6 +200,19 @@ fn dh_matrix<S: Scalar>(theta: S, d: S, ca: S, sa: S) -> HomogeneousMatrix<S> {
     let (st, ct) = theta.sin_cos();
     let (zero, one) = (S::zero(), S::one());
     [[ct, -st * ca, st * sa, zero], [st, ct * ca, -ct * sa, zero], [zero, sa, ca, d], [zero, zero, zero, one]]
+}
+
+/// The homogeneous matrix of a unit dual quaternion, generic over the scalar.
+fn dq_matrix<S: Scalar>(x: DualQuaternion<S>) -> HomogeneousMatrix<S> {
+    let r = x.real.to_rotation_matrix();
+    let t = x.translation();
+    let (zero, one) = (S::zero(), S::one());
+    [
+        [r[0][0], r[0][1], r[0][2], t[0]],
+        [r[1][0], r[1][1], r[1][2], t[1]],
+        [r[2][0], r[2][1], r[2][2], t[2]],
+        [zero, zero, zero, one],
+    ]
 }
 
 /// The full 4x4 product.

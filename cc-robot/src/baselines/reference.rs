@@ -2,7 +2,8 @@
 //! `Rz(delta) [Ry(phi), p] Rz(-delta) Rz(tau)` built with nalgebra rotations, with
 //! `p = (L/phi)(1 - cos phi)(cos delta, sin delta, 0) + (0, 0, (L/phi) sin phi)` written as
 //! `1 - cos phi = 2 sin^2(phi/2)` (so tiny angles keep full accuracy) and its limit at
-//! `phi = 0`. It shares no code with the dual-quaternion model; tests and the Fig. 5
+//! `phi = 0`; each joint as its rotation, translation or DH product
+//! ([`joint_matrix`]). It shares no code with the dual-quaternion model; tests and the Fig. 5
 //! reproduction compare against it.
 //!
 //! ```
@@ -11,8 +12,9 @@
 //! assert!((m[(0, 3)] - 148.52207227).abs() < 1e-7);
 //! ```
 
+use cc_description::{JointMotion, JointPlacement, JointSpec};
 pub use nalgebra::Matrix4;
-use nalgebra::{Rotation3, Vector3};
+use nalgebra::{Rotation3, Unit, Vector3};
 
 use crate::chain::{Chain, Link};
 use crate::error::RobotError;
@@ -42,6 +44,39 @@ pub fn section_matrix(phi: f64, delta: f64, length: f64, twist: f64) -> Matrix4<
     m
 }
 
+/// A joint's transform at coordinate `q` (rad or mm) as a homogeneous matrix, from its
+/// description: a rotation about (or translation along) its axis by nalgebra, or its DH row
+/// as the product of four elementary motions, standard `Rz(theta) Tz(d) Tx(a) Rx(alpha)` or
+/// modified `Rx(alpha) Tx(a) Rz(theta) Tz(d)`, the coordinate added to `theta` or `d`.
+///
+/// ```
+/// use cc_description::{DhRow, JointMotion, JointPlacement, JointSpec};
+/// let row = DhRow { theta: 0.0, d: 310.0, a: 0.0, alpha: std::f64::consts::FRAC_PI_2 };
+/// let spec = JointSpec::new("a1", JointMotion::Revolute, [-3.0, 3.0]).with_placement(JointPlacement::Dh(row));
+/// let m = cc_robot::reference::joint_matrix(&spec, 0.0);
+/// assert_eq!(m[(2, 3)], 310.0);
+/// ```
+#[must_use]
+pub fn joint_matrix(spec: &JointSpec, q: f64) -> Matrix4<f64> {
+    let rotation =
+        |axis: Vector3<f64>, angle: f64| Rotation3::from_axis_angle(&Unit::new_normalize(axis), angle).to_homogeneous();
+    let translation = |v: Vector3<f64>| Matrix4::new_translation(&v);
+    let (x, z) = (Vector3::x(), Vector3::z());
+    let revolute = spec.motion == JointMotion::Revolute;
+    match spec.placement {
+        JointPlacement::Axis(a) => {
+            let a = Vector3::from(a);
+            if revolute { rotation(a, q) } else { translation(a * q) }
+        }
+        JointPlacement::Dh(row) | JointPlacement::ModifiedDh(row) => {
+            let (theta, d) = if revolute { (row.theta + q, row.d) } else { (row.theta, row.d + q) };
+            let (rz, tz, tx, rx) =
+                (rotation(z, theta), translation(z * d), translation(x * row.a), rotation(x, row.alpha));
+            if matches!(spec.placement, JointPlacement::Dh(_)) { rz * tz * tx * rx } else { rx * tx * rz * tz }
+        }
+    }
+}
+
 /// The tip of `chain` at `q` (any coordinates), as a homogeneous matrix.
 ///
 /// ```
@@ -64,6 +99,10 @@ pub fn tip_matrix(chain: &Chain, q: &[f64]) -> Result<Matrix4<f64>, RobotError> 
                 at += s.dof();
             }
             Link::Offset(o) => m *= o.to_matrix4(),
+            Link::Joint(j) => {
+                m *= joint_matrix(j.spec(), q[at]);
+                at += 1;
+            }
         }
     }
     Ok(m * chain.tool().to_matrix4())

@@ -45,6 +45,11 @@ impl Chain {
                     x = x * *o;
                     points.push(x.translation());
                 }
+                Link::Joint(j) => {
+                    x = x * j.pose(q[at]);
+                    points.push(x.translation());
+                    at += 1;
+                }
             }
         }
         Ok(points)

@@ -5,7 +5,7 @@ use dq_core::DualQuaternion;
 
 use super::{Chain, Link};
 use crate::error::RobotError;
-use crate::model::Section;
+use crate::model::{Joint, Section};
 
 /// Builds a [`Chain`]; [`build`](ChainBuilder::build) validates it.
 ///
@@ -79,6 +79,22 @@ impl ChainBuilder {
         self
     }
 
+    /// Appends an actuated rigid joint.
+    ///
+    /// ```
+    /// # use cc_robot::*;
+    /// use cc_description::{JointMotion, JointSpec};
+    /// let stage = Joint::new(JointSpec::new("insertion", JointMotion::Prismatic, [0.0, 250.0])).unwrap();
+    /// let s = Section::new("s", 100.0, TendonLayout::evenly_spaced(3, 5.0).unwrap()).unwrap();
+    /// let r = Chain::builder("r").joint(stage).section(s).build().unwrap();
+    /// assert_eq!(r.position(&[30.0, 0.0, 0.0]).unwrap()[2], 130.0);
+    /// ```
+    #[must_use]
+    pub fn joint(mut self, joint: Joint) -> Self {
+        self.links.push(Link::Joint(joint));
+        self
+    }
+
     /// Appends any link.
     ///
     /// ```
@@ -119,6 +135,7 @@ impl ChainBuilder {
             links.push(match link {
                 Link::Section(s) => LinkSpec::Section(s.spec().clone()),
                 Link::Offset(x) => LinkSpec::Offset(pose_spec(x, &format!("links[{i}]"))?),
+                Link::Joint(j) => LinkSpec::Joint(j.spec().clone()),
             });
         }
         Chain::from_spec(RobotSpec {

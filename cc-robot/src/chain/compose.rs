@@ -55,6 +55,12 @@ impl Chain {
                     x = x * o.map(S::from_f64);
                     pending = None;
                 }
+                Link::Joint(j) => {
+                    let moved = j.pose(q[at]);
+                    x = if first { moved } else { x * moved };
+                    pending = None;
+                    at += 1;
+                }
             }
             first = false;
             visit(link, &x);

@@ -78,6 +78,10 @@ impl Chain {
                     k += 1;
                 }
                 Link::Offset(o) => x = x * o.map(S::from_f64),
+                Link::Joint(j) => {
+                    x = x * j.pose(q[at]);
+                    at += 1;
+                }
             }
         }
         Err(RobotError::SectionIndex { index: section, sections: k })
@@ -193,14 +197,15 @@ impl Chain {
             },
             |x, section, qs| Ok(x * section.pose(&q[qs])?),
             |x, o| x * o.map(S::from_f64),
+            |x, joint, i| Ok(x * joint.pose(q[i])),
         )?;
         Ok(out.into_iter().flatten().collect())
     }
 
     /// Walks the links once from the base with a state `x` (the frame so far, and what else
     /// the caller carries): `point(i, x, section, coordinates)` for every point `at[i]` on a
-    /// section, with `x` at the section's base, then `past` carries `x` across the section
-    /// and `offset` across an offset. Points are visited section by section, each section's
+    /// section, with `x` at the section's base, then `past` carries `x` across the section,
+    /// `offset` across an offset and `joint(x, joint, coordinate)` across a joint. Points are visited section by section, each section's
     /// in the order given (`O(links + points)`).
     pub(crate) fn walk_points<X>(
         &self,
@@ -209,6 +214,7 @@ impl Chain {
         mut point: impl FnMut(usize, &X, &crate::model::Section, Range<usize>) -> Result<(), RobotError>,
         mut past: impl FnMut(X, &crate::model::Section, Range<usize>) -> Result<X, RobotError>,
         offset: impl Fn(X, &DualQuaternion<f64>) -> X,
+        mut joint: impl FnMut(X, &crate::model::Joint, usize) -> Result<X, RobotError>,
     ) -> Result<(), RobotError> {
         let mut order: Vec<usize> = (0..at.len()).collect();
         order.sort_by_key(|&i| at[i].0);
@@ -226,6 +232,10 @@ impl Chain {
                     k += 1;
                 }
                 Link::Offset(o) => x = offset(x, o),
+                Link::Joint(j) => {
+                    x = joint(x, j, start)?;
+                    start += 1;
+                }
             }
         }
         Ok(())

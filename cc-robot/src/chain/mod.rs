@@ -13,7 +13,7 @@ use cc_description::{LinkSpec, PoseSpec, RobotSpec};
 use dq_core::DualQuaternion;
 
 use crate::error::RobotError;
-use crate::model::{Coordinates, Section};
+use crate::model::{Coordinates, Joint, Section};
 use crate::space::ConfigurationSpace;
 
 mod backbone;
@@ -38,6 +38,8 @@ pub enum Link {
     Section(Section),
     /// A rigid offset (spacer, connector) between sections.
     Offset(DualQuaternion<f64>),
+    /// An actuated rigid joint (one coordinate).
+    Joint(Joint),
 }
 
 /// A continuum robot as a runtime chain: `x_tip = x_base x_1 x_2 ... x_n x_tool`.
@@ -84,20 +86,7 @@ impl Chain {
         if let Some(e) = spec.validate().into_iter().next() {
             return Err(e.into());
         }
-        if let Some(e) = Self::unmodelled_joint(&spec) {
-            return Err(e.into());
-        }
         Ok(Self::from_valid_spec(spec))
-    }
-
-    /// Work in progress (branch `joints`): the error for the first joint of `spec`, which
-    /// the description reads and validates and the chain does not model yet.
-    pub(crate) fn unmodelled_joint(spec: &RobotSpec) -> Option<cc_description::DescriptionError> {
-        let k = spec.links.iter().position(|l| matches!(l, LinkSpec::Joint(_)))?;
-        Some(cc_description::DescriptionError::new(
-            format!("links[{k}]"),
-            "the chain does not model joints yet (the description reads and validates them)",
-        ))
     }
 
     /// A chain from a description that passed validation (presets, macro expansions).
@@ -109,9 +98,7 @@ impl Chain {
             .map(|l| match l {
                 LinkSpec::Section(s) => Link::Section(Section::from_valid(s.clone())),
                 LinkSpec::Offset(p) => Link::Offset(pose(p)),
-                // work in progress (branch `joints`): `from_spec` refuses joints until the
-                // chain's walks, the space and the solvers take them
-                LinkSpec::Joint(_) => Link::Offset(DualQuaternion::identity()),
+                LinkSpec::Joint(j) => Link::Joint(Joint::from_valid(j.clone())),
             })
             .collect();
         let space = ConfigurationSpace::new(&spec);
@@ -203,7 +190,7 @@ impl Chain {
     pub fn sections(&self) -> impl Iterator<Item = &Section> + '_ {
         self.links.iter().filter_map(|l| match l {
             Link::Section(s) => Some(s),
-            Link::Offset(_) => None,
+            Link::Offset(_) | Link::Joint(_) => None,
         })
     }
 

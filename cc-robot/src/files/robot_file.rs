@@ -128,10 +128,6 @@ fn load(text: &str, file: &str) -> Result<Chain, RobotError> {
     let table = DeTable::parse(text).map_err(|e| RobotError::Toml { file: file.to_owned(), source: e })?;
     let raw = raw_robot(table.get_ref());
     let (spec, locations) = interpret(&raw);
-    let spec = spec.and_then(|spec| match Chain::unmodelled_joint(&spec) {
-        Some(e) => Err(vec![e]),
-        None => Ok(spec),
-    });
     match spec {
         Ok(spec) => Ok(Chain::from_valid_spec(spec)),
         Err(errors) => {

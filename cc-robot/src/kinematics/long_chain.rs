@@ -20,24 +20,24 @@ use crate::error::RobotError;
 use crate::error::check_configuration;
 use crate::kinematics::Kinematics;
 use crate::kinematics::ad::angular;
-use crate::model::Section;
+use crate::model::{Joint, Section};
 
 /// Chains with more coordinates than this are differentiated section by section (below,
 /// forward AD through the whole chain measures faster).
 pub(crate) const SECTIONWISE_DOF: usize = 32;
 
-/// A section differentiated alone, its `N` coordinates as the tangents: writes, per
-/// coordinate, the section tip's velocity and angular velocity turned into the base frame by
-/// `r` (the rotation of the frame before it); returns the section's pose.
+/// A link differentiated alone, its `N` coordinates as the tangents (`pose` its pose on
+/// them): writes, per coordinate, the link tip's velocity and angular velocity turned into
+/// the base frame by `r` (the rotation of the frame before it); returns the link's pose.
 #[inline(always)]
-fn section_columns<const N: usize>(
-    s: &Section,
+fn link_columns<const N: usize>(
+    pose: impl Fn(&[DualVec<f64, N>; N]) -> Result<DualQuaternion<DualVec<f64, N>>, RobotError>,
     q: &[f64],
     r: &dq_core::Quaternion<f64>,
     columns: &mut [[f64; 6]],
 ) -> Result<DualQuaternion<f64>, RobotError> {
     let d: [DualVec<f64, N>; N] = std::array::from_fn(|i| DualVec::seeded(q[i], i));
-    let local = s.pose(&d)?;
+    let local = pose(&d)?;
     let value = DualQuaternion::from_array(local.to_array().map(|c| c.re));
     let p = local.translation();
     for (i, column) in columns.iter_mut().enumerate() {
@@ -46,6 +46,28 @@ fn section_columns<const N: usize>(
         *column = [v[0], v[1], v[2], w[0], w[1], w[2]];
     }
     Ok(value)
+}
+
+/// [`link_columns`] of a section.
+#[inline(always)]
+fn section_columns<const N: usize>(
+    s: &Section,
+    q: &[f64],
+    r: &dq_core::Quaternion<f64>,
+    columns: &mut [[f64; 6]],
+) -> Result<DualQuaternion<f64>, RobotError> {
+    link_columns::<N>(|d| s.pose(d), q, r, columns)
+}
+
+/// [`link_columns`] of a joint (its one coordinate `q`).
+#[inline(always)]
+fn joint_columns(
+    j: &Joint,
+    q: f64,
+    r: &dq_core::Quaternion<f64>,
+    column: &mut [f64; 6],
+) -> Result<DualQuaternion<f64>, RobotError> {
+    link_columns::<1>(|d| Ok(j.pose(d[0])), &[q], r, std::slice::from_mut(column))
 }
 
 /// Turns columns `(v, w)`, the velocity of point `p` and the angular velocity, into spatial
@@ -90,6 +112,12 @@ impl Chain {
                     at += n;
                 }
                 Link::Offset(o) => x = x * *o,
+                Link::Joint(j) => {
+                    let column = &mut columns[at];
+                    x = x * joint_columns(j, q[at], &x.real, column)?;
+                    to_origin(std::slice::from_mut(column), x.translation());
+                    at += 1;
+                }
             }
         }
         let end = x * *self.tool();
@@ -201,6 +229,13 @@ impl Chain {
                 Ok(walk)
             },
             |walk, o| Walk { x: walk.x * *o, ..walk },
+            |mut walk, joint, i| {
+                walk.twists.resize(i + 1, [0.0; 6]);
+                let column = &mut walk.twists[i];
+                walk.x = walk.x * joint_columns(joint, q[i], &walk.x.real, column)?;
+                to_origin(std::slice::from_mut(column), walk.x.translation());
+                Ok(walk)
+            },
         )?;
         Ok(out.into_iter().flatten().collect())
     }
@@ -210,7 +245,7 @@ impl Chain {
 mod tests {
     use crate::chain::Chain;
     use crate::kinematics::Kinematics;
-    use crate::model::Section;
+    use crate::model::{Joint, Section};
     use cc_description::TendonLayout;
 
     #[test]

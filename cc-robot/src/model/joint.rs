@@ -85,6 +85,22 @@ impl Joint {
         self.spec.motion
     }
 
+    /// The longest distance its link moves a point (mm): the shifts of its fixed parts, plus
+    /// the larger limit of a prismatic joint. For a bound on a robot's reach.
+    ///
+    /// ```
+    /// use cc_description::{JointMotion, JointSpec};
+    /// let stage = cc_robot::Joint::new(JointSpec::new("insertion", JointMotion::Prismatic, [0.0, 250.0])).unwrap();
+    /// assert_eq!(stage.reach(), 250.0);
+    /// ```
+    #[must_use]
+    pub fn reach(&self) -> f64 {
+        let shift = |x: &Option<DualQuaternion<f64>>| x.map_or(0.0, |x| dq_core::vec3::norm(x.translation()));
+        let [lo, hi] = self.spec.limits;
+        let travel = if self.spec.motion == JointMotion::Prismatic { lo.abs().max(hi.abs()) } else { 0.0 };
+        shift(&self.before) + shift(&self.after) + travel
+    }
+
     /// The pose of the joint's link at coordinate `q` (rad or mm), generic over the scalar:
     /// `before exp(q s / 2) after`. Exact for every `q`: a rotation `(cos(q/2), sin(q/2) e)` or
     /// a translation `q e`.

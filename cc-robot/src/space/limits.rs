@@ -63,8 +63,10 @@ impl ConfigurationSpace {
     #[must_use]
     pub fn on_limit(&self, q: &[f64], margin: f64) -> bool {
         let boxed = q.iter().zip(self.limits.iter().zip(&self.kinds)).any(|(v, ([lo, hi], kind))| {
-            matches!(kind.role, CoordinateRole::Length | CoordinateRole::Twist)
-                && (*v <= lo + margin || *v >= hi - margin)
+            matches!(
+                kind.role,
+                CoordinateRole::Length | CoordinateRole::Twist | CoordinateRole::Angle | CoordinateRole::Displacement
+            ) && (*v <= lo + margin || *v >= hi - margin)
         });
         let bent = self.sections.iter().enumerate().any(|(k, (_, s))| {
             let (u, v, _) = self.bending(q, k);

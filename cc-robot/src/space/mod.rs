@@ -21,7 +21,7 @@ use cc_description::{LinkSpec, RobotSpec};
 use dq_core::Scalar;
 
 use crate::error::RobotError;
-use crate::model::{CoordinateKind, Coordinates, Section};
+use crate::model::{CoordinateKind, CoordinateRole, Coordinates, Joint, Section};
 
 /// The configuration space of a robot: its sections with the index of their first
 /// coordinate, the meaning, label and box limits of every coordinate, and every tendon as
@@ -41,6 +41,8 @@ use crate::model::{CoordinateKind, Coordinates, Section};
 #[derive(Debug, Clone, PartialEq)]
 pub struct ConfigurationSpace {
     sections: Vec<(usize, Section)>,
+    /// Every joint with the index of its coordinate.
+    joints: Vec<(usize, Joint)>,
     kinds: Vec<CoordinateKind>,
     labels: Vec<String>,
     limits: Vec<[f64; 2]>,
@@ -55,6 +57,7 @@ impl ConfigurationSpace {
     /// The space of a validated description.
     pub(crate) fn new(spec: &RobotSpec) -> Self {
         let mut sections = Vec::new();
+        let mut joints = Vec::new();
         let mut start = 0;
         // the turn about the backbone accumulated by offsets before each section
         let mut turn = 0.0;
@@ -69,23 +72,40 @@ impl ConfigurationSpace {
                     start += dof;
                 }
                 LinkSpec::Offset(p) => turn += p.turn_about_backbone().unwrap_or(0.0),
-                // work in progress (branch `joints`): chains refuse joints for now
-                LinkSpec::Joint(_) => {}
+                LinkSpec::Joint(j) => {
+                    joints.push((start, Joint::from_valid(j.clone())));
+                    start += 1;
+                }
             }
         }
         let tendon_rows = crate::space::tendons::rows(&sections, &turns);
-        Self::from_parts(sections, tendon_rows, turns)
+        Self::from_parts(sections, joints, tendon_rows, turns)
     }
 
-    /// The space of these sections and tendons: the meaning, label and limits of every
-    /// coordinate follow from the sections.
-    fn from_parts(sections: Vec<(usize, Section)>, tendon_rows: Vec<TendonRow>, turns: Vec<f64>) -> Self {
-        let kinds: Vec<CoordinateKind> =
-            sections.iter().enumerate().flat_map(|(i, (_, s))| s.coordinate_kinds(i)).collect();
-        let labels = kinds.iter().map(|k| k.label()).collect();
-        let limits = sections.iter().flat_map(|(_, s)| s.limits()).collect();
+    /// The space of these sections, joints and tendons: the meaning, label and limits of
+    /// every coordinate follow from the sections and joints, in the order of their starts.
+    fn from_parts(
+        sections: Vec<(usize, Section)>,
+        joints: Vec<(usize, Joint)>,
+        tendon_rows: Vec<TendonRow>,
+        turns: Vec<f64>,
+    ) -> Self {
+        let dof = sections.iter().map(|(_, s)| s.dof()).sum::<usize>() + joints.len();
+        let placeholder = CoordinateKind { section: 0, role: CoordinateRole::Angle };
+        let (mut kinds, mut labels, mut limits) =
+            (vec![placeholder; dof], vec![String::new(); dof], vec![[0.0; 2]; dof]);
+        for (i, (at, s)) in sections.iter().enumerate() {
+            for (k, (kind, limit)) in s.coordinate_kinds(i).zip(s.limits()).enumerate() {
+                (kinds[at + k], labels[at + k], limits[at + k]) = (kind, kind.label(), limit);
+            }
+        }
+        for (i, (at, j)) in joints.iter().enumerate() {
+            let spec = j.spec();
+            (kinds[*at], labels[*at], limits[*at]) =
+                (CoordinateKind { section: i, role: spec.motion.role() }, spec.name.clone(), spec.limits);
+        }
         let turn_sin_cos = turns.iter().map(|t| <[f64; 2]>::from(t.sin_cos())).collect();
-        Self { sections, kinds, labels, limits, tendon_rows, turns, turn_sin_cos }
+        Self { sections, joints, kinds, labels, limits, tendon_rows, turns, turn_sin_cos }
     }
 
     /// Number of coordinates.
@@ -187,10 +207,11 @@ impl ConfigurationSpace {
     #[must_use]
     pub fn in_coordinates(&self, coordinates: Coordinates) -> Self {
         let sections = self.sections.iter().map(|(at, s)| (*at, s.with_coordinates(coordinates))).collect();
-        Self::from_parts(sections, self.tendon_rows.clone(), self.turns.clone())
+        Self::from_parts(sections, self.joints.clone(), self.tendon_rows.clone(), self.turns.clone())
     }
 
-    /// The straight configuration: no bending, no twist, rest lengths.
+    /// The straight configuration: no bending, no twist, rest lengths; every joint at 0 (or at
+    /// its limit nearer to 0).
     ///
     /// ```
     /// use cc_robot::{Kinematics, presets};
@@ -198,11 +219,51 @@ impl ConfigurationSpace {
     /// ```
     #[must_use]
     pub fn straight(&self) -> Vec<f64> {
-        let mut q = Vec::with_capacity(self.dof());
-        for (_, s) in &self.sections {
-            s.push_from_bending_vector(0.0, 0.0, s.length, 0.0, &mut q);
+        let mut q = vec![0.0; self.dof()];
+        let mut section = Vec::with_capacity(4);
+        for (at, s) in &self.sections {
+            section.clear();
+            s.push_from_bending_vector(0.0, 0.0, s.length, 0.0, &mut section);
+            q[*at..at + section.len()].copy_from_slice(&section);
+        }
+        // a joint at 0, or at the limit nearer to it
+        for (at, j) in &self.joints {
+            let [lo, hi] = j.spec().limits;
+            q[*at] = 0.0_f64.clamp(lo, hi);
         }
         q
+    }
+
+    /// The scale of coordinate `j` in the solvers' steps: a section's rest length (mm) for its
+    /// arc length, the span of its limits (mm, at least 1) for a prismatic joint, 1 for
+    /// angles. Solvers step in `x = q / scale`, so that a millimetre of extension or of
+    /// insertion does not cost as much as a radian of bending in a minimum-norm step
+    /// (without it, targets that need extension crawl along a valley).
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// let space = presets::paper_robot().space().clone();
+    /// assert_eq!(space.scale(0), 1.0);
+    /// ```
+    #[must_use]
+    pub fn scale(&self, j: usize) -> f64 {
+        let kind = self.kinds[j];
+        match kind.role {
+            CoordinateRole::Length => self.sections[kind.section].1.length,
+            CoordinateRole::Displacement => (self.limits[j][1] - self.limits[j][0]).max(1.0),
+            _ => 1.0,
+        }
+    }
+
+    /// Every joint with the index of its coordinate, base first.
+    ///
+    /// ```
+    /// use cc_robot::{Kinematics, presets};
+    /// assert!(presets::paper_robot().space().joints().is_empty());
+    /// ```
+    #[must_use]
+    pub fn joints(&self) -> &[(usize, Joint)] {
+        &self.joints
     }
 
     /// Checks the length and finiteness of a configuration.
@@ -242,19 +303,24 @@ impl ConfigurationSpace {
     pub fn convert(&self, q: &[f64], target: &ConfigurationSpace) -> Result<Vec<f64>, RobotError> {
         self.check_configuration(q)?;
         let same = self.sections.len() == target.sections.len()
-            && self.sections.iter().zip(&target.sections).all(|((_, a), (_, b))| {
-                a.layout().with_coordinates(b.coordinates) == b.layout() && a.length == b.length
-            });
+            && self.sections.iter().zip(&target.sections).all(|((ia, a), (ib, b))| {
+                ia == ib && a.layout().with_coordinates(b.coordinates) == b.layout() && a.length == b.length
+            })
+            && self.joints == target.joints;
         if !same {
             return Err(RobotError::Description(cc_description::DescriptionError::new(
                 "target",
                 "the target space must have the same sections as the source",
             )));
         }
-        let mut out = Vec::with_capacity(target.dof());
+        // joints keep their values; each section is converted in place
+        let mut out = q.to_vec();
+        let mut section = Vec::with_capacity(4);
         for (k, ((at, s), (_, t))) in self.sections.iter().zip(&target.sections).enumerate() {
             let (u, v, length) = self.bending(q, k);
-            t.push_from_bending_vector(u, v, length, s.twist_of(&q[*at..at + s.dof()]), &mut out);
+            section.clear();
+            t.push_from_bending_vector(u, v, length, s.twist_of(&q[*at..at + s.dof()]), &mut section);
+            out[*at..at + section.len()].copy_from_slice(&section);
         }
         Ok(out)
     }

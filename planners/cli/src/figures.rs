@@ -224,6 +224,10 @@ pub fn chain_svg() -> Result<String, RobotError> {
                 at += s.dof();
                 section_index += 1;
             }
+            Link::Joint(j) => {
+                x = x * j.pose(q[at]);
+                at += 1;
+            }
             Link::Offset(o) => {
                 let a = px(x.translation());
                 x = x * *o;

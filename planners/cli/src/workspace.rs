@@ -72,7 +72,7 @@ impl Density {
 }
 
 /// The longest distance from the base the tip can reach (mm): every section at its longest,
-/// every offset and the tool at their lengths.
+/// every offset, joint and the tool at their lengths.
 #[must_use]
 pub fn reach(chain: &Chain) -> f64 {
     let links: f64 = chain
@@ -81,6 +81,7 @@ pub fn reach(chain: &Chain) -> f64 {
         .map(|l| match l {
             Link::Section(s) => s.extension.map_or(s.length, |[_, max]| max),
             Link::Offset(o) => dq_core::vec3::norm(o.translation()),
+            Link::Joint(j) => j.reach(),
         })
         .sum();
     links + dq_core::vec3::norm(chain.tool().translation())

@@ -101,15 +101,10 @@ impl<'a, K: Kinematics> Problem<'a, K> {
         squared(&e[..3]) <= tp * tp && squared(&e[3..]) <= to * to
     }
 
-    /// The scale of coordinate `j` in the solvers' steps: a section's rest length (mm) for
-    /// its arc length, 1 for angles. The steps are taken in `x = q / scale`, so that a
-    /// millimetre of extension does not cost as much as a radian of bending in the
-    /// minimum-norm step (without it, targets that need extension crawl along a valley).
+    /// The scale of coordinate `j` in the solvers' steps
+    /// ([`ConfigurationSpace::scale`](cc_robot::ConfigurationSpace::scale)).
     pub fn scale(&self, j: usize) -> f64 {
-        match self.kinds()[j].role {
-            cc_robot::CoordinateRole::Length => self.sections()[self.kinds()[j].section].1.length,
-            _ => 1.0,
-        }
+        self.space().scale(j)
     }
 
     /// A step in the scaled coordinates `x` back to `q` (in place).

@@ -71,7 +71,7 @@ pub(super) fn near(space: &ConfigurationSpace, q: &[f64], scales: &[f64], x: &[f
     };
     for (j, (kind, [lo, hi])) in space.kinds().iter().zip(space.limits()).enumerate() {
         match kind.role {
-            CoordinateRole::Length | CoordinateRole::Twist => {
+            CoordinateRole::Length | CoordinateRole::Twist | CoordinateRole::Angle | CoordinateRole::Displacement => {
                 push(q[j] - hi, &[(j, 1.0)], Which::Upper(j));
                 push(lo - q[j], &[(j, -1.0)], Which::Lower(j));
             }

@@ -167,12 +167,7 @@ impl<'a, K: Kinematics> Motion<'a, K> {
         let oriented = target.orientation.is_some() || target.direction.is_some();
         let goal = DualQuaternion::from_rotation_translation(goal_rotation, target.position);
         let space = model.space();
-        let scales = (0..start.len())
-            .map(|j| match space.kinds()[j].role {
-                CoordinateRole::Length => space.sections()[space.kinds()[j].section].1.length,
-                _ => 1.0,
-            })
-            .collect();
+        let scales = (0..start.len()).map(|j| space.scale(j)).collect();
         Ok(Self {
             model,
             start: start.to_vec(),
