@@ -157,3 +157,25 @@ fn hybrid_chains_match_the_product_of_homogeneous_matrices_and_read_back_exactly
     // straight up: 310 + 400 + 390 mm of arm, then 960 mm of sections
     assert!((lwr4.position(&[0.0; 11]).unwrap()[2] - 2060.0).abs() < 1e-9);
 }
+
+#[test]
+fn the_presets_are_the_files_and_the_published_tables() {
+    assert_eq!(cc_robot::presets::catheter(), Chain::from_toml(CATHETER).unwrap());
+    assert_eq!(cc_robot::presets::lwr4_tdcr(), Chain::from_toml(LWR4_TDCR).unwrap());
+    let q = [0.3, -0.7, 1.1, -1.9, 0.4, 2.2, -0.5];
+    // the LWR4: a product of standard DH matrices
+    let mut m = Matrix4::identity();
+    for i in 0..7 {
+        m *= dh(q[i], LWR4_D[i], 0.0, LWR4_ALPHA[i]);
+    }
+    let x = cc_robot::presets::kuka_lwr4().pose(&q).unwrap().to_matrix4();
+    assert!((x - m).abs().max() <= 1e-12 * m.abs().max());
+    // the Panda: base, a product of modified DH matrices, flange
+    let mut m = Matrix4::new_translation(&nalgebra::Vector3::new(41.3, 0.0, 0.0));
+    for i in 0..7 {
+        m *= mdh(q[i], PANDA_D[i], PANDA_A[i], PANDA_ALPHA[i]);
+    }
+    m *= Matrix4::new_translation(&nalgebra::Vector3::new(0.0, 0.0, 107.0));
+    let x = cc_robot::presets::franka_panda().pose(&q).unwrap().to_matrix4();
+    assert!((x - m).abs().max() <= 1e-12 * m.abs().max());
+}

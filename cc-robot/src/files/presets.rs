@@ -1,6 +1,8 @@
 //! Built-in robots.
 
-use cc_description::{LinkSpec, PoseSpec, RobotSpec, SectionSpec};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+use cc_description::{DhRow, JointMotion, JointPlacement, JointSpec, LinkSpec, PoseSpec, RobotSpec, SectionSpec};
 
 use crate::chain::Chain;
 use cc_description::{Routing, TendonLayout};
@@ -102,5 +104,143 @@ pub fn peer_robot() -> Chain {
         base: PoseSpec::IDENTITY,
         links: vec![section("proximal", Routing::PerSection), section("distal", Routing::Through)],
         tool: PoseSpec::IDENTITY,
+    })
+}
+
+/// A revolute joint named `name` with the DH row `(d, a, alpha)` (theta offset 0) in the
+/// standard or modified convention, within `limits` (rad).
+fn dh_joint(name: &str, modified: bool, [d, a, alpha]: [f64; 3], limits: [f64; 2]) -> LinkSpec {
+    let row = DhRow { theta: 0.0, d, a, alpha };
+    let placement = if modified { JointPlacement::ModifiedDh(row) } else { JointPlacement::Dh(row) };
+    LinkSpec::Joint(JointSpec::new(name, JointMotion::Revolute, limits).with_placement(placement))
+}
+
+/// The KUKA LWR4's joints: DQ Robotics' standard DH table (`d = [310, 0, 400, 0, 390, 0, 0]`
+/// mm, `a = 0`, `alpha = [pi/2, -pi/2, -pi/2, pi/2, pi/2, -pi/2, 0]`, theta offsets 0) and
+/// the manufacturer's limits (170 and 120 degrees, alternating).
+fn lwr4_joints() -> Vec<LinkSpec> {
+    const D: [f64; 7] = [310.0, 0.0, 400.0, 0.0, 390.0, 0.0, 0.0];
+    const ALPHA: [f64; 7] = [FRAC_PI_2, -FRAC_PI_2, -FRAC_PI_2, FRAC_PI_2, FRAC_PI_2, -FRAC_PI_2, 0.0];
+    (0..7)
+        .map(|i| {
+            let max = if i % 2 == 0 { 170.0_f64 } else { 120.0 }.to_radians();
+            dh_joint(&format!("a{}", i + 1), false, [D[i], 0.0, ALPHA[i]], [-max, max])
+        })
+        .collect()
+}
+
+/// The KUKA LWR4 (7 revolute joints, standard DH), as DQ Robotics' `KukaLw4Robot`.
+/// Coordinates `a1 ... a7` (rad).
+///
+/// ```
+/// use cc_robot::{Kinematics, presets};
+/// let arm = presets::kuka_lwr4();
+/// assert_eq!(arm.dof(), 7);
+/// assert!((arm.position(&[0.0; 7]).unwrap()[2] - 1100.0).abs() < 1e-9); // 310 + 400 + 390 mm
+/// ```
+#[must_use]
+pub fn kuka_lwr4() -> Chain {
+    Chain::from_valid_spec(RobotSpec {
+        name: "kuka lwr4".to_owned(),
+        base: PoseSpec::IDENTITY,
+        links: lwr4_joints(),
+        tool: PoseSpec::IDENTITY,
+    })
+}
+
+/// The Franka Emika Panda (7 revolute joints, modified DH), as DQ Robotics'
+/// `FrankaEmikaPandaRobot`: `d = [333, 0, 316, 0, 384, 0, 0]` mm, `a = [0, 0, 0, 82.5,
+/// -82.5, 0, 88]` mm, `alpha = [0, -pi/2, pi/2, pi/2, -pi/2, pi/2, pi/2]`, the base 41.3 mm
+/// along x, the flange 107 mm along z, and the manufacturer's joint limits. Coordinates
+/// `a1 ... a7` (rad).
+///
+/// ```
+/// use cc_robot::{Kinematics, presets};
+/// let arm = presets::franka_panda();
+/// assert_eq!(arm.space().limits()[3], [-2.7478, -0.4461]);
+/// ```
+#[must_use]
+pub fn franka_panda() -> Chain {
+    const D: [f64; 7] = [333.0, 0.0, 316.0, 0.0, 384.0, 0.0, 0.0];
+    const A: [f64; 7] = [0.0, 0.0, 0.0, 82.5, -82.5, 0.0, 88.0];
+    const ALPHA: [f64; 7] = [0.0, -FRAC_PI_2, FRAC_PI_2, FRAC_PI_2, -FRAC_PI_2, FRAC_PI_2, FRAC_PI_2];
+    const MIN: [f64; 7] = [-2.3093, -1.5133, -2.4937, -2.7478, -2.4800, 0.8521, -2.6895];
+    const MAX: [f64; 7] = [2.3093, 1.5133, 2.4937, -0.4461, 2.4800, 4.2094, 2.6895];
+    let links =
+        (0..7).map(|i| dh_joint(&format!("a{}", i + 1), true, [D[i], A[i], ALPHA[i]], [MIN[i], MAX[i]])).collect();
+    Chain::from_valid_spec(RobotSpec {
+        name: "franka panda".to_owned(),
+        base: PoseSpec::translation([41.3, 0.0, 0.0]),
+        links,
+        tool: PoseSpec::translation([0.0, 0.0, 107.0]),
+    })
+}
+
+/// A catheter on its actuation unit: a prismatic insertion stage along z (`[0, 250]` mm), a
+/// roll joint (`[-pi, pi]`), then the paper's two sections. The same robot as
+/// `cc-robot/robots/catheter.toml`. Coordinates `insertion, roll, phi1, delta1, phi2,
+/// delta2`.
+///
+/// ```
+/// use cc_robot::{Kinematics, presets};
+/// let catheter = presets::catheter();
+/// assert_eq!(catheter.position(&[100.0, 0.0, 0.0, 0.0, 0.0, 0.0]).unwrap(), [0.0, 0.0, 1060.0]);
+/// ```
+#[must_use]
+pub fn catheter() -> Chain {
+    let mut links = vec![
+        LinkSpec::Joint(JointSpec::new("insertion", JointMotion::Prismatic, [0.0, 250.0])),
+        LinkSpec::Joint(JointSpec::new("roll", JointMotion::Revolute, [-PI, PI])),
+    ];
+    links.extend(paper_robot().spec().links.iter().cloned());
+    Chain::from_valid_spec(RobotSpec {
+        name: "catheter".to_owned(),
+        base: PoseSpec::IDENTITY,
+        links,
+        tool: PoseSpec::IDENTITY,
+    })
+}
+
+/// The paper's robot as the tool of the KUKA LWR4 ([`kuka_lwr4`]'s joints, then the two
+/// sections): 11 coordinates `a1 ... a7, phi1, delta1, phi2, delta2`. The same robot as
+/// `cc-robot/robots/lwr4_tdcr.toml`.
+///
+/// ```
+/// use cc_robot::{Kinematics, presets};
+/// assert_eq!(presets::lwr4_tdcr().dof(), 11);
+/// ```
+#[must_use]
+pub fn lwr4_tdcr() -> Chain {
+    let mut links = lwr4_joints();
+    links.extend(paper_robot().spec().links.iter().cloned());
+    Chain::from_valid_spec(RobotSpec {
+        name: "lwr4 + tdcr".to_owned(),
+        base: PoseSpec::IDENTITY,
+        links,
+        tool: PoseSpec::IDENTITY,
+    })
+}
+
+/// The names of the built-in robots, as `ccrobot --robot NAME` takes them.
+pub const NAMES: [&str; 7] = ["paper", "paper_through", "peer", "lwr4", "panda", "catheter", "lwr4_tdcr"];
+
+/// A built-in robot by name (see [`NAMES`]).
+///
+/// ```
+/// use cc_robot::{Kinematics, presets};
+/// assert_eq!(presets::by_name("panda").unwrap().dof(), 7);
+/// assert!(presets::by_name("ur5").is_none());
+/// ```
+#[must_use]
+pub fn by_name(name: &str) -> Option<Chain> {
+    Some(match name {
+        "paper" => paper_robot(),
+        "paper_through" => paper_robot_through_routing(),
+        "peer" => peer_robot(),
+        "lwr4" => kuka_lwr4(),
+        "panda" => franka_panda(),
+        "catheter" => catheter(),
+        "lwr4_tdcr" => lwr4_tdcr(),
+        _ => return None,
     })
 }

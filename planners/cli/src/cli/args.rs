@@ -11,7 +11,8 @@ use planners::{AnyModel, ModelKind};
 /// Robot, coordinates, model and output format.
 #[derive(Debug, Clone, Args)]
 pub struct Common {
-    /// A TOML robot file (default: the paper's two-section robot).
+    /// A TOML robot file, or a built-in robot by name: paper, paper_through, peer, lwr4,
+    /// panda, catheter, lwr4_tdcr (default: paper, the paper's two-section robot).
     #[arg(long, value_name = "FILE")]
     pub robot: Option<PathBuf>,
     /// Coordinates of --q and of the output, for every section: phi-delta or uv (default: the
@@ -40,7 +41,7 @@ impl Common {
             Some(other) => return Err(CliError::Input(format!("--coords must be phi-delta or uv, got {other:?}"))),
         };
         let chain = match &self.robot {
-            Some(path) => Chain::from_file(path)?,
+            Some(path) => robot(path)?,
             None => presets::paper_robot(),
         };
         Ok(match coords {
@@ -66,6 +67,16 @@ impl Common {
             ));
         }
         Ok(AnyModel::new(chain, kind, self.taylor_order)?)
+    }
+}
+
+/// The robot of `--robot`: a built-in one by name (a name without a path or extension),
+/// else the robot file at `path`.
+pub fn robot(path: &std::path::Path) -> Result<Chain, CliError> {
+    let name = path.to_str().filter(|p| !p.contains(['/', '.']));
+    match name.and_then(presets::by_name) {
+        Some(chain) => Ok(chain),
+        None => Ok(Chain::from_file(path)?),
     }
 }
 

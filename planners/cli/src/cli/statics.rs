@@ -3,8 +3,8 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
+use cc_robot::presets;
 use cc_robot::statics::{Load, Shape, Statics, StaticsError, StaticsModel, StaticsOptions};
-use cc_robot::{Chain, presets};
 use clap::Args;
 use serde_json::json;
 
@@ -14,8 +14,8 @@ use super::args::{exactly, numbers};
 /// `statics`.
 #[derive(Debug, Args)]
 pub struct StaticsArgs {
-    /// A TOML robot file with mechanics (default: the peer benchmark robot of Rao et al. 2021,
-    /// `cc-robot/robots/peer.toml`).
+    /// A TOML robot file with mechanics, or a built-in robot by name (default: peer, the
+    /// benchmark robot of Rao et al. 2021, `cc-robot/robots/peer.toml`).
     #[arg(long, value_name = "FILE")]
     robot: Option<PathBuf>,
     /// Tendon tensions (N, at least 0): every tendon's in the order of `ccrobot tendons`
@@ -78,7 +78,7 @@ pub fn statics(a: &StaticsArgs) -> Result<i32, CliError> {
     let model = StaticsModel::parse(&a.model)
         .ok_or_else(|| CliError::Input(format!("--model must be cc or cosserat, got {:?}", a.model)))?;
     let chain = match &a.robot {
-        Some(path) => Chain::from_file(path)?,
+        Some(path) => super::args::robot(path)?,
         None => presets::peer_robot(),
     };
     let statics = Statics::new(&chain)?;
