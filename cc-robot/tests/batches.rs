@@ -70,6 +70,9 @@ fn lanes_and_batches_equal_one_configuration_at_a_time() {
     check_lanes(&Snake, true);
     check_lanes(&Gripper, true);
     check_lanes(&Snake.to_chain(), true);
+    check_lanes(&presets::catheter(), true);
+    check_lanes(&presets::lwr4_tdcr(), true);
+    check_lanes(&presets::franka_panda(), true);
     check_lanes(&DhModel::taylor(&presets::paper_robot(), 6).unwrap(), false);
 }
 

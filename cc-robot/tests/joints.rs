@@ -179,3 +179,25 @@ fn the_presets_are_the_files_and_the_published_tables() {
     let x = cc_robot::presets::franka_panda().pose(&q).unwrap().to_matrix4();
     assert!((x - m).abs().max() <= 1e-12 * m.abs().max());
 }
+
+#[test]
+fn generated_expressions_of_hybrid_robots_equal_the_generic_path() {
+    for robot in [cc_robot::presets::catheter(), cc_robot::presets::lwr4_tdcr()] {
+        let fk = cc_robot::codegen::fk_function(&robot, "fk").unwrap();
+        let jacobian = cc_robot::codegen::jacobian_function(&robot, "jacobian").unwrap();
+        let n = robot.dof();
+        for k in 0..20 {
+            let q: Vec<f64> =
+                (0..n).map(|i| if k == 0 { 0.0 } else { 0.1 + 0.05 * ((i * 7 + k * 3) % 11) as f64 }).collect();
+            let x = robot.pose(&q).unwrap().to_array();
+            for (e, v) in fk.outputs.iter().zip(x) {
+                assert!((e.evaluate(&q) - v).abs() <= 1e-12 * (1.0 + v.abs()), "{}", robot.name());
+            }
+            let j = robot.geometric_jacobian(&q).unwrap();
+            for (i, e) in jacobian.outputs.iter().enumerate() {
+                let v = j[(i / n, i % n)];
+                assert!((e.evaluate(&q) - v).abs() <= 1e-12 * (1.0 + v.abs()), "{} J[{i}]", robot.name());
+            }
+        }
+    }
+}

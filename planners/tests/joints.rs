@@ -24,7 +24,8 @@ fn the_catheter_reaches_beyond_its_sections_with_the_insertion_in_its_limits() {
         }
     }
     // beyond the stage's 250 mm: the QP stops at the limit and says it did not converge
-    let far = solve(&catheter, &IkTarget::position([0.0, 0.0, 1300.0]), None, Solver::Qp, &IkOptions::default()).unwrap();
+    let far =
+        solve(&catheter, &IkTarget::position([0.0, 0.0, 1300.0]), None, Solver::Qp, &IkOptions::default()).unwrap();
     assert!(!far.converged);
     catheter.check_limits(&far.q).unwrap();
     assert!((far.q[0] - 250.0).abs() < 1e-6, "{far:?}");
@@ -57,13 +58,15 @@ fn plans_of_hybrid_robots_stay_within_every_limit() {
         robot.check_limits(&p.q).unwrap();
     }
     let catheter = presets::catheter();
-    let j = plan_joint_space(&catheter, &catheter.straight_configuration(), &[120.0, 1.0, 0.4, 0.2, 0.3, -0.5], &options)
-        .unwrap();
+    let j =
+        plan_joint_space(&catheter, &catheter.straight_configuration(), &[120.0, 1.0, 0.4, 0.2, 0.3, -0.5], &options)
+            .unwrap();
     for p in &j.points {
         catheter.check_limits(&p.q).unwrap();
     }
     // a joint-space target outside a joint's limits is refused, naming the joint
-    let e = plan_joint_space(&catheter, &catheter.straight_configuration(), &[300.0, 0.0, 0.0, 0.0, 0.0, 0.0], &options)
-        .unwrap_err();
+    let e =
+        plan_joint_space(&catheter, &catheter.straight_configuration(), &[300.0, 0.0, 0.0, 0.0, 0.0, 0.0], &options)
+            .unwrap_err();
     assert!(e.to_string().contains("insertion"), "{e}");
 }
