@@ -201,3 +201,26 @@ fn generated_expressions_of_hybrid_robots_equal_the_generic_path() {
         }
     }
 }
+
+#[test]
+fn the_macro_robots_with_joints_are_the_presets_and_their_fields_are_the_joints() {
+    use cc_robot::examples::{Catheter, CatheterConfiguration, Lwr4Tdcr};
+    let same = |declared: cc_description::RobotSpec, preset: Chain| {
+        let mut declared = declared;
+        declared.name.clone_from(&preset.spec().name);
+        assert_eq!(&declared, preset.spec());
+    };
+    same(Catheter::spec(), cc_robot::presets::catheter());
+    same(Lwr4Tdcr::spec(), cc_robot::presets::lwr4_tdcr());
+    assert_eq!(
+        Catheter::COORDINATES,
+        ["insertion", "roll", "proximal_phi", "proximal_delta", "distal_phi", "distal_delta"]
+    );
+    let q = CatheterConfiguration { insertion: 100.0, roll: 0.4, proximal_phi: 0.3, ..Default::default() };
+    let chain = cc_robot::presets::catheter();
+    let (a, b) = (Catheter.tip(&q), chain.pose(&q.to_array()).unwrap());
+    assert!(a.to_array().iter().zip(b.to_array()).all(|(x, y)| (x - y).abs() < 1e-12));
+    let q: Vec<f64> = (0..11).map(|i| 0.1 * i as f64 - 0.4).collect();
+    let (a, b) = (Lwr4Tdcr.pose(&q).unwrap(), cc_robot::presets::lwr4_tdcr().pose(&q).unwrap());
+    assert!(a.to_array().iter().zip(b.to_array()).all(|(x, y)| (x - y).abs() < 1e-9));
+}

@@ -2,7 +2,9 @@
 //! paths (re-exported there), so users depend on `cc-robot` alone. The coordinate layout,
 //! limits and straight configuration come from the description, as for runtime chains.
 
-use cc_description::{Coordinates, LinkSpec, PoseSpec, RobotSpec, SectionSpec};
+use cc_description::{
+    Coordinates, DhRow, JointMotion, JointPlacement, JointSpec, LinkSpec, PoseSpec, RobotSpec, SectionSpec,
+};
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
@@ -116,6 +118,41 @@ fn section_spec(s: &SectionSpec) -> TokenStream {
     }
 }
 
+fn joint_spec(j: &JointSpec) -> TokenStream {
+    let name = &j.name;
+    let motion = match j.motion {
+        JointMotion::Revolute => quote!(Revolute),
+        JointMotion::Prismatic => quote!(Prismatic),
+    };
+    let limits = lits(&j.limits);
+    let row = |r: &DhRow| {
+        let (theta, d, a, alpha) = (lit(r.theta), lit(r.d), lit(r.a), lit(r.alpha));
+        quote!(::cc_robot::macro_support::DhRow { theta: #theta, d: #d, a: #a, alpha: #alpha })
+    };
+    let placement = match &j.placement {
+        JointPlacement::Axis(a) => {
+            let a = lits(a);
+            quote!(::cc_robot::macro_support::JointPlacement::Axis(#a))
+        }
+        JointPlacement::Dh(r) => {
+            let r = row(r);
+            quote!(::cc_robot::macro_support::JointPlacement::Dh(#r))
+        }
+        JointPlacement::ModifiedDh(r) => {
+            let r = row(r);
+            quote!(::cc_robot::macro_support::JointPlacement::ModifiedDh(#r))
+        }
+    };
+    quote! {
+        ::cc_robot::macro_support::LinkSpec::Joint(::cc_robot::macro_support::JointSpec {
+            name: ::std::string::String::from(#name),
+            motion: ::cc_robot::macro_support::JointMotion::#motion,
+            placement: #placement,
+            limits: #limits,
+        })
+    }
+}
+
 /// The statements of the tip pose, with each section read in `coordinates` (its own when `None`).
 fn pose_steps(spec: &RobotSpec, coordinates: Option<Coordinates>) -> Vec<TokenStream> {
     let mut steps = Vec::new();
@@ -154,8 +191,25 @@ fn pose_steps(spec: &RobotSpec, coordinates: Option<Coordinates>) -> Vec<TokenSt
                 steps.push(quote!(let x = #pose;));
                 at += layout.dof();
             }
-            // refused before expansion (see `continuum_robot`)
-            LinkSpec::Joint(_) => {}
+            LinkSpec::Joint(j) => {
+                let (axis, before, after) = j.parts();
+                let axis = lits(&axis);
+                let motion = match j.motion {
+                    JointMotion::Revolute => quote!(::cc_robot::macro_support::revolute(#axis, q[#at])),
+                    JointMotion::Prismatic => quote!(::cc_robot::macro_support::prismatic(#axis, q[#at])),
+                };
+                let mut pose = motion;
+                if let Some(b) = before {
+                    let b = pose_value(&b);
+                    pose = quote!(#b.map(S::from_f64) * #pose);
+                }
+                if let Some(a) = after {
+                    let a = pose_value(&a);
+                    pose = quote!(#pose * #a.map(S::from_f64));
+                }
+                steps.push(if first { quote!(let x = #pose;) } else { quote!(let x = x * #pose;) });
+                at += 1;
+            }
             LinkSpec::Offset(o) => {
                 let v = pose_value(o);
                 steps.push(if first {
@@ -183,13 +237,25 @@ pub fn expand(d: &Declaration, spec: &RobotSpec) -> TokenStream {
     let mut units = Vec::new();
     let mut limits = Vec::new();
     let mut straight = Vec::new();
-    for s in spec.sections() {
-        for role in s.layout().roles() {
-            names.push(format!("{}_{}", s.name, role.word()));
-            units.push(role.unit());
+    for link in &spec.links {
+        match link {
+            LinkSpec::Section(s) => {
+                for role in s.layout().roles() {
+                    names.push(format!("{}_{}", s.name, role.word()));
+                    units.push(role.unit());
+                }
+                limits.extend(s.limits());
+                straight.extend(s.straight());
+            }
+            LinkSpec::Joint(j) => {
+                names.push(j.name.clone());
+                units.push(j.motion.unit());
+                limits.push(j.limits);
+                // at 0, or at the limit nearer to it (as `ConfigurationSpace::straight`)
+                straight.push(0.0_f64.clamp(j.limits[0], j.limits[1]));
+            }
+            LinkSpec::Offset(_) => {}
         }
-        limits.extend(s.limits());
-        straight.extend(s.straight());
     }
     let dof = names.len();
     let own = pose_steps(spec, None);
@@ -201,7 +267,7 @@ pub fn expand(d: &Declaration, spec: &RobotSpec) -> TokenStream {
     let straight_tokens = straight.iter().map(|v| lit(*v));
     let links = spec.links.iter().map(|l| match l {
         LinkSpec::Section(s) => section_spec(s),
-        LinkSpec::Joint(_) => quote!(),
+        LinkSpec::Joint(j) => joint_spec(j),
         LinkSpec::Offset(p) => {
             let p = pose_spec(p);
             quote!(::cc_robot::macro_support::LinkSpec::Offset(#p))

@@ -43,18 +43,7 @@ pub fn continuum_robot(input: TokenStream) -> TokenStream {
     let result = syn::parse::<parse::Declaration>(input).and_then(|d| {
         let (spec, locations) = cc_description::interpret(&d.raw);
         match spec {
-            Ok(spec) => match spec.links.iter().position(|l| matches!(l, cc_description::LinkSpec::Joint(_))) {
-                // joints run in the runtime chain first; the macro's typed fields come next
-                Some(k) => {
-                    let message =
-                        format!("links[{k}]: `continuum_robot!` does not declare joints yet: use a robot file");
-                    Err(match locations.locate(&format!("links[{k}]")) {
-                        Some(tokens) => syn::Error::new_spanned(tokens, message),
-                        None => syn::Error::new(d.name.span(), message),
-                    })
-                }
-                None => Ok(expand::expand(&d, &spec)),
-            },
+            Ok(spec) => Ok(expand::expand(&d, &spec)),
             Err(errors) => {
                 let mut all: Option<syn::Error> = None;
                 for e in errors {

@@ -1,6 +1,8 @@
 //! Actuated rigid joints: a revolute or prismatic motion along an axis of the link frame, or
 //! a row of a Denavit-Hartenberg table (standard or modified), with the joint's limits.
 
+use crate::PoseSpec;
+
 /// What a joint does: turn about its axis (rad) or slide along it (mm).
 ///
 /// ```
@@ -162,6 +164,45 @@ impl JointSpec {
         Self { name: name.into(), motion, placement: JointPlacement::Axis([0.0, 0.0, 1.0]), limits }
     }
 
+    /// The joint's axis in its own frame and the fixed poses before and after its motion
+    /// (`None` for the identity): `x(q) = before exp(q s / 2) after`. An axis joint moves
+    /// about `axis` with no fixed parts; a standard DH row is `Rz(q) [Rz(theta) Tz(d) Tx(a)
+    /// Rx(alpha)]` (`Tz(q)` first when prismatic), a modified one `[Rx(alpha) Tx(a)] Rz(q)
+    /// [Rz(theta) Tz(d)]`: the motion commutes with the turn and shift along its own axis.
+    ///
+    /// ```
+    /// use cc_description::{DhRow, JointMotion, JointPlacement, JointSpec};
+    /// let row = DhRow { theta: 0.0, d: 333.0, a: 82.5, alpha: 0.0 };
+    /// let j = JointSpec::new("a", JointMotion::Revolute, [-1.0, 1.0]).with_placement(JointPlacement::ModifiedDh(row));
+    /// let (axis, before, after) = j.parts();
+    /// assert_eq!(axis, [0.0, 0.0, 1.0]);
+    /// assert_eq!(before.unwrap().translation, [82.5, 0.0, 0.0]);
+    /// assert_eq!(after.unwrap().translation, [0.0, 0.0, 333.0]);
+    /// ```
+    #[must_use]
+    pub fn parts(&self) -> ([f64; 3], Option<PoseSpec>, Option<PoseSpec>) {
+        let some = |p: PoseSpec| (!p.is_identity()).then_some(p);
+        // half-angle sines and cosines of a turn about z, then about x
+        let half = |a: f64| (a / 2.0).sin_cos();
+        match self.placement {
+            JointPlacement::Axis(axis) => (axis, None, None),
+            JointPlacement::Dh(DhRow { theta, d, a, alpha }) => {
+                // Rz(theta) Tz(d) Tx(a) Rx(alpha)
+                let ((st, ct), (sa, ca)) = (half(theta), half(alpha));
+                let (s, c) = theta.sin_cos();
+                let rotation = [ct * ca, ct * sa, st * sa, st * ca];
+                (Z, None, some(PoseSpec { translation: [a * c, a * s, d], rotation }))
+            }
+            JointPlacement::ModifiedDh(DhRow { theta, d, a, alpha }) => {
+                // [Rx(alpha) Tx(a)] and [Rz(theta) Tz(d)]
+                let ((st, ct), (sa, ca)) = (half(theta), half(alpha));
+                let before = PoseSpec { translation: [a, 0.0, 0.0], rotation: [ca, sa, 0.0, 0.0] };
+                let after = PoseSpec { translation: [0.0, 0.0, d], rotation: [ct, 0.0, 0.0, st] };
+                (Z, some(before), some(after))
+            }
+        }
+    }
+
     /// Checks the joint's rules (fields under `path`): the first error.
     ///
     /// ```
@@ -186,6 +227,8 @@ impl JointSpec {
         self
     }
 }
+
+const Z: [f64; 3] = [0.0, 0.0, 1.0];
 
 /// The largest span of a revolute joint's limits (rad): four turns.
 pub const MAX_REVOLUTE_SPAN: f64 = 8.0 * std::f64::consts::PI;

@@ -1,6 +1,7 @@
 //! Robots declared with [`continuum_robot!`](crate::continuum_robot), ready to use: the
-//! paper's robot, a gripper with an offset and an extensible section, the Snake, and the
-//! peer benchmark robot with its mechanics (for statics).
+//! paper's robot, a gripper with an offset and an extensible section, the Snake, the peer
+//! benchmark robot with its mechanics (for statics), and two robots with joints: a catheter
+//! on its insertion stage and the paper's robot on a 7-axis arm.
 //!
 //! ```
 //! use cc_robot::Kinematics;
@@ -57,5 +58,36 @@ crate::continuum_robot! {
                            youngs_modulus: 54000.0, poisson: 0.3, backbone_radius: 0.7, disks: 10 }
         section distal { length: 200.0, tendons: [90 deg, -30 deg, 210 deg], radius: 10.0, routing: through,
                          youngs_modulus: 54000.0, poisson: 0.3, backbone_radius: 0.7, disks: 10 }
+    }
+}
+
+crate::continuum_robot! {
+    /// A catheter on its actuation unit: an insertion stage (`insertion`, mm), a roll joint
+    /// (`roll`, rad), then the paper's two sections: the same robot as
+    /// [`presets::catheter`](crate::presets::catheter) and `cc-robot/robots/catheter.toml`.
+    #[derive(Debug, Clone, Copy, Default)]
+    pub struct Catheter {
+        joint insertion { motion: prismatic, limits: [0.0, 250.0] }
+        joint roll { motion: revolute, limits: [-180 deg, 180 deg] }
+        section proximal { length: 480.0, tendons: 4, radius: 10.0 }
+        section distal { length: 480.0, tendons: 4, radius: 10.0 }
+    }
+}
+
+crate::continuum_robot! {
+    /// The paper's robot as the tool of a KUKA LWR4 (DQ Robotics' standard DH table): the
+    /// same robot as [`presets::lwr4_tdcr`](crate::presets::lwr4_tdcr) and
+    /// `cc-robot/robots/lwr4_tdcr.toml`.
+    #[derive(Debug, Clone, Copy, Default)]
+    pub struct Lwr4Tdcr {
+        joint a1 { motion: revolute, limits: [-170 deg, 170 deg], convention: dh, d: 310.0, alpha: 90 deg }
+        joint a2 { motion: revolute, limits: [-120 deg, 120 deg], convention: dh, alpha: -90 deg }
+        joint a3 { motion: revolute, limits: [-170 deg, 170 deg], convention: dh, d: 400.0, alpha: -90 deg }
+        joint a4 { motion: revolute, limits: [-120 deg, 120 deg], convention: dh, alpha: 90 deg }
+        joint a5 { motion: revolute, limits: [-170 deg, 170 deg], convention: dh, d: 390.0, alpha: 90 deg }
+        joint a6 { motion: revolute, limits: [-120 deg, 120 deg], convention: dh, alpha: -90 deg }
+        joint a7 { motion: revolute, limits: [-170 deg, 170 deg], convention: dh }
+        section proximal { length: 480.0, tendons: 4, radius: 10.0 }
+        section distal { length: 480.0, tendons: 4, radius: 10.0 }
     }
 }

@@ -4,12 +4,16 @@
 
 pub use std::sync::LazyLock;
 
-pub use cc_description::{Coordinates, LinkSpec, Mechanics, PoseSpec, RobotSpec, Routing, SectionSpec, TendonLayout};
+pub use cc_description::{
+    Coordinates, DhRow, JointMotion, JointPlacement, JointSpec, LinkSpec, Mechanics, PoseSpec, RobotSpec, Routing,
+    SectionSpec, TendonLayout,
+};
 pub use dq_core::{DualQuaternion, Scalar};
 
 use crate::chain::Chain;
 use crate::error::RobotError;
 pub use crate::model::arc::{ArcPose, twist_pose};
+pub use crate::model::joint::{prismatic, revolute};
 use crate::space::ConfigurationSpace;
 
 /// Length and finiteness check of a configuration.

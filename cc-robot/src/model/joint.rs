@@ -2,7 +2,7 @@
 //! the joint's screw (a line through the origin for a revolute joint, a direction for a
 //! prismatic one) and the fixed parts of its DH row before and after it.
 
-use cc_description::{DhRow, JointMotion, JointPlacement, JointSpec};
+use cc_description::{JointMotion, JointSpec};
 use dq_core::{DualQuaternion, Quaternion, Scalar};
 
 /// A validated joint with its fixed poses, computed once.
@@ -20,20 +20,22 @@ pub struct Joint {
     after: Option<DualQuaternion<f64>>,
 }
 
-fn rotation_about(axis: [f64; 3], angle: f64) -> DualQuaternion<f64> {
-    DualQuaternion::from_rotation(Quaternion::from_axis_angle(axis, angle))
+/// The pose of a revolute joint at angle `q` about the unit `axis`: `(cos(q/2), sin(q/2) axis)`.
+#[inline(always)]
+pub fn revolute<S: Scalar>(axis: [f64; 3], q: S) -> DualQuaternion<S> {
+    let (s, c) = (q * S::from_f64(0.5)).sin_cos();
+    DualQuaternion::from_rotation(Quaternion::new(
+        c,
+        s * S::from_f64(axis[0]),
+        s * S::from_f64(axis[1]),
+        s * S::from_f64(axis[2]),
+    ))
 }
 
-fn translation_along(axis: [f64; 3], length: f64) -> DualQuaternion<f64> {
-    DualQuaternion::from_translation(axis.map(|v| v * length))
-}
-
-const X: [f64; 3] = [1.0, 0.0, 0.0];
-const Z: [f64; 3] = [0.0, 0.0, 1.0];
-
-/// `Some(x)` unless `x` is exactly the identity (its product is skipped).
-fn unless_identity(x: DualQuaternion<f64>) -> Option<DualQuaternion<f64>> {
-    (x != DualQuaternion::identity()).then_some(x)
+/// The pose of a prismatic joint at displacement `q` along the unit `axis`.
+#[inline(always)]
+pub fn prismatic<S: Scalar>(axis: [f64; 3], q: S) -> DualQuaternion<S> {
+    DualQuaternion::from_translation(axis.map(|e| q * S::from_f64(e)))
 }
 
 impl Joint {
@@ -51,14 +53,9 @@ impl Joint {
 
     /// A joint whose description passed validation.
     pub(crate) fn from_valid(spec: JointSpec) -> Self {
-        let fixed = |row: &DhRow| rotation_about(Z, row.theta) * translation_along(Z, row.d);
-        let arm = |row: &DhRow| translation_along(X, row.a) * rotation_about(X, row.alpha);
-        let (axis, before, after) = match &spec.placement {
-            JointPlacement::Axis(a) => (*a, None, None),
-            JointPlacement::Dh(row) => (Z, None, unless_identity(fixed(row) * arm(row))),
-            JointPlacement::ModifiedDh(row) => (Z, unless_identity(arm(row)), unless_identity(fixed(row))),
-        };
-        Self { spec, axis, before, after }
+        let pose = |p: cc_description::PoseSpec| DualQuaternion::from_array(p.components());
+        let (axis, before, after) = spec.parts();
+        Self { axis, before: before.map(pose), after: after.map(pose), spec }
     }
 
     /// The description.
@@ -106,7 +103,7 @@ impl Joint {
     /// a translation `q e`.
     ///
     /// ```
-    /// use cc_description::{DhRow, JointMotion, JointPlacement, JointSpec};
+    /// use cc_description::{JointMotion, JointSpec};
     /// let row = DhRow { theta: 0.0, d: 310.0, a: 0.0, alpha: std::f64::consts::FRAC_PI_2 };
     /// let j = cc_robot::Joint::new(JointSpec::new("a1", JointMotion::Revolute, [-3.0, 3.0]).with_placement(JointPlacement::Dh(row))).unwrap();
     /// assert_eq!(j.pose(0.0_f64).translation(), [0.0, 0.0, 310.0]);
@@ -114,13 +111,9 @@ impl Joint {
     #[inline]
     #[must_use]
     pub fn pose<S: Scalar>(&self, q: S) -> DualQuaternion<S> {
-        let e = self.axis.map(S::from_f64);
         let moved = match self.spec.motion {
-            JointMotion::Revolute => {
-                let (s, c) = (q * S::from_f64(0.5)).sin_cos();
-                DualQuaternion::from_rotation(Quaternion::new(c, s * e[0], s * e[1], s * e[2]))
-            }
-            JointMotion::Prismatic => DualQuaternion::from_translation([q * e[0], q * e[1], q * e[2]]),
+            JointMotion::Revolute => revolute(self.axis, q),
+            JointMotion::Prismatic => prismatic(self.axis, q),
         };
         let moved = match &self.before {
             Some(b) => b.map(S::from_f64) * moved,

@@ -10,7 +10,7 @@
 
 pub mod arc;
 mod coordinates;
-mod joint;
+pub(crate) mod joint;
 mod section;
 
 pub use coordinates::{CoordinateKind, CoordinateRole, Coordinates, phi_delta_to_uv, uv_to_phi_delta};
