@@ -25,6 +25,9 @@ fn fd_position_jacobian(robot: &Chain, q: &[f64; 4]) -> [[f64; 3]; 4] {
     cols
 }
 
+/// A configuration of the KUKA LWR4 (the same as `ccrobot bench`'s).
+const Q7: [f64; 7] = [0.3, -0.7, 1.1, -1.9, 0.4, 2.2, -0.5];
+
 fn benches(c: &mut Criterion) {
     let robot = presets::paper_robot();
     let dh = DhModel::exact(&robot);
@@ -35,12 +38,18 @@ fn benches(c: &mut Criterion) {
     g.bench_function("dq-position", |b| b.iter(|| black_box(robot.position(black_box(&Q)).unwrap())));
     g.bench_function("dh", |b| b.iter(|| black_box(dh.tip_matrix(black_box(&Q)).unwrap())));
     g.bench_function("dh-taylor", |b| b.iter(|| black_box(taylor.tip_matrix(black_box(&Q)).unwrap())));
+    let lwr4 = presets::kuka_lwr4();
+    g.bench_function("lwr4", |b| b.iter(|| black_box(lwr4.pose(black_box(&Q7)).unwrap())));
     g.finish();
     let mut g = c.benchmark_group("jacobian");
     g.bench_function("geometric-ad", |b| b.iter(|| black_box(robot.geometric_jacobian_fixed(black_box(&Q)).unwrap())));
     let mut cols = [[0.0; 3]; 4];
     g.bench_function("ad", |b| b.iter(|| black_box(robot.position_jacobian_into(black_box(&Q), &mut cols).unwrap())));
     g.bench_function("fd", |b| b.iter(|| black_box(fd_position_jacobian(&robot, black_box(&Q)))));
+    let mut lwr4_columns = [[0.0; 8]; 7];
+    g.bench_function("lwr4", |b| {
+        b.iter(|| black_box(lwr4.dual_quaternion_jacobian_into(black_box(&Q7), &mut lwr4_columns).unwrap()))
+    });
     g.finish();
 }
 

@@ -122,6 +122,7 @@ fn walked_length(robot: &Chain, q: &[f64], section: usize, tendon: usize) -> f64
                     angle += 2.0 * r.z.atan2(r.w);
                 }
             }
+            Link::Joint(_) => {} // no tendon crosses a joint
         }
     }
     let mut x = *robot.base();
@@ -149,6 +150,10 @@ fn walked_length(robot: &Chain, q: &[f64], section: usize, tendon: usize) -> f64
                 index += 1;
             }
             Link::Offset(o) => x = x * *o,
+            Link::Joint(j) => {
+                x = x * j.pose(q[at]);
+                at += 1;
+            }
         }
     }
     length

@@ -187,7 +187,7 @@ pub(crate) fn joint(j: &JointSpec, path: &str) -> Vec<DescriptionError> {
     match j.placement {
         JointPlacement::Axis(a) => {
             let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-            if !((n - 1.0).abs() <= 1e-9) {
+            if (n - 1.0).abs() > 1e-9 || n.is_nan() {
                 err(
                     &mut out,
                     format!("{path}.axis"),

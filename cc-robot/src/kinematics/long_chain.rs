@@ -245,7 +245,7 @@ impl Chain {
 mod tests {
     use crate::chain::Chain;
     use crate::kinematics::Kinematics;
-    use crate::model::{Joint, Section};
+    use crate::model::Section;
     use cc_description::TendonLayout;
 
     #[test]

@@ -100,3 +100,36 @@ pub fn paper_closed_form_f64(q: &[f64; 4]) -> ([f64; 4], [f64; 3]) {
     ];
     (r, p)
 }
+
+/// The KUKA LWR4's tip as the product of its seven standard DH matrices, each written out
+/// (`Rz(q) Tz(d) Tx(0) Rx(alpha)`, `alpha` a quarter turn or 0): the hand-written
+/// homogeneous-matrix loop that `fk/lwr4` is compared with.
+///
+/// ```
+/// use cc_robot::{Kinematics, presets};
+/// let q = [0.3, -0.7, 1.1, -1.9, 0.4, 2.2, -0.5];
+/// let m = ccrobot::reference_fk::lwr4_matrices(&q);
+/// let x = presets::kuka_lwr4().pose(&q).unwrap().to_matrix4();
+/// assert!((0..4).all(|i| (0..4).all(|j| (m[i][j] - x[(i, j)]).abs() < 1e-9)));
+/// ```
+#[must_use]
+pub fn lwr4_matrices(q: &[f64; 7]) -> [[f64; 4]; 4] {
+    const D: [f64; 7] = [310.0, 0.0, 400.0, 0.0, 390.0, 0.0, 0.0];
+    // sin(alpha) of each row (cos(alpha) is 0 but for the last row, where it is 1)
+    const SA: [f64; 7] = [1.0, -1.0, -1.0, 1.0, 1.0, -1.0, 0.0];
+    let mut m = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+    for i in 0..7 {
+        let (st, ct) = q[i].sin_cos();
+        let (sa, ca) = (SA[i], if i == 6 { 1.0 } else { 0.0 });
+        let a = [[ct, -st * ca, st * sa, 0.0], [st, ct * ca, -ct * sa, 0.0], [0.0, sa, ca, D[i]]];
+        let mut next = m;
+        for (r, row) in next.iter_mut().enumerate().take(3) {
+            for (c, value) in row.iter_mut().enumerate() {
+                let t = if c == 3 { m[r][3] } else { 0.0 };
+                *value = m[r][0] * a[0][c] + m[r][1] * a[1][c] + m[r][2] * a[2][c] + t;
+            }
+        }
+        m = next;
+    }
+    m
+}

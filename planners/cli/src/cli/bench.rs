@@ -1,5 +1,6 @@
-//! `ccrobot bench`: in-process medians of the core operations on the paper's robot, and of
-//! statics on the peer benchmark robot (tensions (2, 0, 0, 0, 1, 0) N).
+//! `ccrobot bench`: in-process medians of the core operations on the paper's robot, of the
+//! KUKA LWR4's kinematics (against a hand-written loop of DH matrices), and of statics on
+//! the peer benchmark robot (tensions (2, 0, 0, 0, 1, 0) N).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -48,6 +49,9 @@ fn median_ns(samples: usize, mut f: impl FnMut()) -> f64 {
     times.sort_by(f64::total_cmp);
     times[times.len() / 2]
 }
+
+/// A configuration of the 7-axis arms.
+const Q7: [f64; 7] = [0.3, -0.7, 1.1, -1.9, 0.4, 2.2, -0.5];
 
 /// Configurations per batch of `fk/batch` and `fk/batch-parallel`.
 const BATCH: usize = 65_536;
@@ -143,6 +147,29 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
             }),
         ),
     ];
+    // the paper's robot's kinematics on a 7-axis arm: the KUKA LWR4 alone
+    let lwr4 = presets::kuka_lwr4();
+    let mut lwr4_columns = [[0.0; 8]; 7];
+    results.extend([
+        (
+            "fk/lwr4",
+            median_ns(n, || {
+                let _ = black_box(lwr4.pose(black_box(&Q7)));
+            }),
+        ),
+        (
+            "fk/lwr4-matrices",
+            median_ns(n, || {
+                let _ = black_box(crate::reference_fk::lwr4_matrices(black_box(&Q7)));
+            }),
+        ),
+        (
+            "jacobian/lwr4",
+            median_ns(n, || {
+                let _ = black_box(lwr4.dual_quaternion_jacobian_into(black_box(&Q7), &mut lwr4_columns));
+            }),
+        ),
+    ]);
     // batches: ns per configuration over BATCH configurations around Q
     let qs: Vec<f64> = (0..BATCH).flat_map(|k| Q.map(|v| v + 1e-4 * k as f64)).collect();
     let mut poses = vec![dq_core::DualQuaternion::identity(); BATCH];
@@ -177,6 +204,8 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
         ("jacobian/ad / jacobian/num-dual", get("jacobian/ad") / get("jacobian/num-dual")),
         ("jacobian/ad / fk/dq", get("jacobian/ad") / get("fk/dq")),
         ("jacobian/geometric-ad / fk/dq", get("jacobian/geometric-ad") / get("fk/dq")),
+        ("fk/lwr4 / fk/lwr4-matrices", get("fk/lwr4") / get("fk/lwr4-matrices")),
+        ("jacobian/lwr4 / fk/lwr4", get("jacobian/lwr4") / get("fk/lwr4")),
         ("fk/batch / fk/dq", get("fk/batch") / get("fk/dq")),
         ("fk/batch / fk/batch-parallel", get("fk/batch") / get("fk/batch-parallel")),
     ];
