@@ -2,9 +2,11 @@
 //!
 //! Tendon-driven constant-curvature continuum robots with dual quaternions.
 //!
-//! - [`Section`], [`TendonLayout`], [`Chain`]: the robot, built from the one
+//! - [`Section`], [`TendonLayout`], [`Joint`], [`Chain`]: the robot, sections and rigid
+//!   joints (insertion stages, arms given by DH tables) in one chain, built from the one
 //!   [`description`] that robot files ([`robot_file`]) and [`continuum_robot!`] share;
-//!   [`presets::paper_robot`] is the paper's two-section robot.
+//!   [`presets::paper_robot`] is the paper's two-section robot, [`presets::catheter`] the
+//!   same on an insertion stage, [`presets::kuka_lwr4`] and [`presets::franka_panda`] two arms.
 //! - [`Kinematics`]: the one trait of every model, generic over the scalar, with exact
 //!   Jacobians by forward-mode AD ([`Kinematics::geometric_jacobian`]); its
 //!   [`ConfigurationSpace`] holds the coordinates, limits and tendons.

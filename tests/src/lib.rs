@@ -22,6 +22,8 @@ pub mod book {
     pub mod tendons {}
     #[doc = include_str!("../../book/src/chains-jacobians.md")]
     pub mod chains_jacobians {}
+    #[doc = include_str!("../../book/src/joints.md")]
+    pub mod joints {}
     #[doc = include_str!("../../book/src/dq-robotics.md")]
     pub mod dq_robotics {}
     #[doc = include_str!("../../book/src/inverse-kinematics.md")]

@@ -757,7 +757,7 @@ mod tests {
         let tool = RawItem::new("tool", (), vec![]);
         assert!(message(vec![section(vec![]), base.clone()]).contains("must come first"));
         assert!(message(vec![tool.clone(), section(vec![])]).contains("must come last"));
-        assert!(message(vec![section(vec![]), RawItem::new("joint", (), vec![])]).contains("unknown item `joint`"));
+        assert!(message(vec![section(vec![]), RawItem::new("slider", (), vec![])]).contains("unknown item `slider`"));
         assert!(robot(vec![base, section(vec![]), tool]).is_ok());
         assert!(message(vec![section(vec![RawEntry::new("length2", text("1"))])]).contains("unknown key `length2`"));
         assert!(message(vec![section(vec![RawEntry::new("max_travel", text("5 deg"))])]).contains("only to angles"));

@@ -103,7 +103,7 @@ impl Joint {
     /// a translation `q e`.
     ///
     /// ```
-    /// use cc_description::{JointMotion, JointSpec};
+    /// use cc_description::{DhRow, JointMotion, JointPlacement, JointSpec};
     /// let row = DhRow { theta: 0.0, d: 310.0, a: 0.0, alpha: std::f64::consts::FRAC_PI_2 };
     /// let j = cc_robot::Joint::new(JointSpec::new("a1", JointMotion::Revolute, [-3.0, 3.0]).with_placement(JointPlacement::Dh(row))).unwrap();
     /// assert_eq!(j.pose(0.0_f64).translation(), [0.0, 0.0, 310.0]);

@@ -480,3 +480,29 @@ fn a_reader_that_closes_early_ends_the_program_quietly() {
     assert_eq!(out.status.code(), Some(141), "stderr: {err}");
     assert!(!err.contains("panicked"), "{err}");
 }
+
+#[test]
+fn built_in_robots_with_joints_are_named_and_every_command_takes_them() {
+    let (code, out, err) = ccrobot(&["fk", "--robot", "catheter", "--q=100,0,0,0,0,0", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(json(&out)["position"], serde_json::json!([0.0, 0.0, 1060.0]));
+    let (code, out, err) = ccrobot(&["ik", "--robot", "catheter", "--target=100,50,1100", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let q = json(&out)["q"].as_array().unwrap().clone();
+    assert!(q[0].as_f64().unwrap() <= 250.0);
+    let (code, out, _) = ccrobot(&["jacobian", "--robot", "lwr4", "--q=0.3,-0.7,1.1,-1.9,0.4,2.2,-0.5", "--json"]);
+    assert_eq!(code, 0);
+    assert!(json(&out)["jacobian"].as_array().unwrap().iter().all(|r| r.as_array().unwrap().len() == 7));
+    let (code, _, _) = ccrobot(&["frames", "--robot", "lwr4_tdcr", "--q=0,0,0,0,0,0,0,0,0,0,0", "--jacobian"]);
+    assert_eq!(code, 0);
+    let (code, out, _) = ccrobot(&["codegen", "--robot", "panda", "--lang", "latex", "--what", "fk"]);
+    assert_eq!(code, 0);
+    assert!(out.contains(r"\theta_{7}"), "{out}");
+    // statics refuses a robot with joints, naming them; an unknown name is a missing file
+    let (code, _, err) = ccrobot(&["statics", "--robot", "catheter", "--tensions=1"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("the joint `insertion`") && err.lines().count() == 1, "{err}");
+    let (code, _, err) = ccrobot(&["fk", "--robot", "ur5", "--q=0"]);
+    assert_eq!(code, 2);
+    assert!(err.lines().count() == 1, "{err}");
+}
