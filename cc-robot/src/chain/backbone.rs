@@ -46,7 +46,7 @@ impl Chain {
                     points.push(x.translation());
                 }
                 Link::Joint(j) => {
-                    x = x * j.pose(q[at]);
+                    x = j.then(x, q[at]);
                     points.push(x.translation());
                     at += 1;
                 }

@@ -56,8 +56,7 @@ impl Chain {
                     pending = None;
                 }
                 Link::Joint(j) => {
-                    let moved = j.pose(q[at]);
-                    x = if first { moved } else { x * moved };
+                    x = if first { j.pose(q[at]) } else { j.then(x, q[at]) };
                     pending = None;
                     at += 1;
                 }

@@ -79,7 +79,7 @@ impl Chain {
                 }
                 Link::Offset(o) => x = x * o.map(S::from_f64),
                 Link::Joint(j) => {
-                    x = x * j.pose(q[at]);
+                    x = j.then(x, q[at]);
                     at += 1;
                 }
             }
@@ -197,7 +197,7 @@ impl Chain {
             },
             |x, section, qs| Ok(x * section.pose(&q[qs])?),
             |x, o| x * o.map(S::from_f64),
-            |x, joint, i| Ok(x * joint.pose(q[i])),
+            |x, joint, i| Ok(joint.then(x, q[i])),
         )?;
         Ok(out.into_iter().flatten().collect())
     }

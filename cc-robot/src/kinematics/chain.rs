@@ -7,7 +7,6 @@ use dq_core::{DualQuaternion, Scalar};
 
 use super::Kinematics;
 use super::ad;
-use super::long_chain::SECTIONWISE_DOF;
 use crate::chain::Chain;
 use crate::error::RobotError;
 use crate::space::ConfigurationSpace;
@@ -40,12 +39,13 @@ impl Kinematics for Chain {
 
     /// Plain chains (sections of two coordinates, no offsets, up to 16 sections) arc by arc,
     /// from each arc's twist; other chains by forward AD through the chain up to 32
-    /// coordinates, section by section (`O(n)`) beyond. No heap on any path.
+    /// coordinates, link by link (`O(n)`) beyond and for chains with joints. No heap on any
+    /// path.
     fn geometric_jacobian_into(&self, q: &[f64], columns: &mut [[f64; 6]]) -> Result<DualQuaternion<f64>, RobotError> {
         if let Some(x) = self.plain_geometric_into(q, columns, None)? {
             return Ok(x);
         }
-        if q.len() > SECTIONWISE_DOF {
+        if self.walks_sectionwise(q.len()) {
             self.sectionwise_geometric_into(q, columns)
         } else {
             ad::geometric_into(self, q, columns)
@@ -71,12 +71,8 @@ impl Kinematics for Chain {
         if let Some(p) = self.plain_position_into(q, columns, None)? {
             return Ok(p);
         }
-        if q.len() > SECTIONWISE_DOF {
-            let mut full = vec![[0.0; 6]; columns.len()];
-            let x = self.sectionwise_geometric_into(q, &mut full)?;
-            for (c, f) in columns.iter_mut().zip(&full) {
-                *c = [f[0], f[1], f[2]];
-            }
+        if self.walks_sectionwise(q.len()) {
+            let x = self.sectionwise_columns_into(q, columns, |_, f| [f[0], f[1], f[2]])?;
             Ok(x.translation())
         } else {
             ad::position_into(self, q, columns)
@@ -91,6 +87,7 @@ impl Kinematics for Chain {
     ) -> Result<DualQuaternion<f64>, RobotError> {
         match self.plain_dual_quaternion_into(q, columns, None)? {
             Some(x) => Ok(x),
+            None if self.walks_sectionwise(q.len()) => self.sectionwise_dual_quaternion_into(q, columns),
             None => ad::dual_quaternion_into(self, q, columns),
         }
     }

@@ -20,7 +20,7 @@ use crate::error::RobotError;
 use crate::error::check_configuration;
 use crate::kinematics::Kinematics;
 use crate::kinematics::ad::angular;
-use crate::model::{Joint, Section};
+use crate::model::Section;
 
 /// Chains with more coordinates than this are differentiated section by section (below,
 /// forward AD through the whole chain measures faster).
@@ -59,17 +59,6 @@ fn section_columns<const N: usize>(
     link_columns::<N>(|d| s.pose(d), q, r, columns)
 }
 
-/// [`link_columns`] of a joint (its one coordinate `q`).
-#[inline(always)]
-fn joint_columns(
-    j: &Joint,
-    q: f64,
-    r: &dq_core::Quaternion<f64>,
-    column: &mut [f64; 6],
-) -> Result<DualQuaternion<f64>, RobotError> {
-    link_columns::<1>(|d| Ok(j.pose(d[0])), &[q], r, std::slice::from_mut(column))
-}
-
 /// Turns columns `(v, w)`, the velocity of point `p` and the angular velocity, into spatial
 /// twists `(v - w x p, w)`: the velocity of the point at the origin.
 fn to_origin(columns: &mut [[f64; 6]], p: [f64; 3]) {
@@ -95,32 +84,44 @@ impl Chain {
         if columns.len() != q.len() {
             return Err(RobotError::OutputSize { expected: q.len(), got: columns.len() });
         }
-        let mut x = *self.base();
+        // the chain's own fold gives every frame (so the pose is `pose`'s, bit for bit); each
+        // link is differentiated alone from the frame before it
+        let mut before = *self.base();
         let mut at = 0;
-        for link in self.links() {
-            match link {
+        let mut failed = None;
+        let end = self.fold_links(q, None, |link, after: &DualQuaternion<f64>| {
+            let columns_of = |cols: &mut [[f64; 6]]| match link {
                 Link::Section(s) => {
-                    let n = s.dof();
-                    let (qs, cols) = (&q[at..at + n], &mut columns[at..at + n]);
-                    let value = match n {
-                        2 => section_columns::<2>(s, qs, &x.real, cols)?,
-                        3 => section_columns::<3>(s, qs, &x.real, cols)?,
-                        _ => section_columns::<4>(s, qs, &x.real, cols)?,
-                    };
-                    x = x * value;
-                    to_origin(cols, x.translation());
-                    at += n;
+                    let qs = &q[at..at + cols.len()];
+                    match cols.len() {
+                        2 => section_columns::<2>(s, qs, &before.real, cols),
+                        3 => section_columns::<3>(s, qs, &before.real, cols),
+                        _ => section_columns::<4>(s, qs, &before.real, cols),
+                    }
+                    .map(drop)
                 }
-                Link::Offset(o) => x = x * *o,
                 Link::Joint(j) => {
-                    let column = &mut columns[at];
-                    x = x * joint_columns(j, q[at], &x.real, column)?;
-                    to_origin(std::slice::from_mut(column), x.translation());
-                    at += 1;
+                    cols[0] = j.velocity_column(&before, after.translation());
+                    Ok(())
                 }
+                Link::Offset(_) => Ok(()),
+            };
+            let n = match link {
+                Link::Section(s) => s.dof(),
+                Link::Joint(_) => 1,
+                Link::Offset(_) => 0,
+            };
+            let cols = &mut columns[at..at + n];
+            if let Err(e) = columns_of(cols) {
+                failed.get_or_insert(e);
             }
+            to_origin(cols, after.translation());
+            at += n;
+            before = *after;
+        });
+        if let Some(e) = failed {
+            return Err(e);
         }
-        let end = x * *self.tool();
         let tool = end.translation();
         for column in columns.iter_mut() {
             let carried = vec3::cross([column[3], column[4], column[5]], tool);
@@ -148,6 +149,61 @@ fn local_point<const N: usize>(
         *column = [p[0].eps[i], p[1].eps[i], p[2].eps[i]];
     }
     Ok((DualQuaternion::from_array(local.to_array().map(|c| c.re)), columns))
+}
+
+impl Chain {
+    /// Whether the Jacobians walk section by section (and joint by joint): long chains, and
+    /// chains with joints, whose one-coordinate links are cheaper differentiated alone than
+    /// carried through the whole chain on every tangent.
+    pub(crate) fn walks_sectionwise(&self, dof: usize) -> bool {
+        dof > SECTIONWISE_DOF || !self.space().joints().is_empty()
+    }
+
+    /// The 8 rows of `d x / d q` from the sectionwise geometric Jacobian: a column `(v, w)`
+    /// (the tip's velocity and angular velocity) moves the pose as `x' = xi x / 2` with the
+    /// spatial twist `xi = w + eps (v + t x w)`, `t` the tip. No heap up to 32 coordinates.
+    pub(crate) fn sectionwise_dual_quaternion_into(
+        &self,
+        q: &[f64],
+        columns: &mut [[f64; 8]],
+    ) -> Result<DualQuaternion<f64>, RobotError> {
+        self.sectionwise_columns_into(q, columns, |x, c| {
+            let t = x.translation();
+            let (v, w) = ([c[0], c[1], c[2]], [c[3], c[4], c[5]]);
+            let d = vec3::add(v, vec3::cross(t, w));
+            let xi = DualQuaternion::new(
+                dq_core::Quaternion::new(0.0, w[0], w[1], w[2]),
+                dq_core::Quaternion::new(0.0, d[0], d[1], d[2]),
+            );
+            (xi * *x).to_array().map(|e| 0.5 * e)
+        })
+    }
+
+    /// The sectionwise geometric Jacobian's columns turned into `columns` by `map(tip,
+    /// column)`; no heap up to 32 coordinates.
+    pub(crate) fn sectionwise_columns_into<const M: usize>(
+        &self,
+        q: &[f64],
+        columns: &mut [[f64; M]],
+        map: impl Fn(&DualQuaternion<f64>, &[f64; 6]) -> [f64; M],
+    ) -> Result<DualQuaternion<f64>, RobotError> {
+        if columns.len() != q.len() {
+            return Err(RobotError::OutputSize { expected: q.len(), got: columns.len() });
+        }
+        let mut stack = [[0.0; 6]; SECTIONWISE_DOF];
+        let mut heap = Vec::new();
+        let six: &mut [[f64; 6]] = if q.len() <= SECTIONWISE_DOF {
+            &mut stack[..q.len()]
+        } else {
+            heap.resize(q.len(), [0.0; 6]);
+            &mut heap
+        };
+        let x = self.sectionwise_geometric_into(q, six)?;
+        for (column, c) in columns.iter_mut().zip(six.iter()) {
+            *column = map(&x, c);
+        }
+        Ok(x)
+    }
 }
 
 /// A backbone point's frame and its 3 x n position Jacobian (rows x, y, z), as
@@ -232,7 +288,9 @@ impl Chain {
             |mut walk, joint, i| {
                 walk.twists.resize(i + 1, [0.0; 6]);
                 let column = &mut walk.twists[i];
-                walk.x = walk.x * joint_columns(joint, q[i], &walk.x.real, column)?;
+                let next = joint.then(walk.x, q[i]);
+                *column = joint.velocity_column(&walk.x, next.translation());
+                walk.x = next;
                 to_origin(std::slice::from_mut(column), walk.x.translation());
                 Ok(walk)
             },
@@ -268,6 +326,17 @@ mod tests {
                 let turn = dq_core::Quaternion::from_axis_angle([0.0, 0.0, 1.0], 0.4);
                 b = b.offset(dq_core::DualQuaternion::from_rotation_translation(turn, [0.0, 0.0, 7.0]));
             }
+            if k == 3 || k == 9 {
+                use cc_description::{DhRow, JointMotion, JointPlacement, JointSpec};
+                let row = DhRow { theta: 0.3, d: 20.0, a: 5.0, alpha: 0.7 };
+                let (motion, placement) = if k == 3 {
+                    (JointMotion::Revolute, JointPlacement::ModifiedDh(row))
+                } else {
+                    (JointMotion::Prismatic, JointPlacement::Axis([0.6, 0.0, 0.8]))
+                };
+                let spec = JointSpec::new(format!("j{k}"), motion, [-3.0, 3.0]).with_placement(placement);
+                b = b.joint(crate::model::Joint::new(spec).unwrap());
+            }
         }
         let chain = b.tool(dq_core::DualQuaternion::from_translation([0.0, 0.0, 9.0])).build().unwrap();
         let n = chain.dof();
@@ -289,6 +358,15 @@ mod tests {
             assert_eq!(f.pose, frame.pose);
             assert!(dq_core::vec3::distance(frame.pose.translation(), p) < 1e-9);
             assert!((&j - &expected).abs().max() < 1e-9 * (1.0 + expected.abs().max()), "section {k} at {s}");
+        }
+        // the pose Jacobian from the sectionwise twists equals forward AD through the chain
+        let (mut a8, mut b8) = (vec![[0.0; 8]; n], vec![[0.0; 8]; n]);
+        chain.sectionwise_dual_quaternion_into(&q, &mut a8).unwrap();
+        crate::kinematics::ad::dual_quaternion_into(&chain, &q, &mut b8).unwrap();
+        for (ca, cb) in a8.iter().zip(&b8) {
+            for (x, y) in ca.iter().zip(cb) {
+                assert!((x - y).abs() < 1e-9 * (1.0 + y.abs()), "{ca:?} vs {cb:?}");
+            }
         }
         let (mut a, mut b) = (vec![[0.0; 6]; n], vec![[0.0; 6]; n]);
         let xa = chain.sectionwise_geometric_into(&q, &mut a).unwrap();

@@ -111,13 +111,42 @@ impl Joint {
     #[inline]
     #[must_use]
     pub fn pose<S: Scalar>(&self, q: S) -> DualQuaternion<S> {
-        let moved = match self.spec.motion {
-            JointMotion::Revolute => revolute(self.axis, q),
-            JointMotion::Prismatic => prismatic(self.axis, q),
+        self.then(DualQuaternion::identity(), q)
+    }
+
+    /// `x` followed by the joint's link at `q`: `x before exp(q s / 2) after`. A motion about
+    /// or along z (every DH row's) is applied to `x` directly: 16 or 8 multiplications where a
+    /// general product takes 48. The chain's fold calls this.
+    ///
+    /// ```
+    /// use cc_description::{JointMotion, JointSpec};
+    /// let roll = cc_robot::Joint::new(JointSpec::new("roll", JointMotion::Revolute, [-3.0, 3.0])).unwrap();
+    /// let x = dq_core::DualQuaternion::from_translation([1.0, 2.0, 3.0]);
+    /// assert_eq!(roll.then(x, 0.4_f64), x * roll.pose(0.4_f64));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn then<S: Scalar>(&self, x: DualQuaternion<S>, q: S) -> DualQuaternion<S> {
+        let x = match &self.before {
+            Some(b) => x * b.map(S::from_f64),
+            None => x,
         };
-        let moved = match &self.before {
-            Some(b) => b.map(S::from_f64) * moved,
-            None => moved,
+        let moved = match (self.spec.motion, self.axis == Z) {
+            (JointMotion::Revolute, true) => {
+                let (s, c) = (q * S::from_f64(0.5)).sin_cos();
+                DualQuaternion::new(turned_about_z(x.real, c, s), turned_about_z(x.dual, c, s))
+            }
+            (JointMotion::Prismatic, true) => {
+                // x (1 + eps q k / 2) = (r, d + (q / 2) r k)
+                let (r, h) = (x.real, q * S::from_f64(0.5));
+                let rk = Quaternion::new(-r.z, r.y, -r.x, r.w);
+                DualQuaternion::new(
+                    r,
+                    Quaternion::new(x.dual.w + h * rk.w, x.dual.x + h * rk.x, x.dual.y + h * rk.y, x.dual.z + h * rk.z),
+                )
+            }
+            (JointMotion::Revolute, false) => x * revolute(self.axis, q),
+            (JointMotion::Prismatic, false) => x * prismatic(self.axis, q),
         };
         match &self.after {
             Some(a) => moved * a.map(S::from_f64),
@@ -125,3 +154,42 @@ impl Joint {
         }
     }
 }
+
+impl Joint {
+    /// The joint's effect per unit of its coordinate, from `frame` (the frame before the
+    /// link, in the base frame): `[v, w]`, the velocity of the point `end` (base frame) and
+    /// the angular velocity. Revolute: `w` the axis in the base frame, `v = w x (end - p)`
+    /// with `p` on the axis; prismatic: `v` the axis, `w = 0`. Exact, with no AD: the
+    /// columns of the chain's Jacobian walks.
+    ///
+    /// ```
+    /// use cc_description::{JointMotion, JointSpec};
+    /// let roll = cc_robot::Joint::new(JointSpec::new("roll", JointMotion::Revolute, [-3.0, 3.0])).unwrap();
+    /// let c = roll.velocity_column(&dq_core::DualQuaternion::identity(), [1.0, 0.0, 0.0]);
+    /// assert_eq!(c, [0.0, 1.0, 0.0, 0.0, 0.0, 1.0]); // about z, the point at x moves along y
+    /// ```
+    #[must_use]
+    pub fn velocity_column(&self, frame: &DualQuaternion<f64>, end: [f64; 3]) -> [f64; 6] {
+        let at = match &self.before {
+            Some(b) => *frame * *b,
+            None => *frame,
+        };
+        let e = at.real.rotate(self.axis);
+        match self.spec.motion {
+            JointMotion::Revolute => {
+                let v = dq_core::vec3::cross(e, dq_core::vec3::sub(end, at.translation()));
+                [v[0], v[1], v[2], e[0], e[1], e[2]]
+            }
+            JointMotion::Prismatic => [e[0], e[1], e[2], 0.0, 0.0, 0.0],
+        }
+    }
+}
+
+/// `q (c + s k)`: `q` turned on the right about z by the angle whose half has cosine `c` and
+/// sine `s`.
+#[inline(always)]
+fn turned_about_z<S: Scalar>(q: Quaternion<S>, c: S, s: S) -> Quaternion<S> {
+    Quaternion::new(q.w * c - q.z * s, q.x * c + q.y * s, q.y * c - q.x * s, q.z * c + q.w * s)
+}
+
+const Z: [f64; 3] = [0.0, 0.0, 1.0];
