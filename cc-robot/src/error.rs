@@ -141,7 +141,7 @@ pub enum RobotError {
     #[error(transparent)]
     Symbolic(#[from] dq_core::symbolic::SymbolicError),
     /// A section index beyond the robot's sections.
-    #[error("section {index} does not exist: the robot has {sections} sections (indices 0 to {})", sections.saturating_sub(1))]
+    #[error("section {index} does not exist: {}", section_range(*sections))]
     SectionIndex {
         /// The index given (0-based).
         index: usize,
@@ -195,5 +195,13 @@ pub(crate) fn check_configuration<S: dq_core::Scalar>(q: &[S], dof: usize) -> Re
         }
         Some(i) => Err(RobotError::NonFinite { what: format!("q[{i}] = {}", q[i].re()) }),
         None => Ok(()),
+    }
+}
+
+/// The sections a robot has, for [`RobotError::SectionIndex`].
+fn section_range(sections: usize) -> String {
+    match sections {
+        0 => "the robot has no sections (only joints)".to_owned(),
+        n => format!("the robot has {n} sections (indices 0 to {})", n - 1),
     }
 }

@@ -152,6 +152,11 @@ fn hybrid_chains_match_the_product_of_homogeneous_matrices_and_read_back_exactly
     assert_eq!(catheter.position(&[100.0, 0.3, 0.0, 0.0, 0.0, 0.0]).unwrap(), [0.0, 0.0, 1060.0]);
     assert_eq!(catheter.space().straight(), vec![0.0; 6]);
     assert!(catheter.space().check(&[-1.0, 0.0, 0.0, 0.0, 0.0, 0.0]).unwrap_err().to_string().contains("insertion"));
+    // an arm alone has frames at its tool, and no sections to ask about
+    let arm = cc_robot::presets::kuka_lwr4();
+    let e = arm.frame(&[0.0; 7], 0, 1.0).unwrap_err().to_string();
+    assert_eq!(e, "section 0 does not exist: the robot has no sections (only joints)");
+    assert!(arm.backbone_frames(&[0.0; 7], 2).unwrap().is_empty() && arm.space().tendon_rows().is_empty());
     let lwr4 = Chain::from_toml(LWR4_TDCR).unwrap();
     assert_eq!(lwr4.dof(), 11);
     // straight up: 310 + 400 + 390 mm of arm, then 960 mm of sections

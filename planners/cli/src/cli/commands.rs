@@ -111,6 +111,10 @@ pub fn tendons(a: &TendonArgs) -> Result<i32, CliError> {
                 return Err(CliError::Input("the tendon Jacobian is not finite at this configuration".into()));
             }
             let tendons = chain.space().tendon_rows();
+            if tendons.is_empty() && !a.common.json {
+                println!("the robot has no tendons (no sections)");
+                return Ok(0);
+            }
             if a.common.json {
                 let jacobian: Vec<Value> = rows
                     .iter()
