@@ -366,6 +366,16 @@ pub fn trajectory_figure(t: &Trajectory, png: &Path, name: &str) -> Result<(), A
         log_y,
         log_x: false,
     };
+    // the units of the coordinates: rad, and mm for arc lengths and prismatic joints
+    let in_mm: Vec<&str> =
+        t.labels.iter().zip(&t.units).filter(|(_, u)| **u == "mm").map(|(l, _)| l.as_str()).collect();
+    let unit = |quantity: &str, per: &str| {
+        if in_mm.is_empty() {
+            format!("{quantity} [rad{per}]")
+        } else {
+            format!("value [rad{per}; mm{per} for {}]", in_mm.join(", "))
+        }
+    };
     let panels = [
         panel(&format!("(a) tip path {name}, x-z"), "x [mm]", "z [mm]", path(0, 2), false),
         panel("(a') tip path, y-z", "y [mm]", "z [mm]", path(1, 2), false),
@@ -379,21 +389,21 @@ pub fn trajectory_figure(t: &Trajectory, png: &Path, name: &str) -> Result<(), A
         panel(
             "(c) coordinates (delta flips by pi at straight)",
             "trajectory point",
-            "angle [rad]",
+            &unit("angle", ""),
             per_coordinate(&|p, i| p.q[i]),
             false,
         ),
         panel(
             "(d) velocities (point 0: a singular start, rates grow like t^1/2)",
             "trajectory point",
-            "rate [rad/s]",
+            &unit("rate", "/s"),
             per_coordinate(&|p, i| p.qd[i]),
             false,
         ),
         panel(
             "(e) accelerations (exact; like t^-1/2 near the singular start)",
             "trajectory point",
-            "acceleration [rad/s^2]",
+            &unit("acceleration", "/s^2"),
             per_coordinate(&|p, i| p.qdd[i]),
             false,
         ),

@@ -62,6 +62,7 @@ pub fn plan_joint_space<K: Kinematics>(
     }
     Ok(Trajectory {
         labels: space.labels().to_vec(),
+        units: space.kinds().iter().map(|k| k.role.unit()).collect(),
         tendon_labels: tendon_labels(space),
         points,
         converged: true,

@@ -34,6 +34,8 @@ pub struct TrajectoryPoint {
 pub struct Trajectory {
     /// Coordinate labels (`phi1, delta1, ...`).
     pub labels: Vec<String>,
+    /// The unit of each coordinate: `rad`, or `mm` for arc lengths and prismatic joints.
+    pub units: Vec<&'static str>,
     /// Tendon labels (`l1.1, l1.2, ...`: section.tendon, from 1), the order of the points'
     /// tendon values.
     pub tendon_labels: Vec<String>,

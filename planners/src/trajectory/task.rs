@@ -110,6 +110,7 @@ pub fn plan_task_space<K: Kinematics>(
     }
     Ok(Trajectory {
         labels: space.labels().to_vec(),
+        units: space.kinds().iter().map(|k| k.role.unit()).collect(),
         tendon_labels: tendon_labels(space),
         points,
         converged: failure.is_none(),
