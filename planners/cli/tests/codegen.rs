@@ -12,9 +12,13 @@ mod paper {
 mod gripper {
     include!("generated/gripper.rs");
 }
+mod catheter {
+    include!("generated/catheter.rs");
+}
 
 const PAPER: &str = include_str!("../src/generated/paper.rs");
 const GRIPPER: &str = include_str!("generated/gripper.rs");
+const CATHETER: &str = include_str!("generated/catheter.rs");
 
 /// The checked-in file equals what the generator writes now (`UPDATE_GENERATED=1` rewrites it).
 fn check_up_to_date(text: &str, checked_in: &str, path: &str) {
@@ -31,6 +35,31 @@ fn generated_files_are_up_to_date() {
     check_up_to_date(&paper, PAPER, "src/generated/paper.rs");
     let gripper = ccrobot::cli::generate(&Gripper, "gripper", "rust", "all").unwrap();
     check_up_to_date(&gripper, GRIPPER, "tests/generated/gripper.rs");
+    let catheter = ccrobot::cli::generate(&presets::catheter(), "catheter", "rust", "all").unwrap();
+    check_up_to_date(&catheter, CATHETER, "tests/generated/catheter.rs");
+}
+
+#[test]
+fn generated_code_of_a_robot_with_joints_agrees_with_the_generic_path() {
+    let robot = presets::catheter();
+    for k in 0..200 {
+        let q: [f64; 6] = if k == 0 {
+            [0.0; 6]
+        } else {
+            [
+                sample(k, 0, 0.0, 250.0),
+                sample(k, 1, -3.0, 3.0),
+                sample(k, 2, 0.0, 1.5),
+                sample(k, 3, -3.0, 3.0),
+                sample(k, 4, 0.0, 1.5),
+                sample(k, 5, -3.0, 3.0),
+            ]
+        };
+        assert!(close(&catheter::catheter_fk(&q), &robot.pose(&q).unwrap().to_array()), "{q:?}");
+        let j = robot.geometric_jacobian(&q).unwrap();
+        let expected: Vec<f64> = (0..6).flat_map(|r| (0..6).map(|c| j[(r, c)]).collect::<Vec<_>>()).collect();
+        assert!(close(&catheter::catheter_jacobian(&q), &expected), "{q:?}");
+    }
 }
 
 fn close(a: &[f64], b: &[f64]) -> bool {
