@@ -3,12 +3,9 @@
 
 use cc_robot::prelude::*;
 use cc_robot::presets;
+use dq_core::vec3::distance;
 use planners::trajectory::{PlanOptions, plan_joint_space, plan_task_space};
 use planners::{IkOptions, IkTarget, Solver, solve};
-
-fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
-    (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt()
-}
 
 #[test]
 fn the_catheter_reaches_beyond_its_sections_with_the_insertion_in_its_limits() {

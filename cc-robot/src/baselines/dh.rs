@@ -227,16 +227,9 @@ fn mul<S: Scalar>(a: &HomogeneousMatrix<S>, b: &HomogeneousMatrix<S>) -> Homogen
     c
 }
 
+/// A fixed pose's matrix, computed in `f64` and lifted to the scalar.
 fn to_matrix<S: Scalar>(x: &DualQuaternion<f64>) -> HomogeneousMatrix<S> {
-    let r = x.real.to_rotation_matrix();
-    let t = x.translation();
-    let c = S::from_f64;
-    [
-        [c(r[0][0]), c(r[0][1]), c(r[0][2]), c(t[0])],
-        [c(r[1][0]), c(r[1][1]), c(r[1][2]), c(t[1])],
-        [c(r[2][0]), c(r[2][1]), c(r[2][2]), c(t[2])],
-        [S::zero(), S::zero(), S::zero(), S::one()],
-    ]
+    dq_matrix(*x).map(|row| row.map(S::from_f64))
 }
 
 impl Kinematics for DhModel {

@@ -26,18 +26,18 @@ use crate::model::Section;
 /// forward AD through the whole chain measures faster).
 pub(crate) const SECTIONWISE_DOF: usize = 32;
 
-/// A link differentiated alone, its `N` coordinates as the tangents (`pose` its pose on
-/// them): writes, per coordinate, the link tip's velocity and angular velocity turned into
-/// the base frame by `r` (the rotation of the frame before it); returns the link's pose.
+/// A section differentiated alone, its `N` coordinates as the tangents: writes, per
+/// coordinate, the section tip's velocity and angular velocity turned into the base frame by
+/// `r` (the rotation of the frame before it); returns the section's pose.
 #[inline(always)]
-fn link_columns<const N: usize>(
-    pose: impl Fn(&[DualVec<f64, N>; N]) -> Result<DualQuaternion<DualVec<f64, N>>, RobotError>,
+fn columns_of<const N: usize>(
+    s: &Section,
     q: &[f64],
     r: &dq_core::Quaternion<f64>,
     columns: &mut [[f64; 6]],
 ) -> Result<DualQuaternion<f64>, RobotError> {
     let d: [DualVec<f64, N>; N] = std::array::from_fn(|i| DualVec::seeded(q[i], i));
-    let local = pose(&d)?;
+    let local = s.pose(&d)?;
     let value = DualQuaternion::from_array(local.to_array().map(|c| c.re));
     let p = local.translation();
     for (i, column) in columns.iter_mut().enumerate() {
@@ -48,15 +48,19 @@ fn link_columns<const N: usize>(
     Ok(value)
 }
 
-/// [`link_columns`] of a section.
+/// [`columns_of`] for the section's number of coordinates (2 to 4, one per column).
 #[inline(always)]
-fn section_columns<const N: usize>(
+fn section_columns(
     s: &Section,
     q: &[f64],
     r: &dq_core::Quaternion<f64>,
     columns: &mut [[f64; 6]],
 ) -> Result<DualQuaternion<f64>, RobotError> {
-    link_columns::<N>(|d| s.pose(d), q, r, columns)
+    match columns.len() {
+        2 => columns_of::<2>(s, q, r, columns),
+        3 => columns_of::<3>(s, q, r, columns),
+        _ => columns_of::<4>(s, q, r, columns),
+    }
 }
 
 /// Turns columns `(v, w)`, the velocity of point `p` and the angular velocity, into spatial
@@ -90,31 +94,21 @@ impl Chain {
         let mut at = 0;
         let mut failed = None;
         let end = self.fold_links(q, None, |link, after: &DualQuaternion<f64>| {
-            let columns_of = |cols: &mut [[f64; 6]]| match link {
+            let (n, done) = match link {
                 Link::Section(s) => {
-                    let qs = &q[at..at + cols.len()];
-                    match cols.len() {
-                        2 => section_columns::<2>(s, qs, &before.real, cols),
-                        3 => section_columns::<3>(s, qs, &before.real, cols),
-                        _ => section_columns::<4>(s, qs, &before.real, cols),
-                    }
-                    .map(drop)
+                    let n = s.dof();
+                    (n, section_columns(s, &q[at..at + n], &before.real, &mut columns[at..at + n]).map(drop))
                 }
                 Link::Joint(j) => {
-                    cols[0] = j.velocity_column(&before, after.translation());
-                    Ok(())
+                    columns[at] = j.velocity_column(&before, after.translation());
+                    (1, Ok(()))
                 }
-                Link::Offset(_) => Ok(()),
+                Link::Offset(_) => (0, Ok(())),
             };
-            let n = match link {
-                Link::Section(s) => s.dof(),
-                Link::Joint(_) => 1,
-                Link::Offset(_) => 0,
-            };
-            let cols = &mut columns[at..at + n];
-            if let Err(e) = columns_of(cols) {
+            if let Err(e) = done {
                 failed.get_or_insert(e);
             }
+            let cols = &mut columns[at..at + n];
             to_origin(cols, after.translation());
             at += n;
             before = *after;
@@ -271,14 +265,9 @@ impl Chain {
                 Ok(())
             },
             |mut walk, section, range| {
-                let n = range.len();
                 walk.twists.resize(range.end, [0.0; 6]);
                 let (qs, columns) = (&q[range.clone()], &mut walk.twists[range]);
-                let value = match n {
-                    2 => section_columns::<2>(section, qs, &walk.x.real, columns)?,
-                    3 => section_columns::<3>(section, qs, &walk.x.real, columns)?,
-                    _ => section_columns::<4>(section, qs, &walk.x.real, columns)?,
-                };
+                let value = section_columns(section, qs, &walk.x.real, columns)?;
                 walk.x = walk.x * value;
                 let tip = walk.x.translation();
                 to_origin(columns, tip);

@@ -55,11 +55,24 @@ fn generated_code_of_a_robot_with_joints_agrees_with_the_generic_path() {
                 sample(k, 5, -3.0, 3.0),
             ]
         };
-        assert!(close(&catheter::catheter_fk(&q), &robot.pose(&q).unwrap().to_array()), "{q:?}");
         let j = robot.geometric_jacobian(&q).unwrap();
-        let expected: Vec<f64> = (0..6).flat_map(|r| (0..6).map(|c| j[(r, c)]).collect::<Vec<_>>()).collect();
-        assert!(close(&catheter::catheter_jacobian(&q), &expected), "{q:?}");
+        agrees(&q, (&catheter::catheter_fk(&q), &catheter::catheter_jacobian(&q)), robot.pose(&q).unwrap(), |r, c| {
+            j[(r, c)]
+        });
     }
+}
+
+/// Generated `(fk, jacobian)` at `q` equal the generic pose and geometric Jacobian `j(row,
+/// column)` (the generated Jacobian row by row).
+fn agrees(
+    q: &[f64],
+    (fk, jacobian): (&[f64], &[f64]),
+    pose: dq_core::DualQuaternion<f64>,
+    j: impl Fn(usize, usize) -> f64,
+) {
+    assert!(close(fk, &pose.to_array()), "{q:?}");
+    let expected: Vec<f64> = (0..6).flat_map(|r| (0..q.len()).map(|c| j(r, c)).collect::<Vec<_>>()).collect();
+    assert!(close(jacobian, &expected), "{q:?}");
 }
 
 fn close(a: &[f64], b: &[f64]) -> bool {
@@ -81,11 +94,8 @@ fn generated_code_agrees_with_the_generic_path() {
         } else {
             std::array::from_fn(|i| if i % 2 == 0 { sample(k, i, 0.0, 1.5) } else { sample(k, i, -3.0, 3.0) })
         };
-        assert!(close(&paper::paper_fk(&q), &robot.pose(&q).unwrap().to_array()), "{q:?}");
         let (_, j) = robot.geometric_jacobian_fixed(&q).unwrap();
-        let generated = paper::paper_jacobian(&q);
-        let expected: Vec<f64> = (0..6).flat_map(|r| (0..4).map(move |c| j[(r, c)])).collect();
-        assert!(close(&generated, &expected), "{q:?}");
+        agrees(&q, (&paper::paper_fk(&q), &paper::paper_jacobian(&q)), robot.pose(&q).unwrap(), |r, c| j[(r, c)]);
     }
     for k in 0..200 {
         let q: [f64; 5] = if k == 0 {
@@ -99,10 +109,10 @@ fn generated_code_agrees_with_the_generic_path() {
                 sample(k, 4, 100.0, 140.0),
             ]
         };
-        assert!(close(&gripper::gripper_fk(&q), &Gripper.pose(&q).unwrap().to_array()), "{q:?}");
         let (_, j) = Gripper.geometric_jacobian_fixed(&q).unwrap();
-        let expected: Vec<f64> = (0..6).flat_map(|r| (0..5).map(move |c| j[(r, c)])).collect();
-        assert!(close(&gripper::gripper_jacobian(&q), &expected), "{q:?}");
+        agrees(&q, (&gripper::gripper_fk(&q), &gripper::gripper_jacobian(&q)), Gripper.pose(&q).unwrap(), |r, c| {
+            j[(r, c)]
+        });
     }
 }
 
