@@ -46,6 +46,7 @@ mod files;
 mod jacobians;
 mod kinematics;
 mod model;
+mod scene;
 mod space;
 pub mod statics;
 
@@ -69,4 +70,8 @@ pub use kinematics::long_chain::PointJacobian;
 pub use kinematics::{InBendingVector, Kinematics};
 pub use model::arc;
 pub use model::{CoordinateKind, CoordinateRole, Coordinates, Joint, Section, phi_delta_to_uv, uv_to_phi_delta};
+pub use scene::{
+    Clearance, DistanceRow, MAX_POINTS_PER_SECTION, Obstacle, PairDistance, SAMPLING_TOLERANCE, SamplePoint, Scene,
+    SceneError,
+};
 pub use space::{ConfigurationSpace, LIMIT_TOLERANCE, TendonMotion, TendonRow, TendonSolution, wrap_angle};
