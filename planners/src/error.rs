@@ -32,6 +32,25 @@ pub enum PlanError {
     /// The start configuration is outside the robot's limits.
     #[error("the start configuration is outside the limits: {0}")]
     StartOutsideLimits(#[source] LimitViolation),
+
+    /// The start does not keep the scene's margin.
+    #[error(
+        "the start configuration is {distance:.3} mm from obstacle {obstacle} ({kind}) at section {section}, s = {s:.3}, inside the scene's margin of {margin} mm"
+    )]
+    StartObstructed {
+        /// The obstacle's index in the scene.
+        obstacle: usize,
+        /// Its kind.
+        kind: &'static str,
+        /// The section of the point.
+        section: usize,
+        /// The arc fraction of the point.
+        s: f64,
+        /// The point's distance (mm).
+        distance: f64,
+        /// The scene's margin (mm).
+        margin: f64,
+    },
     /// An option outside its allowed range.
     #[error("invalid option {name}: {message}")]
     InvalidOption {

@@ -17,13 +17,18 @@
 
 // Lowest first: `error` and `rng` are leaves, `model` wraps the robot models, `ik` solves,
 // `trajectory` plans with it (ARCHITECTURE.md; a test keeps imports pointing down).
+pub mod control;
 mod error;
 pub mod ik;
 mod model;
 mod rng;
 pub mod trajectory;
 
+pub use control::{ControlOptions, ControlRun, ControlState, Controller};
 pub use error::PlanError;
-pub use ik::{IkOptions, IkResult, IkTarget, IkWorkspace, Solver, StopReason, solve};
+pub use ik::{
+    CLEARANCE_BUFFER, DEFAULT_CLEARANCE_GAIN, DEFAULT_INFLUENCE, IkOptions, IkResult, IkTarget, IkWorkspace, Solver,
+    StopReason, solve,
+};
 pub use model::{AnyModel, ModelKind};
 pub use rng::Rng;

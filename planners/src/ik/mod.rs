@@ -30,6 +30,7 @@
 //! assert!(r.converged && r.position_error < 1e-9);
 //! ```
 
+mod clearance;
 mod linalg;
 mod metaheuristics;
 mod newton;
@@ -37,6 +38,8 @@ mod problem;
 mod qp;
 mod types;
 
+pub use clearance::{CLEARANCE_BUFFER, DEFAULT_CLEARANCE_GAIN, DEFAULT_INFLUENCE};
+pub(crate) use clearance::{SceneConstraint, chain_of, nearest};
 pub(crate) use problem::Problem;
 pub(crate) use qp::{StepSolver, constrained_step};
 pub(crate) use types::pointing_error;
@@ -170,14 +173,31 @@ impl IkWorkspace {
         // gradient solvers iterate in (u, v), where the Jacobian has no columns that vanish at
         // straight; bending-plane limits are a wedge there (the QP's half-planes)
         let wanted = solver.is_gradient_based() && space.has_phi_delta();
+        let scene = match &options.scene {
+            Some(scene) => {
+                if solver != Solver::Qp {
+                    return Err(PlanError::InvalidOption {
+                        name: "scene",
+                        message: format!(
+                            "the {} solver does not keep clearance from obstacles; the qp solver does",
+                            solver.name()
+                        ),
+                    });
+                }
+                let chain = chain_of(model)?;
+                check_start_clear(model, scene, &start)?;
+                Some(SceneConstraint::new(scene, chain, wanted, options.clearance_gain, options.influence)?)
+            }
+            None => None,
+        };
         // (the bending-vector space is built only when wanted: it allocates)
         let mut outcome = match wanted.then(|| InBendingVector::new(model)).flatten() {
             Some(uv) => {
-                let mut out = run(self, &uv, target, &uv.from_model(&start)?, solver, options)?;
+                let mut out = run(self, &uv, target, &uv.from_model(&start)?, solver, options, scene.as_ref())?;
                 out.q = uv.to_model(&out.q)?;
                 out
             }
-            None => run(self, model, target, &start, solver, options)?,
+            None => run(self, model, target, &start, solver, options, scene.as_ref())?,
         };
         space.canonicalize(&mut outcome.q);
         // report the pose as the model itself computes it
@@ -195,8 +215,23 @@ impl IkWorkspace {
         let tol = options.tolerance_for(solver);
         let violation = space.violation(&outcome.q);
         let met = position_error <= tol && orientation_error <= options.orientation_tolerance_for(solver);
+        let nearest = match &options.scene {
+            Some(scene) => Some(clearance::nearest(model, scene, &outcome.q)?),
+            None => None,
+        };
+        // on the margin (or, never expected, inside it)
+        let blocked = match (&options.scene, &nearest) {
+            (Some(scene), Some(n)) => n.distance <= scene.margin() + OBSTRUCTION_BAND,
+            _ => false,
+        };
+        let clear = match (&options.scene, &nearest) {
+            (Some(scene), Some(n)) => n.distance >= scene.margin(),
+            _ => true,
+        };
         let stop = match (met, &violation, outcome.stop) {
+            (true, None, _) if !clear => StopReason::Obstructed,
             (true, None, _) => StopReason::Converged,
+            (false, None, _) if blocked => StopReason::Obstructed,
             (true, Some(_), _) => StopReason::LimitsActive,
             (false, _, StopReason::MaxIterations) => StopReason::MaxIterations,
             (false, _, _) if violation.is_some() || space.on_limit(&outcome.q, ACTIVE_MARGIN) => {
@@ -215,10 +250,28 @@ impl IkWorkspace {
             converged,
             violation,
             stop,
+            nearest,
             solver,
             time: started.elapsed(),
         })
     }
+}
+
+/// A start that keeps the scene's margin ([`PlanError::StartObstructed`] names the pair).
+pub(crate) fn check_start_clear<K: Kinematics>(model: &K, scene: &cc_robot::Scene, q: &[f64]) -> Result<(), PlanError> {
+    let n = clearance::nearest(model, scene, q)?;
+    if n.distance >= scene.margin() {
+        return Ok(());
+    }
+    let (section, s) = n.point.section_and_s();
+    Err(PlanError::StartObstructed {
+        obstacle: n.obstacle,
+        kind: scene.obstacles()[n.obstacle].kind(),
+        section,
+        s,
+        distance: n.distance,
+        margin: scene.margin(),
+    })
 }
 
 /// A start configuration of the right length, finite, and inside every limit
@@ -249,7 +302,8 @@ fn qp_with_restarts<K: Kinematics>(
     if first.stop == StopReason::Converged || limited.is_empty() {
         return Ok(first);
     }
-    let mut starts = vec![p.space().straight()];
+    // (straight only where it keeps the scene's margin)
+    let mut starts: Vec<Vec<f64>> = Some(p.space().straight()).into_iter().filter(|s| p.feasible(s)).collect();
     let mut turned = first.q.clone();
     for &(at, [lo, hi], max) in &limited {
         let (u, v) = (first.q[at], first.q[at + 1]);
@@ -281,6 +335,11 @@ fn qp_with_restarts<K: Kinematics>(
 /// How close to a limit (rad or mm) counts as on it, for [`StopReason::LimitsActive`].
 const ACTIVE_MARGIN: f64 = 1e-6;
 
+/// How close (mm) to the scene's margin a sample point counts as on it, for
+/// [`StopReason::Obstructed`]: the clearance inequality closes the gap to the margin plus
+/// its buffer (0.01 mm) geometrically, by the share `eta` per step.
+pub(crate) const OBSTRUCTION_BAND: f64 = 5e-2;
+
 /// What a solver core returns: where it stopped, and why (`Converged` when its own test of
 /// the tolerances passed; `solve` decides the final reason).
 pub(crate) struct Outcome {
@@ -296,8 +355,10 @@ fn run<K: Kinematics>(
     start: &[f64],
     solver: Solver,
     options: &IkOptions,
+    scene: Option<&SceneConstraint<'_>>,
 ) -> Result<Outcome, PlanError> {
-    let problem = Problem::new(model, target, options.tolerance_for(solver), options.orientation_tolerance_for(solver));
+    let problem = Problem::new(model, target, options.tolerance_for(solver), options.orientation_tolerance_for(solver))
+        .with_scene(scene);
     match solver {
         Solver::Pinv => newton::pinv(&problem, start, options),
         Solver::Dls => newton::dls(&problem, start, options),

@@ -3,6 +3,7 @@
 use cc_robot::{ConfigurationSpace, CoordinateKind, Kinematics, RobotError, Section};
 
 use super::IkTarget;
+use super::clearance::SceneConstraint;
 
 /// The tool's x and y axes (of rotation `r`) in the base frame: a basis across its z axis.
 fn across(r: &dq_core::Quaternion<f64>) -> [[f64; 3]; 2] {
@@ -16,11 +17,18 @@ pub(crate) struct Problem<'a, K> {
     pub tolerance: f64,
     pub orientation_tolerance: f64,
     space: &'a ConfigurationSpace,
+    /// The obstacles every iterate keeps clear of, if any.
+    pub scene: Option<&'a SceneConstraint<'a>>,
 }
 
 impl<'a, K: Kinematics> Problem<'a, K> {
     pub fn new(model: &'a K, target: &'a IkTarget, tolerance: f64, orientation_tolerance: f64) -> Self {
-        Self { model, target, tolerance, orientation_tolerance, space: model.space() }
+        Self { model, target, tolerance, orientation_tolerance, space: model.space(), scene: None }
+    }
+
+    /// The same problem, keeping clear of `scene`'s obstacles.
+    pub fn with_scene(self, scene: Option<&'a SceneConstraint<'a>>) -> Self {
+        Self { scene, ..self }
     }
 
     /// Rows of the task: 3 (position), 5 (position and a pointing direction: the two
@@ -218,9 +226,12 @@ impl<'a, K: Kinematics> Problem<'a, K> {
     }
 
     /// `true` when `q` satisfies every limit of [`ConfigurationSpace::check`] (boxes,
-    /// bending discs, tendon travel, to 1e-12), and the tendons' total excess is within that
-    /// tolerance too. No allocation: it runs in every iteration of the QP solver.
+    /// bending discs, tendon travel, to 1e-12), the tendons' total excess is within that
+    /// tolerance too, and (with a scene) every sample point keeps the margin. No allocation
+    /// without a scene: it runs in every iteration of the QP solver.
     pub fn feasible(&self, q: &[f64]) -> bool {
-        self.space.within_limits(q) && self.tendon_violation(q) <= cc_robot::LIMIT_TOLERANCE
+        self.space.within_limits(q)
+            && self.tendon_violation(q) <= cc_robot::LIMIT_TOLERANCE
+            && self.scene.is_none_or(|s| s.keeps_margin(q))
     }
 }

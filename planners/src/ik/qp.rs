@@ -6,7 +6,14 @@
 //!            |(u + du, v + dv)| <= phi_max             (second-order cone, per uv section)
 //!            n_k . (u + du, v + dv) >= 0               (bending-plane wedge, two half-planes)
 //!            |c + a . (x + dx)| <= max_travel          (tendons, linear in (u, v, L))
+//!            J_d dq >= -eta (d - margin)               (clearance, each pair within influence)
 //! ```
+//!
+//! The last rows are the vector-field inequalities of a scene (DQ Robotics' name): each
+//! sample point within the influence distance of an obstacle may close at most the share
+//! `eta` of its gap to the margin per step (`J_d` its distance Jacobian,
+//! [`Scene::distance_jacobians`](cc_robot::Scene::distance_jacobians)); every iterate is
+//! then checked to keep the margin exactly, as it is checked against the limits.
 //!
 //! The solver iterates in `(u, v)`. A `delta` range of width at most `pi` is a convex wedge,
 //! the intersection of the half-planes left of the ray at `delta_min` and right of the ray
@@ -300,6 +307,13 @@ fn qp_step<K: Kinematics>(
         for [nu, nv] in wedge_normals(s, q[at], q[at + 1], preferred(cols, e, at)) {
             // n . (p + dp) >= margin  <=>  -n . dp + s = n . p - margin
             push(&[(at, -nu), (at + 1, -nv)], nu * q[at] + nv * q[at + 1] - margin, &mut row);
+        }
+    }
+    if let Some(scene) = p.scene {
+        // J_d dq >= bound  <=>  -J_d dq + s = -bound - margin
+        for (gradient, bound) in scene.rows(q)? {
+            let coeffs: Vec<(usize, f64)> = gradient.iter().enumerate().map(|(j, g)| (j, -g)).collect();
+            push(&coeffs, -bound - margin, &mut row);
         }
     }
     let nonnegative = row;

@@ -252,11 +252,27 @@ pub struct IkOptions {
     pub seed: u64,
     /// Initial Levenberg-Marquardt damping (relative to the mean of `diag(J J^T)`).
     pub damping: f64,
+    /// Obstacles the whole backbone keeps clear of, by the scene's margin (the QP solver
+    /// only: the others refuse a scene).
+    pub scene: Option<cc_robot::Scene>,
+    /// The gain `eta` in `(0, 1]` of the clearance inequality `J_d dq >= -eta (d - margin)`.
+    pub clearance_gain: f64,
+    /// Pairs within this distance (mm) of the margin add an inequality to the step.
+    pub influence: f64,
 }
 
 impl Default for IkOptions {
     fn default() -> Self {
-        Self { tolerance: None, orientation_tolerance: None, max_iterations: None, seed: 1, damping: 1e-3 }
+        Self {
+            tolerance: None,
+            orientation_tolerance: None,
+            max_iterations: None,
+            seed: 1,
+            damping: 1e-3,
+            scene: None,
+            clearance_gain: super::clearance::DEFAULT_CLEARANCE_GAIN,
+            influence: super::clearance::DEFAULT_INFLUENCE,
+        }
     }
 }
 
@@ -320,6 +336,12 @@ impl IkOptions {
         if !(self.damping.is_finite() && self.damping > 0.0) {
             return bad("damping", format!("must be positive, got {}", self.damping));
         }
+        if !(self.clearance_gain.is_finite() && self.clearance_gain > 0.0 && self.clearance_gain <= 1.0) {
+            return bad("clearance gain", format!("must be in (0, 1], got {}", self.clearance_gain));
+        }
+        if !(self.influence.is_finite() && self.influence > 0.0) {
+            return bad("influence", format!("must be a positive number of mm, got {}", self.influence));
+        }
         Ok(())
     }
 }
@@ -342,11 +364,14 @@ pub enum StopReason {
     /// unconstrained solver (pinv, dls) met the tolerances only outside the limits (see
     /// [`IkResult::violation`]).
     LimitsActive,
+    /// An obstacle of the scene stops the solve: it ended short of the target with a sample
+    /// point on the margin ([`IkResult::nearest`] names the obstacle and the point).
+    Obstructed,
 }
 
 impl StopReason {
     /// The name in the CLI's JSON (`"stop"`): `converged`, `stalled`, `max_iterations`,
-    /// `limits_active`.
+    /// `limits_active`, `obstructed`.
     ///
     /// ```
     /// assert_eq!(planners::StopReason::MaxIterations.name(), "max_iterations");
@@ -358,6 +383,7 @@ impl StopReason {
             Self::Stalled => "stalled",
             Self::MaxIterations => "max_iterations",
             Self::LimitsActive => "limits_active",
+            Self::Obstructed => "obstructed",
         }
     }
 }
@@ -392,6 +418,9 @@ pub struct IkResult {
     pub violation: Option<cc_robot::LimitViolation>,
     /// Why the solve stopped; [`StopReason::Converged`] exactly when `converged`.
     pub stop: StopReason,
+    /// With a scene: the sample point nearest to an obstacle at `q` (its distance in mm, the
+    /// margin not subtracted); `converged` implies it keeps the margin.
+    pub nearest: Option<cc_robot::PairDistance<f64>>,
     /// The solver used.
     pub solver: Solver,
     /// Wall time of the solve.

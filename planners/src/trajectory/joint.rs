@@ -33,6 +33,9 @@ pub fn plan_joint_space<K: Kinematics>(
     let space = model.space();
     check_start(space, q0)?;
     space.check(q1)?;
+    if let Some(scene) = &options.scene {
+        crate::ik::check_start_clear(model, scene, q0)?;
+    }
     let t_total = options.duration;
     // the change of every coordinate; the short way round for a delta that may take any value
     let mut change: Vec<f64> = (0..n).map(|i| q1[i] - q0[i]).collect();
@@ -60,12 +63,17 @@ pub fn plan_joint_space<K: Kinematics>(
         let reached = model.position(&q)?;
         points.push(point(space, tau * t_total, (q, qd, qdd), reached, reached)?);
     }
+    // with a scene: checked (a joint-space plan has no other way to go)
+    let failure = match &options.scene {
+        Some(scene) => super::detour::check_points(model, scene, &points)?,
+        None => None,
+    };
     Ok(Trajectory {
         labels: space.labels().to_vec(),
         units: space.kinds().iter().map(|k| k.role.unit()).collect(),
         tendon_labels: tendon_labels(space),
         points,
-        converged: true,
-        failure: None,
+        converged: failure.is_none(),
+        failure,
     })
 }

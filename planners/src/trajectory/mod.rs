@@ -23,6 +23,7 @@
 
 use crate::error::PlanError;
 
+mod detour;
 mod joint;
 mod limits;
 mod points;
@@ -30,6 +31,7 @@ mod rates;
 mod screw;
 mod task;
 
+pub use detour::{DETOUR_SLACK, DETOUR_WAYPOINTS};
 pub use joint::plan_joint_space;
 pub use points::{PlanFailure, Trajectory, TrajectoryPoint};
 pub use task::{MAX_SUBSTEPS, plan_task_space};
@@ -69,11 +71,15 @@ pub struct PlanOptions {
     /// The closed-loop gain of a task-space plan, per duration: the rate law pulls the tip
     /// back to the path with `K = gain / duration` (1/s).
     pub gain: f64,
+    /// Obstacles every point keeps clear of by the scene's margin (checked at ten times the
+    /// scene's sample density); a task-space plan whose straight path is blocked takes the
+    /// controller's way around them (see `DETOUR_SLACK`).
+    pub scene: Option<cc_robot::Scene>,
 }
 
 impl Default for PlanOptions {
     fn default() -> Self {
-        Self { steps: 50, duration: 1.0, tolerance: 1e-6, orientation_tolerance: 1e-6, gain: 50.0 }
+        Self { steps: 50, duration: 1.0, tolerance: 1e-6, orientation_tolerance: 1e-6, gain: 50.0, scene: None }
     }
 }
 

@@ -83,7 +83,10 @@ pub fn plan_task_space<K: Kinematics>(
     let space = model.space();
     let start = q0.map_or_else(|| space.straight(), <[f64]>::to_vec);
     check_start(space, &start)?;
-    let (mut points, failure) = match space.has_phi_delta().then(|| InBendingVector::new(model)).flatten() {
+    if let Some(scene) = &options.scene {
+        crate::ik::check_start_clear(model, scene, &start)?;
+    }
+    let (mut points, mut failure) = match space.has_phi_delta().then(|| InBendingVector::new(model)).flatten() {
         Some(uv) => {
             let (pts, failure) = Motion::new(&uv, &uv.from_model(&start)?, target, options)?.run()?;
             let mut converted = Vec::with_capacity(pts.len());
@@ -94,17 +97,21 @@ pub fn plan_task_space<K: Kinematics>(
         }
         None => Motion::new(model, &start, target, options)?.run()?,
     };
-    for p in &mut points {
-        p.reached = model.position(&p.q)?;
-        p.error = vec3::distance(p.planned, p.reached);
-    }
-    // delta is undefined where a section is straight: show the value it takes next
-    for (i, kind) in space.kinds().iter().enumerate() {
-        if kind.role == CoordinateRole::Delta {
-            for k in (0..points.len().saturating_sub(1)).rev() {
-                if points[k].q[i - 1] == 0.0 {
-                    points[k].q[i] = points[k + 1].q[i];
+    finish(model, &mut points)?;
+    if let Some(scene) = &options.scene {
+        // the straight path, checked; where it is blocked, the controller's way around
+        let blocked = match &failure {
+            Some(f) => Some(f.clone()),
+            None => super::detour::check_points(model, scene, &points)?,
+        };
+        if blocked.is_some() {
+            match super::detour::detour(model, &start, target, options, scene)? {
+                Ok(mut around) => {
+                    finish(model, &mut around)?;
+                    failure = super::detour::check_points(model, scene, &around)?;
+                    points = around;
                 }
+                Err(why) => failure = Some(why),
             }
         }
     }
@@ -116,6 +123,25 @@ pub fn plan_task_space<K: Kinematics>(
         converged: failure.is_none(),
         failure,
     })
+}
+
+/// The reached positions and errors as the model computes them, and a `delta` where a
+/// section is straight (undefined) shown as the value it takes next.
+fn finish<K: Kinematics>(model: &K, points: &mut [TrajectoryPoint]) -> Result<(), PlanError> {
+    for p in points.iter_mut() {
+        p.reached = model.position(&p.q)?;
+        p.error = vec3::distance(p.planned, p.reached);
+    }
+    for (i, kind) in model.space().kinds().iter().enumerate() {
+        if kind.role == CoordinateRole::Delta {
+            for k in (0..points.len().saturating_sub(1)).rev() {
+                if points[k].q[i - 1] == 0.0 {
+                    points[k].q[i] = points[k + 1].q[i];
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The closed-loop rate law of a task-space plan on `model` (in its own coordinates), and
@@ -486,7 +512,7 @@ impl<'a, K: Kinematics> Motion<'a, K> {
 
 /// Converts a point planned in the bending-vector form `uv` to the model's coordinates,
 /// with exact time derivatives (second-order nested duals through `hypot` and `atan2`).
-fn to_model_coordinates<K: Kinematics>(
+pub(super) fn to_model_coordinates<K: Kinematics>(
     uv: &InBendingVector<'_, K>,
     p: TrajectoryPoint,
 ) -> Result<TrajectoryPoint, PlanError> {

@@ -1,0 +1,235 @@
+//! Plans among obstacles: every point of a plan is checked at ten times the scene's sample
+//! density; where the straight task-space path is blocked, the plan follows the closed-loop
+//! controller's path around the obstacles instead.
+//!
+//! The detour: the controller ([`Controller`]) runs from the start to the target with the
+//! scene's margin widened by [`DETOUR_SLACK`]; its path, resampled into at most
+//! [`DETOUR_WAYPOINTS`] waypoints by length (in the solver's scaled coordinates), is joined by
+//! a natural cubic spline in that length, and the spline is time-scaled by the quintic, so
+//! `q`, `qd` and `qdd` are exact derivatives of one C2 curve. The spline is then checked like
+//! any plan.
+
+use cc_robot::{InBendingVector, Kinematics, Scene};
+
+use super::points::{PlanFailure, TrajectoryPoint, point};
+use super::{PlanOptions, quintic};
+use crate::control::{ControlOptions, Controller};
+use crate::error::PlanError;
+use crate::ik::{IkTarget, StopReason, chain_of};
+
+/// The extra margin (mm) of the controller's path, so that the spline through it keeps the
+/// scene's own margin.
+pub const DETOUR_SLACK: f64 = 1.0;
+/// The most waypoints of a detour's spline.
+pub const DETOUR_WAYPOINTS: usize = 400;
+/// The most controller periods of a detour.
+const DETOUR_STEPS: usize = 5000;
+
+/// The first point of `points` (model coordinates) that leaves the limits or breaks the
+/// margin, checked at ten times the scene's sample density (at most 1000 per section).
+pub(super) fn check_points<K: Kinematics>(
+    model: &K,
+    scene: &Scene,
+    points: &[TrajectoryPoint],
+) -> Result<Option<PlanFailure>, PlanError> {
+    let chain = chain_of(model)?;
+    let fine = scene
+        .clone()
+        .with_points_per_section((10 * scene.sample_count(chain)).min(cc_robot::MAX_POINTS_PER_SECTION))
+        .map_err(|e| PlanError::InvalidOption { name: "scene", message: e.to_string() })?;
+    for (k, p) in points.iter().enumerate() {
+        if let Some(v) = model.space().violation(&p.q) {
+            return Ok(Some(PlanFailure { point: k, t: p.t, reason: format!("outside the limits: {v}") }));
+        }
+        let n = fine.clearance(chain, &p.q)?.nearest;
+        if n.distance < scene.margin() {
+            let (section, s) = n.point.section_and_s();
+            return Ok(Some(PlanFailure {
+                point: k,
+                t: p.t,
+                reason: format!(
+                    "obstacle {} ({}) is {:.3} mm from section {section} at s = {s:.3}, inside the margin of {} mm",
+                    n.obstacle,
+                    scene.obstacles()[n.obstacle].kind(),
+                    n.distance,
+                    scene.margin()
+                ),
+            }));
+        }
+    }
+    Ok(None)
+}
+
+/// A natural cubic spline through `(x_i, y_i)` (x increasing): value, slope and curvature.
+struct Spline {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    /// Second derivatives at the knots.
+    m: Vec<f64>,
+}
+
+impl Spline {
+    fn new(x: Vec<f64>, y: Vec<f64>) -> Self {
+        let n = x.len();
+        let mut m = vec![0.0; n];
+        if n > 2 {
+            // the tridiagonal system of the natural spline (Thomas algorithm)
+            let (mut c, mut d) = (vec![0.0; n], vec![0.0; n]);
+            for i in 1..n - 1 {
+                let (h0, h1) = (x[i] - x[i - 1], x[i + 1] - x[i]);
+                let a = h0 / 6.0;
+                let b = (h0 + h1) / 3.0 - a * c[i - 1];
+                c[i] = (h1 / 6.0) / b;
+                let rhs = (y[i + 1] - y[i]) / h1 - (y[i] - y[i - 1]) / h0;
+                d[i] = (rhs - a * d[i - 1]) / b;
+            }
+            for i in (1..n - 1).rev() {
+                m[i] = d[i] - c[i] * m[i + 1];
+            }
+        }
+        Self { x, y, m }
+    }
+
+    fn eval(&self, t: f64) -> (f64, f64, f64) {
+        let n = self.x.len();
+        let i = self.x.partition_point(|&v| v <= t).clamp(1, n - 1) - 1;
+        let h = self.x[i + 1] - self.x[i];
+        let (a, b) = ((self.x[i + 1] - t) / h, (t - self.x[i]) / h);
+        let (m0, m1, y0, y1) = (self.m[i], self.m[i + 1], self.y[i], self.y[i + 1]);
+        let value = a * y0 + b * y1 + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * h * h / 6.0;
+        let slope = (y1 - y0) / h + ((1.0 - 3.0 * a * a) * m0 + (3.0 * b * b - 1.0) * m1) * h / 6.0;
+        let curvature = a * m0 + b * m1;
+        (value, slope, curvature)
+    }
+}
+
+/// The detour of a blocked plan (model coordinates), or where it fails.
+pub(super) fn detour<K: Kinematics>(
+    model: &K,
+    start: &[f64],
+    target: &IkTarget,
+    options: &PlanOptions,
+    scene: &Scene,
+) -> Result<Result<Vec<TrajectoryPoint>, PlanFailure>, PlanError> {
+    let mut wide = Scene::new(scene.obstacles().to_vec(), scene.margin() + DETOUR_SLACK)
+        .map_err(|e| PlanError::InvalidOption { name: "scene", message: e.to_string() })?;
+    if let Some(n) = scene.points_per_section() {
+        wide = wide
+            .with_points_per_section(n)
+            .map_err(|e| PlanError::InvalidOption { name: "scene", message: e.to_string() })?;
+    }
+    // the start keeps the margin; the controller's path keeps the wider one where it can
+    let control = ControlOptions {
+        scene: Some(if crate::ik::nearest(model, &wide, start)?.distance >= wide.margin() {
+            wide
+        } else {
+            scene.clone()
+        }),
+        tolerance: options.tolerance.max(1e-9),
+        ..ControlOptions::default()
+    };
+    let run = Controller::new(model, target.clone(), &control)?.run(start, DETOUR_STEPS)?;
+    if run.stop != StopReason::Converged {
+        let last = run.states.last().map_or([0.0; 3], |s| s.position);
+        let gap = dq_core::vec3::distance(last, target.position);
+        let why = match run.nearest {
+            Some(n) if run.stop == StopReason::Obstructed => format!(
+                "obstacle {} ({}) blocks the way: the controller stopped {gap:.3} mm from the target with section {} at s = {:.3} on the margin",
+                n.obstacle,
+                scene.obstacles()[n.obstacle].kind(),
+                n.point.section_and_s().0,
+                n.point.section_and_s().1
+            ),
+            _ => format!(
+                "no way around the obstacles: the controller stopped {gap:.3} mm from the target ({})",
+                run.stop.name()
+            ),
+        };
+        let t = options.duration * (run.states.len() as f64 / DETOUR_STEPS as f64).min(1.0);
+        return Ok(Err(PlanFailure { point: 0, t, reason: why }));
+    }
+    let uv = if model.space().has_phi_delta() { InBendingVector::new(model) } else { None };
+    let path: Vec<Vec<f64>> = match &uv {
+        Some(uv) => run.states.iter().map(|s| uv.from_model(&s.q)).collect::<Result<_, _>>()?,
+        None => run.states.iter().map(|s| s.q.clone()).collect(),
+    };
+    let space = match &uv {
+        Some(uv) => uv.space(),
+        None => model.space(),
+    };
+    let points = spline_points(space, &path, options, |q| Ok(model_position(model, uv.as_ref(), q)?))?;
+    let mut converted = Vec::with_capacity(points.len());
+    for p in points {
+        converted.push(match &uv {
+            Some(uv) => super::task::to_model_coordinates(uv, p)?,
+            None => p,
+        });
+    }
+    Ok(Ok(converted))
+}
+
+fn model_position<K: Kinematics>(
+    model: &K,
+    uv: Option<&InBendingVector<'_, K>>,
+    q: &[f64],
+) -> Result<[f64; 3], PlanError> {
+    Ok(match uv {
+        Some(uv) => uv.position(q)?,
+        None => model.position(q)?,
+    })
+}
+
+/// The points of the spline through `path` (in `space`'s coordinates), time-scaled by the
+/// quintic over `options.duration`.
+fn spline_points(
+    space: &cc_robot::ConfigurationSpace,
+    path: &[Vec<f64>],
+    options: &PlanOptions,
+    position: impl Fn(&[f64]) -> Result<[f64; 3], PlanError>,
+) -> Result<Vec<TrajectoryPoint>, PlanError> {
+    let n = space.dof();
+    // length along the path in scaled coordinates
+    let mut length = vec![0.0; path.len()];
+    for k in 1..path.len() {
+        let step: f64 = (0..n).map(|j| ((path[k][j] - path[k - 1][j]) / space.scale(j)).powi(2)).sum::<f64>().sqrt();
+        length[k] = length[k - 1] + step;
+    }
+    let total = length.last().copied().unwrap_or(0.0).max(f64::MIN_POSITIVE);
+    // waypoints evenly by length, both ends kept
+    let count = DETOUR_WAYPOINTS.min(path.len()).max(2);
+    let mut picks: Vec<usize> = (0..count)
+        .map(|w| {
+            let goal = total * w as f64 / (count - 1) as f64;
+            length.partition_point(|&l| l < goal).min(path.len() - 1)
+        })
+        .collect();
+    picks.dedup();
+    if picks.len() < 2 {
+        picks = vec![0, path.len() - 1];
+    }
+    let x: Vec<f64> = picks.iter().map(|&i| length[i] / total).collect();
+    let splines: Vec<Spline> =
+        (0..n).map(|j| Spline::new(x.clone(), picks.iter().map(|&i| path[i][j]).collect())).collect();
+    let t_total = options.duration;
+    let mut points = Vec::with_capacity(options.steps);
+    for k in 0..options.steps {
+        let tau = k as f64 / (options.steps - 1) as f64;
+        let (s, sd, sdd) = quintic(tau);
+        let (sd, sdd) = (sd / t_total, sdd / (t_total * t_total));
+        let mut q = vec![0.0; n];
+        let mut qd = vec![0.0; n];
+        let mut qdd = vec![0.0; n];
+        for (j, sp) in splines.iter().enumerate() {
+            let (v, d1, d2) = sp.eval(s);
+            q[j] = v;
+            qd[j] = d1 * sd;
+            qdd[j] = d2 * sd * sd + d1 * sdd;
+        }
+        if k + 1 == options.steps {
+            q.clone_from(&path[path.len() - 1]);
+        }
+        let reached = position(&q)?;
+        points.push(point(space, tau * t_total, (q, qd, qdd), reached, reached)?);
+    }
+    Ok(points)
+}
