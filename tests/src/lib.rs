@@ -24,6 +24,8 @@ pub mod book {
     pub mod chains_jacobians {}
     #[doc = include_str!("../../book/src/joints.md")]
     pub mod joints {}
+    #[doc = include_str!("../../book/src/obstacles.md")]
+    pub mod obstacles {}
     #[doc = include_str!("../../book/src/dq-robotics.md")]
     pub mod dq_robotics {}
     #[doc = include_str!("../../book/src/inverse-kinematics.md")]

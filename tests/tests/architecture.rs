@@ -37,6 +37,7 @@ const CRATES: [Layers; 3] = [
             ("batch", 5),
             ("baselines", 5),
             ("statics", 5),
+            ("scene", 5),
             ("codegen", 5),
             ("files", 6),
         ],
@@ -44,7 +45,7 @@ const CRATES: [Layers; 3] = [
     },
     Layers {
         dir: "planners",
-        ranks: &[("error", 0), ("rng", 0), ("model", 1), ("ik", 2), ("trajectory", 3)],
+        ranks: &[("error", 0), ("rng", 0), ("model", 1), ("ik", 2), ("control", 3), ("trajectory", 4)],
         external: &[],
     },
 ];

@@ -161,7 +161,7 @@ pub(super) fn detour<K: Kinematics>(
     let mut converted = Vec::with_capacity(points.len());
     for p in points {
         converted.push(match &uv {
-            Some(uv) => super::task::to_model_coordinates(uv, p)?,
+            Some(uv) => super::rates::to_model_coordinates(uv, p)?,
             None => p,
         });
     }

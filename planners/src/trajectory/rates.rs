@@ -1,8 +1,10 @@
 //! The minimum-norm rate law along a path and its exact time derivative.
 
-use dq_core::{Dual, DualQuaternion, DualVec, Quaternion};
+use dq_core::{Dual, DualQuaternion, DualVec, Quaternion, Scalar};
 
-use cc_robot::Kinematics;
+use cc_robot::{InBendingVector, Kinematics};
+
+use super::points::TrajectoryPoint;
 
 use crate::error::PlanError;
 
@@ -133,3 +135,39 @@ pub(super) fn jacobian_rate<K: Kinematics>(model: &K, q: &[f64], qd: &[f64]) -> 
 
 /// Columns of `Jd` per nested-dual pass in [`jacobian_rate`].
 const RATE_CHUNK: usize = 4;
+
+/// Converts a point planned in the bending-vector form `uv` to the model's coordinates,
+/// with exact time derivatives (second-order nested duals through `hypot` and `atan2`).
+pub(super) fn to_model_coordinates<K: Kinematics>(
+    uv: &InBendingVector<'_, K>,
+    p: TrajectoryPoint,
+) -> Result<TrajectoryPoint, PlanError> {
+    let q = uv.to_model(&p.q)?;
+    let (mut qd, mut qdd) = (p.qd.clone(), p.qdd.clone());
+    for ((at, s), (_, target)) in uv.space().sections().iter().zip(uv.model().space().sections()) {
+        let at = *at;
+        if target.coordinates != cc_robot::Coordinates::PhiDelta {
+            continue;
+        }
+        let jet =
+            |i: usize| DualVec::new(Dual::new(p.q[at + i], [p.qd[at + i]]), [Dual::new(p.qd[at + i], [p.qdd[at + i]])]);
+        let (u, v): (D2, D2) = (jet(0), jet(1));
+        let moving = p.qd[at] != 0.0 || p.qd[at + 1] != 0.0 || p.qdd[at] != 0.0 || p.qdd[at + 1] != 0.0;
+        if p.q[at] == 0.0 && p.q[at + 1] == 0.0 && !moving {
+            // at rest and straight: delta is undefined, every rate is zero
+            for i in 0..2 {
+                qd[at + i] = 0.0;
+                qdd[at + i] = 0.0;
+            }
+            continue;
+        }
+        let phi = u.hypot(v);
+        let delta = v.atan2(u);
+        qd[at] = phi.re.eps[0];
+        qdd[at] = phi.eps[0].eps[0];
+        qd[at + 1] = delta.re.eps[0];
+        qdd[at + 1] = delta.eps[0].eps[0];
+        debug_assert!(s.dof() >= 2);
+    }
+    Ok(TrajectoryPoint { q, qd, qdd, ..p })
+}

@@ -186,6 +186,20 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
         "ik/qp-workspace",
         median_ns(n, || drop(black_box(workspace.solve(&robot, &target, None, Solver::Qp, &ik)))),
     ));
+    // scenario (a): P2 behind a ball on the straight path, with a wall and a rod out of reach
+    let scene = cc_robot::Scene::new(
+        vec![
+            cc_robot::Obstacle::sphere([191.7373, 165.6157, 831.4509], 60.0)?,
+            cc_robot::Obstacle::half_space([0.0, 0.0, -50.0], [0.0, 0.0, 1.0])?,
+            cc_robot::Obstacle::capsule([-600.0, -600.0, 0.0], [-600.0, 600.0, 0.0], 20.0)?,
+        ],
+        2.0,
+    )?;
+    let among = IkOptions { scene: Some(scene.clone()), ..ik.clone() };
+    results.push(("ik/qp-scene", median_ns(n, || drop(black_box(solve(&robot, &target, None, Solver::Qp, &among))))));
+    let control = planners::ControlOptions { scene: Some(scene), ..planners::ControlOptions::default() };
+    let mut controller = planners::Controller::new(&robot, target.clone(), &control)?;
+    results.push(("control/step", median_ns(n, || drop(black_box(controller.step(black_box(&Q)))))));
     let statics = Statics::new(&presets::peer_robot())?;
     let load = Load::tensions(vec![2.0, 0.0, 0.0, 0.0, 1.0, 0.0]);
     let options = StaticsOptions::default();

@@ -198,9 +198,13 @@ pub struct IkArgs {
     /// Seed of the metaheuristics.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// A scene file (TOML): the backbone keeps its margin from the obstacles (qp only).
+    #[arg(long, value_name = "FILE")]
+    scene: Option<PathBuf>,
 }
 
-fn target(goal: &TargetArgs) -> Result<IkTarget, CliError> {
+/// The target of `goal` (bad input exits 2).
+pub fn target(goal: &TargetArgs) -> Result<IkTarget, CliError> {
     let mut t = match (&goal.target, &goal.target_pose) {
         (_, Some(pose)) => {
             let v = exactly(pose, 7, "--target-pose")?;
@@ -240,7 +244,14 @@ pub fn ik(a: &IkArgs) -> Result<i32, CliError> {
     let t = target(&a.goal)?;
     let s = solver(&a.solver)?;
     let q0 = a.q0.as_ref().map(|q| exactly(q, model.dof(), "--q0")).transpose()?;
-    let options = IkOptions { tolerance: a.tol, max_iterations: a.max_iter, seed: a.seed, ..IkOptions::default() };
+    let scene = a.scene.as_deref().map(super::obstacles::scene).transpose()?;
+    let options = IkOptions {
+        tolerance: a.tol,
+        max_iterations: a.max_iter,
+        seed: a.seed,
+        scene: scene.clone(),
+        ..IkOptions::default()
+    };
     let r = solve(&model, &t, q0.as_deref(), s, &options)?;
     if a.common.json {
         let mut out = json!({
@@ -251,6 +262,9 @@ pub fn ik(a: &IkArgs) -> Result<i32, CliError> {
         });
         if let Some(v) = &r.violation {
             out["violation"] = json!(v.to_string());
+        }
+        if let (Some(scene), Some(n)) = (&scene, &r.nearest) {
+            out["nearest"] = super::obstacles::pair_json(scene, n);
         }
         println!("{out}");
     } else {
@@ -280,6 +294,9 @@ pub fn ik(a: &IkArgs) -> Result<i32, CliError> {
         if let Some(v) = &r.violation {
             println!("outside the limits: {v}");
         }
+        if let (Some(scene), Some(n)) = (&scene, &r.nearest) {
+            println!("nearest: {}", super::obstacles::pair_line(scene, n));
+        }
     }
     Ok(if r.converged { 0 } else { 3 })
 }
@@ -306,6 +323,10 @@ pub struct PlanArgs {
     /// Output folder for trajectory.csv and trajectory.png.
     #[arg(long, default_value = "results")]
     out: PathBuf,
+    /// A scene file (TOML): every point keeps its margin from the obstacles (checked at ten
+    /// times its sample density; a blocked straight path detours along the controller's).
+    #[arg(long, value_name = "FILE")]
+    scene: Option<PathBuf>,
 }
 
 /// `ccrobot plan`.
@@ -313,8 +334,14 @@ pub fn plan(a: &PlanArgs) -> Result<i32, CliError> {
     let model = a.common.model()?;
     let t = target(&a.goal)?;
     let q0 = a.q0.as_ref().map(|q| exactly(q, model.dof(), "--q0")).transpose()?;
-    let options =
-        PlanOptions { steps: a.steps, duration: a.duration, tolerance: a.tolerance, ..PlanOptions::default() };
+    let scene = a.scene.as_deref().map(super::obstacles::scene).transpose()?;
+    let options = PlanOptions {
+        steps: a.steps,
+        duration: a.duration,
+        tolerance: a.tolerance,
+        scene: scene.clone(),
+        ..PlanOptions::default()
+    };
     let traj = plan_task_space(&model, q0.as_deref(), &t, &options)?;
     std::fs::create_dir_all(&a.out).map_err(|e| CliError::Failed(format!("cannot create {}: {e}", a.out.display())))?;
     let csv = a.out.join("trajectory.csv");
@@ -337,6 +364,18 @@ pub fn plan(a: &PlanArgs) -> Result<i32, CliError> {
                    "position": traj.points.iter().map(|p| p.reached).collect::<Vec<_>>()});
         if let Some(f) = &traj.failure {
             out["failure"] = json!({"point": f.point, "t": f.t, "reason": f.reason});
+        }
+        if let (Some(scene), Some(model)) = (&scene, cc_robot::Kinematics::as_chain(&model)) {
+            let nearest = traj
+                .points
+                .iter()
+                .map(|p| scene.clearance(model, &p.q).map(|c| c.nearest))
+                .collect::<Result<Vec<_>, _>>()?
+                .into_iter()
+                .reduce(|a, b| if b.distance < a.distance { b } else { a });
+            if let Some(n) = nearest {
+                out["nearest"] = super::obstacles::pair_json(scene, &n);
+            }
         }
         println!("{out}");
     } else {

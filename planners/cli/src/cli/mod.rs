@@ -6,6 +6,7 @@ mod bench;
 mod codegen;
 mod commands;
 mod frames;
+mod obstacles;
 mod statics;
 mod workspace;
 
@@ -56,6 +57,12 @@ enum Command {
     /// The shape under tendon tensions and a tip load: constant curvature or Cosserat rod
     /// (exit status 3 when not converged).
     Statics(statics::StaticsArgs),
+    /// Every backbone sample point's distance to a scene's obstacles, and the nearest (exit
+    /// status 3 when a point is inside the margin).
+    Clearance(obstacles::ClearanceArgs),
+    /// A closed-loop QP controller run to a target, among a scene's obstacles (exit status 3
+    /// when the target is not reached).
+    Control(obstacles::ControlArgs),
 }
 
 /// A failure of a command: bad input (exit 2) or a failed operation (exit 1).
@@ -69,6 +76,12 @@ pub enum CliError {
 
 impl From<cc_robot::RobotError> for CliError {
     fn from(e: cc_robot::RobotError) -> Self {
+        Self::Input(e.to_string())
+    }
+}
+
+impl From<cc_robot::SceneError> for CliError {
+    fn from(e: cc_robot::SceneError) -> Self {
         Self::Input(e.to_string())
     }
 }
@@ -116,7 +129,7 @@ where
                 ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
                     // bad input: one line, as everywhere
                     eprintln!(
-                        "ccrobot: a command is needed: fk, jacobian, tendons, frames, ik, plan, workspace, statics, reproduce, bench or codegen (see 'ccrobot --help')"
+                        "ccrobot: a command is needed: fk, jacobian, tendons, frames, ik, plan, control, clearance, workspace, statics, reproduce, bench or codegen (see 'ccrobot --help')"
                     );
                     2
                 }
@@ -143,6 +156,8 @@ where
         Command::Bench(a) => bench::bench(&a),
         Command::Codegen(a) => codegen::codegen(&a),
         Command::Statics(a) => statics::statics(&a),
+        Command::Clearance(a) => obstacles::clearance(&a),
+        Command::Control(a) => obstacles::control(&a),
     };
     match outcome {
         Ok(status) => status,
