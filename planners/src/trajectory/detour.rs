@@ -157,7 +157,7 @@ pub(super) fn detour<K: Kinematics>(
         Some(uv) => uv.space(),
         None => model.space(),
     };
-    let points = spline_points(space, &path, options, |q| Ok(model_position(model, uv.as_ref(), q)?))?;
+    let points = spline_points(space, &path, options, |q| model_position(model, uv.as_ref(), q))?;
     let mut converted = Vec::with_capacity(points.len());
     for p in points {
         converted.push(match &uv {
