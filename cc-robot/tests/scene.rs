@@ -256,3 +256,44 @@ fn scene_files_say_what_is_wrong_and_on_which_line() {
     assert!(e.starts_with(&format!("{}:5: ", path.display())), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_coarse_first_paths_find_every_pair_the_full_sampling_finds() {
+    let mut rng = Rng(21);
+    let robots = [presets::paper_robot(), with_tool(), presets::catheter()];
+    let (mut kept, mut broken) = (0, 0);
+    for robot in &robots {
+        for _ in 0..150 {
+            let q = random_q(robot, &mut rng);
+            let margin = rng.uniform(0.0, 15.0);
+            let scene = Scene::new(mixed_scene().obstacles().to_vec(), margin).unwrap();
+            let full = scene.clearance(robot, &q).unwrap();
+            let fast = scene.keeps_margin(robot, &q).unwrap();
+            assert_eq!(fast, full.keeps_margin(&scene), "{q:?} margin {margin}");
+            if fast {
+                kept += 1
+            } else {
+                broken += 1
+            }
+            let within = rng.uniform(0.0, 200.0);
+            let rows = scene.distance_jacobians(robot, &q, within).unwrap();
+            let expected: Vec<_> = full.pairs.iter().filter(|p| p.distance < within).collect();
+            assert_eq!(rows.len(), expected.len(), "within {within}");
+            for (r, e) in rows.iter().zip(&expected) {
+                assert_eq!((r.pair.obstacle, r.pair.point), (e.obstacle, e.point));
+                assert_eq!(r.pair.distance, e.distance);
+            }
+            let minima = scene.distance_jacobians_at_minima(robot, &q, within).unwrap();
+            assert!(minima.iter().all(|m| rows.contains(m)));
+            // each obstacle's nearest pair below `within` is among the minima
+            for k in 0..4 {
+                if let Some(best) =
+                    expected.iter().filter(|p| p.obstacle == k).min_by(|a, b| a.distance.total_cmp(&b.distance))
+                {
+                    assert!(minima.iter().any(|m| m.pair.obstacle == k && m.pair.distance == best.distance));
+                }
+            }
+        }
+    }
+    assert!(kept > 50 && broken > 50, "both answers were tested: {kept} kept, {broken} broken");
+}

@@ -158,18 +158,75 @@ pub struct DistanceRow {
     pub gradient: Vec<f64>,
 }
 
+/// A sample point: its index along the backbone (the tool last), where it is, its position.
+type Sample<S> = (usize, SamplePoint, [S; 3]);
+
 /// The sample points of a chain and where each is.
-fn sample_frames<S: Scalar>(scene: &Scene, chain: &Chain, q: &[S]) -> Result<Vec<(SamplePoint, [S; 3])>, RobotError> {
+fn sample_frames<S: Scalar>(scene: &Scene, chain: &Chain, q: &[S]) -> Result<Vec<Sample<S>>, RobotError> {
     let at = chain.backbone_points(scene.sample_count(chain), None)?;
     let frames = chain.frames_at(q, &at)?;
-    let mut points: Vec<(SamplePoint, [S; 3])> = frames
+    let mut points: Vec<Sample<S>> = frames
         .iter()
-        .map(|f: &BackboneFrame<S>| (SamplePoint::Backbone { section: f.section, s: f.s }, f.pose.translation()))
+        .enumerate()
+        .map(|(i, f): (usize, &BackboneFrame<S>)| {
+            (i, SamplePoint::Backbone { section: f.section, s: f.s }, f.pose.translation())
+        })
         .collect();
+    push_tool(chain, q, at.len(), &mut points)?;
+    Ok(points)
+}
+
+fn push_tool<S: Scalar>(chain: &Chain, q: &[S], index: usize, points: &mut Vec<Sample<S>>) -> Result<(), RobotError> {
     if !chain.tool_is_identity() {
         let tip: DualQuaternion<S> = chain.pose(q)?;
-        points.push((SamplePoint::Tool { section: chain.section_count().saturating_sub(1) }, tip.translation()));
+        points.push((index, SamplePoint::Tool { section: chain.section_count().saturating_sub(1) }, tip.translation()));
     }
+    Ok(())
+}
+
+/// Every [`STRIDE`]-th sample point of a section (and its last) is placed first; the points
+/// between two of them are placed only where a pair could be closer than the threshold.
+const STRIDE: usize = 8;
+
+/// The sample points (in order, with their indices) of every pair that may be closer than
+/// `threshold` mm, and the points next to them: every pair closer than `threshold` that the
+/// full sampling has is among their pairs, with the same distance. Between two coarse points
+/// `m` samples apart (arc length `m l` at most), a point lies within `m l / 2` of one of them
+/// and every distance is 1-Lipschitz, so a stretch whose coarse points are farther than
+/// `threshold + (m / 2 + 1) l` from every obstacle (the `+ l` covers a port's crossing of a
+/// chord) is skipped.
+fn candidates(scene: &Scene, chain: &Chain, q: &[f64], threshold: f64) -> Result<Vec<Sample<f64>>, RobotError> {
+    let n = scene.sample_count(chain);
+    let at = chain.backbone_points(n, None)?;
+    let coarse: Vec<usize> = (0..at.len()).filter(|i| (i % n) % STRIDE == 0 || i % n == n - 1).collect();
+    let coarse_at: Vec<(usize, f64)> = coarse.iter().map(|&i| at[i]).collect();
+    let frames = chain.frames_at(q, &coarse_at)?;
+    let lengths: Vec<f64> = chain.sections().map(|s| s.extension.map_or(s.length, |[_, hi]| hi)).collect();
+    let nearest = |p: [f64; 3]| scene.obstacles().iter().map(|o| o.signed_distance(p)).fold(f64::INFINITY, f64::min);
+    let mut fine = Vec::new();
+    for w in coarse.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if b - a < 2 || at[a].0 != at[b].0 {
+            continue; // neighbours, or the last point of one section and the first of the next
+        }
+        let spacing = lengths.get(at[a].0).copied().unwrap_or(0.0) / (n - 1) as f64;
+        let (ka, kb) = (coarse.binary_search(&a).unwrap_or(0), coarse.binary_search(&b).unwrap_or(0));
+        let (pa, pb) = (frames[ka].pose.translation(), frames[kb].pose.translation());
+        let slack = ((b - a) as f64 / 2.0 + 1.0) * spacing;
+        if nearest(pa).min(nearest(pb)) - slack < threshold {
+            fine.extend(a + 1..b);
+        }
+    }
+    let fine_at: Vec<(usize, f64)> = fine.iter().map(|&i| at[i]).collect();
+    let fine_frames = chain.frames_at(q, &fine_at)?;
+    let mut points: Vec<Sample<f64>> = coarse
+        .iter()
+        .zip(&frames)
+        .chain(fine.iter().zip(&fine_frames))
+        .map(|(&i, f)| (i, SamplePoint::Backbone { section: f.section, s: f.s }, f.pose.translation()))
+        .collect();
+    points.sort_by_key(|p| p.0);
+    push_tool(chain, q, at.len(), &mut points)?;
     Ok(points)
 }
 
@@ -181,20 +238,24 @@ fn crossing_point(a: SamplePoint, b: SamplePoint, t: f64) -> SamplePoint {
 }
 
 /// Every pair's distance, obstacle by obstacle, in one function of the points: `visit(k, i,
-/// j, obstacle, pair)` sees the pair's points `i` (and `j` for a crossing).
+/// j, obstacle, pair)` sees the pair's points (their places in `points`) `i`, and `j` for a
+/// crossing of the chord between two neighbouring sample points.
 fn for_each_pair<S: Scalar>(
     scene: &Scene,
-    points: &[(SamplePoint, [S; 3])],
+    points: &[Sample<S>],
     mut visit: impl FnMut(usize, usize, Option<usize>, &Obstacle, PairDistance<S>),
 ) {
     for (k, o) in scene.obstacles().iter().enumerate() {
-        for (i, (point, p)) in points.iter().enumerate() {
+        for (i, (_, point, p)) in points.iter().enumerate() {
             visit(k, i, None, o, PairDistance { obstacle: k, point: *point, distance: o.signed_distance(*p) });
         }
         if matches!(o, Obstacle::Port { .. }) {
             for (i, w) in points.windows(2).enumerate() {
-                if let Some((distance, t)) = o.crossing(w[0].1, w[1].1) {
-                    let point = crossing_point(w[0].0, w[1].0, t);
+                if w[1].0 != w[0].0 + 1 {
+                    continue;
+                }
+                if let Some((distance, t)) = o.crossing(w[0].2, w[1].2) {
+                    let point = crossing_point(w[0].1, w[1].1, t);
                     visit(k, i, Some(i + 1), o, PairDistance { obstacle: k, point, distance });
                 }
             }
@@ -251,7 +312,8 @@ impl Scene {
     /// mm (an influence distance), in one walk along the chain: the obstacle's distance
     /// gradient at the point (forward AD through [`Obstacle::signed_distance`]) times the
     /// point's Jacobian ([`Chain::point_jacobians`]). Equal to forward AD through
-    /// [`distances`](Self::distances) (a test checks it to 1e-9).
+    /// [`distances`](Self::distances) (a test checks it to 1e-9). Stretches of the backbone
+    /// farther than `within` from every obstacle are skipped after a coarse look.
     ///
     /// Errors: the configuration's, and a `within` that is NaN.
     ///
@@ -263,34 +325,90 @@ impl Scene {
     /// assert!((tip.gradient[2] + 240.0).abs() < 1e-9); // d / d phi2, as AD gives it above
     /// ```
     pub fn distance_jacobians(&self, chain: &Chain, q: &[f64], within: f64) -> Result<Vec<DistanceRow>, RobotError> {
+        self.rows(chain, q, within, false)
+    }
+
+    /// [`distance_jacobians`](Self::distance_jacobians) of the pairs where each obstacle's
+    /// distance is smallest along the backbone (no neighbouring sample point is closer), and
+    /// of every crossing of a port's wall: the points a step pushes towards an obstacle
+    /// first, one or a few rows per obstacle instead of one per point.
+    ///
+    /// Errors: those of `distance_jacobians`.
+    ///
+    /// ```
+    /// use cc_robot::{Obstacle, Scene, presets};
+    /// let scene = Scene::new(vec![Obstacle::sphere([100.0, 0.0, 960.0], 10.0).unwrap()], 1.0).unwrap();
+    /// let rows = scene.distance_jacobians_at_minima(&presets::paper_robot(), &[0.0; 4], 95.0).unwrap();
+    /// assert_eq!(rows.len(), 1);
+    /// assert_eq!(rows[0].pair.point.section_and_s(), (1, 1.0)); // only the tip
+    /// ```
+    pub fn distance_jacobians_at_minima(
+        &self,
+        chain: &Chain,
+        q: &[f64],
+        within: f64,
+    ) -> Result<Vec<DistanceRow>, RobotError> {
+        self.rows(chain, q, within, true)
+    }
+
+    /// `true` when every pair keeps the margin at `q`: the same answer as
+    /// [`clearance`](Self::clearance)'s [`Clearance::keeps_margin`], with the backbone's
+    /// stretches far from every obstacle skipped after a coarse look (a test checks both
+    /// agree).
+    ///
+    /// Errors: the configuration's.
+    ///
+    /// ```
+    /// use cc_robot::{Obstacle, Scene, presets};
+    /// let scene = Scene::new(vec![Obstacle::sphere([0.0, 0.0, 1000.0], 10.0).unwrap()], 30.5).unwrap();
+    /// assert!(!scene.keeps_margin(&presets::paper_robot(), &[0.0; 4]).unwrap()); // the tip is 30 mm away
+    /// ```
+    pub fn keeps_margin(&self, chain: &Chain, q: &[f64]) -> Result<bool, RobotError> {
+        let points = candidates(self, chain, q, self.margin)?;
+        let mut keeps = true;
+        for_each_pair(self, &points, |_, _, _, _, pair| keeps &= pair.distance >= self.margin);
+        Ok(keeps)
+    }
+
+    fn rows(&self, chain: &Chain, q: &[f64], within: f64, minima: bool) -> Result<Vec<DistanceRow>, RobotError> {
         if within.is_nan() {
             return Err(RobotError::InvalidArgument {
                 name: "within",
                 message: "must be a number of mm, got NaN".into(),
             });
         }
-        let points = sample_frames(self, chain, q)?;
+        let points = candidates(self, chain, q, within)?;
         // the pairs that count, and the points whose Jacobians they need
         let mut near = Vec::new();
         let mut needed = vec![false; points.len()];
         for_each_pair(self, &points, |_, i, j, o, pair| {
-            if pair.distance < within {
-                needed[i] = true;
-                if let Some(j) = j {
-                    needed[j] = true;
-                }
-                near.push((i, j, *o, pair));
+            if pair.distance >= within {
+                return;
             }
+            if minima && j.is_none() {
+                // a neighbour (the next sample point, present or skipped as farther) is closer
+                let d = |m: usize| o.signed_distance(points[m].2);
+                let before = i.checked_sub(1).filter(|&m| points[m].0 + 1 == points[i].0).map(d);
+                let after = Some(i + 1).filter(|&m| m < points.len() && points[m].0 == points[i].0 + 1).map(d);
+                if before.is_some_and(|b| b < pair.distance) || after.is_some_and(|a| a < pair.distance) {
+                    return;
+                }
+            }
+            needed[i] = true;
+            if let Some(j) = j {
+                needed[j] = true;
+            }
+            near.push((i, j, *o, pair));
         });
         let n = q.len();
         let mut jacobians: Vec<Option<Vec<[f64; 3]>>> = vec![None; points.len()];
         let backbone: Vec<usize> =
-            (0..points.len()).filter(|&i| needed[i] && matches!(points[i].0, SamplePoint::Backbone { .. })).collect();
-        let at: Vec<(usize, f64)> = backbone.iter().map(|&i| points[i].0.section_and_s()).collect();
+            (0..points.len()).filter(|&i| needed[i] && matches!(points[i].1, SamplePoint::Backbone { .. })).collect();
+        let at: Vec<(usize, f64)> = backbone.iter().map(|&i| points[i].1.section_and_s()).collect();
         for (&i, (_, j)) in backbone.iter().zip(chain.point_jacobians(q, &at)?) {
             jacobians[i] = Some((0..n).map(|c| [j[(0, c)], j[(1, c)], j[(2, c)]]).collect());
         }
-        for i in (0..points.len()).filter(|&i| needed[i] && matches!(points[i].0, SamplePoint::Tool { .. })) {
+        for i in (0..points.len()).filter(|&i| needed[i] && matches!(points[i].1, SamplePoint::Tool { .. })) {
             let mut cols = vec![[0.0; 3]; n];
             chain.position_jacobian_into(q, &mut cols)?;
             jacobians[i] = Some(cols);
@@ -306,9 +424,9 @@ impl Scene {
                     }
                 };
                 match j {
-                    None => add(gradient(|p| o.signed_distance(p), points[i].1).1, column(i)),
+                    None => add(gradient(|p| o.signed_distance(p), points[i].2).1, column(i)),
                     Some(j) => {
-                        let (a, b) = (points[i].1, points[j].1);
+                        let (a, b) = (points[i].2, points[j].2);
                         let x = [a[0], a[1], a[2], b[0], b[1], b[2]];
                         let (_, g) = gradient(
                             |v| o.crossing([v[0], v[1], v[2]], [v[3], v[4], v[5]]).map_or(v[0] * 0.0, |c| c.0),

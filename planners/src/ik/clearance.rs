@@ -2,7 +2,7 @@
 //! obstacle, `J_d dq >= -eta (d - margin)`, written once for the IK, the planner and the
 //! controller.
 
-use cc_robot::{Chain, Clearance, Coordinates, DistanceRow, Kinematics, PairDistance, Scene};
+use cc_robot::{Chain, Coordinates, DistanceRow, Kinematics, PairDistance, Scene};
 
 use crate::error::PlanError;
 
@@ -67,22 +67,19 @@ impl<'a> SceneConstraint<'a> {
         Ok(Self { scene, chain, gain, influence })
     }
 
-    /// The clearance at `q` (in the solver's coordinates).
-    pub fn clearance(&self, q: &[f64]) -> Result<Clearance, PlanError> {
-        Ok(self.scene.clearance(&self.chain, q)?)
-    }
-
     /// `true` when every pair keeps the margin at `q` (false where it cannot be measured).
     pub fn keeps_margin(&self, q: &[f64]) -> bool {
-        self.clearance(q).is_ok_and(|c| c.keeps_margin(self.scene))
+        self.scene.keeps_margin(&self.chain, q).unwrap_or(false)
     }
 
     /// The inequality rows at `q`: each pair within the influence distance of the margin
-    /// gives `(gradient, bound)` with `gradient . dq >= bound = -eta (d - margin - buffer)`
+    /// where the obstacle's distance is smallest along the backbone (and every crossing of a
+    /// port's wall) gives `(gradient, bound)` with `gradient . dq >= bound = -eta (d - margin - buffer)`
     /// ([`CLEARANCE_BUFFER`]).
     pub fn rows(&self, q: &[f64]) -> Result<Vec<(Vec<f64>, f64)>, PlanError> {
         let margin = self.scene.margin() + CLEARANCE_BUFFER;
-        let rows: Vec<DistanceRow> = self.scene.distance_jacobians(&self.chain, q, margin + self.influence)?;
+        let rows: Vec<DistanceRow> =
+            self.scene.distance_jacobians_at_minima(&self.chain, q, margin + self.influence)?;
         Ok(rows.into_iter().map(|r| (r.gradient, -self.gain * (r.pair.distance - margin))).collect())
     }
 }

@@ -259,6 +259,9 @@ impl IkWorkspace {
 
 /// A start that keeps the scene's margin ([`PlanError::StartObstructed`] names the pair).
 pub(crate) fn check_start_clear<K: Kinematics>(model: &K, scene: &cc_robot::Scene, q: &[f64]) -> Result<(), PlanError> {
+    if scene.keeps_margin(chain_of(model)?, q)? {
+        return Ok(());
+    }
     let n = clearance::nearest(model, scene, q)?;
     if n.distance >= scene.margin() {
         return Ok(());

@@ -24,6 +24,9 @@ pub const DETOUR_SLACK: f64 = 1.0;
 pub const DETOUR_WAYPOINTS: usize = 400;
 /// The most controller periods of a detour.
 const DETOUR_STEPS: usize = 5000;
+/// The controller's gain (1/s) on a detour's path: with its period of 0.01 s each state
+/// closes 2% of the remaining error, so neighbouring states lie close together.
+const DETOUR_GAIN: f64 = 2.0;
 
 /// The first point of `points` (model coordinates) that leaves the limits or breaks the
 /// margin, checked at ten times the scene's sample density (at most 1000 per section).
@@ -126,6 +129,8 @@ pub(super) fn detour<K: Kinematics>(
             scene.clone()
         }),
         tolerance: options.tolerance.max(1e-9),
+        // small periods: the spline joins neighbouring states, which must lie close together
+        gain: DETOUR_GAIN,
         ..ControlOptions::default()
     };
     let run = Controller::new(model, target.clone(), &control)?.run(start, DETOUR_STEPS)?;
