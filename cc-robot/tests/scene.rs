@@ -297,3 +297,15 @@ fn the_coarse_first_paths_find_every_pair_the_full_sampling_finds() {
     }
     assert!(kept > 50 && broken > 50, "both answers were tested: {kept} kept, {broken} broken");
 }
+
+#[test]
+fn the_coarse_first_nearest_pair_is_the_full_samplings() {
+    let mut rng = Rng(31);
+    for robot in [presets::paper_robot(), with_tool(), presets::catheter()] {
+        for _ in 0..200 {
+            let q = random_q(&robot, &mut rng);
+            let scene = mixed_scene();
+            assert_eq!(scene.nearest(&robot, &q).unwrap(), scene.clearance(&robot, &q).unwrap().nearest, "{q:?}");
+        }
+    }
+}

@@ -202,6 +202,43 @@ impl Chain {
         Ok(out.into_iter().flatten().collect())
     }
 
+    /// The positions (mm, base frame) of the backbone points `at`, each `(section, s)` as in
+    /// [`frame`](Self::frame), in one walk, in the order given: the translations of
+    /// [`frames_at`](Self::frames_at) without the points' rotations (each point costs an arc's
+    /// translation and one rotation by its section's base frame). Generic over the scalar.
+    ///
+    /// Errors: the configuration's, [`RobotError::SectionIndex`], and `s` outside `[0, 1]`.
+    ///
+    /// ```
+    /// let robot = cc_robot::presets::paper_robot();
+    /// let q = [0.3, 0.2, 0.5, -0.1];
+    /// let p = robot.points_at(&q, &[(1, 0.5)]).unwrap();
+    /// let x = robot.frames_at(&q, &[(1, 0.5)]).unwrap();
+    /// assert!(p[0].iter().zip(x[0].pose.translation()).all(|(a, b)| (a - b).abs() < 1e-12));
+    /// ```
+    pub fn points_at<S: Scalar>(&self, q: &[S], at: &[(usize, f64)]) -> Result<Vec<[S; 3]>, RobotError> {
+        check_configuration(q, self.space.dof())?;
+        self.check_points(at)?;
+        let mut out = vec![[S::from_f64(0.0); 3]; at.len()];
+        // the state: the frame so far and, once per section, its translation
+        let base = self.base().map(S::from_f64);
+        let with_origin = |x: DualQuaternion<S>| (x, Some(x.translation()));
+        self.walk_points(
+            at,
+            with_origin(base),
+            |i, (x, origin): &(DualQuaternion<S>, Option<[S; 3]>), section, qs| {
+                let local = section.partial_translation(&q[qs], S::from_f64(at[i].1))?;
+                let o = origin.unwrap_or_else(|| x.translation());
+                out[i] = dq_core::vec3::add(o, x.real.rotate(local));
+                Ok(())
+            },
+            |(x, _), section, qs| Ok(with_origin(x * section.pose(&q[qs])?)),
+            |(x, _), o| with_origin(x * o.map(S::from_f64)),
+            |(x, _), joint, i| Ok(with_origin(joint.then(x, q[i]))),
+        )?;
+        Ok(out)
+    }
+
     /// Walks the links once from the base with a state `x` (the frame so far, and what else
     /// the caller carries): `point(i, x, section, coordinates)` for every point `at[i]` on a
     /// section, with `x` at the section's base, then `past` carries `x` across the section,

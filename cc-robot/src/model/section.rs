@@ -255,19 +255,30 @@ impl Section {
     /// ```
     pub fn partial_pose<S: Scalar>(&self, q: &[S], s: S) -> Result<DualQuaternion<S>, RobotError> {
         self.check_len(q)?;
-        if !(s.re() >= 0.0 && s.re() <= 1.0) {
-            return Err(RobotError::OutsideLimits(crate::error::LimitViolation {
-                quantity: "arc fraction s".into(),
-                value: s.re(),
-                min: 0.0,
-                max: 1.0,
-                unit: "",
-            }));
-        }
+        check_fraction(s.re())?;
         // phi scales with s in both coordinates; delta does not, (u, v) does
         let b = if self.coordinates == Coordinates::BendingVector { q[1] * s } else { q[1] };
         let arc = arc_in(self.coordinates, q[0] * s, b, self.length_of(q) * s);
         Ok(twisted(arc.pose(), self.layout.twist_index().map(|i| q[i] * s)))
+    }
+
+    /// The position (mm, in the section's base frame) of the backbone point at fraction `s`:
+    /// the translation of [`partial_pose`](Self::partial_pose), without its rotation (the
+    /// twist turns the frame about the tangent and does not move the point).
+    ///
+    /// Errors: those of `partial_pose`.
+    ///
+    /// ```
+    /// use cc_robot::presets;
+    /// let sec = presets::paper_robot().sections().next().unwrap().clone();
+    /// let (p, x) = (sec.partial_translation(&[0.7, 0.4], 0.3).unwrap(), sec.partial_pose(&[0.7, 0.4], 0.3).unwrap());
+    /// assert!(p.iter().zip(x.translation()).all(|(a, b)| (a - b).abs() < 1e-12));
+    /// ```
+    pub fn partial_translation<S: Scalar>(&self, q: &[S], s: S) -> Result<[S; 3], RobotError> {
+        self.check_len(q)?;
+        check_fraction(s.re())?;
+        let b = if self.coordinates == Coordinates::BendingVector { q[1] * s } else { q[1] };
+        Ok(arc_in(self.coordinates, q[0] * s, b, self.length_of(q) * s).translation())
     }
 
     /// The bending vector `(u, v)` and arc length `L` of configuration `q`.
@@ -345,6 +356,21 @@ pub(crate) fn arc_in<S: Scalar>(coordinates: Coordinates, a: S, b: S, length: S)
     match coordinates {
         Coordinates::PhiDelta => ArcPose::phi_delta(a, b, length),
         Coordinates::BendingVector => ArcPose::uv(a, b, length),
+    }
+}
+
+/// An arc fraction `s` in `[0, 1]`, or the limit it breaks.
+fn check_fraction(s: f64) -> Result<(), RobotError> {
+    if (0.0..=1.0).contains(&s) {
+        Ok(())
+    } else {
+        Err(RobotError::OutsideLimits(crate::error::LimitViolation {
+            quantity: "arc fraction s".into(),
+            value: s,
+            min: 0.0,
+            max: 1.0,
+            unit: "",
+        }))
     }
 }
 

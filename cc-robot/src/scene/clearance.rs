@@ -4,7 +4,7 @@
 use dq_core::{DualQuaternion, Scalar, gradient};
 
 use super::{Obstacle, Scene};
-use crate::chain::{BackboneFrame, Chain};
+use crate::chain::Chain;
 use crate::error::RobotError;
 use crate::kinematics::Kinematics;
 
@@ -164,13 +164,12 @@ type Sample<S> = (usize, SamplePoint, [S; 3]);
 /// The sample points of a chain and where each is.
 fn sample_frames<S: Scalar>(scene: &Scene, chain: &Chain, q: &[S]) -> Result<Vec<Sample<S>>, RobotError> {
     let at = chain.backbone_points(scene.sample_count(chain), None)?;
-    let frames = chain.frames_at(q, &at)?;
-    let mut points: Vec<Sample<S>> = frames
+    let positions = chain.points_at(q, &at)?;
+    let mut points: Vec<Sample<S>> = at
         .iter()
+        .zip(positions)
         .enumerate()
-        .map(|(i, f): (usize, &BackboneFrame<S>)| {
-            (i, SamplePoint::Backbone { section: f.section, s: f.s }, f.pose.translation())
-        })
+        .map(|(i, (&(section, s), p))| (i, SamplePoint::Backbone { section, s }, p))
         .collect();
     push_tool(chain, q, at.len(), &mut points)?;
     Ok(points)
@@ -189,44 +188,57 @@ fn push_tool<S: Scalar>(chain: &Chain, q: &[S], index: usize, points: &mut Vec<S
 const STRIDE: usize = 8;
 
 /// The sample points (in order, with their indices) of every pair that may be closer than
-/// `threshold` mm, and the points next to them: every pair closer than `threshold` that the
-/// full sampling has is among their pairs, with the same distance. Between two coarse points
-/// `m` samples apart (arc length `m l` at most), a point lies within `m l / 2` of one of them
-/// and every distance is 1-Lipschitz, so a stretch whose coarse points are farther than
-/// `threshold + (m / 2 + 1) l` from every obstacle (the `+ l` covers a port's crossing of a
-/// chord) is skipped.
-fn candidates(scene: &Scene, chain: &Chain, q: &[f64], threshold: f64) -> Result<Vec<Sample<f64>>, RobotError> {
+/// `threshold` mm (`None`: than the nearest coarse point's distance, so that the nearest
+/// pair is among them), and the points next to them: every pair closer than the threshold
+/// that the full sampling has is among their pairs, with the same distance. Between two
+/// coarse points `m` samples apart (arc length `m l` at most), a point lies within `m l / 2`
+/// of one of them and every distance is 1-Lipschitz, so a stretch whose coarse points are
+/// farther than `threshold + (m / 2 + 1) l` from every obstacle (the `+ l` covers a port's
+/// crossing of a chord) is skipped.
+fn candidates(scene: &Scene, chain: &Chain, q: &[f64], threshold: Option<f64>) -> Result<Vec<Sample<f64>>, RobotError> {
     let n = scene.sample_count(chain);
-    let at = chain.backbone_points(n, None)?;
-    let coarse: Vec<usize> = (0..at.len()).filter(|i| (i % n) % STRIDE == 0 || i % n == n - 1).collect();
-    let coarse_at: Vec<(usize, f64)> = coarse.iter().map(|&i| at[i]).collect();
-    let frames = chain.frames_at(q, &coarse_at)?;
+    let sections = chain.section_count();
+    let place = |i: usize| (i / n, if n == 1 { 1.0 } else { (i % n) as f64 / (n - 1) as f64 });
+    let total = sections * n;
+    let mut coarse = Vec::with_capacity(total / STRIDE + 2 * sections);
+    for section in 0..sections {
+        coarse.extend((0..n - 1).step_by(STRIDE).map(|k| section * n + k));
+        coarse.push(section * n + n - 1);
+    }
+    coarse.dedup();
+    let coarse_at: Vec<(usize, f64)> = coarse.iter().map(|&i| place(i)).collect();
+    let coarse_points = chain.points_at(q, &coarse_at)?;
     let lengths: Vec<f64> = chain.sections().map(|s| s.extension.map_or(s.length, |[_, hi]| hi)).collect();
     let nearest = |p: [f64; 3]| scene.obstacles().iter().map(|o| o.signed_distance(p)).fold(f64::INFINITY, f64::min);
+    let coarse_nearest: Vec<f64> = coarse_points.iter().map(|p| nearest(*p)).collect();
+    // (at least 0: a chord that crosses a port's wall outside the hole has a negative
+    // clearance below coarse points no closer than 0 to the wall, minus the slack)
+    let threshold = threshold.unwrap_or_else(|| coarse_nearest.iter().copied().fold(f64::INFINITY, f64::min)).max(0.0);
     let mut fine = Vec::new();
-    for w in coarse.windows(2) {
+    for (k, w) in coarse.windows(2).enumerate() {
         let (a, b) = (w[0], w[1]);
-        if b - a < 2 || at[a].0 != at[b].0 {
+        if b - a < 2 || a / n != b / n {
             continue; // neighbours, or the last point of one section and the first of the next
         }
-        let spacing = lengths.get(at[a].0).copied().unwrap_or(0.0) / (n - 1) as f64;
-        let (ka, kb) = (coarse.binary_search(&a).unwrap_or(0), coarse.binary_search(&b).unwrap_or(0));
-        let (pa, pb) = (frames[ka].pose.translation(), frames[kb].pose.translation());
+        let spacing = lengths.get(a / n).copied().unwrap_or(0.0) / (n - 1) as f64;
         let slack = ((b - a) as f64 / 2.0 + 1.0) * spacing;
-        if nearest(pa).min(nearest(pb)) - slack < threshold {
+        if coarse_nearest[k].min(coarse_nearest[k + 1]) - slack < threshold {
             fine.extend(a + 1..b);
         }
     }
-    let fine_at: Vec<(usize, f64)> = fine.iter().map(|&i| at[i]).collect();
-    let fine_frames = chain.frames_at(q, &fine_at)?;
+    let fine_at: Vec<(usize, f64)> = fine.iter().map(|&i| place(i)).collect();
+    let fine_points = chain.points_at(q, &fine_at)?;
     let mut points: Vec<Sample<f64>> = coarse
         .iter()
-        .zip(&frames)
-        .chain(fine.iter().zip(&fine_frames))
-        .map(|(&i, f)| (i, SamplePoint::Backbone { section: f.section, s: f.s }, f.pose.translation()))
+        .zip(&coarse_points)
+        .chain(fine.iter().zip(&fine_points))
+        .map(|(&i, p)| {
+            let (section, s) = place(i);
+            (i, SamplePoint::Backbone { section, s }, *p)
+        })
         .collect();
     points.sort_by_key(|p| p.0);
-    push_tool(chain, q, at.len(), &mut points)?;
+    push_tool(chain, q, total, &mut points)?;
     Ok(points)
 }
 
@@ -364,10 +376,33 @@ impl Scene {
     /// assert!(!scene.keeps_margin(&presets::paper_robot(), &[0.0; 4]).unwrap()); // the tip is 30 mm away
     /// ```
     pub fn keeps_margin(&self, chain: &Chain, q: &[f64]) -> Result<bool, RobotError> {
-        let points = candidates(self, chain, q, self.margin)?;
+        let points = candidates(self, chain, q, Some(self.margin))?;
         let mut keeps = true;
         for_each_pair(self, &points, |_, _, _, _, pair| keeps &= pair.distance >= self.margin);
         Ok(keeps)
+    }
+
+    /// The pair nearest to an obstacle at `q`: [`clearance`](Self::clearance)'s `nearest`,
+    /// with the backbone's stretches that cannot hold it skipped after a coarse look (a test
+    /// checks both agree).
+    ///
+    /// Errors: the configuration's.
+    ///
+    /// ```
+    /// use cc_robot::{Obstacle, Scene, presets};
+    /// let scene = Scene::new(vec![Obstacle::sphere([0.0, 0.0, 1000.0], 10.0).unwrap()], 1.0).unwrap();
+    /// let robot = presets::paper_robot();
+    /// assert_eq!(scene.nearest(&robot, &[0.2; 4]).unwrap(), scene.clearance(&robot, &[0.2; 4]).unwrap().nearest);
+    /// ```
+    pub fn nearest(&self, chain: &Chain, q: &[f64]) -> Result<PairDistance<f64>, RobotError> {
+        let points = candidates(self, chain, q, None)?;
+        let mut best: Option<PairDistance<f64>> = None;
+        for_each_pair(self, &points, |_, _, _, _, pair| {
+            if best.is_none_or(|b| pair.distance < b.distance) {
+                best = Some(pair);
+            }
+        });
+        best.ok_or_else(|| RobotError::InvalidArgument { name: "scene", message: "has no obstacle".into() })
     }
 
     fn rows(&self, chain: &Chain, q: &[f64], within: f64, minima: bool) -> Result<Vec<DistanceRow>, RobotError> {
@@ -377,7 +412,7 @@ impl Scene {
                 message: "must be a number of mm, got NaN".into(),
             });
         }
-        let points = candidates(self, chain, q, within)?;
+        let points = candidates(self, chain, q, Some(within))?;
         // the pairs that count, and the points whose Jacobians they need
         let mut near = Vec::new();
         let mut needed = vec![false; points.len()];

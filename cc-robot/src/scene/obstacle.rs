@@ -52,6 +52,15 @@ pub enum Obstacle {
     },
 }
 
+/// `|v|` as `sqrt(v . v)`: a third of the cost of two `hypot`s, and exact enough for
+/// lengths in mm (the square overflows only beyond 1e154 mm). Its derivative is undefined
+/// at `v = 0`, a ball's centre or a capsule's axis, deep inside the obstacle, where no
+/// configuration that keeps a margin ever is; a port's distances use `vec3::norm`, whose
+/// rule gives 0 there (a straight backbone runs along the hole's axis).
+fn length<S: Scalar>(v: [S; 3]) -> S {
+    vec3::dot(v, v).sqrt()
+}
+
 fn check_point(what: &str, p: [f64; 3]) -> Result<(), SceneError> {
     if p.iter().all(|v| v.is_finite()) {
         Ok(())
@@ -180,7 +189,7 @@ impl Obstacle {
     pub fn signed_distance<S: Scalar>(&self, p: [S; 3]) -> S {
         let lift = |a: [f64; 3]| a.map(S::from_f64);
         match *self {
-            Self::Sphere { center, radius } => vec3::distance(p, lift(center)) - S::from_f64(radius),
+            Self::Sphere { center, radius } => length(vec3::sub(p, lift(center))) - S::from_f64(radius),
             Self::HalfSpace { point, normal } => vec3::dot(vec3::sub(p, lift(point)), lift(normal)),
             Self::Capsule { from, to, radius } => {
                 let axis = vec3::sub(to, from);
@@ -195,11 +204,13 @@ impl Obstacle {
                 } else {
                     t
                 };
-                vec3::norm(vec3::sub(rel, vec3::scale(t, lift(axis)))) - S::from_f64(radius)
+                length(vec3::sub(rel, vec3::scale(t, lift(axis)))) - S::from_f64(radius)
             }
             Self::Port { center, normal, radius } => {
                 let rel = vec3::sub(p, lift(center));
                 let h = vec3::dot(rel, lift(normal));
+                // (on the hole's axis, typical of a straight backbone, the norm's rule gives
+                // the radial distance a zero derivative)
                 let r = vec3::norm(vec3::sub(rel, vec3::scale(h, lift(normal))));
                 if r.re() >= radius {
                     h.abs() // over the wall
@@ -232,7 +243,7 @@ impl Obstacle {
         }
         let t = ha / (ha - hb);
         let x = vec3::add(a, vec3::scale(t, vec3::sub(b, a)));
-        let r = vec3::distance(x, lift(center));
+        let r = vec3::norm(vec3::sub(x, lift(center)));
         Some((S::from_f64(radius) - r, t.re()))
     }
 }

@@ -22,6 +22,13 @@ pub enum AppError {
     /// A statics model rejected its input or did not converge.
     #[error(transparent)]
     Statics(#[from] cc_robot::statics::StaticsError),
+    /// A scene rejected its obstacles.
+    #[error(transparent)]
+    Scene(#[from] cc_robot::SceneError),
+    /// A scenario the reproduction plans did not come out as it must (a plan around an
+    /// obstacle failed).
+    #[error("{0}")]
+    Scenario(String),
     /// Writing an output file or drawing a figure failed.
     #[error("cannot write {path}: {message}")]
     Output {

@@ -19,6 +19,7 @@ pub mod figures;
 pub mod generated {
     include!("generated/paper.rs");
 }
+pub mod obstacles_plot;
 pub mod plot;
 pub mod reference_fk;
 pub mod reproduce;

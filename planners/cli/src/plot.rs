@@ -42,6 +42,9 @@ pub struct Panel {
     pub log_y: bool,
     /// Logarithmic x axis.
     pub log_x: bool,
+    /// One mm is as long on both axes (shapes are not distorted; the legend goes to the lower
+    /// right); linear axes only.
+    pub equal_axes: bool,
 }
 
 fn out_err(path: &Path, e: impl std::fmt::Display) -> AppError {
@@ -112,8 +115,20 @@ where
 {
     let xs = panel.series.iter().flat_map(|s| s.points.iter().map(|p| p.0));
     let ys = panel.series.iter().flat_map(|s| s.points.iter().map(|p| p.1));
-    let (x0, x1) = bounds(xs, panel.log_x);
-    let (y0, y1) = bounds(ys, panel.log_y);
+    let (mut x0, mut x1) = bounds(xs, panel.log_x);
+    let (mut y0, mut y1) = bounds(ys, panel.log_y);
+    if panel.equal_axes && !panel.log_x && !panel.log_y {
+        // the plotting area inside the caption, the label areas and the margins
+        let (w, h) = area.dim_in_pixel();
+        let (w, h) = ((f64::from(w) - 64.0 - 16.0).max(1.0), (f64::from(h) - 36.0 - 16.0 - 30.0).max(1.0));
+        let per_pixel = ((x1 - x0) / w).max((y1 - y0) / h);
+        let widen = |lo: &mut f64, hi: &mut f64, pixels: f64| {
+            let (mid, half) = (0.5 * (*lo + *hi), 0.5 * per_pixel * pixels);
+            (*lo, *hi) = (mid - half, mid + half);
+        };
+        widen(&mut x0, &mut x1, w);
+        widen(&mut y0, &mut y1, h);
+    }
     let mut builder = ChartBuilder::on(area);
     builder.caption(&panel.title, ("sans-serif", 18)).margin(8).x_label_area_size(36).y_label_area_size(64);
     macro_rules! finish {
@@ -147,8 +162,15 @@ where
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2)));
             }
             if panel.series.len() > 1 || !panel.series.iter().all(|s| s.name.is_empty()) {
+                // shapes drawn to scale leave their lower right empty (they rise from the base)
+                let at = if panel.equal_axes {
+                    plotters::chart::SeriesLabelPosition::LowerRight
+                } else {
+                    plotters::chart::SeriesLabelPosition::MiddleRight
+                };
                 chart
                     .configure_series_labels()
+                    .position(at)
                     .background_style(WHITE.mix(0.8))
                     .border_style(BLACK)
                     .label_font(("sans-serif", 12))

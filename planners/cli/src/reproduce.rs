@@ -88,6 +88,8 @@ pub struct Report {
     pub figure5_max_dq_error: f64,
     /// Statics of the peer robot against the peer implementation (beyond the paper).
     pub statics: crate::statics_plot::PeerComparison,
+    /// P2 behind a ball, planned without and with the scene (beyond the paper).
+    pub obstacles: crate::obstacles_plot::BallScenario,
 }
 
 fn write(path: &Path, text: &str) -> Result<(), AppError> {
@@ -100,18 +102,18 @@ fn median(mut v: Vec<Duration>) -> f64 {
     v.get(v.len() / 2).map_or(0.0, Duration::as_secs_f64)
 }
 
-/// Runs everything and writes the eight files into `options.out`; `progress(done, total, what)`
+/// Runs everything and writes the ten files into `options.out`; `progress(done, total, what)`
 /// is called as work proceeds.
 ///
 /// ```no_run
 /// let report = ccrobot::reproduce::run(&Default::default(), &mut |_, _, _| {}).unwrap();
-/// assert_eq!(report.files.len(), 8);
+/// assert_eq!(report.files.len(), 10);
 /// ```
 pub fn run(options: &ReproduceOptions, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Report, AppError> {
     std::fs::create_dir_all(&options.out)
         .map_err(|e| AppError::Output { path: options.out.display().to_string(), message: e.to_string() })?;
     let robot = presets::paper_robot();
-    let total = 15 + 3;
+    let total = 15 + 4;
     let table = table1(&robot, options, &mut |done, what| progress(done, total, what))?;
     let mut files = Vec::new();
     let csv = options.out.join("table1.csv");
@@ -129,8 +131,11 @@ pub fn run(options: &ReproduceOptions, progress: &mut dyn FnMut(usize, usize, &s
     progress(17, total, "statics (peer robot)");
     let statics = crate::statics_plot::peer_comparison(&options.out)?;
     files.extend(statics.files.clone());
-    progress(18, total, "done");
-    Ok(Report { table, files, figure6_max_error, figure5_max_dq_error, statics })
+    progress(18, total, "obstacles");
+    let obstacles = crate::obstacles_plot::ball_scenario(&options.out)?;
+    files.extend(obstacles.files.clone());
+    progress(19, total, "done");
+    Ok(Report { table, files, figure6_max_error, figure5_max_dq_error, statics, obstacles })
 }
 
 fn table1(
@@ -328,6 +333,7 @@ fn figure5(robot: &Chain, out: &Path) -> Result<(PathBuf, PathBuf, f64), AppErro
         series: curves,
         log_y: true,
         log_x: true,
+        equal_axes: false,
     };
     let png = out.join("figure5.png");
     heat_maps(&png, &heat, &[panel], (1500, 1000))?;
@@ -365,6 +371,7 @@ pub fn trajectory_figure(t: &Trajectory, png: &Path, name: &str) -> Result<(), A
         series,
         log_y,
         log_x: false,
+        equal_axes: false,
     };
     // the units of the coordinates: rad, and mm for arc lengths and prismatic joints
     let in_mm: Vec<&str> =

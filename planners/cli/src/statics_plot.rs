@@ -58,6 +58,7 @@ pub fn backbone_png(path: &Path, sets: &[(String, Vec<Shape>)]) -> Result<(), Ap
             .collect(),
         log_x: false,
         log_y: false,
+        equal_axes: false,
     };
     let panels =
         [projection(0, "backbone, x-z projection", "x [mm]"), projection(1, "backbone, y-z projection", "y [mm]")];

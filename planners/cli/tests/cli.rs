@@ -506,3 +506,79 @@ fn built_in_robots_with_joints_are_named_and_every_command_takes_them() {
     assert_eq!(code, 2);
     assert!(err.lines().count() == 1, "{err}");
 }
+
+const BALL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../cc-robot/scenes/ball.toml");
+const PORT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../cc-robot/scenes/port.toml");
+
+#[test]
+fn clearance_prints_the_nearest_pair_and_exits_3_inside_the_margin() {
+    let (code, out, _) = ccrobot(&["clearance", "--q=0,0,0,0", "--scene", BALL, "--json"]);
+    assert_eq!(code, 0);
+    let v = json(&out);
+    assert!(v["min_clearance"].as_f64().unwrap() > 190.0);
+    assert_eq!(v["obstacle"], 0);
+    assert_eq!(v["section"], 1);
+    assert!((0.0..=1.0).contains(&v["s"].as_f64().unwrap()));
+    assert!(v["sampling_error_bound_mm"].as_f64().unwrap() <= 0.1);
+    // the configuration half way along the straight plan runs through the ball
+    let (code, out, _) = ccrobot(&["clearance", "--q=0.18,0.75,0.65,0.75", "--scene", BALL, "--json"]);
+    let v = json(&out);
+    assert_eq!(code, if v["keeps_margin"].as_bool().unwrap() { 0 } else { 3 });
+    // bad scene files and configurations: exit 2, one line, the file's line
+    let dir = std::env::temp_dir().join(format!("ccrobot-scene-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "margin = 1\n[[obstacles]]\nkind = 'sphere'\ncenter = [0, 0, 0]\nradius = -2\n").unwrap();
+    let (code, _, err) = ccrobot(&["clearance", "--q=0,0,0,0", "--scene", bad.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert_eq!(
+        err.trim(),
+        format!("ccrobot: {}:5: obstacles[0].radius: must be a non-negative number of mm, got -2", bad.display())
+    );
+    let (code, _, err) = ccrobot(&["clearance", "--q=0,0", "--scene", BALL]);
+    assert_eq!((code, err.lines().count()), (2, 1));
+    let (code, _, err) = ccrobot(&["ik", "--target=369.8146,345.8315,702.9017", "--solver", "dls", "--scene", BALL]);
+    assert_eq!(code, 2);
+    assert!(err.contains("does not keep clearance"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn ik_plan_and_control_keep_the_scene() {
+    let (code, out, _) = ccrobot(&["ik", "--target=369.8146,345.8315,702.9017", "--scene", BALL, "--json"]);
+    assert_eq!(code, 0);
+    let v = json(&out);
+    assert!(v["nearest"]["min_clearance"].as_f64().unwrap() >= 2.0);
+    let dir = std::env::temp_dir().join(format!("ccrobot-plan-scene-{}", std::process::id()));
+    let (code, out, _) = ccrobot(&[
+        "plan",
+        "--target=369.8146,345.8315,702.9017",
+        "--scene",
+        BALL,
+        "--out",
+        dir.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(code, 0);
+    let v = json(&out);
+    assert_eq!(v["converged"], true);
+    assert!(v["nearest"]["min_clearance"].as_f64().unwrap() >= 2.0);
+    std::fs::remove_dir_all(&dir).unwrap();
+    let (code, out, _) =
+        ccrobot(&["control", "--target=369.8146,345.8315,702.9017", "--scene", BALL, "--steps", "400", "--json"]);
+    assert_eq!(code, 0);
+    let v = json(&out);
+    assert_eq!(v["stop"], "converged");
+    let steps = v["steps"].as_array().unwrap();
+    assert!(steps.len() > 10);
+    assert!(steps.iter().all(|s| s["min_clearance"].as_f64().unwrap() >= 2.0 && s["q"].as_array().unwrap().len() == 4));
+    // the catheter through its port
+    let (code, out, _) = ccrobot(&["ik", "--robot", "catheter", "--target=250,100,900", "--scene", PORT, "--json"]);
+    assert_eq!(code, 0, "{out}");
+    assert!(json(&out)["nearest"]["min_clearance"].as_f64().unwrap() >= 2.0);
+    // a run that runs out of periods exits 3 and says so
+    let (code, out, _) =
+        ccrobot(&["control", "--target=369.8146,345.8315,702.9017", "--scene", BALL, "--steps", "3", "--json"]);
+    assert_eq!(code, 3);
+    assert_eq!(json(&out)["stop"], "max_iterations");
+}

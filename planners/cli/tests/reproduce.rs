@@ -1,4 +1,4 @@
-//! `ccrobot reproduce` writes the eight files with the right structure and numbers.
+//! `ccrobot reproduce` writes the ten files with the right structure and numbers.
 
 use std::process::Command;
 
@@ -19,6 +19,8 @@ fn reproduce_writes_all_files() {
         "figure6.png",
         "statics.csv",
         "statics.png",
+        "obstacles.csv",
+        "obstacles.png",
     ] {
         assert!(dir.join(f).metadata().map(|m| m.len() > 100).unwrap_or(false), "{f}");
     }
@@ -64,6 +66,13 @@ fn reproduce_writes_all_files() {
     let f5 = std::fs::read_to_string(dir.join("figure5.csv")).unwrap();
     assert!(f5.starts_with("phi1,delta1,phi2,delta2,err_dq_mm,err_dh_mm,err_dh_taylor_mm"));
     assert!(f5.lines().count() > 5000);
+    // obstacles: the plan without the scene enters the ball, the plan with it keeps 2 mm
+    let obstacles = std::fs::read_to_string(dir.join("obstacles.csv")).unwrap();
+    let rows: Vec<Vec<f64>> =
+        obstacles.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    assert_eq!(rows.len(), 50);
+    assert!(rows.iter().any(|r| r[2] < 0.0));
+    assert!(rows.iter().all(|r| r[3] >= 2.0));
     // statics: our Cosserat rod within 0.05 mm of the peer's, cc within 0.06 mm of it
     let st = std::fs::read_to_string(dir.join("statics.csv")).unwrap();
     let rows: Vec<Vec<&str>> = st.lines().skip(1).map(|l| l.split(',').collect()).collect();

@@ -86,5 +86,5 @@ impl<'a> SceneConstraint<'a> {
 
 /// The pair nearest to an obstacle at `q` on `model`'s own chain (its coordinates).
 pub(crate) fn nearest<K: Kinematics>(model: &K, scene: &Scene, q: &[f64]) -> Result<PairDistance<f64>, PlanError> {
-    Ok(scene.clearance(chain_of(model)?, q)?.nearest)
+    Ok(scene.nearest(chain_of(model)?, q)?)
 }

@@ -420,7 +420,7 @@ pub fn reproduce(a: &ReproduceArgs) -> Result<i32, CliError> {
         ..Default::default()
     };
     // indicatif draws only when stderr is a terminal
-    let bar = ProgressBar::new(17);
+    let bar = ProgressBar::new(19);
     bar.set_style(
         ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}").unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
@@ -445,6 +445,12 @@ pub fn reproduce(a: &ReproduceArgs) -> Result<i32, CliError> {
     println!(
         "statics (peer robot): Cosserat tip within {:.4} mm of the peer's; cc within {:.4} mm of Cosserat",
         report.statics.max_peer_error_mm, report.statics.max_cc_gap_mm
+    );
+    println!(
+        "obstacles: P1 -> P2 past a ball, smallest clearance {:.1} mm without the scene (inside the ball), {:.2} mm with it (margin {} mm)",
+        report.obstacles.without_scene_mm,
+        report.obstacles.with_scene_mm,
+        crate::obstacles_plot::MARGIN
     );
     for f in &report.files {
         println!("wrote {}", f.display());
