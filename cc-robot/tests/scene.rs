@@ -309,3 +309,20 @@ fn the_coarse_first_nearest_pair_is_the_full_samplings() {
         }
     }
 }
+
+#[test]
+fn points_at_are_the_translations_of_frames_at() {
+    let mut rng = Rng(41);
+    for robot in [presets::paper_robot(), with_tool(), presets::catheter(), presets::lwr4_tdcr()] {
+        let at = robot.backbone_points(17, None).unwrap();
+        for _ in 0..50 {
+            let q = random_q(&robot, &mut rng);
+            let points = robot.points_at(&q, &at).unwrap();
+            let frames = robot.frames_at(&q, &at).unwrap();
+            for (p, f) in points.iter().zip(&frames) {
+                let t = f.pose.translation();
+                assert!(p.iter().zip(t).all(|(a, b)| (a - b).abs() < 1e-9), "{p:?} vs {t:?}");
+            }
+        }
+    }
+}

@@ -7,9 +7,10 @@
 //!            J_d dq >= -eta (d - margin) for every pair within the influence distance
 //! ```
 //!
-//! and the rate is `dq / dt`. A loop of steps drives the tip to the target (position, pose or
-//! pointing) from any start within the limits that keeps the scene's margin, or stops where an
-//! obstacle holds it and says so. The QP and its inequality rows are the IK's (`ik`).
+//! and the rate is `dq / dt` (where the unconstrained minimiser already satisfies every
+//! constraint, it is the QP's solution and clarabel is not called). A loop of steps drives
+//! the tip to the target (position, pose or pointing) from any start within the limits that
+//! keeps the scene's margin, or stops where an obstacle holds it and says so. The QP and its inequality rows are the IK's (`ik`).
 //!
 //! Owns [`ControlOptions`], [`Controller`] and its runs. May use: `ik`, `error` and the
 //! models of `cc-robot`; the planner's detour around obstacles uses it.
@@ -281,6 +282,39 @@ fn step_in<M: Kinematics>(
     let p = Problem::new(model, target, o.tolerance, o.orientation_tolerance).with_scene(scene);
     let k = (o.gain * o.dt).min(1.0);
     let e = p.residual(q)?.map(|v| v * k);
-    let dq = crate::ik::constrained_step(&p, q, &e, o.damping, qp)?;
+    let dq = crate::ik::constrained_step(&p, q, &e, o.damping, qp, true)?;
     Ok(q.iter().zip(&dq).map(|(a, d)| a + d).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use cc_robot::{Obstacle, presets};
+
+    /// Where the unconstrained minimiser satisfies every constraint, it is the QP's solution.
+    #[test]
+    fn the_shortcut_is_the_qps_solution_where_it_is_taken() {
+        let robot = presets::paper_robot();
+        let uv = InBendingVector::new(&robot).unwrap();
+        let scene = Scene::new(vec![Obstacle::sphere([191.7373, 165.6157, 831.4509], 60.0).unwrap()], 2.0).unwrap();
+        let chain = chain_of(&robot).unwrap();
+        let constraint = SceneConstraint::new(&scene, chain, true, 0.5, 50.0).unwrap();
+        let target = IkTarget::position(cc_robot::presets::PAPER_P2);
+        let p = Problem::new(&uv, &target, 1e-6, 1e-6).with_scene(Some(&constraint));
+        let mut compared = 0;
+        for q in [[0.3, 0.2, 0.4, 0.1], [0.1, -0.2, 0.6, 0.5], [0.4, 0.4, 0.5, 0.5], [0.05, 0.0, 0.1, 0.02]] {
+            let e = p.residual(&q).unwrap().map(|v| v * 0.2);
+            let (mut a, mut b) = (StepSolver::precise(), StepSolver::precise());
+            let fast = crate::ik::constrained_step(&p, &q, &e, 1e-3, &mut a, true).unwrap();
+            let full = crate::ik::constrained_step(&p, &q, &e, 1e-3, &mut b, false).unwrap();
+            if a.setups() == 0 {
+                compared += 1; // the shortcut was taken
+                let size = full.iter().map(|v| v.abs()).fold(0.0, f64::max);
+                for (x, y) in fast.iter().zip(&full) {
+                    assert!((x - y).abs() <= 1e-6 * size, "{fast:?} vs {full:?}");
+                }
+            }
+        }
+        assert!(compared >= 2, "the shortcut was taken {compared} times");
+    }
 }

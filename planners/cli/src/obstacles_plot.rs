@@ -97,7 +97,7 @@ pub fn ball_scenario(out: &Path) -> Result<BallScenario, AppError> {
         let mut series = vec![Series { name: format!("ball, r = {} mm (outline)", BALL.1), points: outline(view) }];
         for k in [0, 15, 25, 30, 40, 49] {
             let Some(p) = plan.points.get(k) else { continue };
-            let points = robot.backbone(&p.q, 40)?.iter().map(|x| view(x)).collect();
+            let points = robot.backbone(&p.q, 40)?.iter().map(view).collect();
             series.push(Series { name: format!("t = {:.2} s, {:.1} mm", p.t, clear[k]), points });
         }
         series.push(Series { name: "tip path".into(), points: plan.points.iter().map(|p| view(&p.reached)).collect() });

@@ -71,12 +71,16 @@ pub(crate) fn solve<K: Kinematics>(
 /// tendon travel). The planner's velocity-level law near limits: `qd = dq / h` for the
 /// task change `e` over a sub-step `h`. The step is the QP's, projected onto the limits and
 /// shortened while a tendon limit is still exceeded; zero if nothing feasible is found.
+/// With `shortcut`, the unconstrained minimiser of the same objective is taken without
+/// calling clarabel where it satisfies every constraint of the QP (the limits, the margin
+/// and the clearance rows): it is then the QP's solution (to the QP's 1e-9 tightening).
 pub(crate) fn constrained_step<K: Kinematics>(
     p: &Problem<'_, K>,
     q: &[f64],
     e: &[f64; 6],
     damping: f64,
     qp: &mut StepSolver,
+    shortcut: bool,
 ) -> Result<Vec<f64>, PlanError> {
     let n = q.len();
     let mut cols = vec![[0.0; 6]; n];
@@ -85,6 +89,22 @@ pub(crate) fn constrained_step<K: Kinematics>(
     let m = p.rows();
     let mean_diagonal = cols.iter().map(|c| c[..m].iter().map(|v| v * v).sum::<f64>()).sum::<f64>() / n.max(1) as f64;
     let lambda2 = damping * mean_diagonal.max(f64::MIN_POSITIVE);
+    if shortcut {
+        let mut dq = vec![0.0; n];
+        super::linalg::min_norm_step(m, &cols, e, lambda2, &mut dq);
+        p.unscale(&mut dq);
+        let trial: Vec<f64> = q.iter().zip(&dq).map(|(a, d)| a + d).collect();
+        let rows_hold = match p.scene {
+            Some(scene) => scene
+                .rows(q)?
+                .iter()
+                .all(|(gradient, bound)| gradient.iter().zip(&dq).map(|(g, d)| g * d).sum::<f64>() >= *bound),
+            None => true,
+        };
+        if rows_hold && p.feasible(&trial) {
+            return Ok(dq);
+        }
+    }
     let dq = qp_step(p, q, &cols, e, lambda2, qp)?;
     let mut trial = vec![0.0; n];
     let mut alpha = 1.0;

@@ -350,7 +350,7 @@ impl<'a, K: Kinematics> Motion<'a, K> {
                 let problem =
                     Problem::new(self.model, &target, self.options.tolerance, self.options.orientation_tolerance);
                 let e = problem.residual(&q)?;
-                let dq = constrained_step(&problem, &q, &e, QP_DAMPING, &mut self.qp)?;
+                let dq = constrained_step(&problem, &q, &e, QP_DAMPING, &mut self.qp, false)?;
                 for j in 0..n {
                     next[j] = q[j] + dq[j];
                 }
