@@ -144,8 +144,13 @@ fn a_blocked_target_stops_obstructed_and_names_the_obstacle() {
         plan_task_space(&robot, None, &target, &PlanOptions { scene: Some(scene.clone()), ..PlanOptions::default() })
             .unwrap();
     assert!(!plan.converged);
-    let why = plan.failure.unwrap().to_string();
+    let failure = plan.failure.unwrap();
+    let why = failure.to_string();
+    // the straight path's first point past the wall, its time, and why no detour was found
+    assert!(failure.point > 0 && failure.t > 0.0, "{why}");
+    assert!(why.contains("obstacle 1 (half_space) is"), "{why}");
     assert!(why.contains("obstacle 1 (half_space) blocks the way"), "{why}");
+    println!("{why}");
 }
 
 #[test]

@@ -150,8 +150,8 @@ pub(super) fn detour<K: Kinematics>(
                 run.stop.name()
             ),
         };
-        let t = options.duration * (run.states.len() as f64 / DETOUR_STEPS as f64).min(1.0);
-        return Ok(Err(PlanFailure { point: 0, t, reason: why }));
+        // (the caller names the straight path's first blocked point and its time)
+        return Ok(Err(PlanFailure { point: 0, t: 0.0, reason: why }));
     }
     let uv = if model.space().has_phi_delta() { InBendingVector::new(model) } else { None };
     let path: Vec<Vec<f64>> = match &uv {

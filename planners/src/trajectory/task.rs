@@ -104,14 +104,17 @@ pub fn plan_task_space<K: Kinematics>(
             Some(f) => Some(f.clone()),
             None => super::detour::check_points(model, scene, &points)?,
         };
-        if blocked.is_some() {
+        if let Some(first) = blocked {
             match super::detour::detour(model, &start, target, options, scene)? {
                 Ok(mut around) => {
                     finish(model, &mut around)?;
                     failure = super::detour::check_points(model, scene, &around)?;
                     points = around;
                 }
-                Err(why) => failure = Some(why),
+                // the straight path's first blocked point, and why no way around was found
+                Err(why) => {
+                    failure = Some(PlanFailure { reason: format!("{}; {}", first.reason, why.reason), ..first });
+                }
             }
         }
     }
