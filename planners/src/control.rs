@@ -244,13 +244,9 @@ impl<'a, K: Kinematics> Controller<'a, K> {
             None => None,
         };
         if stop != StopReason::Converged {
-            let blocked = match (&self.options.scene, &nearest) {
-                (Some(scene), Some(n)) => n.distance <= scene.margin() + crate::ik::OBSTRUCTION_BAND,
-                _ => false,
-            };
-            if blocked {
+            if crate::ik::on_margin(self.options.scene.as_ref(), nearest.as_ref()) {
                 stop = StopReason::Obstructed;
-            } else if stop == StopReason::Stalled && self.model.space().on_limit(&q, 1e-6) {
+            } else if stop == StopReason::Stalled && self.model.space().on_limit(&q, crate::ik::ACTIVE_MARGIN) {
                 stop = StopReason::LimitsActive;
             }
         }

@@ -47,7 +47,7 @@ pub fn scene() -> Result<Scene, AppError> {
 fn clearances(scene: &Scene, robot: &Chain, plan: &Trajectory) -> Result<Vec<f64>, AppError> {
     let mut out = Vec::with_capacity(plan.points.len());
     for p in &plan.points {
-        out.push(scene.clearance(robot, &p.q)?.nearest.distance);
+        out.push(scene.nearest(robot, &p.q)?.distance);
     }
     Ok(out)
 }

@@ -37,6 +37,34 @@ pub(crate) fn chain_of<K: Kinematics>(model: &K) -> Result<&Chain, PlanError> {
     })
 }
 
+/// The clearance inequality's settings: `gain` in `(0, 1]`, a positive `influence` (mm).
+pub(crate) fn check_settings(gain: f64, influence: f64) -> Result<(), PlanError> {
+    if !(gain.is_finite() && gain > 0.0 && gain <= 1.0) {
+        return Err(PlanError::InvalidOption {
+            name: "clearance gain",
+            message: format!("must be in (0, 1] (the share of the gap to the margin a step may close), got {gain}"),
+        });
+    }
+    if !(influence.is_finite() && influence > 0.0) {
+        return Err(PlanError::InvalidOption {
+            name: "influence distance",
+            message: format!("must be a positive number of mm, got {influence}"),
+        });
+    }
+    Ok(())
+}
+
+/// How close (mm) to the scene's margin a sample point counts as on it, for
+/// [`StopReason::Obstructed`](super::StopReason::Obstructed): the clearance inequality closes
+/// the gap to the margin plus its buffer (0.01 mm) geometrically, by the share `eta` per step.
+const OBSTRUCTION_BAND: f64 = 5e-2;
+
+/// `true` when `nearest` (with a scene) lies on the scene's margin, or inside it: an obstacle
+/// holds a solve or a run that ended short of its target.
+pub(crate) fn on_margin(scene: Option<&Scene>, nearest: Option<&PairDistance<f64>>) -> bool {
+    matches!((scene, nearest), (Some(scene), Some(n)) if n.distance <= scene.margin() + OBSTRUCTION_BAND)
+}
+
 impl<'a> SceneConstraint<'a> {
     /// The scene on `chain`, in `(u, v)` when `bending_vector` (the gradient solvers iterate
     /// there); checks `gain` in `(0, 1]` and a positive `influence`.
@@ -47,18 +75,7 @@ impl<'a> SceneConstraint<'a> {
         gain: f64,
         influence: f64,
     ) -> Result<Self, PlanError> {
-        if !(gain.is_finite() && gain > 0.0 && gain <= 1.0) {
-            return Err(PlanError::InvalidOption {
-                name: "clearance gain",
-                message: format!("must be in (0, 1] (the share of the gap to the margin a step may close), got {gain}"),
-            });
-        }
-        if !(influence.is_finite() && influence > 0.0) {
-            return Err(PlanError::InvalidOption {
-                name: "influence distance",
-                message: format!("must be a positive number of mm, got {influence}"),
-            });
-        }
+        check_settings(gain, influence)?;
         let chain = if bending_vector && chain.space().has_phi_delta() {
             std::borrow::Cow::Owned(chain.with_coordinates(Coordinates::BendingVector))
         } else {

@@ -39,7 +39,7 @@ mod qp;
 mod types;
 
 pub use clearance::{CLEARANCE_BUFFER, DEFAULT_CLEARANCE_GAIN, DEFAULT_INFLUENCE};
-pub(crate) use clearance::{SceneConstraint, chain_of, nearest};
+pub(crate) use clearance::{SceneConstraint, chain_of, nearest, on_margin};
 pub(crate) use problem::Problem;
 pub(crate) use qp::{StepSolver, constrained_step};
 pub(crate) use types::pointing_error;
@@ -219,11 +219,7 @@ impl IkWorkspace {
             Some(scene) => Some(clearance::nearest(model, scene, &outcome.q)?),
             None => None,
         };
-        // on the margin (or, never expected, inside it)
-        let blocked = match (&options.scene, &nearest) {
-            (Some(scene), Some(n)) => n.distance <= scene.margin() + OBSTRUCTION_BAND,
-            _ => false,
-        };
+        let blocked = on_margin(options.scene.as_ref(), nearest.as_ref());
         let clear = match (&options.scene, &nearest) {
             (Some(scene), Some(n)) => n.distance >= scene.margin(),
             _ => true,
@@ -262,10 +258,8 @@ pub(crate) fn check_start_clear<K: Kinematics>(model: &K, scene: &cc_robot::Scen
     if scene.keeps_margin(chain_of(model)?, q)? {
         return Ok(());
     }
+    // (the nearest pair is then inside the margin: both agree, a test checks it)
     let n = clearance::nearest(model, scene, q)?;
-    if n.distance >= scene.margin() {
-        return Ok(());
-    }
     let (section, s) = n.point.section_and_s();
     Err(PlanError::StartObstructed {
         obstacle: n.obstacle,
@@ -336,12 +330,7 @@ fn qp_with_restarts<K: Kinematics>(
 }
 
 /// How close to a limit (rad or mm) counts as on it, for [`StopReason::LimitsActive`].
-const ACTIVE_MARGIN: f64 = 1e-6;
-
-/// How close (mm) to the scene's margin a sample point counts as on it, for
-/// [`StopReason::Obstructed`]: the clearance inequality closes the gap to the margin plus
-/// its buffer (0.01 mm) geometrically, by the share `eta` per step.
-pub(crate) const OBSTRUCTION_BAND: f64 = 5e-2;
+pub(crate) const ACTIVE_MARGIN: f64 = 1e-6;
 
 /// What a solver core returns: where it stopped, and why (`Converged` when its own test of
 /// the tolerances passed; `solve` decides the final reason).

@@ -336,13 +336,7 @@ impl IkOptions {
         if !(self.damping.is_finite() && self.damping > 0.0) {
             return bad("damping", format!("must be positive, got {}", self.damping));
         }
-        if !(self.clearance_gain.is_finite() && self.clearance_gain > 0.0 && self.clearance_gain <= 1.0) {
-            return bad("clearance gain", format!("must be in (0, 1], got {}", self.clearance_gain));
-        }
-        if !(self.influence.is_finite() && self.influence > 0.0) {
-            return bad("influence", format!("must be a positive number of mm, got {}", self.influence));
-        }
-        Ok(())
+        super::clearance::check_settings(self.clearance_gain, self.influence)
     }
 }
 

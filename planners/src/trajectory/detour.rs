@@ -44,7 +44,7 @@ pub(super) fn check_points<K: Kinematics>(
         if let Some(v) = model.space().violation(&p.q) {
             return Ok(Some(PlanFailure { point: k, t: p.t, reason: format!("outside the limits: {v}") }));
         }
-        let n = fine.clearance(chain, &p.q)?.nearest;
+        let n = fine.nearest(chain, &p.q)?;
         if n.distance < scene.margin() {
             let (section, s) = n.point.section_and_s();
             return Ok(Some(PlanFailure {

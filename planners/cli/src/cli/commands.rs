@@ -369,7 +369,7 @@ pub fn plan(a: &PlanArgs) -> Result<i32, CliError> {
             let nearest = traj
                 .points
                 .iter()
-                .map(|p| scene.clearance(model, &p.q).map(|c| c.nearest))
+                .map(|p| scene.nearest(model, &p.q))
                 .collect::<Result<Vec<_>, _>>()?
                 .into_iter()
                 .reduce(|a, b| if b.distance < a.distance { b } else { a });
