@@ -161,3 +161,86 @@ pub fn identifier(name: &str) -> String {
     let out = out.trim_end_matches('_').to_owned();
     if out.is_empty() || out.starts_with(|c: char| c.is_ascii_digit()) { format!("robot_{out}") } else { out }
 }
+
+/// Which functions [`source`] writes.
+///
+/// ```
+/// use cc_robot::codegen::Generated;
+/// assert_eq!(Generated::parse("all"), Some(Generated::All));
+/// assert_eq!(Generated::parse("ik"), None);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Generated {
+    /// `NAME_fk`, the tip pose.
+    Fk,
+    /// `NAME_jacobian`, the geometric Jacobian.
+    Jacobian,
+    /// Both, sharing the helpers.
+    All,
+}
+
+impl Generated {
+    /// Parses `fk`, `jacobian` or `all`.
+    ///
+    /// ```
+    /// assert_eq!(cc_robot::codegen::Generated::parse("fk"), Some(cc_robot::codegen::Generated::Fk));
+    /// ```
+    #[must_use]
+    pub fn parse(word: &str) -> Option<Self> {
+        match word {
+            "fk" => Some(Self::Fk),
+            "jacobian" => Some(Self::Jacobian),
+            "all" => Some(Self::All),
+            _ => None,
+        }
+    }
+}
+
+/// The source text of `what` for `model` in `language`, the functions named `PREFIX_fk`
+/// and `PREFIX_jacobian`, with `header` as the first comment: what `ccrobot codegen` prints
+/// and `continuum_dq`'s `Robot.codegen` returns.
+///
+/// ```
+/// use cc_robot::codegen::{Generated, source};
+/// use dq_core::symbolic::Language;
+/// let text = source(&cc_robot::presets::paper_robot(), "paper", Language::C, Generated::Fk, "made here").unwrap();
+/// assert!(text.starts_with("/* made here */"));
+/// assert!(text.contains("void paper_fk(const double q[4], double out[8])"));
+/// ```
+pub fn source<K: Kinematics>(
+    model: &K,
+    prefix: &str,
+    language: dq_core::symbolic::Language,
+    what: Generated,
+    header: &str,
+) -> Result<String, RobotError> {
+    use dq_core::symbolic::Language;
+    let fk = || fk_function(model, &format!("{prefix}_fk"));
+    let jacobian = || jacobian_function(model, &format!("{prefix}_jacobian"));
+    let functions = match what {
+        Generated::Fk => vec![fk()?],
+        Generated::Jacobian => vec![jacobian()?],
+        Generated::All => vec![fk()?, jacobian()?],
+    };
+    Ok(match language {
+        Language::Rust => format!("// {header}\n\n{}", Function::rust_module(&functions)),
+        Language::C => format!("/* {header} */\n{}", Function::c_module(&functions)),
+        Language::Latex => {
+            let names = latex_names(model);
+            let names: Vec<&str> = names.iter().map(String::as_str).collect();
+            let mut out = format!("% {header}\n");
+            for f in &functions {
+                let outputs: Vec<String> = if f.name.ends_with("_fk") {
+                    ["r_w", "r_x", "r_y", "r_z", "d_w", "d_x", "d_y", "d_z"].map(str::to_owned).to_vec()
+                } else {
+                    let dof = model.dof();
+                    (0..6 * dof).map(|k| format!("J_{{{},{}}}", k / dof + 1, k % dof + 1)).collect()
+                };
+                let outputs: Vec<&str> = outputs.iter().map(String::as_str).collect();
+                out.push_str(&f.latex(&names, &outputs));
+                out.push('\n');
+            }
+            out
+        }
+    })
+}

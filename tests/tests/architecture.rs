@@ -1,4 +1,5 @@
-//! The map of `ARCHITECTURE.md`, checked: in `dq-core`, `cc-robot` and `planners`, every
+//! The map of `ARCHITECTURE.md`, checked: in `dq-core`, `cc-robot`, `planners` and the Python
+//! package (`planners/python`), every
 //! top-level module (a folder or a file under `src/`) has a rank, and its code imports only
 //! its own module and modules of lower rank, each through the module that owns the item
 //! (`crate::model::Section`, never the crate root's re-export `crate::Section`, which would
@@ -18,7 +19,7 @@ struct Layers {
     external: &'static [&'static str],
 }
 
-const CRATES: [Layers; 3] = [
+const CRATES: [Layers; 4] = [
     Layers {
         dir: "dq-core",
         ranks: &[("error", 0), ("scalar", 1), ("ad", 2), ("simd", 2), ("symbolic", 2), ("algebra", 3), ("interop", 4)],
@@ -46,6 +47,11 @@ const CRATES: [Layers; 3] = [
     Layers {
         dir: "planners",
         ranks: &[("error", 0), ("rng", 0), ("model", 1), ("ik", 2), ("control", 3), ("trajectory", 4)],
+        external: &[],
+    },
+    Layers {
+        dir: "planners/python",
+        ranks: &[("errors", 0), ("arrays", 1), ("dq", 2), ("robot", 3), ("kinematics", 4), ("batch", 4), ("solve", 4)],
         external: &[],
     },
 ];

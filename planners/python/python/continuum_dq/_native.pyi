@@ -1,0 +1,246 @@
+"""Type stubs of the native module ``continuum_dq._native`` (import ``continuum_dq``).
+
+Shapes: ``n`` coordinates, ``m`` tendons, ``N`` configurations in a batch. Lengths in mm,
+angles in rad. Every array returned is a new float64 array.
+"""
+
+import os
+from typing import Dict, List, Optional, Sequence, Tuple, Union, final
+
+import numpy as np
+import numpy.typing as npt
+
+__all__ = ["DQ", "Robot", "IkResult", "Plan", "StaticsResult", "__version__"]
+__version__: str
+
+_FloatArray = npt.NDArray[np.float64]
+#: A vector: a 1-D float64 array or a sequence of numbers (checked finite).
+_Vector = Union[_FloatArray, Sequence[float]]
+_PathLike = Union[str, "os.PathLike[str]"]
+
+@final
+class DQ:
+    """A dual quaternion ``r + eps d`` (a unit one is a rigid pose)."""
+
+    def __new__(cls, vec8: _Vector) -> "DQ": ...
+    def translation(self) -> _FloatArray:
+        """The translation (x, y, z) in mm, shape (3,)."""
+    def rotation(self) -> _FloatArray:
+        """The rotation quaternion (w, x, y, z), shape (4,)."""
+    def matrix(self) -> _FloatArray:
+        """The 4 x 4 homogeneous matrix."""
+    def vec8(self) -> _FloatArray:
+        """The eight numbers (rw, rx, ry, rz, dw, dx, dy, dz), shape (8,)."""
+    def conj(self) -> "DQ":
+        """The quaternion conjugate (the inverse of a unit dual quaternion)."""
+    def __mul__(self, value: "DQ", /) -> "DQ": ...
+    def __rmul__(self, value: "DQ", /) -> "DQ": ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __reduce__(self) -> Tuple[type, Tuple[List[float]]]: ...
+
+@final
+class Robot:
+    """A continuum robot: sections, rigid joints, offsets and a tool in one chain."""
+
+    @staticmethod
+    def from_file(path: _PathLike) -> "Robot":
+        """A robot from a TOML robot file."""
+    @staticmethod
+    def from_toml(text: str) -> "Robot":
+        """A robot from the text of a TOML robot file."""
+    @staticmethod
+    def preset(name: str) -> "Robot":
+        """A built-in robot by name (see ``continuum_dq.presets``)."""
+    def with_coordinates(self, coordinates: str) -> "Robot":
+        """The same robot in ``"phi_delta"`` or ``"uv"`` coordinates."""
+    @property
+    def name(self) -> str: ...
+    @property
+    def dof(self) -> int: ...
+    @property
+    def labels(self) -> List[str]: ...
+    @property
+    def units(self) -> List[str]: ...
+    @property
+    def limits(self) -> _FloatArray:
+        """Box limits [min, max] per coordinate, shape (n, 2)."""
+    @property
+    def tendon_labels(self) -> List[str]: ...
+    @property
+    def section_count(self) -> int: ...
+    def straight(self) -> _FloatArray: ...
+    def check_limits(self, q: _Vector) -> None: ...
+    def within_limits(self, q: _Vector) -> bool: ...
+    def to_toml(self) -> str: ...
+    def __reduce__(self) -> Tuple[object, Tuple[str]]: ...
+
+    # kinematics of one configuration
+    def fkm(self, q: _Vector) -> DQ:
+        """The tip pose (DQ Robotics' ``fkm``)."""
+    def position(self, q: _Vector) -> _FloatArray:
+        """The tip position (mm), shape (3,)."""
+    def pose_jacobian(self, q: _Vector) -> _FloatArray:
+        """d vec8(x) / d q, shape (8, n)."""
+    def geometric_jacobian(self, q: _Vector) -> _FloatArray:
+        """[J_v; J_w], shape (6, n)."""
+    def translation_jacobian(self, q: _Vector) -> _FloatArray:
+        """Shape (4, n)."""
+    def rotation_jacobian(self, q: _Vector) -> _FloatArray:
+        """Shape (4, n)."""
+    def line_jacobian(self, q: _Vector, axis: Optional[_Vector] = None) -> _FloatArray:
+        """Shape (8, n); ``axis`` in the tip frame (default z)."""
+    def distance_jacobian(self, q: _Vector, point: _Vector) -> Tuple[float, _FloatArray]:
+        """The squared distance (mm^2) from the tip to ``point`` and its Jacobian, shape (n,)."""
+    def pose_jacobian_derivative(self, q: _Vector, qd: _Vector) -> _FloatArray:
+        """d/dt of the pose Jacobian along ``qd``, shape (8, n)."""
+    def frames(self, q: _Vector, points: int) -> Tuple[List[int], _FloatArray, _FloatArray]:
+        """(section of each frame, arc fraction (m,), poses as vec8 rows (m, 8))."""
+    def point_jacobian(self, q: _Vector, section: int, s: float) -> Tuple[_FloatArray, _FloatArray]:
+        """A backbone point (3,) and its Jacobian (3, n)."""
+    def tendon_shortening(self, q: _Vector) -> _FloatArray:
+        """Every tendon's shortening (mm), shape (m,)."""
+    def tendon_jacobian(self, q: _Vector) -> _FloatArray:
+        """d l / d q, shape (m, n)."""
+    def from_shortening(self, shortening: _Vector) -> Tuple[_FloatArray, float]:
+        """The configuration for the shortenings (m,) and the residual (mm)."""
+
+    # batches: Q of shape (N, n), float64, C-contiguous
+    def fkm_batch(self, Q: _FloatArray) -> _FloatArray:
+        """Shape (N, 8)."""
+    def positions_batch(self, Q: _FloatArray) -> _FloatArray:
+        """Shape (N, 3)."""
+    def jacobians_batch(self, Q: _FloatArray) -> _FloatArray:
+        """Shape (N, 6, n)."""
+
+    # solvers
+    def ik(
+        self,
+        target: Optional[_Vector] = None,
+        *,
+        orientation: Optional[_Vector] = None,
+        direction: Optional[_Vector] = None,
+        pose: Optional[DQ] = None,
+        solver: str = "qp",
+        model: str = "dq",
+        q0: Optional[_Vector] = None,
+        tolerance: Optional[float] = None,
+        max_iterations: Optional[int] = None,
+        seed: int = 1,
+        orientation_weight: float = 100.0,
+        scene: Optional[_PathLike] = None,
+    ) -> "IkResult": ...
+    def plan(
+        self,
+        target: Optional[_Vector] = None,
+        *,
+        orientation: Optional[_Vector] = None,
+        direction: Optional[_Vector] = None,
+        pose: Optional[DQ] = None,
+        q0: Optional[_Vector] = None,
+        steps: int = 50,
+        duration: float = 1.0,
+        tolerance: float = 1e-6,
+        model: str = "dq",
+        orientation_weight: float = 100.0,
+        scene: Optional[_PathLike] = None,
+    ) -> "Plan": ...
+    def statics(
+        self,
+        tensions: Union[_Vector, Dict[str, float]],
+        tip_force: Optional[_Vector] = None,
+        tip_moment: Optional[_Vector] = None,
+        model: str = "cosserat",
+    ) -> "StaticsResult": ...
+    def codegen(self, lang: str, what: str = "all", name: Optional[str] = None) -> str: ...
+
+@final
+class IkResult:
+    """The outcome of ``Robot.ik``."""
+
+    @property
+    def q(self) -> _FloatArray: ...
+    @property
+    def converged(self) -> bool: ...
+    @property
+    def stop(self) -> str: ...
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def position(self) -> _FloatArray: ...
+    @property
+    def pose(self) -> DQ: ...
+    @property
+    def position_error(self) -> float: ...
+    @property
+    def orientation_error(self) -> float: ...
+    @property
+    def within_limits(self) -> bool: ...
+    @property
+    def violation(self) -> Optional[str]: ...
+    @property
+    def solver(self) -> str: ...
+    @property
+    def time_s(self) -> float: ...
+
+@final
+class Plan:
+    """A trajectory of ``Robot.plan``: one row per point."""
+
+    @property
+    def t(self) -> _FloatArray: ...
+    @property
+    def q(self) -> _FloatArray: ...
+    @property
+    def qd(self) -> _FloatArray: ...
+    @property
+    def qdd(self) -> _FloatArray: ...
+    @property
+    def tendons(self) -> _FloatArray: ...
+    @property
+    def tendons_d(self) -> _FloatArray: ...
+    @property
+    def tendons_dd(self) -> _FloatArray: ...
+    @property
+    def position(self) -> _FloatArray: ...
+    @property
+    def planned(self) -> _FloatArray: ...
+    @property
+    def error(self) -> _FloatArray: ...
+    @property
+    def converged(self) -> bool: ...
+    @property
+    def failure(self) -> Optional[str]: ...
+    @property
+    def labels(self) -> List[str]: ...
+    @property
+    def tendon_labels(self) -> List[str]: ...
+    @property
+    def max_error(self) -> float: ...
+    def __len__(self) -> int: ...
+
+@final
+class StaticsResult:
+    """The shape of ``Robot.statics``."""
+
+    @property
+    def model(self) -> str: ...
+    @property
+    def disks(self) -> _FloatArray: ...
+    @property
+    def disk_positions(self) -> _FloatArray: ...
+    @property
+    def tip(self) -> DQ: ...
+    @property
+    def tip_position(self) -> _FloatArray: ...
+    @property
+    def configuration(self) -> Optional[_FloatArray]: ...
+    @property
+    def base_force(self) -> Optional[_FloatArray]: ...
+    @property
+    def base_moment(self) -> Optional[_FloatArray]: ...
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def residual(self) -> float: ...
+    @property
+    def time_s(self) -> float: ...

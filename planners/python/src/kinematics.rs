@@ -1,0 +1,162 @@
+//! The kinematics of one configuration: the pose, the Jacobians of DQ Robotics, backbone
+//! frames and points, and the tendons, each as float64 arrays (mm, rad).
+
+use cc_robot::{Jacobians, Kinematics};
+use numpy::{PyArray1, PyArray2, ToPyArray};
+use pyo3::prelude::*;
+
+use crate::arrays::{array1, array2, finite, fixed, vector};
+use crate::dq::Dq;
+use crate::errors::{Failure, Outcome};
+use crate::robot::Robot;
+
+type Matrix<'py> = Bound<'py, PyArray2<f64>>;
+type Vector<'py> = Bound<'py, PyArray1<f64>>;
+
+#[pymethods]
+impl Robot {
+    /// The tip pose at ``q`` as a unit dual quaternion (DQ Robotics' ``fkm``).
+    fn fkm(&self, q: &Bound<'_, PyAny>) -> Outcome<Dq> {
+        Ok(Dq(self.chain.pose(&self.configuration(q)?)?))
+    }
+
+    /// The tip position at ``q`` (mm), shape (3,).
+    fn position<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> Outcome<Vector<'py>> {
+        Ok(array1(py, &self.chain.position(&self.configuration(q)?)?))
+    }
+
+    /// The 8 x n Jacobian of the pose's eight numbers ``vec8(fkm(q))`` (DQ Robotics'
+    /// ``pose_jacobian``), exact.
+    fn pose_jacobian<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> Outcome<Matrix<'py>> {
+        Ok(self.chain.pose_jacobian(&self.configuration(q)?)?.1.to_pyarray(py))
+    }
+
+    /// The 6 x n geometric Jacobian ``[J_v; J_w]`` (mm and rad per coordinate unit; the
+    /// tip's linear and angular velocity in the base frame), exact.
+    fn geometric_jacobian<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> Outcome<Matrix<'py>> {
+        Ok(self.chain.geometric_jacobian(&self.configuration(q)?)?.to_pyarray(py))
+    }
+
+    /// The 4 x n Jacobian of the translation as a pure quaternion ``(0, x, y, z)`` (DQ
+    /// Robotics' ``translation_jacobian``; its first row is 0).
+    fn translation_jacobian<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> Outcome<Matrix<'py>> {
+        Ok(self.chain.translation_jacobian(&self.configuration(q)?)?.to_pyarray(py))
+    }
+
+    /// The 4 x n Jacobian of the rotation quaternion (DQ Robotics' ``rotation_jacobian``).
+    fn rotation_jacobian<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> Outcome<Matrix<'py>> {
+        Ok(self.chain.rotation_jacobian(&self.configuration(q)?)?.to_pyarray(py))
+    }
+
+    /// The 8 x n Jacobian of the tool's line along ``axis`` (in the tip frame; default its
+    /// z axis) as a Pluecker dual quaternion (DQ Robotics' ``line_jacobian``).
+    #[pyo3(signature = (q, axis = None))]
+    fn line_jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        axis: Option<&Bound<'py, PyAny>>,
+    ) -> Outcome<Matrix<'py>> {
+        let axis = axis.map(|a| fixed::<3>(a, "axis")).transpose()?.unwrap_or([0.0, 0.0, 1.0]);
+        Ok(self.chain.line_jacobian(&self.configuration(q)?, axis)?.1.to_pyarray(py))
+    }
+
+    /// The squared distance (mm^2) from the tip to ``point`` and its Jacobian, shape (n,)
+    /// (DQ Robotics' ``point_to_point_distance_jacobian``, also of the squared distance).
+    fn distance_jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        point: &Bound<'py, PyAny>,
+    ) -> Outcome<(f64, Vector<'py>)> {
+        let point = fixed::<3>(point, "point")?;
+        let (d2, j) = self.chain.distance_jacobian(&self.configuration(q)?, point)?;
+        Ok((d2, array1(py, j.as_slice())))
+    }
+
+    /// The time derivative of the pose Jacobian along the rates ``qd`` (8 x n; DQ Robotics'
+    /// ``pose_jacobian_derivative``), exact.
+    fn pose_jacobian_derivative<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+    ) -> Outcome<Matrix<'py>> {
+        let (q, qd) = (self.configuration(q)?, self.sized(qd, "qd")?);
+        Ok(self.chain.pose_jacobian_derivative(&q, &qd)?.to_pyarray(py))
+    }
+
+    /// Frames along the backbone: ``points`` evenly spaced per section, both ends included,
+    /// base first. Returns ``(section, s, poses)``: the section of each frame (from 0,
+    /// shape (m,)), its arc fraction in [0, 1] (m,), and its pose as ``vec8`` rows (m, 8).
+    fn frames<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        points: usize,
+    ) -> Outcome<(Vec<usize>, Vector<'py>, Matrix<'py>)> {
+        let frames = self.chain.backbone_frames(&self.configuration(q)?, points)?;
+        let sections = frames.iter().map(|f| f.section).collect();
+        let s: Vec<f64> = frames.iter().map(|f| f.s).collect();
+        let poses: Vec<[f64; 8]> = frames.iter().map(|f| f.pose.to_array()).collect();
+        Ok((sections, array1(py, &s), array2(py, &poses)))
+    }
+
+    /// The position (mm, shape (3,)) of the backbone point at arc fraction ``s`` of section
+    /// ``section`` (from 0) and its 3 x n Jacobian.
+    fn point_jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        section: usize,
+        s: f64,
+    ) -> Outcome<(Vector<'py>, Matrix<'py>)> {
+        finite(&[s], "s")?;
+        let (p, j) = self.chain.point_jacobian(&self.configuration(q)?, section, s)?;
+        Ok((array1(py, &p), j.to_pyarray(py)))
+    }
+
+    /// Every tendon's shortening (mm, positive = shorter), shape (m,), in the order of
+    /// ``tendon_labels``.
+    fn tendon_shortening<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> Outcome<Vector<'py>> {
+        let groups = self.chain.tendon_shortening(&self.configuration(q)?)?;
+        Ok(array1(py, &groups.concat()))
+    }
+
+    /// The tendon Jacobian ``d l / d q`` (mm per coordinate unit), shape (m, n).
+    fn tendon_jacobian<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> Outcome<Matrix<'py>> {
+        Ok(self.chain.tendon_jacobian(&self.configuration(q)?)?.to_pyarray(py))
+    }
+
+    /// The configuration whose tendons shorten by ``shortening`` (mm, shape (m,), the order
+    /// of ``tendon_labels``), by least squares, and the residual (mm; 0 for consistent
+    /// input). Joints and twists read 0.
+    #[pyo3(name = "from_shortening")]
+    fn configuration_from_shortening<'py>(
+        &self,
+        py: Python<'py>,
+        shortening: &Bound<'py, PyAny>,
+    ) -> Outcome<(Vector<'py>, f64)> {
+        let flat = vector(shortening, "shortening")?;
+        let rows = self.chain.space().tendon_rows();
+        if flat.len() != rows.len() {
+            return Err(Failure::shape(
+                "shortening",
+                format!("expected one value per tendon ({}: {}), got {}", rows.len(), self.tendon_names(), flat.len()),
+            ));
+        }
+        let mut groups = vec![Vec::new(); self.chain.section_count()];
+        for (row, value) in rows.iter().zip(flat) {
+            groups[row.section].push(value);
+        }
+        let solution = self.chain.configuration_from_tendons(&groups)?;
+        Ok((array1(py, &solution.q), solution.residual))
+    }
+}
+
+impl Robot {
+    fn tendon_names(&self) -> String {
+        let rows = self.chain.space().tendon_rows();
+        rows.iter().map(|r| r.label()).collect::<Vec<_>>().join(", ")
+    }
+}

@@ -1,0 +1,459 @@
+//! What users solve for: IK, plans, statics, and generated code, with their results as
+//! Python objects of numpy arrays.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use cc_robot::statics::{Load, Shape, Statics, StaticsModel, StaticsOptions};
+use cc_robot::{DEFAULT_TAYLOR_ORDER, Kinematics, Scene, codegen};
+use dq_core::Quaternion;
+use dq_core::symbolic::Language;
+use numpy::{PyArray1, PyArray2};
+use planners::trajectory::{PlanOptions, Trajectory, plan_task_space};
+use planners::{AnyModel, IkOptions, IkResult, IkTarget, ModelKind, Solver, solve};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::arrays::{array1, array2, finite, fixed, vector};
+use crate::dq::Dq;
+use crate::errors::{Failure, Outcome};
+use crate::robot::{Robot, unknown};
+
+/// The target of `ik` and `plan` from their keyword arguments.
+struct Goal<'a, 'py> {
+    target: Option<&'a Bound<'py, PyAny>>,
+    orientation: Option<&'a Bound<'py, PyAny>>,
+    direction: Option<&'a Bound<'py, PyAny>>,
+    pose: Option<&'a Dq>,
+    orientation_weight: f64,
+}
+
+impl Goal<'_, '_> {
+    fn target(&self) -> Outcome<IkTarget> {
+        let mut t = match (self.target, self.pose) {
+            (Some(_), Some(_)) => {
+                return Err(Failure::input("target", "give a position target or a pose, not both"));
+            }
+            (None, Some(pose)) => IkTarget::pose(&pose.0),
+            (Some(p), None) => IkTarget::position(fixed::<3>(p, "target")?),
+            (None, None) => return Err(Failure::input("target", "needed: a position (x, y, z) in mm, or pose=DQ")),
+        };
+        if let Some(o) = self.orientation {
+            let [w, x, y, z] = fixed::<4>(o, "orientation")?;
+            t.orientation = Some(Quaternion::new(w, x, y, z));
+        }
+        if let Some(d) = self.direction {
+            if t.orientation.is_some() {
+                return Err(Failure::input("direction", "a pointing target has no orientation: give one or the other"));
+            }
+            t = IkTarget::pointing(t.position, fixed::<3>(d, "direction")?)?;
+        }
+        t.orientation_weight = self.orientation_weight;
+        t.validate()?;
+        Ok(t)
+    }
+}
+
+fn model(chain: &cc_robot::Chain, name: &str) -> Outcome<AnyModel> {
+    let kind = ModelKind::parse(name).ok_or_else(|| unknown("model", name, "\"dq\", \"dh\" or \"dh-taylor\""))?;
+    Ok(AnyModel::new(chain, kind, DEFAULT_TAYLOR_ORDER)?)
+}
+
+fn scene(path: Option<PathBuf>) -> Outcome<Option<Scene>> {
+    Ok(path.map(Scene::from_file).transpose()?)
+}
+
+/// The outcome of an IK solve (``Robot.ik``).
+#[pyclass(frozen, module = "continuum_dq", name = "IkResult")]
+#[derive(Debug, Clone)]
+pub struct IkOutcome {
+    result: IkResult,
+}
+
+#[pymethods]
+impl IkOutcome {
+    /// The configuration, shape (n,).
+    #[getter]
+    fn q<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        array1(py, &self.result.q)
+    }
+    /// Whether every tolerance is met and ``q`` is inside every limit.
+    #[getter]
+    fn converged(&self) -> bool {
+        self.result.converged
+    }
+    /// Why the solve stopped: ``converged``, ``stalled``, ``max_iterations``,
+    /// ``limits_active`` or ``obstructed``.
+    #[getter]
+    fn stop(&self) -> &'static str {
+        self.result.stop.name()
+    }
+    /// Iterations (generations for GA, steps for SA).
+    #[getter]
+    fn iterations(&self) -> usize {
+        self.result.iterations
+    }
+    /// The tip position reached (mm), shape (3,).
+    #[getter]
+    fn position<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        array1(py, &self.result.position)
+    }
+    /// The tip pose reached.
+    #[getter]
+    fn pose(&self) -> Dq {
+        Dq(self.result.pose)
+    }
+    /// Distance from the target position (mm).
+    #[getter]
+    fn position_error(&self) -> f64 {
+        self.result.position_error
+    }
+    /// Angle from the target orientation or direction (rad; 0 for position targets).
+    #[getter]
+    fn orientation_error(&self) -> f64 {
+        self.result.orientation_error
+    }
+    /// Whether ``q`` is inside every limit.
+    #[getter]
+    fn within_limits(&self) -> bool {
+        self.result.within_limits()
+    }
+    /// The first limit ``q`` breaks, as a sentence, or ``None``.
+    #[getter]
+    fn violation(&self) -> Option<String> {
+        self.result.violation.as_ref().map(ToString::to_string)
+    }
+    /// The solver: ``pinv``, ``dls``, ``qp``, ``ga``, ``sa`` or ``pso``.
+    #[getter]
+    fn solver(&self) -> &'static str {
+        self.result.solver.name()
+    }
+    /// Wall time of the solve (s).
+    #[getter]
+    fn time_s(&self) -> f64 {
+        self.result.time.as_secs_f64()
+    }
+    fn __repr__(&self) -> String {
+        let r = &self.result;
+        format!(
+            "IkResult(converged={}, stop={:?}, iterations={}, position_error={:e})",
+            if r.converged { "True" } else { "False" },
+            r.stop.name(),
+            r.iterations,
+            r.position_error
+        )
+    }
+}
+
+/// A planned trajectory (``Robot.plan``): every point's time, configuration, rates and
+/// tendons as arrays, one row per point.
+#[pyclass(frozen, module = "continuum_dq", name = "Plan")]
+#[derive(Debug, Clone)]
+pub struct Plan {
+    trajectory: Trajectory,
+}
+
+impl Plan {
+    fn rows<'py>(
+        &self,
+        py: Python<'py>,
+        f: impl Fn(&planners::trajectory::TrajectoryPoint) -> &[f64],
+    ) -> Bound<'py, PyArray2<f64>> {
+        let points = &self.trajectory.points;
+        let width = points.first().map_or(0, |p| f(p).len());
+        PyArray2::from_owned_array(
+            py,
+            numpy::ndarray::Array2::from_shape_fn((points.len(), width), |(i, j)| f(&points[i])[j]),
+        )
+    }
+}
+
+#[pymethods]
+impl Plan {
+    /// Times (s), shape (N,).
+    #[getter]
+    fn t<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        let t: Vec<f64> = self.trajectory.points.iter().map(|p| p.t).collect();
+        array1(py, &t)
+    }
+    /// Configurations, shape (N, n).
+    #[getter]
+    fn q<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.rows(py, |p| &p.q)
+    }
+    /// Coordinate rates (per s), shape (N, n).
+    #[getter]
+    fn qd<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.rows(py, |p| &p.qd)
+    }
+    /// Coordinate accelerations (per s^2), shape (N, n).
+    #[getter]
+    fn qdd<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.rows(py, |p| &p.qdd)
+    }
+    /// Tendon shortenings (mm), shape (N, m), columns in the order of ``tendon_labels``.
+    #[getter]
+    fn tendons<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.rows(py, |p| &p.tendons)
+    }
+    /// Their rates (mm/s), shape (N, m), exact.
+    #[getter]
+    fn tendons_d<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.rows(py, |p| &p.tendons_d)
+    }
+    /// Their accelerations (mm/s^2), shape (N, m), exact.
+    #[getter]
+    fn tendons_dd<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.rows(py, |p| &p.tendons_dd)
+    }
+    /// The tip position each configuration reaches (mm), shape (N, 3).
+    #[getter]
+    fn position<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.rows(py, |p| &p.reached)
+    }
+    /// The planned tip position (mm), shape (N, 3).
+    #[getter]
+    fn planned<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.rows(py, |p| &p.planned)
+    }
+    /// ``|planned - position|`` (mm), shape (N,).
+    #[getter]
+    fn error<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        let e: Vec<f64> = self.trajectory.points.iter().map(|p| p.error).collect();
+        array1(py, &e)
+    }
+    /// Whether every point's IK converged (every point is always within the limits).
+    #[getter]
+    fn converged(&self) -> bool {
+        self.trajectory.converged
+    }
+    /// Where and why the plan could not follow its path, or ``None``.
+    #[getter]
+    fn failure(&self) -> Option<String> {
+        self.trajectory.failure.as_ref().map(ToString::to_string)
+    }
+    /// The coordinates' labels.
+    #[getter]
+    fn labels(&self) -> Vec<String> {
+        self.trajectory.labels.clone()
+    }
+    /// The tendons' labels.
+    #[getter]
+    fn tendon_labels(&self) -> Vec<String> {
+        self.trajectory.tendon_labels.clone()
+    }
+    /// The largest tracking error (mm).
+    #[getter]
+    fn max_error(&self) -> f64 {
+        self.trajectory.max_error()
+    }
+    fn __len__(&self) -> usize {
+        self.trajectory.points.len()
+    }
+    fn __repr__(&self) -> String {
+        format!(
+            "Plan(points={}, converged={}, max_error={:e})",
+            self.trajectory.points.len(),
+            if self.trajectory.converged { "True" } else { "False" },
+            self.trajectory.max_error()
+        )
+    }
+}
+
+/// The shape of a robot under a load (``Robot.statics``).
+#[pyclass(frozen, module = "continuum_dq", name = "StaticsResult")]
+#[derive(Debug, Clone)]
+pub struct StaticsResult {
+    shape: Shape,
+    time_s: f64,
+}
+
+#[pymethods]
+impl StaticsResult {
+    /// ``cc`` (constant curvature) or ``cosserat``.
+    #[getter]
+    fn model(&self) -> &'static str {
+        self.shape.model.name()
+    }
+    /// Every disk's frame (base to tip) as ``vec8`` rows, shape (k, 8).
+    #[getter]
+    fn disks<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let rows: Vec<[f64; 8]> = self.shape.disks.iter().map(|d| d.to_array()).collect();
+        array2(py, &rows)
+    }
+    /// Every disk's position (mm), shape (k, 3).
+    #[getter]
+    fn disk_positions<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        array2(py, &self.shape.disk_positions())
+    }
+    /// The tip pose.
+    #[getter]
+    fn tip(&self) -> Dq {
+        Dq(self.shape.tip)
+    }
+    /// The tip position (mm), shape (3,).
+    #[getter]
+    fn tip_position<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        array1(py, &self.shape.tip_position())
+    }
+    /// The constant-curvature configuration (the ``cc`` model), or ``None``.
+    #[getter]
+    fn configuration<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.shape.configuration.as_ref().map(|q| array1(py, q))
+    }
+    /// The force on the base (N), or ``None`` (the ``cc`` model).
+    #[getter]
+    fn base_force<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.shape.base_force.map(|f| array1(py, &f))
+    }
+    /// The moment on the base (N mm), or ``None`` (the ``cc`` model).
+    #[getter]
+    fn base_moment<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.shape.base_moment.map(|m| array1(py, &m))
+    }
+    /// Newton iterations, over every load step.
+    #[getter]
+    fn iterations(&self) -> usize {
+        self.shape.iterations
+    }
+    /// The scaled residual of the solution.
+    #[getter]
+    fn residual(&self) -> f64 {
+        self.shape.residual
+    }
+    /// Wall time of the solve (s).
+    #[getter]
+    fn time_s(&self) -> f64 {
+        self.time_s
+    }
+    fn __repr__(&self) -> String {
+        let p = self.shape.tip_position();
+        format!("StaticsResult(model={:?}, tip_position=[{}, {}, {}])", self.shape.model.name(), p[0], p[1], p[2])
+    }
+}
+
+#[pymethods]
+impl Robot {
+    /// Inverse kinematics to a position ``target`` (x, y, z in mm), optionally with an
+    /// ``orientation`` (unit quaternion w, x, y, z) or a pointing ``direction`` of the tool's
+    /// z axis, or to a ``pose`` (a unit ``DQ``). ``solver``: ``qp`` (limits kept; default),
+    /// ``pinv``, ``dls``, ``ga``, ``sa``, ``pso``; ``model``: ``dq``, ``dh``, ``dh-taylor``.
+    /// A target that is not reached is a result with ``converged`` false and the reason in
+    /// ``stop``, not an exception.
+    #[pyo3(signature = (target = None, *, orientation = None, direction = None, pose = None, solver = "qp",
+        model = "dq", q0 = None, tolerance = None, max_iterations = None, seed = 1, orientation_weight = 100.0,
+        scene = None))]
+    #[allow(clippy::too_many_arguments)]
+    fn ik(
+        &self,
+        py: Python<'_>,
+        target: Option<&Bound<'_, PyAny>>,
+        orientation: Option<&Bound<'_, PyAny>>,
+        direction: Option<&Bound<'_, PyAny>>,
+        pose: Option<PyRef<'_, Dq>>,
+        solver: &str,
+        model: &str,
+        q0: Option<&Bound<'_, PyAny>>,
+        tolerance: Option<f64>,
+        max_iterations: Option<usize>,
+        seed: u64,
+        orientation_weight: f64,
+        scene: Option<PathBuf>,
+    ) -> Outcome<IkOutcome> {
+        let goal = Goal { target, orientation, direction, pose: pose.as_deref(), orientation_weight };
+        let t = goal.target()?;
+        let s = Solver::parse(solver).ok_or_else(|| unknown("solver", solver, "pinv, dls, qp, ga, sa or pso"))?;
+        let m = self::model(&self.chain, model)?;
+        let q0 = q0.map(|q| self.sized(q, "q0")).transpose()?;
+        let options = IkOptions { tolerance, max_iterations, seed, scene: self::scene(scene)?, ..IkOptions::default() };
+        let result = py.detach(|| solve(&m, &t, q0.as_deref(), s, &options))?;
+        Ok(IkOutcome { result })
+    }
+
+    /// A quintic trajectory of ``steps`` points over ``duration`` s from ``q0`` (default:
+    /// straight) to a target (the arguments of ``ik``), the tip on the straight line (or
+    /// screw) between them to ``tolerance`` mm.
+    #[pyo3(signature = (target = None, *, orientation = None, direction = None, pose = None, q0 = None,
+        steps = 50, duration = 1.0, tolerance = 1e-6, model = "dq", orientation_weight = 100.0, scene = None))]
+    #[allow(clippy::too_many_arguments)]
+    fn plan(
+        &self,
+        py: Python<'_>,
+        target: Option<&Bound<'_, PyAny>>,
+        orientation: Option<&Bound<'_, PyAny>>,
+        direction: Option<&Bound<'_, PyAny>>,
+        pose: Option<PyRef<'_, Dq>>,
+        q0: Option<&Bound<'_, PyAny>>,
+        steps: usize,
+        duration: f64,
+        tolerance: f64,
+        model: &str,
+        orientation_weight: f64,
+        scene: Option<PathBuf>,
+    ) -> Outcome<Plan> {
+        let goal = Goal { target, orientation, direction, pose: pose.as_deref(), orientation_weight };
+        let t = goal.target()?;
+        let m = self::model(&self.chain, model)?;
+        let q0 = q0.map(|q| self.sized(q, "q0")).transpose()?;
+        let options = PlanOptions { steps, duration, tolerance, scene: self::scene(scene)?, ..PlanOptions::default() };
+        let trajectory = py.detach(|| plan_task_space(&m, q0.as_deref(), &t, &options))?;
+        Ok(Plan { trajectory })
+    }
+
+    /// The shape under tendon ``tensions`` (N, at least 0: one per tendon in the order of
+    /// ``tendon_labels``, or a dict ``{label: tension}`` with the others 0) and a tip load
+    /// (``tip_force`` in N, ``tip_moment`` in N mm, base frame), by the ``cosserat`` rod
+    /// model or the ``cc`` (constant-curvature) one. The robot needs mechanics (Young's
+    /// modulus, backbone radius, disks). Raises ``ConvergenceError`` if the solve does not
+    /// converge.
+    #[pyo3(signature = (tensions, tip_force = None, tip_moment = None, model = "cosserat"))]
+    fn statics(
+        &self,
+        py: Python<'_>,
+        tensions: &Bound<'_, PyAny>,
+        tip_force: Option<&Bound<'_, PyAny>>,
+        tip_moment: Option<&Bound<'_, PyAny>>,
+        model: &str,
+    ) -> Outcome<StaticsResult> {
+        let kind = StaticsModel::parse(model).ok_or_else(|| unknown("model", model, "\"cc\" or \"cosserat\""))?;
+        let statics = Statics::new(&self.chain)?;
+        let tensions = match tensions.cast::<PyDict>() {
+            Ok(dict) => {
+                let named: Vec<(String, f64)> = dict
+                    .iter()
+                    .map(|(k, v)| Ok((k.extract::<String>()?, v.extract::<f64>()?)))
+                    .collect::<PyResult<_>>()
+                    .map_err(|_| Failure::shape("tensions", "a dict needs str labels and float tensions"))?;
+                let named: Vec<(&str, f64)> = named.iter().map(|(k, v)| (k.as_str(), *v)).collect();
+                finite(&named.iter().map(|(_, v)| *v).collect::<Vec<_>>(), "tensions")?;
+                statics.tensions_by_label(&named)?
+            }
+            Err(_) => vector(tensions, "tensions")?,
+        };
+        let force = tip_force.map(|f| fixed::<3>(f, "tip_force")).transpose()?.unwrap_or_default();
+        let moment = tip_moment.map(|m| fixed::<3>(m, "tip_moment")).transpose()?.unwrap_or_default();
+        let load = Load::tensions(tensions).with_tip_force(force).with_tip_moment(moment);
+        load.check(statics.tendons())?;
+        let started = Instant::now();
+        let shape = py.detach(|| statics.solve(&load, kind, &StaticsOptions::default()))?;
+        Ok(StaticsResult { shape, time_s: started.elapsed().as_secs_f64() })
+    }
+
+    /// The tip pose (``what="fk"``), the geometric Jacobian (``"jacobian"``) or both
+    /// (``"all"``) as straight-line source code in ``lang`` (``rust``, ``c`` or ``latex``):
+    /// what ``ccrobot codegen`` prints; functions ``NAME_fk``, ``NAME_jacobian``.
+    #[pyo3(signature = (lang, what = "all", name = None))]
+    fn codegen(&self, lang: &str, what: &str, name: Option<&str>) -> Outcome<String> {
+        let language = Language::parse(lang).ok_or_else(|| unknown("lang", lang, "\"rust\", \"c\" or \"latex\""))?;
+        let generated =
+            codegen::Generated::parse(what).ok_or_else(|| unknown("what", what, "\"fk\", \"jacobian\" or \"all\""))?;
+        let prefix = codegen::identifier(name.unwrap_or(self.chain.name()));
+        let header = format!(
+            "generated by continuum_dq (Robot.codegen({lang:?}, {what:?})) from the robot {:?} ({} coordinates: {})",
+            self.chain.name(),
+            self.chain.dof(),
+            self.chain.space().labels().join(", ")
+        );
+        Ok(codegen::source(&self.chain, &prefix, language, generated, &header)?)
+    }
+}

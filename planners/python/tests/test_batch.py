@@ -1,0 +1,91 @@
+"""Batches equal single calls, read their input without a copy, and release the GIL."""
+
+from __future__ import annotations
+
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import continuum_dq as cdq
+from conftest import random_configurations
+
+
+@pytest.mark.parametrize("name", ["paper", "catheter", "panda"])
+def test_batches_equal_single_calls(name: str) -> None:
+    robot = cdq.Robot.preset(name)
+    qs = random_configurations(robot, 37)  # not a multiple of the SIMD width
+    poses = robot.fkm_batch(qs)
+    positions = robot.positions_batch(qs)
+    jacobians = robot.jacobians_batch(qs)
+    assert poses.shape == (37, 8) and positions.shape == (37, 3) and jacobians.shape == (37, 6, robot.dof)
+    for k, q in enumerate(qs):
+        assert np.abs(poses[k] - robot.fkm(q).vec8()).max() <= 1e-12 * 1000
+        assert np.abs(positions[k] - robot.position(q)).max() <= 1e-9
+        assert np.abs(jacobians[k] - robot.geometric_jacobian(q)).max() <= 1e-9
+
+
+def test_empty_batch(paper: cdq.Robot) -> None:
+    assert paper.positions_batch(np.zeros((0, 4))).shape == (0, 3)
+
+
+def test_batch_rejects_what_it_would_have_to_convert(paper: cdq.Robot) -> None:
+    with pytest.raises(cdq.ShapeError, match="float64"):
+        paper.positions_batch(np.zeros((3, 4), dtype=np.int64))
+    with pytest.raises(cdq.ShapeError, match="float64"):
+        paper.positions_batch(np.zeros((3, 4), dtype=np.float32))
+    with pytest.raises(cdq.ShapeError, match=r"shape \(N, 4\)"):
+        paper.positions_batch(np.zeros((3, 5)))
+    with pytest.raises(cdq.ShapeError, match=r"shape \(N, 4\)"):
+        paper.positions_batch(np.zeros(4))
+    with pytest.raises(cdq.ShapeError, match="C-contiguous"):
+        paper.positions_batch(np.zeros((4, 8))[:, ::2])
+    with pytest.raises(cdq.ShapeError, match="C-contiguous"):
+        paper.jacobians_batch(np.asfortranarray(np.zeros((5, 4))))
+    with pytest.raises(cdq.ShapeError, match="numpy array"):
+        paper.fkm_batch([[0.0, 0.0, 0.0, 0.0]])  # type: ignore[arg-type]
+    bad = np.zeros((3, 4))
+    bad[2, 1] = np.nan
+    with pytest.raises(cdq.InputError, match="NaN"):
+        paper.fkm_batch(bad)
+
+
+def test_batch_reads_a_read_only_array(paper: cdq.Robot) -> None:
+    qs = random_configurations(paper, 8)
+    qs.setflags(write=False)
+    assert paper.positions_batch(qs).shape == (8, 3)
+
+
+def test_the_gil_is_released_during_a_batch(paper: cdq.Robot) -> None:
+    """While a long batch runs on one thread, another thread keeps running Python code."""
+    qs = random_configurations(paper, 400_000)
+    started = time.perf_counter()
+    paper.positions_batch(qs)
+    alone = time.perf_counter() - started
+    ticks = 0
+    done = threading.Event()
+
+    def count() -> None:
+        nonlocal ticks
+        while not done.is_set():
+            ticks += 1
+
+    def batch() -> None:
+        paper.positions_batch(qs)
+        done.set()
+
+    counter = threading.Thread(target=count)
+    worker = threading.Thread(target=batch)
+    counter.start()
+    time.sleep(0.01)  # the counter runs first
+    before = ticks
+    worker.start()
+    worker.join()
+    counter.join()
+    during = ticks - before
+    # with the GIL held, the counter would stand still for the whole batch (a switch
+    # interval of 5 ms lets it in only between bytecodes of the calling thread, which has
+    # none to run); released, it counts the whole time
+    assert alone > 0.0
+    assert during > 1000, f"the counter ran {during} times during a {alone:.3f} s batch"
