@@ -1,6 +1,6 @@
 """Timings of the Python package beside a numpy implementation of the same FK.
 
-Run: python planners/python/bench.py (after pip install ./planners/python). It prints the
+Run: ``python -m continuum_dq.bench`` (after ``pip install ./planners/python``). It prints the
 median of several repeats of: one ``fkm`` call, one ``geometric_jacobian`` call, one
 ``position`` call, ``positions_batch`` of 10^6 configurations, and the paper robot's FK in
 numpy (one configuration at a time, as a script would write it, and vectorised over a batch).
