@@ -28,6 +28,8 @@ pub mod book {
     pub mod obstacles {}
     #[doc = include_str!("../../book/src/dq-robotics.md")]
     pub mod dq_robotics {}
+    #[doc = include_str!("../../book/src/python.md")]
+    pub mod python {}
     #[doc = include_str!("../../book/src/inverse-kinematics.md")]
     pub mod inverse_kinematics {}
     #[doc = include_str!("../../book/src/trajectory.md")]
