@@ -56,6 +56,9 @@ const Q7: [f64; 7] = [0.3, -0.7, 1.1, -1.9, 0.4, 2.2, -0.5];
 /// Configurations per batch of `fk/batch` and `fk/batch-parallel`.
 const BATCH: usize = 65_536;
 
+/// Configurations of `fk/positions-batch-1e6` (random in the box limits, on every core).
+const MILLION: usize = 1_000_000;
+
 /// Central-difference 3 x 4 position Jacobian (the `jacobian/fd` baseline).
 fn fd_jacobian<K: Kinematics>(m: &K, q: &[f64; 4]) -> [[f64; 3]; 4] {
     let mut cols = [[0.0; 3]; 4];
@@ -177,6 +180,16 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
         let per_batch = median_ns(n, || drop(black_box(poses_batch(&robot, black_box(&qs), &mut poses, p))));
         results.push((name, per_batch / BATCH as f64));
     }
+    // the Python package's `positions_batch` of 10^6 configurations, the same call from Rust
+    let mut rng = planners::Rng::new(1);
+    let limits = robot.space().limits().to_vec();
+    let million: Vec<f64> =
+        (0..MILLION).flat_map(|_| limits.iter().map(|&[lo, hi]| rng.range(lo, hi)).collect::<Vec<_>>()).collect();
+    let mut points = vec![[0.0; 3]; MILLION];
+    let per_million = median_ns(n.min(9), || {
+        drop(black_box(cc_robot::positions_batch(&robot, black_box(&million), &mut points, Parallelism::AllCores)))
+    });
+    results.push(("fk/positions-batch-1e6", per_million / MILLION as f64));
     for (name, s) in [("ik/pinv", Solver::Pinv), ("ik/dls", Solver::Dls), ("ik/qp", Solver::Qp)] {
         results.push((name, median_ns(n, || drop(black_box(solve(&robot, &target, None, s, &ik))))));
     }
