@@ -42,6 +42,18 @@ impl Dq {
         array1(py, &self.0.to_array())
     }
 
+    /// The 8 x 8 matrix ``H+(x)`` with ``vec8(x * y) = H+(x) @ vec8(y)`` (DQ Robotics'
+    /// ``hamiplus8``).
+    fn hamiplus8<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.0.left_matrix().to_pyarray(py)
+    }
+
+    /// The 8 x 8 matrix ``H-(x)`` with ``vec8(y * x) = H-(x) @ vec8(y)`` (DQ Robotics'
+    /// ``haminus8``).
+    fn haminus8<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.0.right_matrix().to_pyarray(py)
+    }
+
     /// The quaternion conjugate ``r* + eps d*`` (the inverse of a unit dual quaternion).
     fn conj(&self) -> Self {
         Self(self.0.conj())

@@ -46,6 +46,9 @@ def test_dq_methods(paper: cdq.Robot) -> None:
     identity = x * x.conj()
     assert np.allclose(identity.vec8(), [1, 0, 0, 0, 0, 0, 0, 0], atol=1e-12)
     assert repr(x).startswith("DQ([")
+    y = paper.fkm([0.1, -0.4, 0.3, 2.0])
+    assert np.allclose((x * y).vec8(), x.hamiplus8() @ y.vec8(), atol=1e-12)
+    assert np.allclose((x * y).vec8(), y.haminus8() @ x.vec8(), atol=1e-12)
 
 
 @pytest.mark.parametrize("name", ["paper", "catheter", "lwr4_tdcr"])

@@ -31,6 +31,10 @@ class DQ:
         """The 4 x 4 homogeneous matrix."""
     def vec8(self) -> _FloatArray:
         """The eight numbers (rw, rx, ry, rz, dw, dx, dy, dz), shape (8,)."""
+    def hamiplus8(self) -> _FloatArray:
+        """H+(x), 8 x 8: vec8(x * y) = H+(x) @ vec8(y)."""
+    def haminus8(self) -> _FloatArray:
+        """H-(x), 8 x 8: vec8(y * x) = H-(x) @ vec8(y)."""
     def conj(self) -> "DQ":
         """The quaternion conjugate (the inverse of a unit dual quaternion)."""
     def __mul__(self, value: "DQ", /) -> "DQ": ...
