@@ -39,8 +39,13 @@ use proc_macro::TokenStream;
 /// Declares a continuum robot type; see the crate documentation for the syntax.
 #[proc_macro]
 pub fn continuum_robot(input: TokenStream) -> TokenStream {
-    let header = syn::parse::<parse::Header>(input.clone());
-    let result = syn::parse::<parse::Declaration>(input).and_then(|d| {
+    declare(input.into()).into()
+}
+
+/// The macro on `proc_macro2` tokens (so that unit tests can call it).
+fn declare(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
+    let header = syn::parse2::<parse::Header>(input.clone());
+    let result = syn::parse2::<parse::Declaration>(input).and_then(|d| {
         let (spec, locations) = cc_description::interpret(&d.raw);
         match spec {
             Ok(spec) => Ok(expand::expand(&d, &spec)),
@@ -63,13 +68,29 @@ pub fn continuum_robot(input: TokenStream) -> TokenStream {
         }
     });
     match result {
-        Ok(tokens) => tokens.into(),
+        Ok(tokens) => tokens,
         Err(e) => {
             let mut out = e.to_compile_error();
             if let Ok(h) = header {
                 out.extend(expand::fallback(&h));
             }
-            out.into()
+            out
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    /// After an error the type is still emitted, with its `Kinematics` implementation, so
+    /// code that uses it adds no error (rustc stops before checking such uses after a
+    /// macro's error, so the compile-fail case `error_then_use` cannot see this).
+    #[test]
+    fn an_error_still_declares_the_type() {
+        let input: proc_macro2::TokenStream =
+            "pub struct Robot { section a { length: 100.0, tendons: 4, radius: -5.0 } }".parse().unwrap();
+        let out = super::declare(input).to_string();
+        assert_eq!(out.matches("compile_error").count(), 1, "{out}");
+        assert!(out.contains("pub struct Robot ;"), "{out}");
+        assert!(out.contains("impl :: cc_robot :: Kinematics for Robot"), "{out}");
     }
 }

@@ -1,4 +1,4 @@
-cc_robot::continuum_robot! {
+dq_macros::continuum_robot! {
     pub struct Robot {
         section a { length: 100.0, tendons: 4, radius: 0.0 }
     }

@@ -1,4 +1,4 @@
-cc_robot::continuum_robot! {
+dq_macros::continuum_robot! {
     pub struct Robot {
         spring s { stiffness: 1.0 }
     }

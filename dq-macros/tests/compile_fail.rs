@@ -1,5 +1,7 @@
 //! Every mistake in a `continuum_robot!` declaration is one spanned compile error
-//! (trybuild, with the expected messages checked in as `.stderr` files).
+//! (trybuild, with the expected messages checked in as `.stderr` files). The macro is
+//! called by its own path, so trybuild builds only its dependencies; the case that uses the
+//! declared type after an error is in `cc-robot/tests/compile_fail.rs`.
 
 #[test]
 fn declaration_errors() {

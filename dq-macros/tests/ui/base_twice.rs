@@ -1,4 +1,4 @@
-cc_robot::continuum_robot! {
+dq_macros::continuum_robot! {
     pub struct BaseTwice {
         base { translation: [0.0, 0.0, 10.0] }
         base { translation: [0.0, 0.0, 20.0] }
