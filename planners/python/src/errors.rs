@@ -63,12 +63,6 @@ impl Failure {
         Self::new(Kind::Input, format!("{what}: {message}"))
     }
 
-    /// The same failure with `what: ` before its message.
-    pub fn about(mut self, what: &str) -> Self {
-        self.message = format!("{what}: {}", self.message);
-        self
-    }
-
     fn place(kind: Kind, message: String, file: String, line: Option<usize>) -> Self {
         Self { kind, message, details: Details::Place { file, line } }
     }

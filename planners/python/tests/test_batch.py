@@ -58,18 +58,19 @@ def test_batch_reads_a_read_only_array(paper: cdq.Robot) -> None:
 
 
 def test_the_gil_is_released_during_a_batch(paper: cdq.Robot) -> None:
-    """While a long batch runs on one thread, another thread keeps running Python code."""
-    qs = random_configurations(paper, 400_000)
+    """While a long batch runs on one thread, another thread keeps running Python code: the
+    longest pause between its steps is a small part of the batch's time (with the GIL held,
+    it would be the whole batch)."""
+    qs = random_configurations(paper, 2_000_000)
     started = time.perf_counter()
     paper.positions_batch(qs)
     alone = time.perf_counter() - started
-    ticks = 0
+    steps: list[float] = []
     done = threading.Event()
 
     def count() -> None:
-        nonlocal ticks
         while not done.is_set():
-            ticks += 1
+            steps.append(time.perf_counter())
 
     def batch() -> None:
         paper.positions_batch(qs)
@@ -78,14 +79,9 @@ def test_the_gil_is_released_during_a_batch(paper: cdq.Robot) -> None:
     counter = threading.Thread(target=count)
     worker = threading.Thread(target=batch)
     counter.start()
-    time.sleep(0.01)  # the counter runs first
-    before = ticks
     worker.start()
     worker.join()
     counter.join()
-    during = ticks - before
-    # with the GIL held, the counter would stand still for the whole batch (a switch
-    # interval of 5 ms lets it in only between bytecodes of the calling thread, which has
-    # none to run); released, it counts the whole time
-    assert alone > 0.0
-    assert during > 1000, f"the counter ran {during} times during a {alone:.3f} s batch"
+    longest_pause = float(np.max(np.diff(steps)))
+    assert alone > 0.02, f"the batch took {alone:.4f} s: too short to tell"
+    assert longest_pause < alone / 2, f"the other thread stood still {longest_pause:.4f} s of a {alone:.4f} s batch"

@@ -61,7 +61,8 @@ def test_statics_equals_rust(case: Dict[str, Any]) -> None:
     assert np.allclose(s.tip_position, case["tip_position"], rtol=0, atol=1e-9)
     assert np.allclose(s.disk_positions, case["disk_positions"], rtol=0, atol=1e-9)
     assert s.disks.shape == (len(case["disk_positions"]), 8)
-    assert np.allclose(s.disks[-1], s.tip.vec8(), atol=1e-12) or s.disks.shape[0] > 0
+    assert np.array_equal(s.disks[-1], s.tip.vec8())  # the last disk is the tip
+    assert np.array_equal(s.disk_positions[-1], s.tip_position)
     if case["model"] == "cosserat":
         assert s.base_force is not None and s.base_moment is not None and s.configuration is None
     else:
