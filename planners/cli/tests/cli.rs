@@ -582,3 +582,35 @@ fn ik_plan_and_control_keep_the_scene() {
     assert_eq!(code, 3);
     assert_eq!(json(&out)["stop"], "max_iterations");
 }
+
+/// The book's table of commands (`book/src/tutorials.md`) lists every command of `ccrobot
+/// --help`, and every option it shows is one of that command's.
+#[test]
+fn the_book_lists_every_command_with_real_options() {
+    let page = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../book/src/tutorials.md")).unwrap();
+    let rows: Vec<&str> = page.lines().filter(|l| l.starts_with("| `ccrobot ")).collect();
+    let (_, help, _) = ccrobot(&["--help"]);
+    let commands: Vec<&str> = help
+        .lines()
+        .skip_while(|l| !l.starts_with("Commands:"))
+        .skip(1)
+        .take_while(|l| l.starts_with("  "))
+        .filter_map(|l| l.split_whitespace().next())
+        .filter(|c| *c != "help")
+        .collect();
+    assert!(commands.len() >= 13, "{help}");
+    for command in &commands {
+        let row = rows.iter().find(|r| r.starts_with(&format!("| `ccrobot {command} ")));
+        let row = row.unwrap_or_else(|| panic!("the book's table has no row for `ccrobot {command}`"));
+        let (_, options, _) = ccrobot(&[command, "--help"]);
+        for word in row.split(|c: char| c.is_whitespace() || "`[]|=(),".contains(c)) {
+            if let Some(option) = word.strip_prefix("--").filter(|o| !o.is_empty()) {
+                assert!(
+                    options.contains(&format!("--{option} ")) || options.contains(&format!("--{option}=")),
+                    "`ccrobot {command}` has no option --{option} (the book's row: {row})"
+                );
+            }
+        }
+    }
+    assert_eq!(rows.len(), commands.len(), "the book's table has rows for commands that do not exist");
+}
