@@ -19,6 +19,11 @@ fn foreign_dtype(value: &Bound<'_, PyAny>) -> Option<String> {
     Some(dtype.to_string())
 }
 
+/// The Python type's name of `value`, for messages.
+fn type_name(value: &Bound<'_, PyAny>) -> String {
+    value.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into())
+}
+
 fn dtype_failure(what: &str, dtype: &str) -> Failure {
     Failure::shape(
         what,
@@ -40,8 +45,7 @@ pub fn vector(value: &Bound<'_, PyAny>, what: &str) -> Outcome<Vec<f64>> {
         return Err(Failure::shape(what, "needs numbers, got a str"));
     } else {
         value.extract().map_err(|_| {
-            let type_name = value.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
-            Failure::shape(what, format!("needs a sequence of numbers or a float64 array, got {type_name}"))
+            Failure::shape(what, format!("needs a sequence of numbers or a float64 array, got {}", type_name(value)))
         })?
     };
     finite(&values, what)?;
@@ -74,13 +78,10 @@ pub fn batch<'py>(value: &Bound<'py, PyAny>, what: &str, columns: usize) -> Outc
         Err(_) => {
             return Err(match value.cast::<PyUntypedArray>() {
                 Ok(a) => Failure::shape(what, format!("needs shape {shape_needed}, got {:?}", a.shape())),
-                Err(_) => {
-                    let type_name = value.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
-                    Failure::shape(
-                        what,
-                        format!("needs a float64 numpy array of shape {shape_needed}, got {type_name}"),
-                    )
-                }
+                Err(_) => Failure::shape(
+                    what,
+                    format!("needs a float64 numpy array of shape {shape_needed}, got {}", type_name(value)),
+                ),
             });
         }
     };

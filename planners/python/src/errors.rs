@@ -63,6 +63,11 @@ impl Failure {
         Self::new(Kind::Input, format!("{what}: {message}"))
     }
 
+    /// An unknown name `got` for `what`, among `allowed`.
+    pub fn unknown(what: &str, got: &str, allowed: &str) -> Self {
+        Self::new(Kind::Input, format!("{what} must be {allowed}, got {got:?}"))
+    }
+
     fn place(kind: Kind, message: String, file: String, line: Option<usize>) -> Self {
         Self { kind, message, details: Details::Place { file, line } }
     }

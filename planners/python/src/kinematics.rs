@@ -142,7 +142,12 @@ impl Robot {
         if flat.len() != rows.len() {
             return Err(Failure::shape(
                 "shortening",
-                format!("expected one value per tendon ({}: {}), got {}", rows.len(), self.tendon_names(), flat.len()),
+                format!(
+                    "expected one value per tendon ({}: {}), got {}",
+                    rows.len(),
+                    self.tendon_labels().join(", "),
+                    flat.len()
+                ),
             ));
         }
         let mut groups = vec![Vec::new(); self.chain.section_count()];
@@ -151,12 +156,5 @@ impl Robot {
         }
         let solution = self.chain.configuration_from_tendons(&groups)?;
         Ok((array1(py, &solution.q), solution.residual))
-    }
-}
-
-impl Robot {
-    fn tendon_names(&self) -> String {
-        let rows = self.chain.space().tendon_rows();
-        rows.iter().map(|r| r.label()).collect::<Vec<_>>().join(", ")
     }
 }

@@ -9,7 +9,7 @@ use numpy::PyArray2;
 use pyo3::prelude::*;
 
 use crate::arrays::{array1, array2, vector};
-use crate::errors::{Failure, Kind, Outcome};
+use crate::errors::{Failure, Outcome};
 
 /// A continuum robot (sections, rigid joints, offsets and a tool in one chain), exact in
 /// every configuration. Lengths in mm, angles in rad.
@@ -67,9 +67,7 @@ impl Robot {
         let c = match coordinates {
             "phi-delta" | "phi_delta" => Coordinates::PhiDelta,
             "uv" => Coordinates::BendingVector,
-            other => {
-                return Err(Failure::input("coordinates", format!("must be \"phi_delta\" or \"uv\", got {other:?}")));
-            }
+            other => return Err(Failure::unknown("coordinates", other, "\"phi_delta\" or \"uv\"")),
         };
         Ok(Self { chain: self.chain.with_coordinates(c) })
     }
@@ -107,7 +105,7 @@ impl Robot {
 
     /// The tendons' labels ``l<section>.<tendon>``: the order of ``tendon_shortening``.
     #[getter]
-    fn tendon_labels(&self) -> Vec<String> {
+    pub(crate) fn tendon_labels(&self) -> Vec<String> {
         self.chain.space().tendon_rows().iter().map(|r| r.label()).collect()
     }
 
@@ -147,9 +145,4 @@ impl Robot {
     fn __repr__(&self) -> String {
         format!("Robot({:?}, dof={}, labels={:?})", self.chain.name(), self.chain.dof(), self.chain.space().labels())
     }
-}
-
-/// A failure for an unknown `what` among `allowed`.
-pub fn unknown(what: &str, got: &str, allowed: &str) -> Failure {
-    Failure::new(Kind::Input, format!("{what} must be {allowed}, got {got:?}"))
 }

@@ -31,12 +31,9 @@ class Error(Exception):
     """The base class of every error raised by continuum_dq."""
 
 
-class DescriptionError(Error, ValueError):
-    """A robot description (TOML text or file) that breaks a rule.
-
-    ``file`` is the file (``"<text>"`` for a string) and ``line`` the line (from 1) of the
-    offending value, where the library knows them; ``None`` otherwise.
-    """
+class _Located(Error):
+    """An error about a place in a file: ``file`` (``"<text>"`` for a string) and ``line``
+    (from 1), where the library knows them; ``None`` otherwise."""
 
     file: Optional[str]
     line: Optional[int]
@@ -45,6 +42,11 @@ class DescriptionError(Error, ValueError):
         super().__init__(message)
         self.file = file
         self.line = line
+
+
+class DescriptionError(_Located, ValueError):
+    """A robot or scene description (TOML text or file) that breaks a rule, with the
+    ``file`` and ``line`` of the offending value."""
 
 
 class LimitError(Error, ValueError):
@@ -93,14 +95,6 @@ class ConvergenceError(Error, RuntimeError):
     ``converged`` false and the reason in ``stop``."""
 
 
-class FileError(Error, OSError):
+class FileError(_Located, OSError):
     """A file that cannot be read or written: ``file`` is its path, the message also says
     the operating system's reason."""
-
-    file: Optional[str]
-    line: Optional[int]
-
-    def __init__(self, message: str, file: Optional[str] = None, line: Optional[int] = None) -> None:
-        super().__init__(message)
-        self.file = file
-        self.line = line
