@@ -1,4 +1,4 @@
-//! Code generation: a function of `q` as straight-line Rust or C, every shared
+//! Code generation: a function of `q` as straight-line Rust, C or JavaScript, every shared
 //! subexpression a local, the special functions as small helpers that are exact at 0.
 
 use std::collections::{BTreeSet, HashMap, HashSet};
@@ -18,21 +18,28 @@ pub enum Language {
     Rust,
     /// C99 with `math.h` only (`void NAME(const double q[N], double out[M])`).
     C,
+    /// JavaScript (ES2015, `function NAME(q) { ...; return [...]; }`), for a browser's
+    /// `<script>` or Node.js (a CommonJS `module.exports` when there is one); its numbers are
+    /// the same IEEE doubles.
+    JavaScript,
     /// LaTeX (an `aligned` block of the shared subexpressions and the outputs).
     Latex,
 }
 
 impl Language {
-    /// Parses `rust`, `c` or `latex`.
+    /// Parses `rust`, `c`, `js` or `latex`.
     ///
     /// ```
-    /// assert_eq!(dq_core::symbolic::Language::parse("fortran"), None);
+    /// use dq_core::symbolic::Language;
+    /// assert_eq!(Language::parse("js"), Some(Language::JavaScript));
+    /// assert_eq!(Language::parse("fortran"), None);
     /// ```
     #[must_use]
     pub fn parse(name: &str) -> Option<Self> {
         match name {
             "rust" => Some(Self::Rust),
             "c" => Some(Self::C),
+            "js" => Some(Self::JavaScript),
             "latex" => Some(Self::Latex),
             _ => None,
         }
@@ -120,14 +127,22 @@ impl Function {
         }
     }
 
-    /// The right-hand side of a local, in Rust or C.
+    /// The right-hand side of a local, in Rust, C or JavaScript.
     fn definition(&self, e: Expr, language: Language, numbers: &HashMap<Expr, usize>, helpers: &mut Helpers) -> String {
         let o = |x: Expr| Self::operand(x, numbers);
-        let rust = language == Language::Rust;
-        let call = |f: &str, c: &str, x: Expr| if rust { format!("{}.{f}()", o(x)) } else { format!("{c}({})", o(x)) };
+        // a function of the math library: a method in Rust, `math.h` in C, `Math` in JavaScript
+        let call = |rust: &str, c: &str, args: &[Expr]| {
+            let rest: Vec<String> = args[1..].iter().map(|a| o(*a)).collect();
+            let all: Vec<String> = args.iter().map(|a| o(*a)).collect();
+            match language {
+                Language::Rust => format!("{}.{rust}({})", o(args[0]), rest.join(", ")),
+                Language::JavaScript => format!("Math.{c}({})", all.join(", ")),
+                _ => format!("{c}({})", all.join(", ")),
+            }
+        };
         let mut helper = |name: &'static str, args: String| {
             helpers.used.insert(name);
-            if rust { format!("{name}({args})") } else { format!("cc_{name}({args})") }
+            if language == Language::Rust { format!("{name}({args})") } else { format!("cc_{name}({args})") }
         };
         match e.node() {
             Node::Constant(_) | Node::Variable(_) => o(e),
@@ -135,51 +150,27 @@ impl Function {
             Node::Sub(a, b) => format!("{} - {}", o(a), o(b)),
             Node::Mul(a, b) => format!("{} * {}", o(a), o(b)),
             Node::Div(a, b) => format!("{} / {}", o(a), o(b)),
-            Node::Rem(a, b) => {
-                if rust {
-                    format!("{} % {}", o(a), o(b))
-                } else {
-                    format!("fmod({}, {})", o(a), o(b))
-                }
-            }
+            // `%` truncates in Rust and JavaScript, as `fmod` does in C
+            Node::Rem(a, b) if language == Language::C => format!("fmod({}, {})", o(a), o(b)),
+            Node::Rem(a, b) => format!("{} % {}", o(a), o(b)),
             Node::Neg(a) => format!("-{}", o(a)),
-            Node::Sin(a) => call("sin", "sin", a),
-            Node::Cos(a) => call("cos", "cos", a),
-            Node::Tan(a) => call("tan", "tan", a),
-            Node::Asin(a) => call("asin", "asin", a),
-            Node::Acos(a) => call("acos", "acos", a),
-            Node::Atan(a) => call("atan", "atan", a),
-            Node::Sqrt(a) => call("sqrt", "sqrt", a),
-            Node::Exp(a) => call("exp", "exp", a),
-            Node::Ln(a) => call("ln", "log", a),
-            Node::Atan2(a, b) => {
-                if rust {
-                    format!("{}.atan2({})", o(a), o(b))
-                } else {
-                    format!("atan2({}, {})", o(a), o(b))
-                }
-            }
-            Node::Hypot(a, b) => {
-                if rust {
-                    format!("{}.hypot({})", o(a), o(b))
-                } else {
-                    format!("hypot({}, {})", o(a), o(b))
-                }
-            }
-            Node::Powf(a, b) => {
-                if rust {
-                    format!("{}.powf({})", o(a), o(b))
-                } else {
-                    format!("pow({}, {})", o(a), o(b))
-                }
-            }
-            Node::Powi(a, n) => {
-                if rust {
-                    format!("{}.powi({n})", o(a))
-                } else {
-                    format!("pow({}, {n}.0)", o(a))
-                }
-            }
+            Node::Sin(a) => call("sin", "sin", &[a]),
+            Node::Cos(a) => call("cos", "cos", &[a]),
+            Node::Tan(a) => call("tan", "tan", &[a]),
+            Node::Asin(a) => call("asin", "asin", &[a]),
+            Node::Acos(a) => call("acos", "acos", &[a]),
+            Node::Atan(a) => call("atan", "atan", &[a]),
+            Node::Sqrt(a) => call("sqrt", "sqrt", &[a]),
+            Node::Exp(a) => call("exp", "exp", &[a]),
+            Node::Ln(a) => call("ln", "log", &[a]),
+            Node::Atan2(a, b) => call("atan2", "atan2", &[a, b]),
+            Node::Hypot(a, b) => call("hypot", "hypot", &[a, b]),
+            Node::Powf(a, b) => call("powf", "pow", &[a, b]),
+            Node::Powi(a, n) => match language {
+                Language::Rust => format!("{}.powi({n})", o(a)),
+                Language::JavaScript => format!("Math.pow({}, {n})", o(a)),
+                _ => format!("pow({}, {n}.0)", o(a)),
+            },
             Node::Sinc(a) => {
                 // reuse sin(a) when the formula computes it anyway
                 match Expr::find(Node::Sin(a)).filter(|s| numbers.contains_key(s)) {
@@ -202,6 +193,9 @@ impl Function {
             match language {
                 Language::Rust => {
                     let _ = writeln!(body, "    let t{k} = {rhs};");
+                }
+                Language::JavaScript => {
+                    let _ = writeln!(body, "    const t{k} = {rhs};");
                 }
                 _ => {
                     let _ = writeln!(body, "    const double t{k} = {rhs};");
@@ -314,6 +308,57 @@ impl Function {
         out.push_str(&code);
         out.trim_end().to_owned() + "\n"
     }
+    /// The function in JavaScript, with the helpers it uses.
+    ///
+    /// ```
+    /// let f = dq_core::symbolic::Function::new("one", 1, vec![dq_core::symbolic::Expr::constant(1.0)]);
+    /// assert!(f.javascript().contains("function one(q) {"));
+    /// ```
+    #[must_use]
+    pub fn javascript(&self) -> String {
+        Self::javascript_module(std::slice::from_ref(self))
+    }
+
+    /// Several functions in one JavaScript source, the helpers emitted once: plain function
+    /// declarations for a `<script>`, and `module.exports` of the functions where a CommonJS
+    /// `module` exists (Node.js). Each returns a new array of its outputs.
+    ///
+    /// ```
+    /// use dq_core::Scalar;
+    /// use dq_core::symbolic::{Expr, Function, trace};
+    /// let f = trace(|| Function::new("f", 1, vec![Expr::variable(0).sinc()])).unwrap();
+    /// let js = Function::javascript_module(&[f]);
+    /// assert!(js.contains("function f(q) {") && js.contains("const t0 = cc_sinc(q[0]);") && js.contains("return [t0];"));
+    /// assert!(js.contains("function cc_sinc(x) {")); // exact at 0: a series below the limit
+    /// assert!(js.ends_with("module.exports = { f };\n"));
+    /// ```
+    #[must_use]
+    pub fn javascript_module(functions: &[Function]) -> String {
+        let mut helpers = Helpers::default();
+        let mut code = String::new();
+        for f in functions {
+            let (body, outputs) = f.body(Language::JavaScript, &mut helpers);
+            let _ = write!(
+                code,
+                "/** `{name}(q)`: {n} inputs, {m} outputs. */\nfunction {name}(q) {{\n{body}    return [{outs}];\n}}\n\n",
+                name = f.name,
+                n = f.inputs,
+                m = f.outputs.len(),
+                outs = outputs.join(", "),
+            );
+        }
+        let mut out =
+            String::from("/* Generated by continuum-dq: straight-line code, do not edit. */\n\"use strict\";\n\n");
+        out.push_str(&js_helpers(&helpers));
+        out.push_str(&code);
+        let names: Vec<&str> = functions.iter().map(|f| f.name.as_str()).collect();
+        let _ = writeln!(
+            out,
+            "if (typeof module === \"object\" && module.exports) module.exports = {{ {} }};",
+            names.join(", ")
+        );
+        out
+    }
 }
 
 /// A special-function helper of the generated code: its series near 0 (in `s`, the squared
@@ -327,6 +372,7 @@ struct Helper {
     series: &'static [f64],
     rust: &'static str,
     c: &'static str,
+    js: &'static str,
 }
 
 const HELPERS: [Helper; 5] = [
@@ -337,6 +383,7 @@ const HELPERS: [Helper; 5] = [
         series: &SINC,
         rust: "x.sin() / x",
         c: "sin(x) / x",
+        js: "Math.sin(x) / x",
     },
     Helper {
         name: "sinc_with_sin",
@@ -345,6 +392,7 @@ const HELPERS: [Helper; 5] = [
         series: &SINC,
         rust: "sin_x / x",
         c: "sin_x / x",
+        js: "sin_x / x",
     },
     Helper {
         name: "cos_sqrt",
@@ -353,6 +401,7 @@ const HELPERS: [Helper; 5] = [
         series: &COS,
         rust: "s.sqrt().cos()",
         c: "cos(sqrt(s))",
+        js: "Math.cos(Math.sqrt(s))",
     },
     Helper {
         name: "sinc_sqrt",
@@ -361,6 +410,7 @@ const HELPERS: [Helper; 5] = [
         series: &SINC,
         rust: "let x = s.sqrt(); x.sin() / x",
         c: "sin(sqrt(s)) / sqrt(s)",
+        js: "Math.sin(Math.sqrt(s)) / Math.sqrt(s)",
     },
     Helper {
         name: "sinc_sqrt_slope",
@@ -369,6 +419,7 @@ const HELPERS: [Helper; 5] = [
         series: &G,
         rust: "let x = s.sqrt(); (x.cos() - x.sin() / x) / s",
         c: "(cos(sqrt(s)) - sin(sqrt(s)) / sqrt(s)) / s",
+        js: "(Math.cos(Math.sqrt(s)) - Math.sin(Math.sqrt(s)) / Math.sqrt(s)) / s",
     },
 ];
 
@@ -409,6 +460,19 @@ fn c_helpers(h: &Helpers) -> String {
             params.join(", "),
             if squares { "    const double s = x * x;\n" } else { "" },
             helper.c,
+        )
+    })
+}
+
+fn js_helpers(h: &Helpers) -> String {
+    helpers_text(h, |helper, squares, series, limit| {
+        format!(
+            "/** {} */\nfunction cc_{}({}) {{\n{}    return s < {limit} ? {series} : {};\n}}\n",
+            helper.doc.replace("{limit}", limit).replace('`', ""),
+            helper.name,
+            helper.params.join(", "),
+            if squares { "    const s = x * x;\n" } else { "" },
+            helper.js,
         )
     })
 }

@@ -1,5 +1,5 @@
 //! A symbolic scalar: the same generic kinematics, traced into an expression graph that
-//! prints as LaTeX and compiles to straight-line Rust and C.
+//! prints as LaTeX and compiles to straight-line Rust, C and JavaScript.
 //!
 //! Design, in four rules:
 //!
