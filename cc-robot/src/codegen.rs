@@ -1,10 +1,10 @@
 //! Code generation for any model: its tip pose and geometric Jacobian traced with the
 //! symbolic scalar of `dq-core` ([`dq_core::symbolic`]) into straight-line functions, printed
-//! as Rust, C or LaTeX. The same generic `pose` runs on `f64`, on AD duals and here on
+//! as Rust, C, JavaScript or LaTeX. The same generic `pose` runs on `f64`, on AD duals and here on
 //! expressions; the Jacobian is forward AD on expressions (`DualVec<Expr, 1>`, one pass per
 //! coordinate, the passes sharing every common subexpression).
 //!
-//! Contract of the generated code (the same in C and Rust):
+//! Contract of the generated code (the same in C, Rust and JavaScript):
 //! - `NAME_fk(q) -> [f64; 8]`: the tip as a unit dual quaternion, real part `(w, x, y, z)`
 //!   then dual part, the numbers `ccrobot fk --json` prints under `dual_quaternion`;
 //! - `NAME_jacobian(q) -> [f64; 6 * DOF]`: the geometric Jacobian `[J_v; J_w]`, row-major,
@@ -26,6 +26,7 @@
 use dq_core::symbolic::{Expr, Function, trace};
 use dq_core::{DualVec, Scalar};
 
+use crate::chain::Chain;
 use crate::error::RobotError;
 use crate::kinematics::Kinematics;
 use crate::kinematics::ad::angular;
@@ -111,6 +112,55 @@ pub fn jacobian_at<K: Kinematics>(model: &K, name: &str, q: &[Expr]) -> Result<F
     Ok(Function::new(name, dof, outputs))
 }
 
+/// The shortening of every tendon of `chain` (mm, in the order of
+/// [`tendon_rows`](crate::ConfigurationSpace::tendon_rows)) as a function of `q`.
+///
+/// ```
+/// let robot = cc_robot::presets::paper_robot();
+/// let f = cc_robot::codegen::tendons_function(&robot, "l").unwrap();
+/// let q = [0.5, 0.0, 0.0, 0.0];
+/// assert!((f.outputs[0].evaluate(&q) - 5.0).abs() < 1e-12); // R phi = 10 mm x 0.5 rad
+/// ```
+pub fn tendons_function(chain: &Chain, name: &str) -> Result<Function, RobotError> {
+    let space = chain.space();
+    let q = variables(space.dof());
+    let out = trace(|| -> Result<Vec<Expr>, RobotError> {
+        let mut out = vec![Expr::constant(0.0); space.tendon_rows().len()];
+        space.tendon_shortenings_into(&q, &mut out)?;
+        Ok(out)
+    })??;
+    Ok(Function::new(name, space.dof(), out))
+}
+
+/// The frames of `at` (`(section, s)` as in [`Chain::frames_at`]) as a function of `q`:
+/// eight numbers per frame, as [`fk_function`]'s.
+///
+/// ```
+/// let robot = cc_robot::presets::paper_robot();
+/// let f = cc_robot::codegen::frames_function(&robot, "x", &[(1, 0.5)]).unwrap();
+/// assert_eq!(f.outputs.len(), 8);
+/// assert_eq!(f.outputs[7].evaluate(&[0.0; 4]), 360.0); // z = 720 mm, halved in the dual part
+/// ```
+pub fn frames_function(chain: &Chain, name: &str, at: &[(usize, f64)]) -> Result<Function, RobotError> {
+    let q = variables(chain.dof());
+    let frames = trace(|| chain.frames_at(&q, at))??;
+    Ok(Function::new(name, chain.dof(), frames.iter().flat_map(|f| f.pose.to_array()).collect()))
+}
+
+/// The frames of [`Chain::backbone_poses`] (`per_section` intervals a section) as a function
+/// of `q`: eight numbers per frame, in the order of [`Chain::backbone_layout`].
+///
+/// ```
+/// let robot = cc_robot::presets::paper_robot();
+/// let f = cc_robot::codegen::backbone_function(&robot, "b", 4).unwrap();
+/// assert_eq!(f.outputs.len(), 8 * 9);
+/// ```
+pub fn backbone_function(chain: &Chain, name: &str, per_section: usize) -> Result<Function, RobotError> {
+    let q = variables(chain.dof());
+    let poses = trace(|| chain.backbone_poses(&q, per_section))??;
+    Ok(Function::new(name, chain.dof(), poses.into_iter().flat_map(|x| x.to_array()).collect()))
+}
+
 /// LaTeX names of the coordinates of `model` (`\varphi_{1}`, `\delta_{1}`, `u_{2}`, `L_{2}`, `\tau_{1}`;
 /// `\theta_{k}` and `d_{k}` for the `k`-th joint, revolute or prismatic).
 ///
@@ -141,7 +191,7 @@ pub fn latex_names<K: Kinematics>(model: &K) -> Vec<String> {
         .collect()
 }
 
-/// A robot name as a lower-case Rust and C identifier (`"paper (through routing)"` ->
+/// A robot name as a lower-case Rust, C and JavaScript identifier (`"paper (through routing)"` ->
 /// `paper_through_routing`).
 ///
 /// ```
@@ -225,6 +275,7 @@ pub fn source<K: Kinematics>(
     Ok(match language {
         Language::Rust => format!("// {header}\n\n{}", Function::rust_module(&functions)),
         Language::C => format!("/* {header} */\n{}", Function::c_module(&functions)),
+        Language::JavaScript => format!("// {header}\n{}", Function::javascript_module(&functions)),
         Language::Latex => {
             let names = latex_names(model);
             let names: Vec<&str> = names.iter().map(String::as_str).collect();

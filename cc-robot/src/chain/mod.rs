@@ -21,7 +21,7 @@ mod builder;
 mod compose;
 mod frames;
 
-pub use backbone::MAX_BACKBONE_POINTS;
+pub use backbone::{BackbonePoint, MAX_BACKBONE_POINTS};
 pub use builder::ChainBuilder;
 pub use frames::BackboneFrame;
 

@@ -442,12 +442,12 @@ impl Robot {
     }
 
     /// The tip pose (``what="fk"``), the geometric Jacobian (``"jacobian"``) or both
-    /// (``"all"``) as straight-line source code in ``lang`` (``rust``, ``c`` or ``latex``):
+    /// (``"all"``) as straight-line source code in ``lang`` (``rust``, ``c``, ``js`` or ``latex``):
     /// what ``ccrobot codegen`` prints; functions ``NAME_fk``, ``NAME_jacobian``.
     #[pyo3(signature = (lang, what = "all", name = None))]
     fn codegen(&self, lang: &str, what: &str, name: Option<&str>) -> Outcome<String> {
-        let language =
-            Language::parse(lang).ok_or_else(|| Failure::unknown("lang", lang, "\"rust\", \"c\" or \"latex\""))?;
+        let language = Language::parse(lang)
+            .ok_or_else(|| Failure::unknown("lang", lang, "\"rust\", \"c\", \"js\" or \"latex\""))?;
         let generated = codegen::Generated::parse(what)
             .ok_or_else(|| Failure::unknown("what", what, "\"fk\", \"jacobian\" or \"all\""))?;
         let prefix = codegen::identifier(name.unwrap_or(self.chain.name()));

@@ -1,5 +1,5 @@
-//! `ccrobot codegen`: a model's tip pose or geometric Jacobian as straight-line Rust, C or
-//! LaTeX, traced through the same generic kinematics with the symbolic scalar.
+//! `ccrobot codegen`: a model's tip pose or geometric Jacobian as straight-line Rust, C,
+//! JavaScript or LaTeX, traced through the same generic kinematics with the symbolic scalar.
 
 use std::path::PathBuf;
 
@@ -16,8 +16,8 @@ use super::args::Common;
 pub struct CodegenArgs {
     #[command(flatten)]
     common: Common,
-    /// Output language: rust, c or latex.
-    #[arg(long, value_name = "rust|c|latex")]
+    /// Output language: rust, c, js (JavaScript) or latex.
+    #[arg(long, value_name = "rust|c|js|latex")]
     lang: String,
     /// What to generate: fk, jacobian, or all (both, sharing the helpers).
     #[arg(long, value_name = "fk|jacobian|all")]
@@ -44,7 +44,7 @@ pub fn generate<K: Kinematics>(model: &K, name: &str, lang: &str, what: &str) ->
 /// [`generate`] with the robot's name for the header.
 fn generate_for<K: Kinematics>(model: &K, robot: &str, name: &str, lang: &str, what: &str) -> Result<String, CliError> {
     let language = Language::parse(lang)
-        .ok_or_else(|| CliError::Input(format!("--lang must be rust, c or latex, got {lang:?}")))?;
+        .ok_or_else(|| CliError::Input(format!("--lang must be rust, c, js or latex, got {lang:?}")))?;
     let what_enum = Generated::parse(what)
         .ok_or_else(|| CliError::Input(format!("--what must be fk, jacobian or all, got {what:?}")))?;
     let labels = model.space().labels().join(", ");
