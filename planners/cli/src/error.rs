@@ -25,6 +25,9 @@ pub enum AppError {
     /// A scene rejected its obstacles.
     #[error(transparent)]
     Scene(#[from] cc_robot::SceneError),
+    /// Input that does not fit (a plan for another robot, say); the message says what.
+    #[error("{0}")]
+    Input(String),
     /// A scenario the reproduction plans did not come out as it must (a plan around an
     /// obstacle failed).
     #[error("{0}")]

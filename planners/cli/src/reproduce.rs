@@ -102,12 +102,13 @@ fn median(mut v: Vec<Duration>) -> f64 {
     v.get(v.len() / 2).map_or(0.0, Duration::as_secs_f64)
 }
 
-/// Runs everything and writes the ten files into `options.out`; `progress(done, total, what)`
+/// Runs everything and writes the eleven files into `options.out` (the last, `robot.html`,
+/// is the page of `ccrobot view` for the paper robot); `progress(done, total, what)`
 /// is called as work proceeds.
 ///
 /// ```no_run
 /// let report = ccrobot::reproduce::run(&Default::default(), &mut |_, _, _| {}).unwrap();
-/// assert_eq!(report.files.len(), 10);
+/// assert_eq!(report.files.len(), 11);
 /// ```
 pub fn run(options: &ReproduceOptions, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Report, AppError> {
     std::fs::create_dir_all(&options.out)
@@ -134,6 +135,9 @@ pub fn run(options: &ReproduceOptions, progress: &mut dyn FnMut(usize, usize, &s
     progress(18, total, "obstacles");
     let obstacles = crate::obstacles_plot::ball_scenario(&options.out)?;
     files.extend(obstacles.files.clone());
+    let page = options.out.join("robot.html");
+    write(&page, &crate::view::page(&robot, None, None)?)?;
+    files.push(page);
     progress(19, total, "done");
     Ok(Report { table, files, figure6_max_error, figure5_max_dq_error, statics, obstacles })
 }

@@ -614,3 +614,54 @@ fn the_book_lists_every_command_with_real_options() {
     }
     assert_eq!(rows.len(), commands.len(), "the book's table has rows for commands that do not exist");
 }
+
+#[test]
+fn view_writes_one_offline_page_for_every_robot() {
+    let dir = std::env::temp_dir().join(format!("ccrobot-view-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let snake = concat!(env!("CARGO_MANIFEST_DIR"), "/../../cc-robot/robots/snake.toml");
+    for robot in ["paper", "paper_through", "peer", "lwr4", "panda", "catheter", "lwr4_tdcr", snake] {
+        let out = dir.join("robot.html");
+        let (code, stdout, err) = ccrobot(&["view", "--robot", robot, "--out", out.to_str().unwrap()]);
+        assert_eq!(code, 0, "{robot}: {err}");
+        assert!(stdout.starts_with("wrote ") && stdout.contains("kB"), "{stdout}");
+        let page = std::fs::read_to_string(&out).unwrap();
+        // self-contained: no address to fetch, every script inline
+        for outside in ["http://", "https://", "src=", "href=", "import "] {
+            assert!(!page.contains(outside), "{robot}: the page refers to something outside ({outside})");
+        }
+        for function in ["robot_fk", "robot_ik_jacobian", "robot_tendons", "robot_backbone", "robot_disks"] {
+            assert!(page.contains(&format!("function {function}(q)")), "{robot}: no {function}");
+        }
+    }
+    // a scene and a plan
+    let (code, plan, err) = ccrobot(&["plan", "--target=300,100,800", "--json", "--out", dir.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let plan_file = dir.join("plan.json");
+    std::fs::write(&plan_file, plan).unwrap();
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/../../cc-robot/scenes/port.toml");
+    let out = dir.join("plan.html");
+    let (code, _, err) =
+        ccrobot(&["view", "--plan", plan_file.to_str().unwrap(), "--scene", scene, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let page = std::fs::read_to_string(&out).unwrap();
+    assert!(page.contains(r#""kind":"port""#) && page.contains(r#""plan":{"q":"#), "the scene or the plan is missing");
+
+    // bad input: exit 2, one line that says what is wrong
+    let missing = dir.join("missing.json");
+    std::fs::write(dir.join("bad.json"), "{\"labels\": [\"phi1\"]}").unwrap();
+    let bad = dir.join("bad.json");
+    let cases: [(&[&str], &str); 5] = [
+        (&["view", "--plan", missing.to_str().unwrap()], "cannot read the plan"),
+        (&["view", "--plan", bad.to_str().unwrap()], "tendon_labels"),
+        (&["view", "--robot", "lwr4", "--plan", plan_file.to_str().unwrap()], "are not the robot's"),
+        (&["view", "--coords", "xyz"], "--coords must be phi-delta or uv"),
+        (&["view", "--scene", missing.to_str().unwrap()], "missing.json"),
+    ];
+    for (args, message) in cases {
+        let (code, _, err) = ccrobot(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(message) && err.trim_end().lines().count() == 1, "{args:?}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}

@@ -228,3 +228,93 @@ fn the_book_figures_are_drawn_by_the_model() {
     let chain = ccrobot::figures::chain_svg().unwrap();
     check_up_to_date(&chain, include_str!("../../../book/src/images/chain.svg"), "../../book/src/images/chain.svg");
 }
+
+/// Runs `script` in Node.js and returns what it prints, or `None` when Node.js is not
+/// installed (any other failure fails the test).
+fn node(script: &str) -> Option<String> {
+    let file = std::env::temp_dir().join(format!("ccrobot-codegen-{}.js", std::process::id()));
+    std::fs::write(&file, script).unwrap();
+    let out = match Command::new("node").arg(&file).output() {
+        Ok(out) => out,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            eprintln!("no Node.js to check the JavaScript output: {e}");
+            return None;
+        }
+        Err(e) => panic!("cannot run node: {e}"),
+    };
+    let _ = std::fs::remove_file(file);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    Some(String::from_utf8(out.stdout).unwrap())
+}
+
+#[test]
+fn generated_javascript_agrees_with_the_generic_path() {
+    // the tip pose and Jacobian of two robots, and the page's five functions of the Snake
+    let paper = presets::paper_robot();
+    let catheter = presets::catheter();
+    let snake = Chain::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../../cc-robot/robots/snake.toml")).unwrap();
+    let mut configurations: Vec<(String, Vec<f64>)> = Vec::new();
+    for k in 0..40 {
+        let bend = |i| if k == 0 { 0.0 } else { sample(k, i, 0.0, 1.5) };
+        let angle = |i| if k == 0 { 0.0 } else { sample(k, i, -3.0, 3.0) };
+        configurations.push(("paper".into(), vec![bend(0), angle(1), bend(2), angle(3)]));
+        let stage = if k == 0 { 0.0 } else { sample(k, 6, 0.0, 250.0) };
+        configurations.push(("catheter".into(), vec![stage, angle(1), bend(2), angle(3), bend(4), angle(5)]));
+        let (u, v) = if k == 0 { (0.0, 0.0) } else { (sample(k, 7, -1.0, 1.0), sample(k, 8, -1.0, 1.0)) };
+        configurations.push(("snake".into(), vec![bend(0), angle(1), u, v, sample(k, 9, 100.0, 140.0)]));
+    }
+    let sources = [
+        ccrobot::cli::generate(&paper, "paper", "js", "all").unwrap(),
+        ccrobot::cli::generate(&catheter, "catheter", "js", "all").unwrap(),
+        ccrobot::view::generated(&snake).unwrap(),
+    ];
+    let calls = configurations
+        .iter()
+        .map(|(robot, q)| {
+            let q = format!("{q:?}");
+            match robot.as_str() {
+                "snake" => format!(
+                    "[robot_fk({q}), robot_tendons({q}), robot_backbone({q}), robot_disks({q}), robot_ik_jacobian({q})]"
+                ),
+                name => format!("[{name}_fk({q}), {name}_jacobian({q})]"),
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(",\n");
+    let script = format!("{}\nconsole.log(JSON.stringify([{calls}]));", sources.join("\n"));
+    let Some(printed) = node(&script) else { return };
+    let results: Vec<Vec<Vec<f64>>> = serde_json::from_str(&printed).unwrap();
+    let uv = snake.with_coordinates(cc_robot::Coordinates::BendingVector);
+    for ((robot, q), got) in configurations.iter().zip(&results) {
+        let expected: Vec<Vec<f64>> = match robot.as_str() {
+            "paper" | "catheter" => {
+                let model = if robot == "paper" { &paper } else { &catheter };
+                let j = model.geometric_jacobian(q).unwrap();
+                let jac = row_major(&j);
+                vec![model.pose(q).unwrap().to_array().to_vec(), jac]
+            }
+            _ => {
+                let dl = snake.space().tendon_shortening(q).unwrap().concat();
+                let backbone = snake.backbone_poses(q, ccrobot::view::INTERVALS_PER_SECTION).unwrap();
+                // the page's disks: the Snake has none
+                let j = uv.geometric_jacobian(q).unwrap();
+                let jac = row_major(&j);
+                vec![
+                    snake.pose(q).unwrap().to_array().to_vec(),
+                    dl,
+                    backbone.iter().flat_map(|x| x.to_array()).collect(),
+                    Vec::new(),
+                    jac,
+                ]
+            }
+        };
+        assert_eq!(got.len(), expected.len());
+        for (g, e) in got.iter().zip(&expected) {
+            assert!(g.len() == e.len() && close(g, e), "{robot} at {q:?}: JavaScript {g:?}, library {e:?}");
+        }
+    }
+}
+
+fn row_major(j: &nalgebra::Matrix6xX<f64>) -> Vec<f64> {
+    (0..j.nrows()).flat_map(|r| (0..j.ncols()).map(move |c| j[(r, c)])).collect()
+}

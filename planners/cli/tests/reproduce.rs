@@ -1,4 +1,4 @@
-//! `ccrobot reproduce` writes the ten files with the right structure and numbers.
+//! `ccrobot reproduce` writes the eleven files with the right structure and numbers.
 
 use std::process::Command;
 
@@ -21,6 +21,7 @@ fn reproduce_writes_all_files() {
         "statics.png",
         "obstacles.csv",
         "obstacles.png",
+        "robot.html",
     ] {
         assert!(dir.join(f).metadata().map(|m| m.len() > 100).unwrap_or(false), "{f}");
     }

@@ -8,9 +8,9 @@ use clap::Args;
 use super::CliError;
 use planners::{AnyModel, ModelKind};
 
-/// Robot, coordinates, model and output format.
+/// The robot and its coordinates.
 #[derive(Debug, Clone, Args)]
-pub struct Common {
+pub struct RobotArgs {
     /// A TOML robot file, or a built-in robot by name: paper, paper_through, peer, lwr4,
     /// panda, catheter, lwr4_tdcr (default: paper, the paper's two-section robot).
     #[arg(long, value_name = "FILE")]
@@ -19,18 +19,9 @@ pub struct Common {
     /// robot file's, per section; phi-delta for the built-in robot).
     #[arg(long, value_name = "phi-delta|uv")]
     pub coords: Option<String>,
-    /// Kinematic model: dq, dh or dh-taylor.
-    #[arg(long, default_value = "dq", value_name = "dq|dh|dh-taylor")]
-    pub model: String,
-    /// Truncation order of the dh-taylor model (highest power of phi kept).
-    #[arg(long, default_value_t = DEFAULT_TAYLOR_ORDER)]
-    pub taylor_order: u32,
-    /// Print one JSON object on stdout instead of a table.
-    #[arg(long)]
-    pub json: bool,
 }
 
-impl Common {
+impl RobotArgs {
     /// The robot, in the requested coordinates if `--coords` is given (else its own).
     pub fn chain(&self) -> Result<Chain, CliError> {
         let coords = match self.coords.as_deref() {
@@ -49,12 +40,35 @@ impl Common {
             None => chain,
         })
     }
+}
+
+/// Robot, coordinates, model and output format.
+#[derive(Debug, Clone, Args)]
+pub struct Common {
+    /// The robot and its coordinates.
+    #[command(flatten)]
+    pub robot: RobotArgs,
+    /// Kinematic model: dq, dh or dh-taylor.
+    #[arg(long, default_value = "dq", value_name = "dq|dh|dh-taylor")]
+    pub model: String,
+    /// Truncation order of the dh-taylor model (highest power of phi kept).
+    #[arg(long, default_value_t = DEFAULT_TAYLOR_ORDER)]
+    pub taylor_order: u32,
+    /// Print one JSON object on stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl Common {
+    /// The robot, in the requested coordinates if `--coords` is given (else its own).
+    pub fn chain(&self) -> Result<Chain, CliError> {
+        self.robot.chain()
+    }
 
     /// The requested model of the robot.
     pub fn model(&self) -> Result<AnyModel, CliError> {
         self.model_of(&self.chain()?)
     }
-
     /// The requested model of `chain` (the robot of [`chain`](Self::chain), read once).
     pub fn model_of(&self, chain: &Chain) -> Result<AnyModel, CliError> {
         let kind = ModelKind::parse(&self.model)

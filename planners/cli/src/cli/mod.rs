@@ -1,5 +1,5 @@
 //! The `ccrobot` command-line program: `fk`, `jacobian`, `tendons`, `frames`, `ik`, `plan`, `workspace`,
-//! `statics`, `reproduce`, `bench`, `codegen`. Bad input exits with status 2 and one line on stderr.
+//! `statics`, `reproduce`, `bench`, `codegen`, `view`. Bad input exits with status 2 and one line on stderr.
 
 mod args;
 mod bench;
@@ -8,6 +8,7 @@ mod commands;
 mod frames;
 mod obstacles;
 mod statics;
+mod view;
 mod workspace;
 
 use std::ffi::OsString;
@@ -52,8 +53,11 @@ enum Command {
     Reproduce(commands::ReproduceArgs),
     /// Time the core operations in-process (median of repeated runs).
     Bench(bench::BenchArgs),
-    /// The tip pose or geometric Jacobian as straight-line Rust, C or LaTeX.
+    /// The tip pose or geometric Jacobian as straight-line Rust, C, JavaScript or LaTeX.
     Codegen(codegen::CodegenArgs),
+    /// One self-contained web page of the robot: 3-D view, a slider per coordinate, a
+    /// draggable IK target, the scene, plan playback (works offline from file://).
+    View(view::ViewArgs),
     /// The shape under tendon tensions and a tip load: constant curvature or Cosserat rod
     /// (exit status 3 when not converged).
     Statics(statics::StaticsArgs),
@@ -100,6 +104,7 @@ impl From<crate::AppError> for CliError {
         match e {
             crate::AppError::Plan(p) => p.into(),
             crate::AppError::Robot(r) => r.into(),
+            crate::AppError::Input(m) => Self::Input(m),
             other => Self::Failed(other.to_string()),
         }
     }
@@ -129,7 +134,7 @@ where
                 ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
                     // bad input: one line, as everywhere
                     eprintln!(
-                        "ccrobot: a command is needed: fk, jacobian, tendons, frames, ik, plan, control, clearance, workspace, statics, reproduce, bench or codegen (see 'ccrobot --help')"
+                        "ccrobot: a command is needed: fk, jacobian, tendons, frames, ik, plan, control, clearance, workspace, statics, reproduce, bench, codegen or view (see 'ccrobot --help')"
                     );
                     2
                 }
@@ -155,6 +160,7 @@ where
         Command::Reproduce(a) => commands::reproduce(&a),
         Command::Bench(a) => bench::bench(&a),
         Command::Codegen(a) => codegen::codegen(&a),
+        Command::View(a) => view::view(&a),
         Command::Statics(a) => statics::statics(&a),
         Command::Clearance(a) => obstacles::clearance(&a),
         Command::Control(a) => obstacles::control(&a),
