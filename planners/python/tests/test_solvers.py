@@ -1,5 +1,5 @@
 """IK, plans, statics and code generation give the Rust library's results for the same
-inputs (``rust_results.json``, written by the Rust test ``tests/tests/python_fixtures.rs``)."""
+inputs (``rust_results.json``, written by the Rust test ``tests/tests/integration/python_fixtures.rs``)."""
 
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
 //! AD Jacobians against central differences; rank at the straight configuration.
 
-mod common;
+use crate::common;
 
 use cc_robot::prelude::*;
 use cc_robot::{InBendingVector, presets};

@@ -1,6 +1,6 @@
 //! Forward kinematics against the independent homogeneous-matrix model.
 
-mod common;
+use crate::common;
 
 use cc_robot::prelude::*;
 use cc_robot::{DEFAULT_TAYLOR_ORDER, presets};

@@ -1,6 +1,6 @@
 //! Tendon maps both ways, both routings, and bad input.
 
-mod common;
+use crate::common;
 
 use cc_robot::prelude::*;
 use cc_robot::presets;

@@ -7,9 +7,9 @@ use cc_robot::presets;
 use cc_robot::statics::{Load, Shape, Statics, StaticsError, StaticsModel, StaticsOptions};
 use dq_core::{Quaternion, vec3};
 
-mod common;
+use crate::common;
 
-const PEER_TOML: &str = include_str!("../robots/peer.toml");
+const PEER_TOML: &str = include_str!("../../robots/peer.toml");
 
 fn peer() -> Statics {
     Statics::new(&presets::peer_robot()).unwrap()

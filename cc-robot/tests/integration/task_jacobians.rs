@@ -2,7 +2,7 @@
 //! generic tendon map against central differences, on runtime chains and macro robots, both
 //! routings, at random configurations and at the straight one.
 
-mod common;
+use crate::common;
 
 use cc_robot::examples::{Gripper, Snake};
 use cc_robot::prelude::*;
@@ -87,8 +87,8 @@ fn robots() -> Vec<Chain> {
         Gripper.to_chain(),
         presets::peer_robot(),
         twisting(),
-        Chain::from_toml(include_str!("../robots/catheter.toml")).unwrap(),
-        Chain::from_toml(include_str!("../robots/lwr4_tdcr.toml")).unwrap(),
+        Chain::from_toml(include_str!("../../robots/catheter.toml")).unwrap(),
+        Chain::from_toml(include_str!("../../robots/lwr4_tdcr.toml")).unwrap(),
     ]
 }
 

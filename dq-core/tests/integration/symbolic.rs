@@ -1,7 +1,7 @@
 //! The symbolic scalar against `f64`: the same generic code, traced and evaluated, gives the
 //! same numbers; folding never changes a value; branches are reported.
 
-mod common;
+use crate::common;
 
 use approx::relative_eq;
 use common::*;

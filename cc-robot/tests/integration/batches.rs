@@ -1,7 +1,7 @@
 //! Batches and SIMD lanes: the same generic kinematics on four configurations at once equals
 //! the one-by-one results, on every model; batches on one core and on every core agree.
 
-mod common;
+use crate::common;
 
 use cc_robot::examples::{Gripper, Snake};
 use cc_robot::prelude::*;

@@ -93,8 +93,8 @@ fn an_axis_joint_turns_or_slides_along_its_unit_axis() {
     assert_eq!(d.real.to_array().map(|c| c.eps[0]), [0.0, 0.5 * h, 0.5 * h, 0.0]);
 }
 
-const CATHETER: &str = include_str!("../robots/catheter.toml");
-const LWR4_TDCR: &str = include_str!("../robots/lwr4_tdcr.toml");
+const CATHETER: &str = include_str!("../../robots/catheter.toml");
+const LWR4_TDCR: &str = include_str!("../../robots/lwr4_tdcr.toml");
 
 fn file_error(text: &str) -> String {
     Chain::from_toml(text).unwrap_err().to_string()

@@ -2,7 +2,7 @@
 //! through the generic clearance and against finite differences, the sampling bound, and
 //! scene files' errors with their lines.
 
-mod common;
+use crate::common;
 
 use cc_robot::{Chain, Kinematics, Obstacle, SamplePoint, Scene, presets};
 use common::Rng;

@@ -1,6 +1,6 @@
 //! Property tests of the quaternion and dual-quaternion algebra.
 
-mod common;
+use crate::common;
 
 use approx::relative_eq;
 use common::*;

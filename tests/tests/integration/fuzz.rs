@@ -1,6 +1,6 @@
 //! A fuzz-style layer: configurations, targets, robot descriptions and loads that mix valid, extreme (+-0, subnormals, 1e308, huge counts) and malformed values. Every
 //! call returns a value or a typed error: it never panics, and a value inside the model's
-//! domain is finite. (Command lines: `planners/cli/tests/fuzz_cli.rs`.)
+//! domain is finite. (Command lines: `planners/cli/tests/integration/fuzz_cli.rs`.)
 
 use cc_robot::examples::Snake;
 use cc_robot::prelude::*;

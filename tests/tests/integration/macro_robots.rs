@@ -8,7 +8,7 @@ use cc_robot::prelude::*;
 use cc_robot::presets;
 
 /// The robot file that describes `Snake`.
-const SNAKE_TOML: &str = include_str!("../../cc-robot/robots/snake.toml");
+const SNAKE_TOML: &str = include_str!("../../../cc-robot/robots/snake.toml");
 
 fn rel_close(a: &[f64], b: &[f64], tol: f64) -> bool {
     let scale = a.iter().chain(b).fold(1.0_f64, |m, v| m.max(v.abs()));
