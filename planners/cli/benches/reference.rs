@@ -5,7 +5,7 @@
 use std::hint::black_box;
 
 use cc_robot::{Parallelism, poses_batch, presets};
-use ccrobot::reference_fk::{num_dual_position_jacobian, paper_closed_form_f64};
+use ccrobot::reference_fk::{num_dual_position_jacobian, paper_tip_dual_quaternion};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 const Q: [f64; 4] = [0.50077283, 0.84570048, 1.037373, 0.63563323];
@@ -13,7 +13,7 @@ const BATCH: usize = 65_536;
 
 fn benches(c: &mut Criterion) {
     let mut g = c.benchmark_group("fk");
-    g.bench_function("closed-form", |b| b.iter(|| black_box(paper_closed_form_f64(black_box(&Q)))));
+    g.bench_function("closed-form", |b| b.iter(|| black_box(paper_tip_dual_quaternion(black_box(&Q)))));
     let robot = presets::paper_robot();
     let qs: Vec<f64> = (0..BATCH).flat_map(|k| Q.map(|v| v + 1e-4 * k as f64)).collect();
     let mut poses = vec![dq_core::DualQuaternion::identity(); BATCH];

@@ -66,39 +66,45 @@ pub fn num_dual_position_jacobian(q: &[f64; 4]) -> (nalgebra::SVector<f64, 3>, n
     )
 }
 
-/// [`paper_closed_form`] written out for `f64` alone, as a hand-written closed form would be
-/// (the `fk/closed-form` reference: no generic code in the way).
+/// The paper robot's tip as its eight dual-quaternion numbers, written out by hand: the
+/// tightest closed form (the `fk/closed-form` reference). With `h = phi / 2`, an arc is
+/// `(cos h, -sin(delta) sin h, cos(delta) sin h, 0)` plus `eps (0, 0, 0, L sinc(h) / 2)`
+/// (its dual part `p r / 2` has only a z component), and the product of two such arcs
+/// needs 14 multiplications: 8 for the rotation, 6 for the dual part.
 ///
 /// ```
+/// use cc_robot::{Kinematics, presets};
 /// let q = [0.50077283, 0.84570048, 1.037373, 0.63563323];
-/// let (r, p) = ccrobot::reference_fk::paper_closed_form_f64(&q);
-/// let (r2, p2) = ccrobot::reference_fk::paper_closed_form(&q);
-/// assert!((p[0] - p2[0]).abs() < 1e-9 && (r[3] - r2[3]).abs() < 1e-15);
+/// let x = ccrobot::reference_fk::paper_tip_dual_quaternion(&q);
+/// let expected = presets::paper_robot().pose(&q).unwrap().to_array();
+/// assert!(x.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// assert_eq!(ccrobot::reference_fk::paper_tip_dual_quaternion(&[0.0; 4])[7], 480.0);
 /// ```
 #[must_use]
 #[inline(never)]
-pub fn paper_closed_form_f64(q: &[f64; 4]) -> ([f64; 4], [f64; 3]) {
-    let length = cc_robot::presets::PAPER_SECTION_LENGTH;
-    let section = |phi: f64, delta: f64| {
+pub fn paper_tip_dual_quaternion(q: &[f64; 4]) -> [f64; 8] {
+    let half_length = 0.5 * cc_robot::presets::PAPER_SECTION_LENGTH;
+    let arc = |phi: f64, delta: f64| {
         let h = 0.5 * phi;
         let (sh, ch) = h.sin_cos();
         let (sd, cd) = delta.sin_cos();
-        let k = if h.abs() < 1e-4 { 1.0 - h * h / 6.0 } else { sh / h };
-        let radial = length * sh * k;
-        ([ch, -sd * sh, cd * sh], [radial * cd, radial * sd, length * ch * k])
+        // sin(h) / h, by its series where the quotient loses digits (and at 0)
+        let h2 = h * h;
+        let sinc = if h2 < 1e-8 { 1.0 - h2 * (1.0 / 6.0) } else { sh / h };
+        [ch, -sd * sh, cd * sh, half_length * sinc]
     };
-    let ([w1, x1, y1], p1) = section(q[0], q[1]);
-    let ([w2, x2, y2], p2) = section(q[2], q[3]);
-    // both rotations have z = 0
-    let r = [w1 * w2 - x1 * x2 - y1 * y2, w1 * x2 + x1 * w2, w1 * y2 + y1 * w2, x1 * y2 - y1 * x2];
-    let t = [y1 * p2[2], -x1 * p2[2], x1 * p2[1] - y1 * p2[0]];
-    let tt = [y1 * t[2], -x1 * t[2], x1 * t[1] - y1 * t[0]];
-    let p = [
-        p1[0] + p2[0] + 2.0 * (w1 * t[0] + tt[0]),
-        p1[1] + p2[1] + 2.0 * (w1 * t[1] + tt[1]),
-        p1[2] + p2[2] + 2.0 * (w1 * t[2] + tt[2]),
-    ];
-    (r, p)
+    let [a0, a1, a2, a7] = arc(q[0], q[1]);
+    let [b0, b1, b2, b7] = arc(q[2], q[3]);
+    [
+        a0 * b0 - a1 * b1 - a2 * b2,
+        a0 * b1 + a1 * b0,
+        a0 * b2 + a2 * b0,
+        a1 * b2 - a2 * b1,
+        0.0,
+        a2 * b7 - a7 * b2,
+        a7 * b1 - a1 * b7,
+        a0 * b7 + a7 * b0,
+    ]
 }
 
 /// The KUKA LWR4's tip as the product of its seven standard DH matrices, each written out

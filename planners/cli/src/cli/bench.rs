@@ -92,7 +92,7 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
         (
             "fk/closed-form",
             median_ns(n, || {
-                let _ = black_box(crate::reference_fk::paper_closed_form_f64(black_box(&Q)));
+                let _ = black_box(crate::reference_fk::paper_tip_dual_quaternion(black_box(&Q)));
             }),
         ),
         (

@@ -4,4 +4,5 @@
 mod cli;
 mod codegen;
 mod fuzz_cli;
+mod reference;
 mod reproduce;
