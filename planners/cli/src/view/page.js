@@ -455,14 +455,14 @@
     }
     ik.iterations++;
   }
+  // the 3 x 3 system A y = b by Cramer's rule (A is symmetric positive definite here)
   function solve3(A, b) {
-    const [a, c] = [A, b];
     const det = (m) =>
       m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
       m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
       m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-    const d = det(a);
-    return [0, 1, 2].map((k) => det(a.map((row, r) => row.map((v, j) => (j === k ? c[r] : v)))) / d);
+    const d = det(A);
+    return [0, 1, 2].map((k) => det(A.map((row, r) => row.map((v, j) => (j === k ? b[r] : v)))) / d);
   }
 
   // ---------- target: typed or dragged ----------
