@@ -120,7 +120,7 @@
   // ---------- camera ----------
   const canvas = document.getElementById("view");
   const ctx = canvas.getContext("2d");
-  const cam = { yaw: -0.9, pitch: 0.3, dist: 1.45 * R.extent, center: R.center.slice(), fov: 0.9 };
+  const cam = { yaw: -0.9, pitch: 0.3, dist: 1.65 * R.extent, center: R.center.slice(), fov: 0.9 };
   function basis() {
     const cp = Math.cos(cam.pitch);
     const back = [cp * Math.cos(cam.yaw), cp * Math.sin(cam.yaw), Math.sin(cam.pitch)];
