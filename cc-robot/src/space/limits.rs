@@ -24,7 +24,16 @@ impl ConfigurationSpace {
         if let Some(i) = q.iter().position(|v| !v.is_finite()) {
             return Some(Broken::Box(i)); // a NaN or infinite delta too, which the box skips
         }
-        for (k, (_, s)) in self.sections.iter().enumerate() {
+        for (k, (at, s)) in self.sections.iter().enumerate() {
+            // in (phi, delta), with every bending plane allowed, the bend is phi itself: no
+            // sine or cosine (samplers call this once per draw)
+            if s.coordinates == Coordinates::PhiDelta && s.bends_in_every_plane() {
+                let phi = q[*at].abs();
+                if phi > s.max_bending + tol {
+                    return Some(Broken::Bending { section: k, phi });
+                }
+                continue;
+            }
             let (u, v, _) = self.bending(q, k);
             // squares first (no hypot on the common path), with a margin below rounding so
             // that hypot decides every close case
@@ -38,6 +47,11 @@ impl ConfigurationSpace {
             if s.plane_excess(u, v) > tol {
                 return Some(Broken::Plane { section: k, delta: v.atan2(u) });
             }
+        }
+        // tendon travel, where some tendon has a limit (the shortenings cost a sine and a
+        // cosine per section)
+        if self.tendon_rows.iter().all(|r| r.max_travel.is_none()) {
+            return None;
         }
         let mut broken = None;
         self.for_each_tendon_shortening(q, |r, row, dl| {
