@@ -48,9 +48,7 @@ impl ConfigurationSpace {
                 return Some(Broken::Plane { section: k, delta: v.atan2(u) });
             }
         }
-        // tendon travel, where some tendon has a limit (the shortenings cost a sine and a
-        // cosine per section)
-        if self.tendon_rows.iter().all(|r| r.max_travel.is_none()) {
+        if !self.has_travel_limits() {
             return None;
         }
         let mut broken = None;
@@ -89,10 +87,18 @@ impl ConfigurationSpace {
                 || (!s.bends_in_every_plane() && phi > margin && s.plane_excess(u, v) >= -margin)
         });
         let mut pulled = false;
-        self.for_each_tendon_shortening(q, |_, row, dl: f64| {
-            pulled |= row.max_travel.is_some_and(|m| dl.abs() >= m - margin);
-        });
+        if self.has_travel_limits() {
+            self.for_each_tendon_shortening(q, |_, row, dl: f64| {
+                pulled |= row.max_travel.is_some_and(|m| dl.abs() >= m - margin);
+            });
+        }
         boxed || bent || pulled
+    }
+
+    /// Whether some tendon has a travel limit: the tendon pass of the limit checks (a sine
+    /// and a cosine per section for the shortenings) is skipped otherwise.
+    fn has_travel_limits(&self) -> bool {
+        self.tendon_rows.iter().any(|r| r.max_travel.is_some())
     }
 
     /// `true` when `q` (of this space's length) satisfies every limit of
