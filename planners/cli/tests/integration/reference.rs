@@ -7,13 +7,8 @@ use ccrobot::reference_fk::paper_tip_dual_quaternion;
 #[test]
 fn the_closed_form_reference_is_the_librarys_pose() {
     let robot = presets::paper_robot();
-    let mut state = 0x2545_f491_4f6c_dd1d_u64;
-    let mut next = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = planners::Rng::new(17);
+    let mut next = || rng.uniform();
     for k in 0..400 {
         // every fourth configuration nearly straight, below the closed form's series switch
         let bend = if k % 4 == 0 { 1e-5 * next() } else { 1.5 * next() };
