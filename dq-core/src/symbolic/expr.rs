@@ -106,6 +106,17 @@ pub enum SymbolicError {
     /// formula would hold only on one side of a branch.
     #[error("the traced code branches on the value of an expression: no single formula holds everywhere")]
     DependsOnValue,
+    /// A matrix of `rows x columns` entries was asked of a function with another number of
+    /// outputs.
+    #[error("a {rows} x {columns} matrix needs {} outputs, the function has {outputs}", rows * columns)]
+    MatrixShape {
+        /// Rows asked for.
+        rows: usize,
+        /// Columns asked for.
+        columns: usize,
+        /// The function's outputs.
+        outputs: usize,
+    },
 }
 
 /// Runs `f`, which builds expressions, and fails if it branched on the value of one.

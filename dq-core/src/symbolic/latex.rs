@@ -1,11 +1,10 @@
 //! LaTeX: an expression as one formula, and a function as an `aligned` block in which the
-//! shared subexpressions are named `t_k`.
+//! shared subexpressions are named `t_k` (its outputs as lines, or as one matrix).
 
 use std::collections::HashMap;
-use std::fmt::Write as _;
 
 use super::codegen::Function;
-use super::expr::{Expr, Node};
+use super::expr::{Expr, Node, SymbolicError};
 
 fn number(v: f64) -> String {
     if v.fract() == 0.0 && v.abs() < 1e15 { format!("{}", v as i64) } else { format!("{v}") }
@@ -154,6 +153,46 @@ impl Function {
     /// ```
     #[must_use]
     pub fn latex(&self, input_names: &[&str], output_names: &[&str]) -> String {
+        let (mut lines, outputs) = self.latex_lines(input_names);
+        for (i, o) in outputs.into_iter().enumerate() {
+            let name = output_names.get(i).map_or_else(|| format!("y_{{{i}}}"), |n| (*n).to_owned());
+            lines.push(format!("{name} &= {o}"));
+        }
+        format!("\\begin{{aligned}}\n{}\n\\end{{aligned}}", lines.join(" \\\\\n"))
+    }
+
+    /// The function as a LaTeX `aligned` block whose last line is `name = ` a `bmatrix` of
+    /// its outputs read row by row (`rows x columns` of them), after the shared
+    /// subexpressions `t_k` as in [`latex`](Self::latex).
+    ///
+    /// ```
+    /// use dq_core::Scalar;
+    /// use dq_core::symbolic::{Expr, Function};
+    /// let x = Expr::variable(0);
+    /// let f = Function::new("j", 1, vec![x.cos(), Expr::from_f64(0.0), Expr::from_f64(0.0), x]);
+    /// let tex = f.latex_matrix(&["x"], "A", 2, 2).unwrap();
+    /// assert!(tex.contains(r"A &= \begin{bmatrix}"));
+    /// assert!(tex.contains(r"\cos\left(x\right) & 0 \\"));
+    /// assert!(f.latex_matrix(&["x"], "A", 3, 2).is_err());
+    /// ```
+    pub fn latex_matrix(
+        &self,
+        input_names: &[&str],
+        name: &str,
+        rows: usize,
+        columns: usize,
+    ) -> Result<String, SymbolicError> {
+        if rows * columns != self.outputs.len() {
+            return Err(SymbolicError::MatrixShape { rows, columns, outputs: self.outputs.len() });
+        }
+        let (mut lines, outputs) = self.latex_lines(input_names);
+        let body: Vec<String> = outputs.chunks(columns.max(1)).map(|row| row.join(" & ")).collect();
+        lines.push(format!("{name} &= \\begin{{bmatrix}}\n{}\n\\end{{bmatrix}}", body.join(" \\\\\n")));
+        Ok(format!("\\begin{{aligned}}\n{}\n\\end{{aligned}}", lines.join(" \\\\\n")))
+    }
+
+    /// The lines `t_k &= ...` of the shared subexpressions, and every output printed with them.
+    fn latex_lines(&self, input_names: &[&str]) -> (Vec<String>, Vec<String>) {
         let locals = self.locals();
         let mut uses: HashMap<Expr, usize> = HashMap::new();
         for e in &locals {
@@ -165,22 +204,15 @@ impl Function {
             *uses.entry(*o).or_default() += 1;
         }
         let mut printer = Printer { names: input_names, named: HashMap::new() };
-        let mut out = String::from("\\begin{aligned}\n");
-        let mut k = 0;
+        let mut lines = Vec::new();
         for e in &locals {
             let shared = uses.get(e).copied().unwrap_or(0) > 1;
             if shared && !matches!(e.node(), Node::Neg(_)) {
-                k += 1;
-                let _ = writeln!(out, "t_{{{k}}} &= {} \\\\", printer.print(*e));
-                printer.named.insert(*e, format!("t_{{{k}}}"));
+                lines.push(format!("t_{{{}}} &= {}", lines.len() + 1, printer.print(*e)));
+                printer.named.insert(*e, format!("t_{{{}}}", lines.len()));
             }
         }
-        for (i, o) in self.outputs.iter().enumerate() {
-            let name = output_names.get(i).map_or_else(|| format!("y_{{{i}}}"), |n| (*n).to_owned());
-            let end = if i + 1 < self.outputs.len() { " \\\\" } else { "" };
-            let _ = writeln!(out, "{name} &= {}{end}", printer.print(*o));
-        }
-        out.push_str("\\end{aligned}");
-        out
+        let outputs = self.outputs.iter().map(|o| printer.print(*o)).collect();
+        (lines, outputs)
     }
 }

@@ -24,6 +24,7 @@ pub mod plot;
 pub mod reference_fk;
 pub mod reproduce;
 pub mod statics_plot;
+pub mod trajectory_plot;
 pub mod view;
 pub mod workspace;
 

@@ -17,7 +17,7 @@ use planners::IkTarget;
 use planners::trajectory::{PlanOptions, Trajectory, plan_task_space};
 
 use crate::AppError;
-use crate::plot::{Panel, Series, line_charts};
+use crate::plot::{Panel, Series, Stroke, line_chart_rows};
 
 /// The ball of the scenario: on the straight path from P1 to P2, 10 mm off its line (mm).
 pub const BALL: ([f64; 3], f64) = ([191.7373, 165.6157, 831.4509], 60.0);
@@ -94,22 +94,22 @@ pub fn ball_scenario(out: &Path) -> Result<BallScenario, AppError> {
                  view: &dyn Fn(&[f64; 3]) -> (f64, f64),
                  y_label: &str|
      -> Result<Panel, AppError> {
-        let mut series = vec![Series { name: format!("ball, r = {} mm (outline)", BALL.1), points: outline(view) }];
-        for k in [0, 15, 25, 30, 40, 49] {
+        let mut series = vec![Series::new(format!("ball, r = {} mm (outline)", BALL.1), outline(view)).with_color(1)];
+        for (i, k) in [0, 15, 25, 30, 40, 49].into_iter().enumerate() {
             let Some(p) = plan.points.get(k) else { continue };
             let points = robot.backbone(&p.q, 40)?.iter().map(view).collect();
-            series.push(Series { name: format!("t = {:.2} s, {:.1} mm", p.t, clear[k]), points });
+            let color = [0, 2, 3, 4, 5, 6][i];
+            series
+                .push(Series::new(format!("t = {:.2} s, clearance {:.1} mm", p.t, clear[k]), points).with_color(color));
         }
-        series.push(Series { name: "tip path".into(), points: plan.points.iter().map(|p| view(&p.reached)).collect() });
-        Ok(Panel {
-            title,
-            x_label: "along P2's direction [mm]".into(),
-            y_label: y_label.into(),
-            series,
-            log_x: false,
-            log_y: false,
-            equal_axes: true,
-        })
+        series.push(
+            Series::new("tip path", plan.points.iter().map(|p| view(&p.reached)).collect())
+                .with_color(7)
+                .with_stroke(Stroke::Dashed),
+        );
+        Ok(Panel::new(title, "along P2's direction [mm]", y_label, series)
+            .equal_axes()
+            .note("clearance: the backbone's smallest distance to the ball's surface (negative: inside)"))
     };
     let (without, with) =
         (c_free.iter().copied().fold(f64::INFINITY, f64::min), c_among.iter().copied().fold(f64::INFINITY, f64::min));
@@ -132,6 +132,6 @@ pub fn ball_scenario(out: &Path) -> Result<BallScenario, AppError> {
         )?,
     ];
     let png = out.join("obstacles.png");
-    line_charts(&png, &panels, 2, (1200, 1500))?;
+    line_chart_rows(&png, &panels, 2, 1500, &[900, 430])?;
     Ok(BallScenario { files: [csv_path, png], without_scene_mm: without, with_scene_mm: with })
 }

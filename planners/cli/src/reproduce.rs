@@ -6,7 +6,7 @@ use std::time::Duration;
 
 use cc_robot::{Chain, DEFAULT_TAYLOR_ORDER, DhModel, Kinematics, presets, reference};
 
-use crate::plot::{HeatMap, Panel, Series, heat_maps, line_charts};
+use crate::plot::{HeatMap, Panel, Series, heat_maps};
 use planners::trajectory::{PlanOptions, Trajectory, plan_task_space};
 use planners::{AnyModel, IkOptions, IkTarget, ModelKind, Solver, solve};
 
@@ -302,10 +302,10 @@ fn figure5(robot: &Chain, out: &Path) -> Result<(PathBuf, PathBuf, f64), AppErro
         for &phi in &sweep {
             let q = [phi, 0.7, phi, -0.4];
             let e = distance(m.position(&q)?, &reference::tip_matrix(robot, &q)?);
-            // exact agreement (0) is drawn at 1e-16 on the log axis
-            points.push((phi, e.max(1e-16)));
+            points.push((phi, e));
         }
-        curves.push(Series { name: name.clone(), points });
+        let i = curves.len();
+        curves.push(Series::new(name.clone(), points).styled(i));
     }
     for &phi in std::iter::once(&0.0).chain(&sweep) {
         let q = [phi, 0.7, phi, -0.4];
@@ -316,31 +316,31 @@ fn figure5(robot: &Chain, out: &Path) -> Result<(PathBuf, PathBuf, f64), AppErro
     }
     let csv_path = out.join("figure5.csv");
     write(&csv_path, &csv)?;
-    let titles = ["dual quaternion", "DH (literal rho = L/phi)", "DH-Taylor (order 4)"];
+    let titles = ["dual quaternion", "DH (literal ρ = L/φ)", "DH-Taylor (order 4)"];
     let heat: Vec<HeatMap> = maps
         .into_iter()
         .zip(titles)
         .map(|(values, t)| HeatMap {
-            title: format!("{t}: |p - p_ref| [mm]"),
-            x_label: "phi1 [rad]  (phi2 = 0.5, delta2 = 0.5)".into(),
-            y_label: "delta1 [rad]".into(),
+            title: format!("{t} against the matrix model"),
+            x_label: "φ1 [rad]  (φ2 = 0.5, δ2 = 0.5)".into(),
+            y_label: "δ1 [rad]".into(),
             xs: phis.clone(),
             ys: deltas.clone(),
             values,
         })
         .collect();
-    let panel = Panel {
-        title: "tip position error vs bending angle (phi1 = phi2 = phi, delta = 0.7, -0.4); DH is NaN at phi = 0"
-            .into(),
-        x_label: "phi [rad] (log)".into(),
-        y_label: "|p - p_ref| [mm] (log)".into(),
-        series: curves,
-        log_y: true,
-        log_x: true,
-        equal_axes: false,
-    };
+    let panel = Panel::new(
+        "tip position error against the matrix model, φ1 = φ2 = φ, δ = (0.7, -0.4)",
+        "φ [rad] (log)",
+        "|p - p_ref| [mm] (log)",
+        curves,
+    )
+    .log_x()
+    .log_y()
+    .zero_floor(1e-16)
+    .note("DH is NaN at φ = 0 (ρ = L/φ)");
     let png = out.join("figure5.png");
-    heat_maps(&png, &heat, &[panel], (1500, 1000))?;
+    heat_maps(&png, &heat, "mm", &[panel], (1500, 1000))?;
     Ok((csv_path, png, max_dq))
 }
 
@@ -350,74 +350,6 @@ fn figure6(robot: &Chain, out: &Path) -> Result<(PathBuf, PathBuf, f64), AppErro
     let csv = out.join("figure6.csv");
     write(&csv, &t.to_csv())?;
     let png = out.join("figure6.png");
-    trajectory_figure(&t, &png, "P1 -> P2")?;
+    crate::trajectory_plot::trajectory_figure(&t, robot, &png, "P1 -> P2")?;
     Ok((csv, png, t.max_error()))
-}
-
-/// Draws a trajectory: path projections, tracking error, coordinates, rates.
-pub fn trajectory_figure(t: &Trajectory, png: &Path, name: &str) -> Result<(), AppError> {
-    let steps = |f: &dyn Fn(&planners::trajectory::TrajectoryPoint) -> f64| -> Vec<(f64, f64)> {
-        t.points.iter().enumerate().map(|(k, p)| (k as f64, f(p))).collect()
-    };
-    let per_coordinate = |pick: &dyn Fn(&planners::trajectory::TrajectoryPoint, usize) -> f64| -> Vec<Series> {
-        t.labels.iter().enumerate().map(|(i, l)| Series { name: l.clone(), points: steps(&|p| pick(p, i)) }).collect()
-    };
-    let path = |a: usize, b: usize| -> Vec<Series> {
-        vec![
-            Series { name: "planned".into(), points: t.points.iter().map(|p| (p.planned[a], p.planned[b])).collect() },
-            Series { name: "reached".into(), points: t.points.iter().map(|p| (p.reached[a], p.reached[b])).collect() },
-        ]
-    };
-    let panel = |title: &str, x: &str, y: &str, series: Vec<Series>, log_y: bool| Panel {
-        title: title.into(),
-        x_label: x.into(),
-        y_label: y.into(),
-        series,
-        log_y,
-        log_x: false,
-        equal_axes: false,
-    };
-    // the units of the coordinates: rad, and mm for arc lengths and prismatic joints
-    let in_mm: Vec<&str> =
-        t.labels.iter().zip(&t.units).filter(|(_, u)| **u == "mm").map(|(l, _)| l.as_str()).collect();
-    let unit = |quantity: &str, per: &str| {
-        if in_mm.is_empty() {
-            format!("{quantity} [rad{per}]")
-        } else {
-            format!("value [rad{per}; mm{per} for {}]", in_mm.join(", "))
-        }
-    };
-    let panels = [
-        panel(&format!("(a) tip path {name}, x-z"), "x [mm]", "z [mm]", path(0, 2), false),
-        panel("(a') tip path, y-z", "y [mm]", "z [mm]", path(1, 2), false),
-        panel(
-            "(b) tracking error |planned - reached|",
-            "trajectory point",
-            "error [mm] (log)",
-            vec![Series { name: "error".into(), points: steps(&|p| p.error.max(1e-16)) }],
-            true,
-        ),
-        panel(
-            "(c) coordinates (delta flips by pi at straight)",
-            "trajectory point",
-            &unit("angle", ""),
-            per_coordinate(&|p, i| p.q[i]),
-            false,
-        ),
-        panel(
-            "(d) velocities (point 0: a singular start, rates grow like t^1/2)",
-            "trajectory point",
-            &unit("rate", "/s"),
-            per_coordinate(&|p, i| p.qd[i]),
-            false,
-        ),
-        panel(
-            "(e) accelerations (exact; like t^-1/2 near the singular start)",
-            "trajectory point",
-            &unit("acceleration", "/s^2"),
-            per_coordinate(&|p, i| p.qdd[i]),
-            false,
-        ),
-    ];
-    line_charts(png, &panels, 3, (1500, 900))
 }

@@ -14,7 +14,7 @@ use cc_robot::presets;
 use cc_robot::statics::{Load, Shape, Statics, StaticsModel, StaticsOptions};
 
 use crate::AppError;
-use crate::plot::{Panel, Series, line_charts};
+use crate::plot::{Marker, Panel, Series, Stroke, line_charts};
 
 /// The tension sets (N, peer robot) with the tip of the peer implementation's Cosserat rod
 /// (mm) where it is published: its two test cases, and the set its C++ solves only with a
@@ -40,29 +40,52 @@ pub struct PeerComparison {
     pub max_cc_gap_mm: f64,
 }
 
-/// Draws the disks of each labelled set of shapes (one curve per shape and model) in x-z and
-/// y-z projections into a PNG.
-pub fn backbone_png(path: &Path, sets: &[(String, Vec<Shape>)]) -> Result<(), AppError> {
-    let projection = |axis: usize, title: &str, x_label: &str| Panel {
-        title: title.to_owned(),
-        x_label: x_label.to_owned(),
-        y_label: "z [mm]".to_owned(),
-        series: sets
-            .iter()
-            .flat_map(|(label, shapes)| {
-                shapes.iter().map(move |s| Series {
-                    name: format!("{label}, {}", s.model.name()),
-                    points: s.disk_positions().iter().map(|p| (p[axis], p[2])).collect(),
-                })
-            })
-            .collect(),
-        log_x: false,
-        log_y: false,
-        equal_axes: false,
+/// One load's shapes: its label, the shape of each model, and the peer implementation's
+/// tip (mm) where it is published.
+///
+/// ```
+/// let case: ccrobot::statics_plot::LoadCase = ("T = (2, 0, 0, 0, 0, 0) N".into(), Vec::new(), None);
+/// assert!(case.1.is_empty() && case.2.is_none());
+/// ```
+pub type LoadCase = (String, Vec<Shape>, Option<[f64; 3]>);
+
+/// Draws the disks of each labelled set of shapes (one colour per set: the `cc` model as a
+/// solid line, the `cosserat` rod as circles at its disks) in x-z and y-z projections, to
+/// scale, with the peer implementation's tips (crosses) where a set has one, into a PNG.
+pub fn backbone_png(path: &Path, sets: &[LoadCase]) -> Result<(), AppError> {
+    let projection = |axis: usize, title: &str, x_label: &str, named: bool| {
+        let name = |text: String| if named { text } else { String::new() };
+        let mut series = Vec::new();
+        for (k, (label, shapes, peer)) in sets.iter().enumerate() {
+            for s in shapes {
+                let points = s.disk_positions().iter().map(|p| (p[axis], p[2])).collect();
+                let line = Series::new(name(format!("{label}: {}", s.model.name())), points).with_color(k);
+                series.push(match s.model {
+                    StaticsModel::ConstantCurvature => line,
+                    StaticsModel::Cosserat => line.with_stroke(Stroke::None).with_marker(Marker::Circle),
+                });
+            }
+            if let Some(p) = peer {
+                series.push(
+                    Series::new(name(format!("{label}: peer's Cosserat tip")), vec![(p[axis], p[2])])
+                        .with_color(k)
+                        .with_stroke(Stroke::None)
+                        .with_marker(Marker::Cross),
+                );
+            }
+        }
+        let panel = Panel::new(title, x_label, "z [mm]", series).equal_axes();
+        if named {
+            panel.note("cc: constant-curvature moment balance; cosserat: the Cosserat rod (circles at the disks)")
+        } else {
+            panel
+        }
     };
-    let panels =
-        [projection(0, "backbone, x-z projection", "x [mm]"), projection(1, "backbone, y-z projection", "y [mm]")];
-    line_charts(path, &panels, 2, (1400, 650))
+    let panels = [
+        projection(0, "the peer robot under tendon tensions T: backbones, x-z projection", "x [mm]", false),
+        projection(1, "y-z projection: cc (lines) against the Cosserat rod (circles)", "y [mm]", true),
+    ];
+    line_charts(path, &panels, 2, (1500, 800))
 }
 
 /// Solves [`PEER_CASES`] and [`TIP_FORCE_CASE`] with both models, writes `statics.csv` (one
@@ -120,8 +143,8 @@ pub fn peer_comparison(out: &Path) -> Result<PeerComparison, AppError> {
                 shape.iterations
             );
         }
-        let label = if force == [0.0; 3] { format!("{t:?} N") } else { format!("{t:?} N, tip {force:?} N") };
-        sets.push((label, shapes));
+        let label = tension_label(&t, force);
+        sets.push((label, shapes, peer));
     }
     let csv_path = out.join("statics.csv");
     std::fs::write(&csv_path, csv)
@@ -129,4 +152,14 @@ pub fn peer_comparison(out: &Path) -> Result<PeerComparison, AppError> {
     let png = out.join("statics.png");
     backbone_png(&png, &sets)?;
     Ok(PeerComparison { files: [csv_path, png], max_peer_error_mm, max_cc_gap_mm })
+}
+
+/// `T = (2, 0, 0, 0, 0, 0) N`, and `, tip force (0, -0.1, 0) N` where there is one.
+pub(crate) fn tension_label(tensions: &[f64], force: [f64; 3]) -> String {
+    let list = |v: &[f64]| v.iter().map(f64::to_string).collect::<Vec<_>>().join(", ");
+    if force == [0.0; 3] {
+        format!("T = ({}) N", list(tensions))
+    } else {
+        format!("T = ({}) N, tip force ({}) N", list(tensions), list(&force))
+    }
 }

@@ -171,40 +171,85 @@ pub fn sample<K: Kinematics + Sync>(
     Ok(density)
 }
 
-/// Draws the three projections side by side, shaded by `log(1 + count)` (white: never
-/// reached).
+/// Draws the three projections side by side, each to scale and framed on the positions
+/// reached, shaded by `log(1 + count)` on the viridis map (yellow: many samples per bin;
+/// white: never reached), with the colour bar in samples per bin.
 pub fn draw_png(density: &Density, path: &Path, title: &str) -> Result<(), AppError> {
     let err = |e: &dyn std::fmt::Display| AppError::Output { path: path.display().to_string(), message: e.to_string() };
     crate::plot::register_font();
-    let root = BitMapBackend::new(path, (1500, 560)).into_drawing_area();
+    let (c, h) = (density.center, density.half);
+    let cell = 2.0 * h / BINS as f64;
+    // the reached range, a few bins wider (the whole cube where nothing was reached)
+    let fitted = |axis: usize| {
+        let [lo, hi] = density.range[axis];
+        if lo <= hi { (lo - 3.0 * cell, hi + 3.0 * cell) } else { (c[axis] - h, c[axis] + h) }
+    };
+    let axes = [(0, 2, "x [mm]", "z [mm]"), (1, 2, "y [mm]", "z [mm]"), (0, 1, "x [mm]", "y [mm]")];
+    // panels as wide as their data at one scale: plot heights H, widths H * aspect, plus
+    // the label areas and margins (76 x 56 pixels) and 150 pixels for the colour bar
+    let aspects = axes.map(|(a, b, ..)| {
+        let ((x0, x1), (y0, y1)) = (fitted(a), fitted(b));
+        (x1 - x0) / (y1 - y0)
+    });
+    let width = 1500_u32;
+    let plot_height = ((f64::from(width) - 150.0 - 3.0 * 76.0) / aspects.iter().sum::<f64>()).clamp(200.0, 700.0);
+    let height = (plot_height + 56.0 + 34.0) as u32;
+    let root = BitMapBackend::new(path, (width, height)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
     let root = root.titled(title, ("sans-serif", 18)).map_err(|e| err(&e))?;
+    let (maps_area, bar_area) = root.split_horizontally(width - 150);
     let max = density.maps.iter().flat_map(|m| m.iter()).copied().max().unwrap_or(0).max(1) as f64;
-    let (c, h) = (density.center, density.half);
-    let axes = [(0, 2, "x [mm]", "z [mm]"), (1, 2, "y [mm]", "z [mm]"), (0, 1, "x [mm]", "y [mm]")];
-    for ((map, (a, b, xl, yl)), area) in density.maps.iter().zip(axes).zip(root.split_evenly((1, 3))) {
+    let shade = |count: f64| (1.0 + count).ln() / (1.0 + max).ln();
+    let scale = (f64::from(width) - 150.0) / aspects.iter().map(|a| plot_height * a + 76.0).sum::<f64>();
+    let breaks: Vec<i32> = aspects
+        .iter()
+        .take(2)
+        .scan(0.0, |x, a| {
+            *x += (plot_height * a + 76.0) * scale;
+            Some(*x as i32)
+        })
+        .collect();
+    let areas = maps_area.split_by_breakpoints(breaks, Vec::<i32>::new());
+    for ((map, (a, b, xl, yl)), area) in density.maps.iter().zip(axes).zip(areas) {
+        let (w, h) = area.dim_in_pixel();
+        let pixels = (f64::from(w) - 56.0 - 20.0, f64::from(h) - 36.0 - 20.0);
+        let ((x0, x1), (y0, y1)) = crate::plot::to_scale(fitted(a), fitted(b), pixels);
         let mut chart = ChartBuilder::on(&area)
             .margin(10)
             .x_label_area_size(36)
             .y_label_area_size(56)
-            .build_cartesian_2d(c[a] - h..c[a] + h, c[b] - h..c[b] + h)
+            .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(|e| err(&e))?;
         chart
             .configure_mesh()
             .disable_mesh()
             .x_desc(xl)
             .y_desc(yl)
+            .x_label_formatter(&|v| format!("{v:.0}"))
+            .y_label_formatter(&|v| format!("{v:.0}"))
             .label_style(("sans-serif", 12))
             .draw()
             .map_err(|e| err(&e))?;
-        let cell = 2.0 * h / BINS as f64;
         let cells = (0..BINS * BINS).filter(|&k| map[k] > 0).map(|k| {
             let (i, j) = (k / BINS, k % BINS);
-            let (x, y) = (c[a] - h + i as f64 * cell, c[b] - h + j as f64 * cell);
-            let t = (1.0 + map[k] as f64).ln() / (1.0 + max).ln();
-            Rectangle::new([(x, y), (x + cell, y + cell)], crate::plot::viridis(1.0 - t).filled())
+            let (x, y) = (c[a] - density.half + i as f64 * cell, c[b] - density.half + j as f64 * cell);
+            Rectangle::new([(x, y), (x + cell, y + cell)], crate::plot::viridis(shade(map[k] as f64)).filled())
         });
         chart.draw_series(cells).map_err(|e| err(&e))?;
     }
+    let ticks = (0..)
+        .map(|k| 10f64.powi(k))
+        .take_while(|n| *n <= max)
+        .map(|n| (shade(n), format!("{n}")))
+        .chain(Some((1.0, format!("{max}"))).filter(|_| shade(10f64.powf(max.log10().floor())) < 0.9))
+        .collect();
+    let bar_title = format!("samples per {cell:.1} x {cell:.1} mm bin");
+    let bar = crate::plot::ColourBar {
+        title: &bar_title,
+        color_of: &|t| crate::plot::viridis(t),
+        ticks,
+        swatches: &[(WHITE, "none")],
+    };
+    bar.draw(&bar_area, 50, i32::try_from(height).unwrap_or(i32::MAX) - 60).map_err(|e| err(&e))?;
     root.present().map_err(|e| err(&e))
 }

@@ -331,7 +331,8 @@ pub struct PlanArgs {
 
 /// `ccrobot plan`.
 pub fn plan(a: &PlanArgs) -> Result<i32, CliError> {
-    let model = a.common.model()?;
+    let chain = a.common.chain()?;
+    let model = a.common.model_of(&chain)?;
     let t = target(&a.goal)?;
     let q0 = a.q0.as_ref().map(|q| exactly(q, model.dof(), "--q0")).transpose()?;
     let scene = a.scene.as_deref().map(super::obstacles::scene).transpose()?;
@@ -348,7 +349,7 @@ pub fn plan(a: &PlanArgs) -> Result<i32, CliError> {
     std::fs::write(&csv, traj.to_csv())
         .map_err(|e| CliError::Failed(format!("cannot write {}: {e}", csv.display())))?;
     let png = a.out.join("trajectory.png");
-    crate::reproduce::trajectory_figure(&traj, &png, "to target")?;
+    crate::trajectory_plot::trajectory_figure(&traj, &chain, &png, "to target")?;
     let last = traj.points.last().map(|p| p.reached).unwrap_or_default();
     if a.common.json {
         let column = |f: fn(&planners::trajectory::TrajectoryPoint) -> &Vec<f64>| -> Vec<&Vec<f64>> {

@@ -119,7 +119,8 @@ pub fn statics(a: &StaticsArgs) -> Result<i32, CliError> {
             Ok(s) => shapes.push(s),
             Err(e) => eprintln!("ccrobot: warning: the plot shows only the {} model: {e}", model.name()),
         }
-        crate::statics_plot::backbone_png(path, &[(format!("{:?} N", load.tensions), shapes)])?;
+        let label = crate::statics_plot::tension_label(&load.tensions, load.tip_force);
+        crate::statics_plot::backbone_png(path, &[(label, shapes, None)])?;
     }
     print(a.json, &shape, time_s);
     Ok(0)

@@ -77,7 +77,11 @@ pub fn workspace(a: &WorkspaceArgs) -> Result<i32, CliError> {
         let path = a.csv.as_deref().unwrap_or(std::path::Path::new("csv"));
         w.flush().map_err(|e| failed(path, e))?;
     }
-    let title = format!("{}: {} samples, reachable tip positions (shade: log count)", chain.name(), a.samples);
+    let title = format!(
+        "{}: {} samples, reachable tip positions, to scale (shade: samples per bin, log scale)",
+        chain.name(),
+        a.samples
+    );
     crate::workspace::draw_png(&density, &a.out, &title)?;
     let total = started.elapsed().as_secs_f64();
     let rate = a.samples as f64 / sampled;

@@ -86,5 +86,39 @@ fn reproduce_writes_all_files() {
             assert!(r[10].parse::<f64>().unwrap() < 0.06, "{r:?}");
         }
     }
+    // the book shows these very figures
+    for f in ["figure5.png", "figure6.png", "statics.png", "obstacles.png"] {
+        check_book_figure(&dir.join(f), f);
+    }
     let _ = std::fs::remove_dir_all(dir);
+}
+
+/// The book's copy of a figure the CLI writes is what it writes now (`UPDATE_GENERATED=1`
+/// copies it): the same size, and at most 0.2% of the pixels differ (room for the last bit
+/// of a libm function moving one pixel of a curve; a changed figure moves far more).
+fn check_book_figure(written: &std::path::Path, name: &str) {
+    let book = format!("{}/../../book/src/images/{name}", env!("CARGO_MANIFEST_DIR"));
+    if std::env::var_os("UPDATE_GENERATED").is_some() {
+        std::fs::copy(written, &book).unwrap();
+        return;
+    }
+    let stale = format!("book/src/images/{name} is stale: rerun this test with UPDATE_GENERATED=1");
+    let (new, old) = (image::open(written).unwrap().to_rgb8(), image::open(&book).expect(&stale).to_rgb8());
+    assert_eq!(new.dimensions(), old.dimensions(), "{stale}");
+    let differing = new.pixels().zip(old.pixels()).filter(|(a, b)| a != b).count();
+    let total = (new.width() * new.height()) as usize;
+    assert!(differing * 500 <= total, "{stale} ({differing} of {total} pixels differ)");
+}
+
+/// The book's workspace figure is `ccrobot workspace --samples 200000` of the paper robot.
+#[test]
+fn the_book_workspace_figure_is_the_cli_output() {
+    let png = std::env::temp_dir().join(format!("ccrobot-workspace-{}.png", std::process::id()));
+    let out = Command::new(env!("CARGO_BIN_EXE_ccrobot"))
+        .args(["workspace", "--samples", "200000", "--out", png.to_str().unwrap()])
+        .output()
+        .expect("run");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    check_book_figure(&png, "workspace.png");
+    let _ = std::fs::remove_file(png);
 }

@@ -1,10 +1,12 @@
 //! The book's figures of the geometry, drawn from the model itself (so they cannot drift
-//! from the code): one section with its frames, bending plane, angles and tendons, and a
-//! chain with a turned spacer. Plain SVG, written by the test `the_book_figures_are_drawn_by_the_model`.
+//! from the code): one section with its frames, bending plane, angles and tendons, the
+//! tendon shortenings on the base disc, a chain with a turned spacer, and the statics robot
+//! with its disks, routing and loads. Plain SVG, written by the test
+//! `the_book_figures_are_drawn_by_the_model`.
 //!
 //! ```
 //! let svg = ccrobot::figures::section_svg().unwrap();
-//! assert!(svg.starts_with("<svg") && svg.contains("rho"));
+//! assert!(svg.starts_with("<svg") && svg.contains("ρ = L / φ"));
 //! ```
 
 use std::fmt::Write as _;
@@ -12,38 +14,44 @@ use std::fmt::Write as _;
 use cc_robot::{Chain, Kinematics, Link, RobotError, Section, TendonLayout};
 use dq_core::DualQuaternion;
 
-const LENGTH: f64 = 480.0;
-const RADIUS: f64 = 40.0; // drawn larger than the paper's 10 mm, to be visible
-const PHI: f64 = 1.0;
-const DELTA: f64 = 0.6;
+mod statics_sketch;
+mod tendons;
+
+pub use statics_sketch::statics_svg;
+pub use tendons::tendons_svg;
+
+pub(crate) const LENGTH: f64 = 480.0;
+pub(crate) const RADIUS: f64 = 40.0; // drawn larger than the paper's 10 mm, to be visible
+pub(crate) const PHI: f64 = 1.0;
+pub(crate) const DELTA: f64 = 0.6;
 
 /// An SVG document being drawn (y grows downwards; helpers take model coordinates).
-struct Svg {
+pub(crate) struct Svg {
     body: String,
     width: f64,
     height: f64,
 }
 
 impl Svg {
-    fn new(width: f64, height: f64) -> Self {
+    pub(crate) fn new(width: f64, height: f64) -> Self {
         Self { body: String::new(), width, height }
     }
-    fn line(&mut self, a: (f64, f64), b: (f64, f64), style: &str) {
+    pub(crate) fn line(&mut self, a: (f64, f64), b: (f64, f64), style: &str) {
         let _ =
             writeln!(self.body, r#"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" {style}/>"#, a.0, a.1, b.0, b.1);
     }
-    fn polyline(&mut self, points: &[(f64, f64)], style: &str) {
+    pub(crate) fn polyline(&mut self, points: &[(f64, f64)], style: &str) {
         let p: Vec<String> = points.iter().map(|(x, y)| format!("{x:.1},{y:.1}")).collect();
         let _ = writeln!(self.body, r#"<polyline points="{}" fill="none" {style}/>"#, p.join(" "));
     }
-    fn circle(&mut self, c: (f64, f64), r: f64, style: &str) {
+    pub(crate) fn circle(&mut self, c: (f64, f64), r: f64, style: &str) {
         let _ = writeln!(self.body, r#"<circle cx="{:.1}" cy="{:.1}" r="{r:.1}" {style}/>"#, c.0, c.1);
     }
-    fn text(&mut self, at: (f64, f64), text: &str, style: &str) {
+    pub(crate) fn text(&mut self, at: (f64, f64), text: &str, style: &str) {
         let _ = writeln!(self.body, r#"<text x="{:.1}" y="{:.1}" {style}>{text}</text>"#, at.0, at.1);
     }
     /// An arrow from `a` to `b` (a frame axis).
-    fn arrow(&mut self, a: (f64, f64), b: (f64, f64), color: &str, label: &str) {
+    pub(crate) fn arrow(&mut self, a: (f64, f64), b: (f64, f64), color: &str, label: &str) {
         self.line(a, b, &format!(r#"stroke="{color}" stroke-width="2""#));
         let (dx, dy) = (b.0 - a.0, b.1 - a.1);
         let n = dx.hypot(dy).max(1e-9);
@@ -56,7 +64,7 @@ impl Svg {
         self.polyline(&head, &format!(r#"stroke="{color}" stroke-width="2""#));
         self.text((b.0 + 6.0 * ux + 2.0, b.1 + 6.0 * uy + 4.0), label, &format!(r#"fill="{color}" font-size="14""#));
     }
-    fn finish(self) -> String {
+    pub(crate) fn finish(self) -> String {
         format!(
             "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"sans-serif\">\n<rect width=\"{w}\" height=\"{h}\" fill=\"white\"/>\n{}</svg>\n",
             self.body,
@@ -66,7 +74,12 @@ impl Svg {
     }
 }
 
-fn section() -> Result<Section, RobotError> {
+/// `name` with a subscript (SVG `tspan`).
+pub(crate) fn sub(name: &str, index: &str) -> String {
+    format!(r#"{name}<tspan baseline-shift="sub" font-size="70%">{index}</tspan>"#)
+}
+
+pub(crate) fn section() -> Result<Section, RobotError> {
     Section::new("section", LENGTH, TendonLayout::evenly_spaced(4, RADIUS)?)
 }
 
@@ -81,7 +94,7 @@ fn in_plane(x: &DualQuaternion<f64>, offset: [f64; 3]) -> (f64, f64) {
 /// disc (the tendons at `sigma_j` on radius `R`, and the bending plane at `delta`).
 ///
 /// ```
-/// assert!(ccrobot::figures::section_svg().unwrap().contains("sigma"));
+/// assert!(ccrobot::figures::section_svg().unwrap().contains("= 90°"));
 /// ```
 pub fn section_svg() -> Result<String, RobotError> {
     let s = section()?;
@@ -110,7 +123,7 @@ pub fn section_svg() -> Result<String, RobotError> {
     svg.line(tip_point, centre, r#"stroke="gray" stroke-dasharray="6,4""#);
     svg.text(
         ((px((0.0, 0.0)).0 + centre.0) / 2.0 - 10.0, centre.1 + 20.0),
-        "rho = L / phi",
+        "ρ = L / φ",
         r#"fill="gray" font-size="14""#,
     );
     // the angle phi at the centre of curvature
@@ -121,7 +134,7 @@ pub fn section_svg() -> Result<String, RobotError> {
         })
         .collect();
     svg.polyline(&arc, r#"stroke="gray""#);
-    svg.text((centre.0 - 75.0, centre.1 - 25.0), "phi", r#"fill="gray" font-size="15""#);
+    svg.text((centre.0 - 75.0, centre.1 - 25.0), "φ", r#"fill="gray" font-size="15""#);
     svg.polyline(&inner, r##"stroke="#c0392b" stroke-width="1.5""##);
     svg.polyline(&outer, r##"stroke="#7f8c8d" stroke-width="1.5""##);
     svg.polyline(&backbone, r#"stroke="black" stroke-width="4""#);
@@ -136,7 +149,7 @@ pub fn section_svg() -> Result<String, RobotError> {
     // frames: x_delta (in the bending plane) and z, at the base and the tip
     let axis = 70.0;
     let base = px((0.0, 0.0));
-    svg.arrow(base, (base.0 + axis, base.1), "#c0392b", "x (at delta)");
+    svg.arrow(base, (base.0 + axis, base.1), "#c0392b", "x (at δ)");
     svg.arrow(base, (base.0, base.1 - axis), "#2980b9", "z");
     let along = |x: &DualQuaternion<f64>, d: [f64; 3]| {
         let (a, b) = (in_plane(x, [0.0; 3]), in_plane(x, d));
@@ -159,12 +172,12 @@ pub fn section_svg() -> Result<String, RobotError> {
         .map(|(s, c)| (cx + 40.0 * c, cy - 40.0 * s))
         .collect();
     svg.polyline(&delta_arc, r#"stroke="black""#);
-    svg.text((cx + 44.0, cy - 10.0), "delta", r#"font-size="13""#);
+    svg.text((cx + 44.0, cy - 10.0), "δ", r#"font-size="13""#);
     for (j, sigma) in s.tendons.angles.iter().enumerate() {
         let (sn, c) = sigma.sin_cos();
         let p = (cx + disc * c, cy - disc * sn);
         svg.circle(p, 6.0, r##"fill="#c0392b""##);
-        let label = format!("{} (sigma = {:.0} deg)", j + 1, sigma.to_degrees());
+        let label = format!("{} ({} = {:.0}°)", j + 1, sub("σ", &(j + 1).to_string()), sigma.to_degrees());
         let anchor = if c < -0.5 { "end" } else { "start" };
         svg.text(
             (p.0 + 10.0 * c.signum().max(0.0) - 10.0 * (-c).max(0.0).signum(), p.1 - 10.0),
@@ -173,7 +186,7 @@ pub fn section_svg() -> Result<String, RobotError> {
         );
     }
     svg.text((cx - 20.0, cy + disc + 30.0), "tendons on radius R", r#"font-size="13""#);
-    svg.text((540.0, 400.0), "dl_j = R phi cos(delta - sigma_j)", r#"font-size="14""#);
+    svg.text((540.0, 400.0), &format!("Δ{} = R φ cos(δ − {})", sub("l", "j"), sub("σ", "j")), r#"font-size="14""#);
     svg.text((540.0, 422.0), "(positive: the tendon gets shorter)", r#"font-size="12" fill="gray""#);
     Ok(svg.finish())
 }
@@ -201,7 +214,15 @@ pub fn chain_svg() -> Result<String, RobotError> {
     let px = |p: [f64; 3]| (ox + scale * p[0], oy - scale * p[2]);
     svg.text(
         (20.0, 30.0),
-        "a chain: x_tip = x_base x_1 x_offset x_2 x_tool (projection on x-z)",
+        &format!(
+            "a chain: {} = {} {} {} {} {} (projection on x-z)",
+            sub("x", "tip"),
+            sub("x", "base"),
+            sub("x", "1"),
+            sub("x", "offset"),
+            sub("x", "2"),
+            sub("x", "tool")
+        ),
         r#"font-size="16" font-weight="bold""#,
     );
     let mut x = *robot.base();
@@ -235,7 +256,7 @@ pub fn chain_svg() -> Result<String, RobotError> {
                 svg.line(a, b, r##"stroke="#e67e22" stroke-width="8""##);
                 svg.text(
                     (b.0 + 70.0, (a.1 + b.1) / 2.0 + 14.0),
-                    "offset (spacer, turned 30 deg)",
+                    "offset (spacer, turned 30°)",
                     r##"fill="#e67e22" font-size="13""##,
                 );
                 frames.push((x, "base of 2"));
