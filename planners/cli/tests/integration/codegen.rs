@@ -46,14 +46,7 @@ fn generated_code_of_a_robot_with_joints_agrees_with_the_generic_path() {
         let q: [f64; 6] = if k == 0 {
             [0.0; 6]
         } else {
-            [
-                sample(k, 0, 0.0, 250.0),
-                sample(k, 1, -3.0, 3.0),
-                sample(k, 2, 0.0, 1.5),
-                sample(k, 3, -3.0, 3.0),
-                sample(k, 4, 0.0, 1.5),
-                sample(k, 5, -3.0, 3.0),
-            ]
+            sample_box(k, [(0.0, 250.0), (-3.0, 3.0), (0.0, 1.5), (-3.0, 3.0), (0.0, 1.5), (-3.0, 3.0)])
         };
         let j = robot.geometric_jacobian(&q).unwrap();
         agrees(&q, (&catheter::catheter_fk(&q), &catheter::catheter_jacobian(&q)), robot.pose(&q).unwrap(), |r, c| {
@@ -85,6 +78,11 @@ fn sample(k: usize, i: usize, lo: f64, hi: f64) -> f64 {
     lo + (hi - lo) * x
 }
 
+/// The `k`-th deterministic point of a box: coordinate `i` is [`sample`] in `ranges[i]`.
+fn sample_box<const N: usize>(k: usize, ranges: [(f64, f64); N]) -> [f64; N] {
+    std::array::from_fn(|i| sample(k, i, ranges[i].0, ranges[i].1))
+}
+
 #[test]
 fn generated_code_agrees_with_the_generic_path() {
     let robot = presets::paper_robot();
@@ -101,13 +99,7 @@ fn generated_code_agrees_with_the_generic_path() {
         let q: [f64; 5] = if k == 0 {
             [0.0, 0.0, 0.0, 0.0, 120.0]
         } else {
-            [
-                sample(k, 0, 0.0, 1.5),
-                sample(k, 1, -3.0, 3.0),
-                sample(k, 2, 0.0, 1.5),
-                sample(k, 3, -3.0, 3.0),
-                sample(k, 4, 100.0, 140.0),
-            ]
+            sample_box(k, [(0.0, 1.5), (-3.0, 3.0), (0.0, 1.5), (-3.0, 3.0), (100.0, 140.0)])
         };
         let (_, j) = Gripper.geometric_jacobian_fixed(&q).unwrap();
         agrees(&q, (&gripper::gripper_fk(&q), &gripper::gripper_jacobian(&q)), Gripper.pose(&q).unwrap(), |r, c| {

@@ -2,8 +2,6 @@
 //! extreme or malformed values: `ccrobot` exits 0, 2 or 3; bad input is one line on stderr
 //! with nothing on stdout; a success never prints `null` (a non-finite number) in its JSON.
 
-use std::process::Command;
-
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
 
@@ -67,9 +65,7 @@ proptest! {
         if args[0] == "plan" {
             args.push(format!("--out={}", out_dir.display()));
         }
-        let out = Command::new(env!("CARGO_BIN_EXE_ccrobot")).args(&args).output().expect("run ccrobot");
-        let (stdout, stderr) = (String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
-        let status = out.status.code().unwrap_or(-1);
+        let (status, stdout, stderr) = crate::ccrobot(&args);
         prop_assert!([0, 2, 3].contains(&status), "{args:?} exited {status}: {stderr}");
         if status == 2 {
             prop_assert!(stdout.is_empty() && stderr.lines().count() == 1, "{args:?}: {stderr}");

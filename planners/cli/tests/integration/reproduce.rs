@@ -1,15 +1,12 @@
 //! `ccrobot reproduce` writes the eleven files with the right structure and numbers.
 
-use std::process::Command;
+use crate::ccrobot;
 
 #[test]
 fn reproduce_writes_all_files() {
     let dir = std::env::temp_dir().join(format!("ccrobot-reproduce-{}", std::process::id()));
-    let out = Command::new(env!("CARGO_BIN_EXE_ccrobot"))
-        .args(["reproduce", "--repeats", "3", "--out", dir.to_str().unwrap()])
-        .output()
-        .expect("run");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let (status, _, stderr) = ccrobot(&["reproduce", "--repeats", "3", "--out", dir.to_str().unwrap()]);
+    assert_eq!(status, 0, "{stderr}");
     for f in [
         "table1.csv",
         "table1.md",
@@ -114,11 +111,8 @@ fn check_book_figure(written: &std::path::Path, name: &str) {
 #[test]
 fn the_book_workspace_figure_is_the_cli_output() {
     let png = std::env::temp_dir().join(format!("ccrobot-workspace-{}.png", std::process::id()));
-    let out = Command::new(env!("CARGO_BIN_EXE_ccrobot"))
-        .args(["workspace", "--samples", "200000", "--out", png.to_str().unwrap()])
-        .output()
-        .expect("run");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let (status, _, stderr) = ccrobot(&["workspace", "--samples", "200000", "--out", png.to_str().unwrap()]);
+    assert_eq!(status, 0, "{stderr}");
     check_book_figure(&png, "workspace.png");
     let _ = std::fs::remove_file(png);
 }
