@@ -14,7 +14,7 @@
 
 use std::path::Path;
 
-use cc_robot::{Chain, Link};
+use cc_robot::{Chain, Kinematics};
 use planners::trajectory::{Trajectory, TrajectoryPoint};
 
 use crate::AppError;
@@ -22,21 +22,13 @@ use crate::plot::{Marker, Panel, Series, Stroke, line_charts};
 
 /// The bending vector `(u, v) = phi (cos delta, sin delta)` of every section at `q`, in rad.
 fn bending_vectors(chain: &Chain, q: &[f64]) -> Vec<(f64, f64)> {
-    let mut at = 0;
-    let mut out = Vec::new();
-    for link in chain.links() {
-        match link {
-            Link::Section(s) => {
-                if let Some(Ok((u, v, _))) = q.get(at..at + s.dof()).map(|qs| s.bending_vector(qs)) {
-                    out.push((u, v));
-                }
-                at += s.dof();
-            }
-            Link::Joint(_) => at += 1,
-            Link::Offset(_) => {}
-        }
-    }
-    out
+    chain
+        .space()
+        .sections()
+        .iter()
+        .filter_map(|(at, s)| q.get(*at..*at + s.dof()).and_then(|qs| s.bending_vector(qs).ok()))
+        .map(|(u, v, _)| (u, v))
+        .collect()
 }
 
 /// Draws `t` (planned on `chain`) into `png`; `name` says where the motion goes.
@@ -81,9 +73,9 @@ pub fn trajectory_figure(t: &Trajectory, chain: &Chain, png: &Path, name: &str) 
         Panel::new("(c) coordinates", time, unit("value", ""), per(&t.labels, &|p, i| p.q[i]))
             .note("δ jumps by π where a section passes straight"),
     ];
-    let sections = t.points.first().map_or(0, |p| bending_vectors(chain, &p.q).len());
+    let uv: Vec<Vec<(f64, f64)>> = t.points.iter().map(|p| bending_vectors(chain, &p.q)).collect();
+    let sections = uv.first().map_or(0, Vec::len);
     if sections > 0 {
-        let uv: Vec<Vec<(f64, f64)>> = t.points.iter().map(|p| bending_vectors(chain, &p.q)).collect();
         let series = (0..sections)
             .flat_map(|k| [(k, 0, "u"), (k, 1, "v")])
             .enumerate()

@@ -246,7 +246,7 @@ pub fn draw_png(density: &Density, path: &Path, title: &str) -> Result<(), AppEr
     let bar_title = format!("samples per {cell:.1} x {cell:.1} mm bin");
     let bar = crate::plot::ColourBar {
         title: &bar_title,
-        color_of: &|t| crate::plot::viridis(t),
+        color_of: &crate::plot::viridis,
         ticks,
         swatches: &[(WHITE, "none")],
     };

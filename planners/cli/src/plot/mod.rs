@@ -229,6 +229,11 @@ impl Panel {
         self
     }
 
+    /// The zero floor where it applies: on a log y axis.
+    fn floor(&self) -> Option<f64> {
+        self.zero_floor.filter(|_| self.log_y)
+    }
+
     /// The notes to print: the panel's own, then one for each pair of series drawn over each
     /// other (the same number of points, every point within 0.1% of the axes' spans).
     fn all_notes(&self, spans: (f64, f64)) -> Vec<String> {
@@ -250,7 +255,7 @@ impl Panel {
                 }
             }
         }
-        if let Some(floor) = self.zero_floor {
+        if let Some(floor) = self.floor() {
             let any = self.series.iter().any(|s| s.points.iter().any(|p| p.1 <= floor));
             if any {
                 notes.push(format!("exact zeros are drawn on the line 0 (at {floor:.0e})"));
@@ -364,7 +369,7 @@ pub fn line_chart_rows(
 fn drawable(panel: &Panel, s: &Series) -> Vec<(f64, f64)> {
     s.points
         .iter()
-        .map(|&(x, y)| match panel.zero_floor {
+        .map(|&(x, y)| match panel.floor() {
             Some(f) if y <= f => (x, f),
             _ => (x, y),
         })
@@ -379,7 +384,7 @@ where
     let lifted: Vec<Vec<(f64, f64)>> = panel.series.iter().map(|s| drawable(panel, s)).collect();
     let (mut x0, mut x1) = bounds(lifted.iter().flatten().map(|p| p.0), panel.log_x);
     let (mut y0, mut y1) = bounds(lifted.iter().flatten().map(|p| p.1), panel.log_y);
-    if let Some(f) = panel.zero_floor.filter(|_| panel.log_y) {
+    if let Some(f) = panel.floor() {
         y0 = f / 1.6;
         y1 = y1.max(f * 10.0);
     }
@@ -404,10 +409,10 @@ where
     macro_rules! finish {
         ($chart:expr) => {{
             let mut chart = $chart.map_err(|e| e.to_string())?;
-            let floor = panel.zero_floor;
+            let floor = panel.floor();
             let fx = |v: &f64| tick(*v, panel.log_x);
             let fy = |v: &f64| match floor {
-                Some(f) if panel.log_y && *v < f * 1.5 => String::new(),
+                Some(f) if *v < f * 1.5 => String::new(),
                 _ => tick(*v, panel.log_y),
             };
             chart
@@ -420,7 +425,7 @@ where
                 .label_style(("sans-serif", 12))
                 .draw()
                 .map_err(|e| e.to_string())?;
-            if let Some(f) = floor.filter(|_| panel.log_y) {
+            if let Some(f) = floor {
                 // the floor's own tick: log axes label powers of ten only where they fit
                 let (px, py) = chart.backend_coord(&(x0, f));
                 let (bx, by) = chart_area.get_base_pixel();
