@@ -82,7 +82,7 @@ pub fn backbone_png(path: &Path, sets: &[LoadCase]) -> Result<(), AppError> {
         }
     };
     let panels = [
-        projection(0, "the peer robot under tendon tensions T: backbones, x-z projection", "x [mm]", false),
+        projection(0, "backbones under tendon tensions T, x-z projection", "x [mm]", false),
         projection(1, "y-z projection: cc (lines) against the Cosserat rod (circles)", "y [mm]", true),
     ];
     line_charts(path, &panels, 2, (1500, 800))
