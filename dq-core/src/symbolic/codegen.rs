@@ -7,6 +7,10 @@ use std::fmt::Write as _;
 use super::expr::{Expr, Node};
 use crate::scalar::special::{COS, G, SERIES_LIMIT, SINC};
 
+/// The first two terms of the series of `sinc` and `cos` (see [`VALUE_SERIES_LIMIT`]).
+const SINC_2: [f64; 2] = [SINC[0], SINC[1]];
+const COS_2: [f64; 2] = [COS[0], COS[1]];
+
 /// A target language.
 ///
 /// ```
@@ -186,6 +190,9 @@ impl Function {
             Node::CosSqrt(a) => helper("cos_sqrt", o(a)),
             Node::SincSqrt(a) => helper("sinc_sqrt", o(a)),
             Node::SincSqrtSlope(a) => helper("sinc_sqrt_slope", o(a)),
+            Node::SincSqrtSlopeGiven(a, c, k) => {
+                helper("sinc_sqrt_slope_given", format!("{}, {}, {}", o(a), o(c), o(k)))
+            }
         }
     }
 
@@ -363,8 +370,16 @@ impl Function {
     }
 }
 
+/// Where the squared argument is below this, the helpers whose closed form keeps full
+/// accuracy down to tiny arguments (`sin(x) / x`, `cos(sqrt(s))`, `sin(sqrt(s)) / sqrt(s)`)
+/// switch to their series, of two terms: the first one omitted is below `1e-8^2 / 24 < 5e-18`
+/// (relative). The generated code computes values only, so these need not stay polynomial
+/// up to [`SERIES_LIMIT`] as the library's do (there, for exact derivatives of the series);
+/// `sinc_sqrt_slope`, whose closed form cancels, keeps its series up to [`SERIES_LIMIT`].
+const VALUE_SERIES_LIMIT: f64 = 1e-8;
+
 /// A special-function helper of the generated code: its series near 0 (in `s`, the squared
-/// argument) and its closed form beyond [`SERIES_LIMIT`], in both languages.
+/// argument) and its closed form beyond `limit`, in each language.
 struct Helper {
     name: &'static str,
     /// Doc comment of the Rust helper (`{limit}` is replaced by the series limit).
@@ -372,17 +387,19 @@ struct Helper {
     /// Parameter names; when the first is `x`, the series variable is `s = x * x`.
     params: &'static [&'static str],
     series: &'static [f64],
+    limit: f64,
     rust: &'static str,
     c: &'static str,
     js: &'static str,
 }
 
-const HELPERS: [Helper; 5] = [
+const HELPERS: [Helper; 6] = [
     Helper {
         name: "sinc",
         doc: "`sin(x) / x`, exact at 0 (series below x^2 = {limit}).",
         params: &["x"],
-        series: &SINC,
+        series: &SINC_2,
+        limit: VALUE_SERIES_LIMIT,
         rust: "x.sin() / x",
         c: "sin(x) / x",
         js: "Math.sin(x) / x",
@@ -391,7 +408,8 @@ const HELPERS: [Helper; 5] = [
         name: "sinc_with_sin",
         doc: "`sin(x) / x` given `sin(x)`, exact at 0.",
         params: &["x", "sin_x"],
-        series: &SINC,
+        series: &SINC_2,
+        limit: VALUE_SERIES_LIMIT,
         rust: "sin_x / x",
         c: "sin_x / x",
         js: "sin_x / x",
@@ -400,7 +418,8 @@ const HELPERS: [Helper; 5] = [
         name: "cos_sqrt",
         doc: "`cos(sqrt(s))`, exact at 0.",
         params: &["s"],
-        series: &COS,
+        series: &COS_2,
+        limit: VALUE_SERIES_LIMIT,
         rust: "s.sqrt().cos()",
         c: "cos(sqrt(s))",
         js: "Math.cos(Math.sqrt(s))",
@@ -409,7 +428,8 @@ const HELPERS: [Helper; 5] = [
         name: "sinc_sqrt",
         doc: "`sin(sqrt(s)) / sqrt(s)`, exact at 0.",
         params: &["s"],
-        series: &SINC,
+        series: &SINC_2,
+        limit: VALUE_SERIES_LIMIT,
         rust: "let x = s.sqrt(); x.sin() / x",
         c: "sin(sqrt(s)) / sqrt(s)",
         js: "Math.sin(Math.sqrt(s)) / Math.sqrt(s)",
@@ -419,20 +439,30 @@ const HELPERS: [Helper; 5] = [
         doc: "`(cos(sqrt(s)) - sinc(sqrt(s))) / s`, exact at 0.",
         params: &["s"],
         series: &G,
+        limit: SERIES_LIMIT,
         rust: "let x = s.sqrt(); (x.cos() - x.sin() / x) / s",
         c: "(cos(sqrt(s)) - sin(sqrt(s)) / sqrt(s)) / s",
         js: "(Math.cos(Math.sqrt(s)) - Math.sin(Math.sqrt(s)) / Math.sqrt(s)) / s",
+    },
+    Helper {
+        name: "sinc_sqrt_slope_given",
+        doc: "`(c - k) / s` given `c = cos(sqrt(s))` and `k = sinc(sqrt(s))`, exact at 0.",
+        params: &["s", "c", "k"],
+        series: &G,
+        limit: SERIES_LIMIT,
+        rust: "(c - k) / s",
+        c: "(c - k) / s",
+        js: "(c - k) / s",
     },
 ];
 
 /// The helpers `h` uses, in name order, each written by `write(helper, squares, series, limit)`.
 fn helpers_text(h: &Helpers, write: impl Fn(&Helper, bool, String, &str) -> String) -> String {
-    let limit = float(SERIES_LIMIT);
     let mut out = String::new();
     for name in &h.used {
         if let Some(helper) = HELPERS.iter().find(|x| x.name == *name) {
             let squares = helper.params[0] == "x";
-            out.push_str(&write(helper, squares, horner(helper.series, "s"), &limit));
+            out.push_str(&write(helper, squares, horner(helper.series, "s"), &float(helper.limit)));
             out.push('\n');
         }
     }

@@ -63,6 +63,9 @@ pub enum Node {
     SincSqrt(Expr),
     /// `(cos(sqrt(a)) - sinc(sqrt(a))) / a`, `-1/3` at 0.
     SincSqrtSlope(Expr),
+    /// The same function of `a` given `c = cos(sqrt(a))` and `k = sinc(sqrt(a))` already
+    /// computed: its series near 0, `(c - k) / a` beyond (no further sine or cosine).
+    SincSqrtSlopeGiven(Expr, Expr, Expr),
 }
 
 /// A symbolic scalar: a `Copy` handle to a node of this thread's arena. See
@@ -317,6 +320,10 @@ impl Expr {
             CosSqrt(a) => special::cos_sqrt(value(a)),
             SincSqrt(a) => special::sinc_sqrt(value(a)),
             SincSqrtSlope(a) => special::cos_minus_sinc_over_sq(value(a)),
+            SincSqrtSlopeGiven(a, c, k) => {
+                let (a, c, k) = (value(a), value(c), value(k));
+                crate::scalar::Scalar::sinc_sqrt_slope_given(a, c, k)
+            }
         }
     }
 
@@ -373,6 +380,7 @@ fn node_children(node: Node) -> Vec<Expr> {
         | CosSqrt(a)
         | SincSqrt(a)
         | SincSqrtSlope(a) => vec![a],
+        SincSqrtSlopeGiven(a, c, k) => vec![a, c, k],
     }
 }
 

@@ -114,7 +114,7 @@ impl Printer<'_> {
             Node::Sinc(a) => format!("\\operatorname{{sinc}}{}", self.arg(a)),
             Node::CosSqrt(a) => format!("\\cos\\sqrt{{{}}}", self.print(a)),
             Node::SincSqrt(a) => format!("\\operatorname{{sinc}}\\sqrt{{{}}}", self.print(a)),
-            Node::SincSqrtSlope(a) => format!("g\\left({}\\right)", self.print(a)),
+            Node::SincSqrtSlope(a) | Node::SincSqrtSlopeGiven(a, ..) => format!("g\\left({}\\right)", self.print(a)),
             Node::Neg(_) | Node::Mul(..) | Node::Add(..) | Node::Sub(..) => self.print(e),
         }
     }

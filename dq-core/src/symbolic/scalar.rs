@@ -173,8 +173,9 @@ impl Scalar for Expr {
     fn sinc_given_sin(self, _sin: Self) -> Self {
         unary(Node::Sinc, self)
     }
-    fn sinc_slope_given(self, _cos: Self, _sinc: Self) -> Self {
-        self.sinc_slope()
+    /// `x g(x^2)`, `g` given `cos(x)` and `sinc(x)` (see [`Node::SincSqrtSlopeGiven`]).
+    fn sinc_slope_given(self, cos: Self, sinc: Self) -> Self {
+        self * (self * self).sinc_sqrt_slope_given(cos, sinc)
     }
     fn cos_sqrt(self) -> Self {
         unary(Node::CosSqrt, self)
@@ -196,7 +197,7 @@ impl Scalar for Expr {
     fn sinc_sqrt_slope(self) -> Self {
         unary(Node::SincSqrtSlope, self)
     }
-    fn sinc_sqrt_slope_given(self, _c: Self, _k: Self) -> Self {
-        unary(Node::SincSqrtSlope, self)
+    fn sinc_sqrt_slope_given(self, c: Self, k: Self) -> Self {
+        Expr::make(Node::SincSqrtSlopeGiven(self, c, k))
     }
 }

@@ -33,6 +33,8 @@ proptest! {
             ((v * v).cos_sqrt(), s.cos_sqrt()),
             ((v * v).sinc_sqrt(), s.sinc_sqrt()),
             ((v * v).sinc_sqrt_slope(), s.sinc_sqrt_slope()),
+            ((v * v).sinc_sqrt_slope_given(v.cos(), v.sinc()), s.sinc_sqrt_slope()),
+            (v.sinc_slope_given(v.cos(), v.sinc()), x.sinc_slope()),
             (v.sin() * v.cos() + v.exp() / (v * v + Expr::from_f64(1.0)), x.sin() * x.cos() + x.exp() / (s + 1.0)),
         ];
         for (e, expected) in pairs {

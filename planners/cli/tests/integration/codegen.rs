@@ -83,6 +83,20 @@ fn sample_box<const N: usize>(k: usize, ranges: [(f64, f64); N]) -> [f64; N] {
     std::array::from_fn(|i| sample(k, i, ranges[i].0, ranges[i].1))
 }
 
+/// The generated Jacobian's derivatives of the special functions reuse the sines and
+/// cosines of the pose: it calls no trigonometric function the pose does not.
+#[test]
+fn the_generated_jacobian_computes_no_further_sine_or_cosine() {
+    let calls = |f: &str| {
+        let body = &PAPER[PAPER.find(&format!("pub fn {f}(")).unwrap()..];
+        let body = &body[..body.find("\n}\n").unwrap()];
+        (body.matches(".sin()").count(), body.matches(".cos()").count(), body.matches(".sqrt()").count())
+    };
+    assert_eq!(calls("paper_jacobian"), calls("paper_fk"));
+    assert_eq!(calls("paper_fk"), (4, 4, 0));
+    assert!(!PAPER.contains("fn sinc_sqrt_slope("), "the slope helper that computes its own sine and cosine");
+}
+
 #[test]
 fn generated_code_agrees_with_the_generic_path() {
     let robot = presets::paper_robot();
