@@ -184,17 +184,24 @@ fn short_number(x: f64) -> String {
     if x != 0.0 && !(1e-4..1e9).contains(&x.abs()) { format!("{x:e}") } else { format!("{x}") }
 }
 
-/// Checks the length and finiteness of a configuration (value and derivative parts).
+/// Checks the length and finiteness of a configuration (value and derivative parts): two
+/// tests inlined into every forward kinematics call, the error built out of line.
+#[inline(always)]
 pub(crate) fn check_configuration<S: dq_core::Scalar>(q: &[S], dof: usize) -> Result<(), RobotError> {
+    if q.len() == dof && S::all_finite(q) { Ok(()) } else { Err(configuration_error(q, dof)) }
+}
+
+/// The error of a configuration that [`check_configuration`] rejects.
+#[cold]
+#[inline(never)]
+pub(crate) fn configuration_error<S: dq_core::Scalar>(q: &[S], dof: usize) -> RobotError {
     if q.len() != dof {
-        return Err(RobotError::WrongDof { expected: dof, got: q.len() });
+        return RobotError::WrongDof { expected: dof, got: q.len() };
     }
     match q.iter().position(|v| !v.is_finite()) {
-        Some(i) if q[i].re().is_finite() => {
-            Err(RobotError::NonFinite { what: format!("the derivative part of q[{i}]") })
-        }
-        Some(i) => Err(RobotError::NonFinite { what: format!("q[{i}] = {}", q[i].re()) }),
-        None => Ok(()),
+        Some(i) if q[i].re().is_finite() => RobotError::NonFinite { what: format!("the derivative part of q[{i}]") },
+        Some(i) => RobotError::NonFinite { what: format!("q[{i}] = {}", q[i].re()) },
+        None => RobotError::NonFinite { what: "a value of q".into() },
     }
 }
 

@@ -70,6 +70,18 @@ pub trait Scalar:
     /// `true` when the value and every derivative are finite.
     #[must_use]
     fn is_finite(self) -> bool;
+    /// `true` when every value of `values` is [finite](Self::is_finite): the check of a
+    /// configuration on every forward kinematics call, so `f64`'s has no branch per value.
+    ///
+    /// ```
+    /// use dq_core::Scalar;
+    /// assert!(f64::all_finite(&[0.0, -1e308, 5e-324]));
+    /// assert!(!f64::all_finite(&[0.0, f64::NAN]) && !f64::all_finite(&[f64::NEG_INFINITY]));
+    /// ```
+    #[must_use]
+    fn all_finite(values: &[Self]) -> bool {
+        values.iter().all(|v| v.is_finite())
+    }
 
     /// Sine.
     #[must_use]
@@ -241,6 +253,16 @@ macro_rules! impl_real_scalar {
                 <$t>::is_finite(self)
             }
             #[inline]
+            fn all_finite(values: &[Self]) -> bool {
+                // a value is not finite when its exponent bits are all ones: adding one unit
+                // of the exponent to them then carries into the sign bit. The OR of those
+                // sums over the values needs no branch (and vectorises).
+                const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+                const UNIT: u64 = 0x0010_0000_0000_0000;
+                let carries = values.iter().fold(0_u64, |acc, v| acc | ((f64::from(*v).to_bits() & EXPONENT) + UNIT));
+                carries >> 63 == 0
+            }
+            #[inline]
             fn sin(self) -> Self {
                 <$t>::sin(self)
             }
@@ -303,6 +325,15 @@ macro_rules! impl_real_scalar {
             #[inline]
             fn recip(self) -> Self {
                 <$t>::recip(self)
+            }
+            /// One division (never differentiated: a dual's rules keep the slope's series).
+            #[inline]
+            fn sinc_given_sin(self, sin: Self) -> Self {
+                special::sinc_value_given_sin(self, sin)
+            }
+            #[inline]
+            fn sinc_given_sin_cos(self, sin: Self, _cos: Self) -> Self {
+                special::sinc_value_given_sin(self, sin)
             }
         }
     };

@@ -97,6 +97,32 @@ pub fn sinc_with_sin<S: Scalar>(x: S, sin_x: S) -> S {
     if s.re() < SERIES_LIMIT { horner(&SINC, s) } else { sin_x / x }
 }
 
+/// Where the squared argument is below this, a sinc computed for its value only (never
+/// differentiated: `f64`, `f32`, generated code) switches from `sin(x) / x` to the first two
+/// terms of its series; the first one omitted is below `1e-8^2 / 120 < 1e-18` (relative), and
+/// `sin(x) / x` is accurate to rounding down to there.
+pub const VALUE_SERIES_LIMIT: f64 = 1e-8;
+
+/// `sinc(x)` from an already computed `sin(x)`, for a scalar that is not differentiated:
+/// `sin(x) / x` down to `x^2 =` [`VALUE_SERIES_LIMIT`], `1 - x^2 / 6` below (exact at 0). The
+/// same value as [`sinc_with_sin`] to rounding, with one division instead of a series of
+/// eight terms; `f64`'s [`Scalar::sinc_given_sin`] uses it (a dual's derivative rules keep
+/// the series of the slope, [`sinc_slope_given`]).
+///
+/// ```
+/// use dq_core::special::{sinc, sinc_value_given_sin};
+/// assert_eq!(sinc_value_given_sin(0.0_f64, 0.0), 1.0);
+/// for x in [1e-9_f64, 1e-5, 0.3, 0.49, 2.0] {
+///     assert!((sinc_value_given_sin(x, x.sin()) - sinc(x)).abs() <= 2.0 * f64::EPSILON);
+/// }
+/// ```
+#[inline]
+#[must_use]
+pub fn sinc_value_given_sin<S: Scalar>(x: S, sin_x: S) -> S {
+    let s = x * x;
+    if s.re() < VALUE_SERIES_LIMIT { S::one() + s * SINC[1] } else { sin_x / x }
+}
+
 /// `(cos(sqrt(s)), sinc(sqrt(s)))` with one square root and one `sin_cos`.
 ///
 /// ```

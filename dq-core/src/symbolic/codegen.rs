@@ -5,7 +5,7 @@ use std::collections::{BTreeSet, HashMap, HashSet};
 use std::fmt::Write as _;
 
 use super::expr::{Expr, Node};
-use crate::scalar::special::{COS, G, SERIES_LIMIT, SINC};
+use crate::scalar::special::{COS, G, SERIES_LIMIT, SINC, VALUE_SERIES_LIMIT};
 
 /// The first two terms of the series of `sinc` and `cos` (see [`VALUE_SERIES_LIMIT`]).
 const SINC_2: [f64; 2] = [SINC[0], SINC[1]];
@@ -370,14 +370,6 @@ impl Function {
     }
 }
 
-/// Where the squared argument is below this, the helpers whose closed form keeps full
-/// accuracy down to tiny arguments (`sin(x) / x`, `cos(sqrt(s))`, `sin(sqrt(s)) / sqrt(s)`)
-/// switch to their series, of two terms: the first one omitted is below `1e-8^2 / 24 < 5e-18`
-/// (relative). The generated code computes values only, so these need not stay polynomial
-/// up to [`SERIES_LIMIT`] as the library's do (there, for exact derivatives of the series);
-/// `sinc_sqrt_slope`, whose closed form cancels, keeps its series up to [`SERIES_LIMIT`].
-const VALUE_SERIES_LIMIT: f64 = 1e-8;
-
 /// A special-function helper of the generated code: its series near 0 (in `s`, the squared
 /// argument) and its closed form beyond `limit`, in each language.
 struct Helper {
@@ -393,6 +385,10 @@ struct Helper {
     js: &'static str,
 }
 
+/// The generated code computes values only, so the helpers whose closed form keeps full
+/// accuracy down to tiny arguments switch to two series terms at [`VALUE_SERIES_LIMIT`], as
+/// `f64`'s sinc does; `sinc_sqrt_slope`, whose closed form cancels, keeps its series up to
+/// [`SERIES_LIMIT`].
 const HELPERS: [Helper; 6] = [
     Helper {
         name: "sinc",
