@@ -162,6 +162,8 @@ fn pose_steps(spec: &RobotSpec, coordinates: Option<Coordinates>) -> Vec<TokenSt
         steps.push(quote!(let x = #b.map(S::from_f64);));
     }
     let mut at = 0;
+    // the first arc, while `x` is exactly that untwisted arc
+    let mut pending_arc = None;
     for link in &spec.links {
         match link {
             LinkSpec::Section(s) => {
@@ -182,16 +184,30 @@ fn pose_steps(spec: &RobotSpec, coordinates: Option<Coordinates>) -> Vec<TokenSt
                     Coordinates::BendingVector => quote!(uv),
                 };
                 let arc = quote!(::cc_robot::macro_support::ArcPose::#arc_fn(q[#i0], q[#i1], #length));
-                // the first section starts the chain; the others multiply `x` (zeros exploited)
-                let mut pose = if first { quote!(#arc.pose()) } else { quote!(#arc.after(&x)) };
-                if let Some(i) = layout.twist_index() {
-                    let i = at + i;
+                // the first section starts the chain; the second, after an untwisted first,
+                // composes arc by arc (the zeros of both); the others multiply `x`
+                let arc_name = format_ident!("arc_{}", at);
+                steps.push(quote!(let #arc_name = #arc;));
+                let twist = layout.twist_index().map(|i| at + i);
+                at += layout.dof();
+                if first && twist.is_none() {
+                    // `x` is this arc: written when a link that is not a section needs it
+                    pending_arc = Some(arc_name);
+                    first = false;
+                    continue;
+                }
+                let mut pose = match (first, pending_arc.take()) {
+                    (true, _) => quote!(#arc_name.pose()),
+                    (false, Some(previous)) => quote!(#previous.then(&#arc_name)),
+                    (false, None) => quote!(#arc_name.after(&x)),
+                };
+                if let Some(i) = twist {
                     pose = quote!((#pose * ::cc_robot::macro_support::twist_pose(q[#i])));
                 }
                 steps.push(quote!(let x = #pose;));
-                at += layout.dof();
             }
             LinkSpec::Joint(j) => {
+                write_pending_arc(&mut steps, &mut pending_arc);
                 let (axis, before, after) = j.parts();
                 let axis = lits(&axis);
                 let motion = match j.motion {
@@ -211,6 +227,7 @@ fn pose_steps(spec: &RobotSpec, coordinates: Option<Coordinates>) -> Vec<TokenSt
                 at += 1;
             }
             LinkSpec::Offset(o) => {
+                write_pending_arc(&mut steps, &mut pending_arc);
                 let v = pose_value(o);
                 steps.push(if first {
                     quote!(let x = #v.map(S::from_f64);)
@@ -221,11 +238,19 @@ fn pose_steps(spec: &RobotSpec, coordinates: Option<Coordinates>) -> Vec<TokenSt
         }
         first = false;
     }
+    write_pending_arc(&mut steps, &mut pending_arc);
     if !spec.tool.is_identity() {
         let t = pose_value(&spec.tool);
         steps.push(quote!(let x = x * #t.map(S::from_f64);));
     }
     steps
+}
+
+/// `let x = arc.pose();` for a first arc not yet written into `x`.
+fn write_pending_arc(steps: &mut Vec<TokenStream>, pending_arc: &mut Option<proc_macro2::Ident>) {
+    if let Some(arc) = pending_arc.take() {
+        steps.push(quote!(let x = #arc.pose();));
+    }
 }
 
 /// The robot type, its configuration type and its `Kinematics` implementation.
