@@ -2,8 +2,8 @@
 
 use dq_core::{DualQuaternion, Scalar};
 
-use super::{Chain, Link};
-use crate::error::{RobotError, check_configuration};
+use super::{Chain, Link, TwoSections};
+use crate::error::{RobotError, check_configuration, configuration_error};
 use crate::model::arc::ArcPose;
 use crate::model::{Coordinates, arc_in, twisted};
 
@@ -13,11 +13,35 @@ impl Chain {
     /// Inlined whole (see `plain_pose`). Errors: the configuration's length and finiteness.
     #[inline(always)]
     pub(crate) fn evaluate<S: Scalar, const UV: bool>(&self, q: &[S]) -> Result<DualQuaternion<S>, RobotError> {
+        if let (Some(two), [a0, b0, a1, b1]) = (&self.two_sections, q) {
+            return self.two_arcs::<S, UV>(two, [*a0, *b0, *a1, *b1]).ok_or_else(|| configuration_error(q, 4));
+        }
         check_configuration(q, self.space.dof())?;
         Ok(match &self.plain_sections {
             Some(plain) => self.plain_pose::<S, UV>(q, plain),
             None => self.fold_links(q, UV.then_some(Coordinates::BendingVector), |_, _| {}),
         })
+    }
+
+    /// The pose of a chain of [`TwoSections`] at `q`, `None` if `q` is not finite: the two
+    /// arcs with their coordinates known, so that the four sines and cosines and the
+    /// arithmetic are scheduled as one block (the same products as `plain_pose`).
+    // inlined whole in optimised builds (the benches' figure); in debug builds, where every
+    // inlined copy keeps its own stack slots, a call (the AD dispatch inlines `pose` for
+    // several sizes of dual into one frame)
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline)]
+    fn two_arcs<S: Scalar, const UV: bool>(&self, two: &TwoSections, q: [S; 4]) -> Option<DualQuaternion<S>> {
+        if !S::all_finite(&q) {
+            return None;
+        }
+        let [a0, b0, a1, b1] = q;
+        let [l0, l1] = two.lengths.map(S::from_f64);
+        let x = match (UV, two.coordinates) {
+            (false, Coordinates::PhiDelta) => ArcPose::phi_delta(a0, b0, l0).then(&ArcPose::phi_delta(a1, b1, l1)),
+            _ => ArcPose::uv(a0, b0, l0).then(&ArcPose::uv(a1, b1, l1)),
+        };
+        Some(self.with_tool(x))
     }
 
     /// Evaluates the chain with every section read in `coordinates` (its own when `None`),
@@ -137,5 +161,105 @@ impl Chain {
     #[inline(always)]
     pub(crate) fn with_tool<S: Scalar>(&self, x: DualQuaternion<S>) -> DualQuaternion<S> {
         if self.tool_is_identity { x } else { x * self.tool.map(S::from_f64) }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use cc_description::TendonLayout;
+    use dq_core::{DualQuaternion, DualVec, Quaternion, Scalar, variables};
+
+    use crate::chain::Chain;
+    use crate::error::RobotError;
+    use crate::kinematics::Kinematics;
+    use crate::model::{Coordinates, Section};
+
+    /// Chains of `n` plain sections in `coordinates` (`None`: alternating), framed or not.
+    fn chain(n: usize, coordinates: Option<Coordinates>, framed: bool) -> Chain {
+        let frame = |angle: f64| {
+            DualQuaternion::from_rotation_translation(
+                Quaternion::from_axis_angle([0.6, 0.8, 0.0], angle),
+                [1.0, -2.0, 3.0],
+            )
+        };
+        let mut b = Chain::builder("paths");
+        if framed {
+            b = b.base(frame(0.7)).tool(frame(-0.4));
+        }
+        for k in 0..n {
+            let layout = TendonLayout::evenly_spaced(3, 8.0).unwrap();
+            let c = coordinates.unwrap_or(if k % 2 == 0 { Coordinates::PhiDelta } else { Coordinates::BendingVector });
+            b = b.section(Section::new(format!("s{k}"), 300.0 + 40.0 * k as f64, layout).unwrap().with_coordinates(c));
+        }
+        b.build().unwrap()
+    }
+
+    /// Every shape of chain the fast paths (two sections, plain chains) take, and one each
+    /// they leave to the fold.
+    fn chains() -> Vec<Chain> {
+        let mut all = Vec::new();
+        for n in [1, 2, 3] {
+            for coordinates in [Some(Coordinates::PhiDelta), Some(Coordinates::BendingVector), None] {
+                for framed in [false, true] {
+                    all.push(chain(n, coordinates, framed));
+                }
+            }
+        }
+        all
+    }
+
+    fn bits<S: Scalar>(x: &DualQuaternion<S>, part: impl Fn(S) -> Vec<f64>) -> Vec<u64> {
+        x.to_array().into_iter().flat_map(part).map(f64::to_bits).collect()
+    }
+
+    #[test]
+    fn every_path_of_pose_gives_the_bits_of_the_fold_of_the_links() {
+        let qs = [[0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [0.7, -1.2, 1e-5, 2.5, -0.3, 0.4], [2.9, 0.2, -0.8, -3.0, 1e-9, 0.0]];
+        for chain in chains() {
+            for q in &qs {
+                let q = &q[..chain.dof()];
+                for uv in [false, true] {
+                    let read = uv.then_some(Coordinates::BendingVector);
+                    let fold = chain.fold_links(q, read, |_, _| {});
+                    let pose = if uv { chain.pose_bending_vector(q) } else { chain.pose(q) }.unwrap();
+                    assert_eq!(bits(&pose, |v| vec![v]), bits(&fold, |v| vec![v]), "{q:?} uv {uv}");
+                    // and with derivatives (the two-section path needs exactly four coordinates)
+                    if let Ok(q4) = <[f64; 4]>::try_from(q) {
+                        let d: [DualVec<f64, 4>; 4] = variables(q4);
+                        let fold = chain.fold_links(&d, read, |_, _| {});
+                        let pose = if uv { chain.pose_bending_vector(&d) } else { chain.pose(&d) }.unwrap();
+                        let parts = |v: DualVec<f64, 4>| [v.re].into_iter().chain(v.eps).collect();
+                        assert_eq!(bits(&pose, parts), bits(&fold, parts), "{q:?} uv {uv}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn every_path_of_pose_names_the_coordinate_that_is_not_finite() {
+        for chain in chains() {
+            for i in 0..chain.dof() {
+                for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                    let mut q = vec![0.3; chain.dof()];
+                    q[i] = bad;
+                    let err = chain.pose(&q).unwrap_err();
+                    assert!(
+                        matches!(&err, RobotError::NonFinite { what } if what == &format!("q[{i}] = {bad}")),
+                        "{err}"
+                    );
+                    assert!(chain.pose_bending_vector(&q).is_err());
+                }
+                if chain.dof() == 4 {
+                    let mut d: [DualVec<f64, 1>; 4] = [DualVec::seeded(0.3, 0); 4];
+                    d[i].eps[0] = f64::NAN;
+                    let err = chain.pose(&d).unwrap_err();
+                    let expected = format!("the derivative part of q[{i}]");
+                    assert!(matches!(&err, RobotError::NonFinite { what } if what == &expected), "{err}");
+                }
+            }
+            let err = chain.pose(&vec![0.0; chain.dof() + 1]).unwrap_err();
+            assert!(matches!(err, RobotError::WrongDof { .. }), "{err}");
+        }
     }
 }

@@ -71,8 +71,19 @@ pub struct Chain {
     /// two coordinates (no offsets, extensions or twists): `pose` then composes the arcs
     /// without interpreting the links.
     plain_sections: Option<Vec<(Coordinates, f64)>>,
+    /// A plain chain of two sections in the same coordinates from an identity base (the
+    /// paper robot's shape, and most tendon-driven robots'): `pose` composes its two arcs
+    /// with every size and kind known at compile time.
+    two_sections: Option<TwoSections>,
     base_is_identity: bool,
     tool_is_identity: bool,
+}
+
+/// See [`Chain::two_sections`]: the two sections' shared coordinates and rest lengths.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct TwoSections {
+    pub(crate) coordinates: Coordinates,
+    pub(crate) lengths: [f64; 2],
 }
 
 impl Chain {
@@ -102,15 +113,22 @@ impl Chain {
             })
             .collect();
         let space = ConfigurationSpace::new(&spec);
-        let plain_sections = links
+        let plain_sections: Option<Vec<(Coordinates, f64)>> = links
             .iter()
             .map(|link| match link {
                 Link::Section(s) if s.dof() == 2 => Some((s.coordinates, s.length)),
                 _ => None,
             })
             .collect();
+        let two_sections = match plain_sections.as_deref() {
+            Some(&[(c0, l0), (c1, l1)]) if c0 == c1 && spec.base.is_identity() => {
+                Some(TwoSections { coordinates: c0, lengths: [l0, l1] })
+            }
+            _ => None,
+        };
         Self {
             plain_sections,
+            two_sections,
             base: pose(&spec.base),
             tool: pose(&spec.tool),
             base_is_identity: spec.base.is_identity(),
