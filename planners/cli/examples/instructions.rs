@@ -25,18 +25,24 @@ fn main() {
         eprintln!("usage: instructions NAME CALLS, NAME one of {}", names.join(", "));
         std::process::exit(2);
     };
-    for _ in 0..calls {
-        match name.as_str() {
-            "fk/dq" => drop(black_box(robot.pose(black_box(&Q)))),
-            "fk/closed-form" => drop(black_box(ccrobot::reference_fk::paper_tip_dual_quaternion(black_box(&Q)))),
-            "fk/macro" => drop(black_box(macro_robot.pose(black_box(&Q)))),
-            "fk/generated" => drop(black_box(ccrobot::generated::paper_fk(black_box(&Q)))),
-            "jacobian/geometric-ad" => drop(black_box(robot.geometric_jacobian_fixed(black_box(&Q)))),
-            "jacobian/generated" => drop(black_box(ccrobot::generated::paper_jacobian(black_box(&Q)))),
-            other => {
-                eprintln!("unknown name {other:?}: one of {}", names.join(", "));
-                std::process::exit(2);
-            }
+    // the name is matched once, each arm repeats its own call (no string compare per call)
+    match name.as_str() {
+        "fk/dq" => repeat(calls, || robot.pose(black_box(&Q))),
+        "fk/closed-form" => repeat(calls, || ccrobot::reference_fk::paper_tip_dual_quaternion(black_box(&Q))),
+        "fk/macro" => repeat(calls, || macro_robot.pose(black_box(&Q))),
+        "fk/generated" => repeat(calls, || ccrobot::generated::paper_fk(black_box(&Q))),
+        "jacobian/geometric-ad" => repeat(calls, || robot.geometric_jacobian_fixed(black_box(&Q))),
+        "jacobian/generated" => repeat(calls, || ccrobot::generated::paper_jacobian(black_box(&Q))),
+        other => {
+            eprintln!("unknown name {other:?}: one of {}", names.join(", "));
+            std::process::exit(2);
         }
+    }
+}
+
+/// Calls `f` `calls` times, each result kept (`black_box`).
+fn repeat<T>(calls: usize, f: impl Fn() -> T) {
+    for _ in 0..calls {
+        black_box(f());
     }
 }
