@@ -1,8 +1,11 @@
 //! Code generation for any model: its tip pose and geometric Jacobian traced with the
 //! symbolic scalar of `dq-core` ([`dq_core::symbolic`]) into straight-line functions, printed
 //! as Rust, C, JavaScript or LaTeX. The same generic `pose` runs on `f64`, on AD duals and here on
-//! expressions; the Jacobian is forward AD on expressions (`DualVec<Expr, 1>`, one pass per
-//! coordinate, the passes sharing every common subexpression).
+//! expressions. The Jacobian of a plain chain (sections of two coordinates) is traced
+//! through the same arc-by-arc twists as the library's own geometric Jacobian, so nothing is
+//! differentiated that an arc does not move; other models are forward AD on expressions
+//! (`DualVec<Expr, 1>`, one pass per coordinate, the passes sharing every common
+//! subexpression).
 //!
 //! Contract of the generated code (the same in C, Rust and JavaScript):
 //! - `NAME_fk(q) -> [f64; 8]`: the tip as a unit dual quaternion, real part `(w, x, y, z)`
@@ -27,9 +30,10 @@ use dq_core::symbolic::{Expr, Function, trace};
 use dq_core::{DualVec, Scalar};
 
 use crate::chain::Chain;
-use crate::error::RobotError;
+use crate::error::{RobotError, check_configuration};
 use crate::kinematics::Kinematics;
 use crate::kinematics::ad::angular;
+use crate::kinematics::plain::PLAIN_SECTIONS;
 use crate::model::CoordinateRole;
 
 fn variables(dof: usize) -> Vec<Expr> {
@@ -64,7 +68,8 @@ pub fn fk_at<K: Kinematics>(model: &K, name: &str, q: &[Expr]) -> Result<Functio
 }
 
 /// The geometric Jacobian `[J_v; J_w]` of `model` as a function `q -> [f64; 6 * dof]`,
-/// row-major (rows `vx, vy, vz, wx, wy, wz`), by forward AD on expressions.
+/// row-major (rows `vx, vy, vz, wx, wy, wz`): from the arcs' twists for a plain chain, by
+/// forward AD on expressions otherwise.
 ///
 /// ```
 /// use cc_robot::{Kinematics, codegen, presets};
@@ -93,6 +98,9 @@ pub fn jacobian_function<K: Kinematics>(model: &K, name: &str) -> Result<Functio
 pub fn jacobian_at<K: Kinematics>(model: &K, name: &str, q: &[Expr]) -> Result<Function, RobotError> {
     let dof = model.dof();
     let columns = trace(|| -> Result<Vec<[Expr; 6]>, RobotError> {
+        if let Some(columns) = twist_columns(model, q)? {
+            return Ok(columns);
+        }
         let mut columns = Vec::with_capacity(dof);
         for j in 0..dof {
             let seeded: Vec<DualVec<Expr, 1>> = q
@@ -110,6 +118,17 @@ pub fn jacobian_at<K: Kinematics>(model: &K, name: &str, q: &[Expr]) -> Result<F
     })??;
     let outputs = (0..6).flat_map(|row| columns.iter().map(move |c| c[row])).collect();
     Ok(Function::new(name, dof, outputs))
+}
+
+/// The Jacobian's columns of a model that is a plain chain, from each arc's twist (the
+/// library's `geometric_jacobian` of such chains, traced); `None` for other models.
+fn twist_columns<K: Kinematics>(model: &K, q: &[Expr]) -> Result<Option<Vec<[Expr; 6]>>, RobotError> {
+    let Some(chain) = model.as_chain() else { return Ok(None) };
+    let Some(plain) = chain.plain_sections().filter(|p| p.len() <= PLAIN_SECTIONS) else { return Ok(None) };
+    check_configuration(q, chain.dof())?;
+    let mut columns = vec![[Expr::constant(0.0); 6]; q.len()];
+    chain.plain_tip_columns(plain, q, |j, v, w| columns[j] = [v[0], v[1], v[2], w[0], w[1], w[2]]);
+    Ok(Some(columns))
 }
 
 /// The shortening of every tendon of `chain` (mm, in the order of

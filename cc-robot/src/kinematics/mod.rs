@@ -22,7 +22,7 @@ pub(crate) mod ad;
 mod bending_vector;
 mod chain;
 pub(crate) mod long_chain;
-mod plain;
+pub(crate) mod plain;
 
 pub use bending_vector::InBendingVector;
 

@@ -19,7 +19,7 @@
 //! (a test compares them).
 
 use dq_core::vec3::{add, cross, sub};
-use dq_core::{DualQuaternion, DualVec};
+use dq_core::{DualQuaternion, DualVec, Scalar};
 use nalgebra::SMatrix;
 
 use crate::chain::Chain;
@@ -33,12 +33,12 @@ use crate::model::arc::ArcPose;
 /// Plain chains of up to this many sections are differentiated this way (stack buffers).
 pub(crate) const PLAIN_SECTIONS: usize = 16;
 
-type D2 = DualVec<f64, 2>;
-
 /// The arc's value, and its derivatives in its two coordinates.
 #[inline(always)]
-fn arc_and_tangents(coordinates: Coordinates, a: f64, b: f64, length: f64) -> (ArcPose<f64>, [ArcPose<f64>; 2]) {
-    let arc = crate::model::arc_in(coordinates, D2::seeded(a, 0), D2::seeded(b, 1), D2::constant(length));
+fn arc_and_tangents<S: Scalar>(coordinates: Coordinates, a: S, b: S, length: f64) -> (ArcPose<S>, [ArcPose<S>; 2]) {
+    type D2<S> = DualVec<S, 2>;
+    let length = D2::constant(S::from_f64(length));
+    let arc = crate::model::arc_in(coordinates, D2::seeded(a, 0), D2::seeded(b, 1), length);
     let value = ArcPose { c: arc.c.re, a: arc.a.re, b: arc.b.re, e: arc.e.re };
     let tangent = |j: usize| ArcPose { c: arc.c.eps[j], a: arc.a.eps[j], b: arc.b.eps[j], e: arc.e.eps[j] };
     (value, [tangent(0), tangent(1)])
@@ -209,41 +209,43 @@ impl Chain {
         self.plain_twists_sized(plain, read_as, q, column)
     }
 
-    /// [`plain_twists`](Self::plain_twists) on buffers sized to the chain.
+    /// [`plain_twists`](Self::plain_twists) on buffers sized to the chain, over any scalar
+    /// (code generation traces it with expressions).
     #[inline(always)]
-    fn plain_twists_sized(
+    pub(crate) fn plain_twists_sized<S: Scalar>(
         &self,
         plain: &[(Coordinates, f64)],
         read_as: Option<Coordinates>,
-        q: &[f64],
-        column: impl FnMut(usize, [f64; 3], [f64; 3]),
-    ) -> DualQuaternion<f64> {
+        q: &[S],
+        column: impl FnMut(usize, [S; 3], [S; 3]),
+    ) -> DualQuaternion<S> {
         match plain.len() {
-            0..=2 => self.plain_twists_in::<2, 3>(plain, read_as, q, column),
-            3..=4 => self.plain_twists_in::<4, 5>(plain, read_as, q, column),
-            5..=8 => self.plain_twists_in::<8, 9>(plain, read_as, q, column),
-            _ => self.plain_twists_in::<PLAIN_SECTIONS, { PLAIN_SECTIONS + 1 }>(plain, read_as, q, column),
+            0..=2 => self.plain_twists_in::<S, 2, 3>(plain, read_as, q, column),
+            3..=4 => self.plain_twists_in::<S, 4, 5>(plain, read_as, q, column),
+            5..=8 => self.plain_twists_in::<S, 8, 9>(plain, read_as, q, column),
+            _ => self.plain_twists_in::<S, PLAIN_SECTIONS, { PLAIN_SECTIONS + 1 }>(plain, read_as, q, column),
         }
     }
 
     /// [`plain_twists`](Self::plain_twists) with buffers of `M` arcs and `P = M + 1` poses.
     #[inline(always)]
-    fn plain_twists_in<const M: usize, const P: usize>(
+    fn plain_twists_in<S: Scalar, const M: usize, const P: usize>(
         &self,
         plain: &[(Coordinates, f64)],
         read_as: Option<Coordinates>,
-        q: &[f64],
-        mut column: impl FnMut(usize, [f64; 3], [f64; 3]),
-    ) -> DualQuaternion<f64> {
+        q: &[S],
+        mut column: impl FnMut(usize, [S; 3], [S; 3]),
+    ) -> DualQuaternion<S> {
         let n = plain.len();
-        let zero = ArcPose { c: 0.0, a: 0.0, b: 0.0, e: 0.0 };
+        let zero = S::zero();
+        let zero = ArcPose { c: zero, a: zero, b: zero, e: zero };
         let (mut value, mut tangent) = ([zero; M], [[zero; 2]; M]);
         for (k, &(coordinates, length)) in plain.iter().enumerate() {
             let coordinates = read_as.unwrap_or(coordinates);
             (value[k], tangent[k]) = arc_and_tangents(coordinates, q[2 * k], q[2 * k + 1], length);
         }
         let mut before = [DualQuaternion::identity(); P];
-        before[0] = *self.base();
+        before[0] = self.base().map(S::from_f64);
         let end = self.compose_plain(n, |k| value[k], |k, x| before[k] = *x);
         let x = self.with_tool(end);
         let tip = x.translation();
@@ -273,6 +275,82 @@ impl Chain {
     }
 }
 
+impl Chain {
+    /// The geometric Jacobian's columns of a plain chain with the fewest operations, for
+    /// straight-line code (code generation traces it; the library's own path is
+    /// [`plain_twists`](Self::plain_twists), whose columns a test compares with these):
+    /// with `R_k` the rotation before arc `k`, `p_k` the arc's own tip, `R_Ak` its rotation
+    /// and the offsets accumulated from the tip backwards, `t_(n+1)` the tool's translation
+    /// and `t_k = p_k + R_Ak t_(k+1)`,
+    ///
+    /// ```text
+    /// w_j = R_k w_local,    v_j = R_k (d p_k / d q_j + w_local x (R_Ak t_(k+1)))
+    /// ```
+    ///
+    /// so the last arc's columns are its rotated position derivatives, and no product with
+    /// the tip's dual quaternion is formed. `d p_k / d q_j` is forward AD through the arc's
+    /// translation, `w_local` the arc's angular velocity (see [`arc_twist`]). `q` is two
+    /// coordinates per section of `plain`.
+    pub(crate) fn plain_tip_columns<S: Scalar>(
+        &self,
+        plain: &[(Coordinates, f64)],
+        q: &[S],
+        mut column: impl FnMut(usize, [S; 3], [S; 3]),
+    ) {
+        type D2<S> = DualVec<S, 2>;
+        let n = plain.len();
+        let mut arcs = Vec::with_capacity(n);
+        for (k, &(coordinates, length)) in plain.iter().enumerate() {
+            let length = D2::constant(S::from_f64(length));
+            arcs.push(crate::model::arc_in(coordinates, D2::seeded(q[2 * k], 0), D2::seeded(q[2 * k + 1], 1), length));
+        }
+        let value = |arc: &ArcPose<D2<S>>| ArcPose { c: arc.c.re, a: arc.a.re, b: arc.b.re, e: arc.e.re };
+        let tangent = |arc: &ArcPose<D2<S>>, j: usize| ArcPose {
+            c: arc.c.eps[j],
+            a: arc.a.eps[j],
+            b: arc.b.eps[j],
+            e: arc.e.eps[j],
+        };
+        // the rotation before each arc (`None`: the identity)
+        let base = self.base().map(S::from_f64);
+        let mut rotations: Vec<Option<[[S; 3]; 3]>> = Vec::with_capacity(n);
+        let mut before = base;
+        for (k, arc) in arcs.iter().enumerate() {
+            rotations.push(match k {
+                0 if self.base_is_identity() => None,
+                1 if self.base_is_identity() => Some(value(&arcs[0]).rotation_matrix()),
+                _ => Some(before.real.to_rotation_matrix()),
+            });
+            before = value(arc).after(&before);
+        }
+        let rotate = |r: &Option<[[S; 3]; 3]>, v: [S; 3]| match r {
+            Some(m) => times(m, v),
+            None => v,
+        };
+        // from the tip backwards: the offset of the tip from arc k's tip, in arc k's frame
+        let mut rest: Option<[S; 3]> = (!self.tool_is_identity()).then(|| self.tool().map(S::from_f64).translation());
+        for k in (0..n).rev() {
+            let arc = value(&arcs[k]);
+            let offset = rest.map(|t| times(&arc.rotation_matrix(), t));
+            let position = arcs[k].translation();
+            for j in 0..2 {
+                let (_, w) = arc_twist(&arc, &tangent(&arcs[k], j));
+                let mut v = position.map(|p| p.eps[j]);
+                if let Some(o) = offset {
+                    v = add(v, cross(w, o));
+                }
+                let r = &rotations[k];
+                column(2 * k + j, rotate(r, v), rotate(r, w));
+            }
+            let p = position.map(|p| p.re);
+            rest = Some(match offset {
+                Some(o) => add(p, o),
+                None => p,
+            });
+        }
+    }
+}
+
 /// The twist of an arc `A` moving along its tangent `dA`, in the frame at the arc's base:
 /// `(v, w)` with `w = 2 vec(dA_r A_r*)` and `v = 2 vec(dA A*)_dual`, the velocity of the
 /// point at that frame's origin. A point `t` (in that frame) moving with the arc has the
@@ -280,16 +358,16 @@ impl Chain {
 /// `R v + (R w) x (tip - p)`, which [`Chain::plain_twists`] uses. With `A = (c, a, b, 0) +
 /// eps (0, 0, 0, e)` and `dA` alike, only twelve products.
 #[inline(always)]
-fn arc_twist(arc: &ArcPose<f64>, d: &ArcPose<f64>) -> ([f64; 3], [f64; 3]) {
+fn arc_twist<S: Scalar>(arc: &ArcPose<S>, d: &ArcPose<S>) -> ([S; 3], [S; 3]) {
     let ArcPose { c, a, b, e } = *arc;
-    let w = [2.0 * (c * d.a - a * d.c), 2.0 * (c * d.b - b * d.c), 2.0 * (a * d.b - b * d.a)];
-    let v = [2.0 * (b * d.e - e * d.b), 2.0 * (e * d.a - a * d.e), 2.0 * (c * d.e - e * d.c)];
+    let w = [(c * d.a - a * d.c) * 2.0, (c * d.b - b * d.c) * 2.0, (a * d.b - b * d.a) * 2.0];
+    let v = [(b * d.e - e * d.b) * 2.0, (e * d.a - a * d.e) * 2.0, (c * d.e - e * d.c) * 2.0];
     (v, w)
 }
 
 /// `m v` for a row-major 3 x 3 matrix.
 #[inline(always)]
-fn times(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
+fn times<S: Scalar>(m: &[[S; 3]; 3], v: [S; 3]) -> [S; 3] {
     std::array::from_fn(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
 }
 
@@ -350,6 +428,60 @@ mod tests {
                             twist_bits(&chain, &q, read_as, false),
                             "{n} sections"
                         );
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tip_column_tests {
+    use super::*;
+    use crate::model::Section;
+    use cc_description::TendonLayout;
+    use dq_core::Quaternion;
+
+    /// The columns code generation traces equal the library's twists, on chains with and
+    /// without a base and a tool, in both coordinates, straight included.
+    #[test]
+    fn tip_columns_equal_the_twists() {
+        let frame = |angle: f64| {
+            DualQuaternion::from_rotation_translation(
+                Quaternion::from_axis_angle([0.6, 0.8, 0.0], angle),
+                [10.0, -20.0, 30.0],
+            )
+        };
+        for n in [1, 2, 3, 5] {
+            for framed in [false, true] {
+                let mut b = Chain::builder("columns");
+                if framed {
+                    b = b.base(frame(0.7)).tool(frame(-0.4));
+                }
+                for k in 0..n {
+                    let layout = TendonLayout::evenly_spaced(3, 8.0).unwrap();
+                    let mut s = Section::new(format!("s{k}"), 200.0 + 50.0 * k as f64, layout).unwrap();
+                    if k % 2 == 1 {
+                        s = s.with_coordinates(Coordinates::BendingVector);
+                    }
+                    b = b.section(s);
+                }
+                let chain = b.build().unwrap();
+                let plain = chain.plain_sections().unwrap();
+                for t in 0..20 {
+                    let q: Vec<f64> = if t == 0 {
+                        vec![0.0; 2 * n]
+                    } else {
+                        (0..2 * n).map(|i| ((7 * t + 3 * i) as f64 * 0.37).sin() * 1.4).collect()
+                    };
+                    let mut expected = vec![[0.0; 6]; 2 * n];
+                    chain.plain_twists_sized(plain, None, &q, |j, v, w| {
+                        expected[j] = [v[0], v[1], v[2], w[0], w[1], w[2]];
+                    });
+                    let mut got = vec![[0.0; 6]; 2 * n];
+                    chain.plain_tip_columns(plain, &q, |j, v, w| got[j] = [v[0], v[1], v[2], w[0], w[1], w[2]]);
+                    for (e, g) in expected.iter().flatten().zip(got.iter().flatten()) {
+                        assert!((e - g).abs() <= 1e-10 * (1.0 + e.abs()), "n {n} framed {framed} q {q:?}: {e} vs {g}");
                     }
                 }
             }
