@@ -166,33 +166,12 @@ impl Chain {
 
 #[cfg(test)]
 mod tests {
-    use cc_description::TendonLayout;
-    use dq_core::{DualQuaternion, DualVec, Quaternion, Scalar, variables};
+    use dq_core::{DualQuaternion, DualVec, Scalar, variables};
 
-    use crate::chain::Chain;
+    use crate::chain::{Chain, plain_test_chain};
     use crate::error::RobotError;
     use crate::kinematics::Kinematics;
-    use crate::model::{Coordinates, Section};
-
-    /// Chains of `n` plain sections in `coordinates` (`None`: alternating), framed or not.
-    fn chain(n: usize, coordinates: Option<Coordinates>, framed: bool) -> Chain {
-        let frame = |angle: f64| {
-            DualQuaternion::from_rotation_translation(
-                Quaternion::from_axis_angle([0.6, 0.8, 0.0], angle),
-                [1.0, -2.0, 3.0],
-            )
-        };
-        let mut b = Chain::builder("paths");
-        if framed {
-            b = b.base(frame(0.7)).tool(frame(-0.4));
-        }
-        for k in 0..n {
-            let layout = TendonLayout::evenly_spaced(3, 8.0).unwrap();
-            let c = coordinates.unwrap_or(if k % 2 == 0 { Coordinates::PhiDelta } else { Coordinates::BendingVector });
-            b = b.section(Section::new(format!("s{k}"), 300.0 + 40.0 * k as f64, layout).unwrap().with_coordinates(c));
-        }
-        b.build().unwrap()
-    }
+    use crate::model::Coordinates;
 
     /// Every shape of chain the fast paths (two sections, plain chains) take, and one each
     /// they leave to the fold.
@@ -201,7 +180,7 @@ mod tests {
         for n in [1, 2, 3] {
             for coordinates in [Some(Coordinates::PhiDelta), Some(Coordinates::BendingVector), None] {
                 for framed in [false, true] {
-                    all.push(chain(n, coordinates, framed));
+                    all.push(plain_test_chain(n, coordinates, framed));
                 }
             }
         }

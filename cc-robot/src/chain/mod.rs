@@ -241,3 +241,27 @@ impl Chain {
         self.space.convert(q, &self.space.in_coordinates(coordinates))
     }
 }
+
+/// A test chain of `n` plain sections (`200 + 50 k` mm, three tendons), each in
+/// `coordinates`, or phi-delta and (u, v) in turn when `None`; with a turned and shifted base
+/// and tool when `framed`. The fast paths' tests share it.
+#[cfg(test)]
+pub(crate) fn plain_test_chain(n: usize, coordinates: Option<Coordinates>, framed: bool) -> Chain {
+    let frame = |angle: f64| {
+        DualQuaternion::from_rotation_translation(
+            dq_core::Quaternion::from_axis_angle([0.6, 0.8, 0.0], angle),
+            [10.0, -20.0, 30.0],
+        )
+    };
+    let mut b = Chain::builder("plain");
+    if framed {
+        b = b.base(frame(0.7)).tool(frame(-0.4));
+    }
+    for k in 0..n {
+        let layout = cc_description::TendonLayout::evenly_spaced(3, 8.0).unwrap();
+        let alternating = if k % 2 == 1 { Coordinates::BendingVector } else { Coordinates::PhiDelta };
+        let section = Section::new(format!("s{k}"), 200.0 + 50.0 * k as f64, layout).unwrap();
+        b = b.section(section.with_coordinates(coordinates.unwrap_or(alternating)));
+    }
+    b.build().unwrap()
+}

@@ -311,18 +311,17 @@ impl Chain {
             b: arc.b.eps[j],
             e: arc.e.eps[j],
         };
-        // the rotation before each arc (`None`: the identity)
-        let base = self.base().map(S::from_f64);
-        let mut rotations: Vec<Option<[[S; 3]; 3]>> = Vec::with_capacity(n);
-        let mut before = base;
-        for (k, arc) in arcs.iter().enumerate() {
-            rotations.push(match k {
+        // the rotation before each arc (`None`: the identity), the poses composed as `pose`
+        // composes them
+        let mut before = vec![self.base().map(S::from_f64); n + 1];
+        self.compose_plain(n, |k| value(&arcs[k]), |k, x| before[k] = *x);
+        let rotations: Vec<Option<[[S; 3]; 3]>> = (0..n)
+            .map(|k| match k {
                 0 if self.base_is_identity() => None,
                 1 if self.base_is_identity() => Some(value(&arcs[0]).rotation_matrix()),
-                _ => Some(before.real.to_rotation_matrix()),
-            });
-            before = value(arc).after(&before);
-        }
+                _ => Some(before[k].real.to_rotation_matrix()),
+            })
+            .collect();
         let rotate = |r: &Option<[[S; 3]; 3]>, v: [S; 3]| match r {
             Some(m) => times(m, v),
             None => v,
@@ -374,9 +373,7 @@ fn times<S: Scalar>(m: &[[S; 3]; 3], v: [S; 3]) -> [S; 3] {
 #[cfg(all(test, target_arch = "x86_64"))]
 mod tests {
     use super::*;
-    use crate::model::Section;
-    use cc_description::TendonLayout;
-    use dq_core::Quaternion;
+    use crate::chain::plain_test_chain;
 
     /// Every column and the pose of `plain_twists`, as bits.
     fn twist_bits(chain: &Chain, q: &[f64], read_as: Option<Coordinates>, avx2: bool) -> Vec<u64> {
@@ -399,27 +396,9 @@ mod tests {
         if !has_avx2_fma() {
             return; // nothing to compare on this CPU
         }
-        let frame = |angle: f64| {
-            DualQuaternion::from_rotation_translation(
-                Quaternion::from_axis_angle([0.6, 0.8, 0.0], angle),
-                [10.0, -20.0, 30.0],
-            )
-        };
         for n in [1, 2, 3, 5, 9] {
             for framed in [false, true] {
-                let mut b = Chain::builder("bits");
-                if framed {
-                    b = b.base(frame(0.7)).tool(frame(-0.4));
-                }
-                for k in 0..n {
-                    let layout = TendonLayout::evenly_spaced(3, 8.0).unwrap();
-                    let mut s = Section::new(format!("s{k}"), 200.0 + 50.0 * k as f64, layout).unwrap();
-                    if k % 2 == 1 {
-                        s = s.with_coordinates(Coordinates::BendingVector);
-                    }
-                    b = b.section(s);
-                }
-                let chain = b.build().unwrap();
+                let chain = plain_test_chain(n, None, framed);
                 for t in 0..20 {
                     let q: Vec<f64> = (0..2 * n).map(|i| ((7 * t + 3 * i) as f64 * 0.37).sin() * 1.4).collect();
                     for read_as in [None, Some(Coordinates::BendingVector)] {
@@ -437,36 +416,15 @@ mod tests {
 
 #[cfg(test)]
 mod tip_column_tests {
-    use super::*;
-    use crate::model::Section;
-    use cc_description::TendonLayout;
-    use dq_core::Quaternion;
+    use crate::chain::plain_test_chain;
 
     /// The columns code generation traces equal the library's twists, on chains with and
     /// without a base and a tool, in both coordinates, straight included.
     #[test]
     fn tip_columns_equal_the_twists() {
-        let frame = |angle: f64| {
-            DualQuaternion::from_rotation_translation(
-                Quaternion::from_axis_angle([0.6, 0.8, 0.0], angle),
-                [10.0, -20.0, 30.0],
-            )
-        };
         for n in [1, 2, 3, 5] {
             for framed in [false, true] {
-                let mut b = Chain::builder("columns");
-                if framed {
-                    b = b.base(frame(0.7)).tool(frame(-0.4));
-                }
-                for k in 0..n {
-                    let layout = TendonLayout::evenly_spaced(3, 8.0).unwrap();
-                    let mut s = Section::new(format!("s{k}"), 200.0 + 50.0 * k as f64, layout).unwrap();
-                    if k % 2 == 1 {
-                        s = s.with_coordinates(Coordinates::BendingVector);
-                    }
-                    b = b.section(s);
-                }
-                let chain = b.build().unwrap();
+                let chain = plain_test_chain(n, None, framed);
                 let plain = chain.plain_sections().unwrap();
                 for t in 0..20 {
                     let q: Vec<f64> = if t == 0 {
