@@ -6,4 +6,5 @@ mod common;
 mod derivative_rules;
 mod edge_cases;
 mod matrix_ad;
+mod sin_cos_kernel;
 mod symbolic;
