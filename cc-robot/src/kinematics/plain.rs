@@ -289,8 +289,9 @@ impl Chain {
     ///
     /// so the last arc's columns are its rotated position derivatives, and no product with
     /// the tip's dual quaternion is formed. `d p_k / d q_j` is forward AD through the arc's
-    /// translation, `w_local` the arc's angular velocity (see [`arc_twist`]). `q` is two
-    /// coordinates per section of `plain`.
+    /// translation, `w_local` the arc's angular velocity (see [`arc_twist`]; along `phi` in
+    /// (phi, delta) its exact form `(-sin delta, cos delta, 0)`). `q` is two coordinates per
+    /// section of `plain`.
     pub(crate) fn plain_tip_columns<S: Scalar>(
         &self,
         plain: &[(Coordinates, f64)],
@@ -333,7 +334,12 @@ impl Chain {
             let offset = rest.map(|t| times(&arc.rotation_matrix(), t));
             let position = arcs[k].translation();
             for j in 0..2 {
-                let (_, w) = arc_twist(&arc, &tangent(&arcs[k], j));
+                let w = match (plain[k].0, j) {
+                    // bending about the axis at angle delta + pi/2 in the base plane: exactly
+                    // (-sin delta, cos delta, 0) (the quaternion's form rounds its zero)
+                    (Coordinates::PhiDelta, 0) => [-q[2 * k + 1].sin(), q[2 * k + 1].cos(), S::zero()],
+                    _ => arc_twist(&arc, &tangent(&arcs[k], j)).1,
+                };
                 let mut v = position.map(|p| p.eps[j]);
                 if let Some(o) = offset {
                     v = add(v, cross(w, o));
