@@ -40,6 +40,7 @@ mod codegen;
 mod expr;
 mod latex;
 mod scalar;
+mod trig_batch;
 
 pub use codegen::{Function, Language};
 pub use expr::{Expr, Node, SymbolicError, trace};

@@ -56,3 +56,56 @@ fn the_inline_sine_and_cosine_leave_the_rest_to_the_math_library() {
         assert!(sin.is_nan() && cos.is_nan(), "{x}");
     }
 }
+
+/// `sin_cos_lanes` of `N` arguments, with and without AVX2, as bits.
+fn lanes_bits<const N: usize>(x: [f64; N], avx2: bool) -> Vec<u64> {
+    let (sines, cosines) = if avx2 {
+        // SAFETY: the caller checked that the CPU has AVX2
+        unsafe { lanes_avx2(x) }
+    } else {
+        sin_cos_lanes::<false, N>(x)
+    };
+    sines.iter().chain(&cosines).map(|v| v.to_bits()).collect()
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn lanes_avx2<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    sin_cos_lanes::<true, N>(x)
+}
+
+fn one_by_one_bits<const N: usize>(x: [f64; N]) -> Vec<u64> {
+    let pairs = x.map(sin_cos);
+    pairs.iter().map(|p| p.0.to_bits()).chain(pairs.iter().map(|p| p.1.to_bits())).collect()
+}
+
+/// Several arguments at once, in AVX2 lanes or not, give the bits of one at a time, in
+/// every quadrant and when some lanes are left to the math library.
+#[test]
+fn the_lanes_give_the_bits_of_one_argument_at_a_time() {
+    let avx2 = std::arch::is_x86_feature_detected!("avx2");
+    let mut state: u64 = 0x2545_f491_4f6c_dd1d;
+    let mut next = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for k in 0..2_000 {
+        let x: [f64; 4] = std::array::from_fn(|_| 20.0 * next() - 10.0);
+        let y: [f64; 7] = std::array::from_fn(|i| match (k + i) % 9 {
+            0 => f64::NAN,
+            1 => 3.0e6 * (next() - 0.5),
+            _ => 8.0 * next() - 4.0,
+        });
+        let z = [1e-3 * next()];
+        assert_eq!(lanes_bits(x, false), one_by_one_bits(x), "{x:?}");
+        assert_eq!(lanes_bits(y, false), one_by_one_bits(y), "{y:?}");
+        assert_eq!(lanes_bits(z, false), one_by_one_bits(z), "{z:?}");
+        if avx2 {
+            assert_eq!(lanes_bits(x, true), one_by_one_bits(x), "AVX2 {x:?}");
+            assert_eq!(lanes_bits(y, true), one_by_one_bits(y), "AVX2 {y:?}");
+            assert_eq!(lanes_bits(z, true), one_by_one_bits(z), "AVX2 {z:?}");
+        }
+    }
+}

@@ -84,35 +84,35 @@ fn sample_box<const N: usize>(k: usize, ranges: [(f64, f64); N]) -> [f64; N] {
 }
 
 /// The generated Jacobian's derivatives of the special functions reuse the sines and
-/// cosines of the pose: it computes no sine or cosine the pose does not, each angle's pair
-/// with one inline `sin_cos`, and calls no math-library function.
+/// cosines of the pose: it computes no sine or cosine the pose does not, the four angles'
+/// in one `sin_cos_lanes`, and calls no math-library function.
 #[test]
 fn the_generated_jacobian_computes_no_further_sine_or_cosine() {
     let calls = |f: &str| {
-        let body = &PAPER[PAPER.find(&format!("pub fn {f}_portable(")).unwrap()..];
+        let body = &PAPER[PAPER.find(&format!("fn {f}_with<")).unwrap()..];
         let body = &body[..body.find("\n}\n").unwrap()];
-        let library = [".sin()", ".cos()", ".sqrt()", ".sin_cos()"].map(|call| body.matches(call).count());
-        (body.matches("sin_cos(").count(), library)
+        let library = [".sin()", ".cos()", ".sqrt()", ".sin_cos()", "sin_cos("].map(|call| body.matches(call).count());
+        (body.matches("sin_cos_lanes::<AVX2, 4>([t0, q[1], t").count(), library)
     };
     assert_eq!(calls("paper_jacobian"), calls("paper_fk"));
-    assert_eq!(calls("paper_fk"), (4, [0; 4]));
+    assert_eq!(calls("paper_fk"), (1, [0; 5]));
     assert!(!PAPER.contains("fn sinc_sqrt_slope("), "the slope helper that computes its own sine and cosine");
 }
 
-/// The AVX copies of the generated functions give the bits of the portable ones (what the
+/// The AVX2 copies of the generated functions give the bits of the portable ones (what the
 /// dispatching functions promise).
 #[test]
-fn the_generated_avx_copies_give_the_portable_bits() {
-    if !std::arch::is_x86_feature_detected!("avx") {
-        eprintln!("this CPU has no AVX: nothing to compare");
+fn the_generated_avx2_copies_give_the_portable_bits() {
+    if !std::arch::is_x86_feature_detected!("avx2") {
+        eprintln!("this CPU has no AVX2: nothing to compare");
         return;
     }
     let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     for k in 0..200 {
         let q: [f64; 4] =
             std::array::from_fn(|i| if i % 2 == 0 { sample(k, i, 0.0, 1.5) } else { sample(k, i, -3.0, 3.0) });
-        // SAFETY: this CPU has AVX (checked above)
-        let (fk, jacobian) = unsafe { (paper::paper_fk_avx(&q), paper::paper_jacobian_avx(&q)) };
+        // SAFETY: this CPU has AVX2 (checked above)
+        let (fk, jacobian) = unsafe { (paper::paper_fk_avx2(&q), paper::paper_jacobian_avx2(&q)) };
         assert_eq!(bits(&fk), bits(&paper::paper_fk_portable(&q)), "{q:?}");
         assert_eq!(bits(&jacobian), bits(&paper::paper_jacobian_portable(&q)), "{q:?}");
         assert_eq!(bits(&fk), bits(&paper::paper_fk(&q)), "{q:?}");
