@@ -65,3 +65,60 @@ fn common_subexpressions_are_shared_and_branches_refused() {
     assert!(trace(|| x.abs()).is_err());
     assert!(trace(|| (x * x).sinc_sqrt()).is_ok());
 }
+
+/// Every local `tK` of generated Rust is defined before it is read.
+fn defined_before_use(rust: &str) {
+    let mut defined = std::collections::HashSet::new();
+    for line in rust.lines().map(str::trim).filter(|l| l.starts_with("let ") || l.starts_with('[')) {
+        let (lhs, rhs) = line.split_once(" = ").unwrap_or(("", line));
+        let locals = |text: &str| -> Vec<String> {
+            text.split(|c: char| !c.is_ascii_alphanumeric() && c != '_')
+                .filter(|w| w.len() > 1 && w.starts_with('t') && w[1..].chars().all(|c| c.is_ascii_digit()))
+                .map(str::to_owned)
+                .collect()
+        };
+        for used in locals(rhs) {
+            assert!(defined.contains(&used), "{used} read before its definition in `{line}`");
+        }
+        defined.extend(locals(lhs));
+    }
+}
+
+/// The sines and cosines of arguments that need none are one batch (`sin_cos_lanes`), after
+/// the locals of their arguments; a sine of a sine, and a cosine of a `sinc` (which may read
+/// a sine), are computed on their own after it.
+#[test]
+fn generated_rust_batches_the_angles_and_orders_what_depends_on_them() {
+    let f = trace(|| {
+        let [x, y, z] = Expr::variables::<3>();
+        let half = x * 0.5;
+        let outputs = vec![
+            half.sin() * y.cos(),
+            half.cos(),
+            (z * 2.0).sin(),
+            half.sin().sin(),
+            x.sinc().cos(),
+            y.sin() + half.sinc(),
+        ];
+        Function::new("f", 3, outputs)
+    })
+    .unwrap();
+    let rust = f.rust();
+    assert!(rust.contains("let ([t1, t10, t6], [t4, t2, _]) = sin_cos_lanes::<AVX2, 3>([t0, q[1], t5]);"), "{rust}");
+    assert!(rust.contains("fn sin_cos_avx2(") && rust.contains("fn sin_cos("));
+    let lone: Vec<&str> = rust.lines().filter(|l| l.contains("= sin_cos(t")).map(str::trim).collect();
+    assert_eq!(lone, ["let t7 = sin_cos(t1).0;", "let t9 = sin_cos(t8).1;"], "{rust}");
+    defined_before_use(&rust);
+    // the cosine of a sinc that reads a batched sine comes after the batch
+    let g = trace(|| {
+        let [x, y] = Expr::variables::<2>();
+        Function::new("g", 2, vec![x.sin() * y.cos(), x.sinc().cos()])
+    })
+    .unwrap();
+    let rust = g.rust();
+    assert!(rust.contains("sinc_with_sin(q[0], t") && rust.contains("sin_cos_lanes::<AVX2, 2>("), "{rust}");
+    defined_before_use(&rust);
+    // a single angle needs no batch, and no lanes are emitted
+    let one = trace(|| Function::new("g", 1, vec![Expr::variable(0).sin() * Expr::variable(0).cos()])).unwrap().rust();
+    assert!(one.contains("let (t0, t1) = sin_cos(q[0]);") && !one.contains("sin_cos_lanes"), "{one}");
+}
