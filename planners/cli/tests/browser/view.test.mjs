@@ -63,6 +63,17 @@ async function open(file) {
   page.on("request", (r) => {
     if (!r.url().startsWith("file:")) errors.push(`network request: ${r.url()}`);
   });
+  // a seeded Math.random (mulberry32): the random configurations the test asks for are the
+  // same in every run, so a result does not depend on the draw
+  await page.addInitScript(() => {
+    let state = 0x9e3779b9;
+    Math.random = () => {
+      state = (state + 0x6d2b79f5) | 0;
+      let t = Math.imul(state ^ (state >>> 15), 1 | state);
+      t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+      return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+    };
+  });
   const started = performance.now();
   await page.goto(pathToFileURL(file).href);
   await page.waitForFunction(() => window.ccrobot !== undefined);
