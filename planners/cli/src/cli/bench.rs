@@ -50,6 +50,12 @@ fn median_ns(samples: usize, mut f: impl FnMut()) -> f64 {
     times[times.len() / 2]
 }
 
+/// `f(q)` as a call of its own, as the closed form's (`#[inline(never)]`) is.
+#[inline(never)]
+fn called<T>(f: impl Fn(&[f64; 4]) -> T, q: &[f64; 4]) -> T {
+    f(q)
+}
+
 /// A configuration of the 7-axis arms.
 const Q7: [f64; 7] = [0.3, -0.7, 1.1, -1.9, 0.4, 2.2, -0.5];
 
@@ -86,7 +92,7 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
         (
             "fk/dq",
             median_ns(n, || {
-                let _ = black_box(robot.pose(black_box(&Q)));
+                let _ = black_box(called(|q| robot.pose(q), black_box(&Q)));
             }),
         ),
         (
@@ -110,7 +116,7 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
         (
             "fk/macro",
             median_ns(n, || {
-                let _ = black_box(macro_robot.pose(black_box(&Q)));
+                let _ = black_box(called(|q| macro_robot.pose(q), black_box(&Q)));
             }),
         ),
         (
