@@ -11,8 +11,9 @@ use rayon::prelude::*;
 use crate::AppError;
 use planners::Rng;
 
-/// One task's histograms, and its positions when a CSV is written.
-type TaskResult = (Density, Vec<[f64; 3]>);
+/// The histograms of a piece of a block, and its tasks' positions (by task) when a CSV is
+/// written.
+type Piece = (Density, Vec<(usize, Vec<[f64; 3]>)>);
 
 /// Bins per axis of each density map.
 pub const BINS: usize = 240;
@@ -41,20 +42,24 @@ impl Density {
         Self { center, half, maps: [empty(), empty(), empty()], range: [[f64::INFINITY, f64::NEG_INFINITY]; 3] }
     }
 
-    fn bin(&self, v: f64, axis: usize) -> usize {
-        let t = (v - (self.center[axis] - self.half)) / (2.0 * self.half);
-        ((t * BINS as f64) as usize).min(BINS - 1)
-    }
-
-    fn add(&mut self, p: [f64; 3]) {
-        for (axis, r) in self.range.iter_mut().enumerate() {
-            r[0] = r[0].min(p[axis]);
-            r[1] = r[1].max(p[axis]);
+    /// Counts every position (bins by one multiplication per coordinate, the scale computed
+    /// once), and widens the range to them.
+    fn add_all(&mut self, positions: &[[f64; 3]]) {
+        let scale = BINS as f64 / (2.0 * self.half);
+        let low = self.center.map(|c| c - self.half);
+        // below the cube (and NaN) to the first bin, above it to the last
+        let bin = |v: f64, axis: usize| (((v - low[axis]) * scale) as usize).min(BINS - 1);
+        let [xz, yz, xy] = &mut self.maps;
+        for p in positions {
+            for (axis, r) in self.range.iter_mut().enumerate() {
+                r[0] = r[0].min(p[axis]);
+                r[1] = r[1].max(p[axis]);
+            }
+            let [bx, by, bz] = [bin(p[0], 0), bin(p[1], 1), bin(p[2], 2)];
+            xz[bx * BINS + bz] += 1;
+            yz[by * BINS + bz] += 1;
+            xy[bx * BINS + by] += 1;
         }
-        let [bx, by, bz] = [self.bin(p[0], 0), self.bin(p[1], 1), self.bin(p[2], 2)];
-        self.maps[0][bx * BINS + bz] += 1;
-        self.maps[1][by * BINS + bz] += 1;
-        self.maps[2][bx * BINS + by] += 1;
     }
 
     fn merge(mut self, other: Self) -> Self {
@@ -138,31 +143,41 @@ pub fn sample<K: Kinematics + Sync>(
         let block = per_block.min(samples - done);
         let first_task = done / TASK;
         let tasks: Vec<usize> = (0..block.div_ceil(TASK)).collect();
-        let results: Result<Vec<TaskResult>, RobotError> = tasks
+        // each of rayon's pieces of the block counts into one density of its own (not one per
+        // task: a density is three maps of BINS^2 counts), merged after; sums and extremes, so
+        // the result does not depend on how the block was split
+        let pieces: Result<Vec<Piece>, RobotError> = tasks
             .par_iter()
-            .map(|&t| {
-                let n = TASK.min(block - t * TASK);
-                let mut rng = Rng::new(seed ^ ((first_task + t) as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
-                let mut qs = vec![0.0; n * dof];
-                for q in qs.chunks_exact_mut(dof) {
-                    draw(space, &mut rng, q)?;
-                }
-                let mut positions = vec![[0.0; 3]; n];
-                positions_batch(model, &qs, &mut positions, Parallelism::OneCore)?;
-                let mut d = Density::new(density.center, density.half);
-                for p in &positions {
-                    d.add(*p);
-                }
-                Ok((d, if keep { positions } else { Vec::new() }))
-            })
+            .try_fold(
+                || (Density::new(density.center, density.half), Vec::new()),
+                |(mut d, mut kept), &t| {
+                    let n = TASK.min(block - t * TASK);
+                    let mut rng = Rng::new(seed ^ ((first_task + t) as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+                    let mut qs = vec![0.0; n * dof];
+                    for q in qs.chunks_exact_mut(dof) {
+                        draw(space, &mut rng, q)?;
+                    }
+                    let mut positions = vec![[0.0; 3]; n];
+                    positions_batch(model, &qs, &mut positions, Parallelism::OneCore)?;
+                    d.add_all(&positions);
+                    if keep {
+                        kept.push((t, positions));
+                    }
+                    Ok((d, kept))
+                },
+            )
             .collect();
-        for (d, positions) in results? {
+        let mut kept = Vec::new();
+        for (d, positions) in pieces? {
             density = density.merge(d);
-            if let Some(w) = csv.as_mut() {
-                let io = |e: std::io::Error| AppError::Output { path: "the CSV file".into(), message: e.to_string() };
-                for p in positions {
-                    writeln!(w, "{},{},{}", p[0], p[1], p[2]).map_err(io)?;
-                }
+            kept.extend(positions);
+        }
+        if let Some(w) = csv.as_mut() {
+            // the CSV in the order of the samples
+            kept.sort_by_key(|(t, _)| *t);
+            let io = |e: std::io::Error| AppError::Output { path: "the CSV file".into(), message: e.to_string() };
+            for p in kept.iter().flat_map(|(_, positions)| positions) {
+                writeln!(w, "{},{},{}", p[0], p[1], p[2]).map_err(io)?;
             }
         }
         done += block;
@@ -243,7 +258,8 @@ pub fn draw_png(density: &Density, path: &Path, title: &str) -> Result<(), AppEr
         .map(|n| (shade(n), format!("{n}")))
         .chain(Some((1.0, format!("{max}"))).filter(|_| shade(10f64.powf(max.log10().floor())) < 0.9))
         .collect();
-    let bar_title = format!("samples per {cell:.1} x {cell:.1} mm bin");
+    // the side of a (square) bin; "x 8.0" more did not fit beside the plots
+    let bar_title = format!("samples per {cell:.1} mm bin");
     let bar = crate::plot::ColourBar {
         title: &bar_title,
         color_of: &crate::plot::viridis,
