@@ -30,6 +30,31 @@ pub fn paper_fk_portable(q: &[f64; 4]) -> [f64; 8] {
     paper_fk_with::<false>(q)
 }
 
+/// [`paper_fk`] of every configuration in `q`, in order, the CPU checked once for the batch:
+/// the same bits as one call each.
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+#[must_use]
+pub fn paper_fk_batch(q: &[[f64; 4]]) -> Vec<[f64; 8]> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: this CPU has AVX2
+        return unsafe { paper_fk_batch_avx2(q) };
+    }
+    q.iter().map(paper_fk_portable).collect()
+}
+
+/// [`paper_fk_batch`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+fn paper_fk_batch_avx2(q: &[[f64; 4]]) -> Vec<[f64; 8]> {
+    let mut out = Vec::with_capacity(q.len());
+    for q in q {
+        out.push(paper_fk_with::<true>(q));
+    }
+    out
+}
+
 #[inline(always)]
 #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
 fn paper_fk_with<const AVX2: bool>(q: &[f64; 4]) -> [f64; 8] {
@@ -100,6 +125,31 @@ pub fn paper_jacobian_avx2(q: &[f64; 4]) -> [f64; 24] {
 #[must_use]
 pub fn paper_jacobian_portable(q: &[f64; 4]) -> [f64; 24] {
     paper_jacobian_with::<false>(q)
+}
+
+/// [`paper_jacobian`] of every configuration in `q`, in order, the CPU checked once for the batch:
+/// the same bits as one call each.
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+#[must_use]
+pub fn paper_jacobian_batch(q: &[[f64; 4]]) -> Vec<[f64; 24]> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: this CPU has AVX2
+        return unsafe { paper_jacobian_batch_avx2(q) };
+    }
+    q.iter().map(paper_jacobian_portable).collect()
+}
+
+/// [`paper_jacobian_batch`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+fn paper_jacobian_batch_avx2(q: &[[f64; 4]]) -> Vec<[f64; 24]> {
+    let mut out = Vec::with_capacity(q.len());
+    for q in q {
+        out.push(paper_jacobian_with::<true>(q));
+    }
+    out
 }
 
 #[inline(always)]

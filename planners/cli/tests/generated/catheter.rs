@@ -30,6 +30,31 @@ pub fn catheter_fk_portable(q: &[f64; 6]) -> [f64; 8] {
     catheter_fk_with::<false>(q)
 }
 
+/// [`catheter_fk`] of every configuration in `q`, in order, the CPU checked once for the batch:
+/// the same bits as one call each.
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+#[must_use]
+pub fn catheter_fk_batch(q: &[[f64; 6]]) -> Vec<[f64; 8]> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: this CPU has AVX2
+        return unsafe { catheter_fk_batch_avx2(q) };
+    }
+    q.iter().map(catheter_fk_portable).collect()
+}
+
+/// [`catheter_fk_batch`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+fn catheter_fk_batch_avx2(q: &[[f64; 6]]) -> Vec<[f64; 8]> {
+    let mut out = Vec::with_capacity(q.len());
+    for q in q {
+        out.push(catheter_fk_with::<true>(q));
+    }
+    out
+}
+
 #[inline(always)]
 #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
 fn catheter_fk_with<const AVX2: bool>(q: &[f64; 6]) -> [f64; 8] {
@@ -153,6 +178,31 @@ pub fn catheter_jacobian_avx2(q: &[f64; 6]) -> [f64; 36] {
 #[must_use]
 pub fn catheter_jacobian_portable(q: &[f64; 6]) -> [f64; 36] {
     catheter_jacobian_with::<false>(q)
+}
+
+/// [`catheter_jacobian`] of every configuration in `q`, in order, the CPU checked once for the batch:
+/// the same bits as one call each.
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+#[must_use]
+pub fn catheter_jacobian_batch(q: &[[f64; 6]]) -> Vec<[f64; 36]> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: this CPU has AVX2
+        return unsafe { catheter_jacobian_batch_avx2(q) };
+    }
+    q.iter().map(catheter_jacobian_portable).collect()
+}
+
+/// [`catheter_jacobian_batch`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+fn catheter_jacobian_batch_avx2(q: &[[f64; 6]]) -> Vec<[f64; 36]> {
+    let mut out = Vec::with_capacity(q.len());
+    for q in q {
+        out.push(catheter_jacobian_with::<true>(q));
+    }
+    out
 }
 
 #[inline(always)]

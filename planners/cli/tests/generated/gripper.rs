@@ -30,6 +30,31 @@ pub fn gripper_fk_portable(q: &[f64; 5]) -> [f64; 8] {
     gripper_fk_with::<false>(q)
 }
 
+/// [`gripper_fk`] of every configuration in `q`, in order, the CPU checked once for the batch:
+/// the same bits as one call each.
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+#[must_use]
+pub fn gripper_fk_batch(q: &[[f64; 5]]) -> Vec<[f64; 8]> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: this CPU has AVX2
+        return unsafe { gripper_fk_batch_avx2(q) };
+    }
+    q.iter().map(gripper_fk_portable).collect()
+}
+
+/// [`gripper_fk_batch`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+fn gripper_fk_batch_avx2(q: &[[f64; 5]]) -> Vec<[f64; 8]> {
+    let mut out = Vec::with_capacity(q.len());
+    for q in q {
+        out.push(gripper_fk_with::<true>(q));
+    }
+    out
+}
+
 #[inline(always)]
 #[allow(clippy::all, clippy::pedantic, clippy::nursery)]
 fn gripper_fk_with<const AVX2: bool>(q: &[f64; 5]) -> [f64; 8] {
@@ -154,6 +179,31 @@ pub fn gripper_jacobian_avx2(q: &[f64; 5]) -> [f64; 30] {
 #[must_use]
 pub fn gripper_jacobian_portable(q: &[f64; 5]) -> [f64; 30] {
     gripper_jacobian_with::<false>(q)
+}
+
+/// [`gripper_jacobian`] of every configuration in `q`, in order, the CPU checked once for the batch:
+/// the same bits as one call each.
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+#[must_use]
+pub fn gripper_jacobian_batch(q: &[[f64; 5]]) -> Vec<[f64; 30]> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: this CPU has AVX2
+        return unsafe { gripper_jacobian_batch_avx2(q) };
+    }
+    q.iter().map(gripper_jacobian_portable).collect()
+}
+
+/// [`gripper_jacobian_batch`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[allow(clippy::all, clippy::pedantic, clippy::nursery)]
+fn gripper_jacobian_batch_avx2(q: &[[f64; 5]]) -> Vec<[f64; 30]> {
+    let mut out = Vec::with_capacity(q.len());
+    for q in q {
+        out.push(gripper_jacobian_with::<true>(q));
+    }
+    out
 }
 
 #[inline(always)]

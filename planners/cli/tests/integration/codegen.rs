@@ -119,6 +119,39 @@ fn the_generated_avx2_copies_give_the_portable_bits() {
     }
 }
 
+/// A batch gives, in order, the bits of one call per configuration.
+#[test]
+fn the_generated_batches_give_the_bits_of_one_call_each() {
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    let qs: Vec<[f64; 4]> = (0..100)
+        .map(|k| std::array::from_fn(|i| if i % 2 == 0 { sample(k, i, 0.0, 1.5) } else { sample(k, i, -3.0, 3.0) }))
+        .collect();
+    let (poses, jacobians) = (paper::paper_fk_batch(&qs), paper::paper_jacobian_batch(&qs));
+    assert_eq!((poses.len(), jacobians.len()), (100, 100));
+    for ((q, pose), jacobian) in qs.iter().zip(&poses).zip(&jacobians) {
+        assert_eq!(bits(pose), bits(&paper::paper_fk(q)), "{q:?}");
+        assert_eq!(bits(jacobian), bits(&paper::paper_jacobian(q)), "{q:?}");
+    }
+    assert!(paper::paper_fk_batch(&[]).is_empty());
+    // the declared robots' too (5 and 6 coordinates; the catheter's five angles fill two
+    // sets of lanes)
+    let gripper: Vec<[f64; 5]> =
+        (1..40).map(|k| sample_box(k, [(0.0, 1.5), (-3.0, 3.0), (0.0, 1.5), (-3.0, 3.0), (100.0, 140.0)])).collect();
+    let catheter: Vec<[f64; 6]> = (1..40)
+        .map(|k| sample_box(k, [(0.0, 250.0), (-3.0, 3.0), (0.0, 1.5), (-3.0, 3.0), (0.0, 1.5), (-3.0, 3.0)]))
+        .collect();
+    let (g_fk, g_jacobian) = (gripper::gripper_fk_batch(&gripper), gripper::gripper_jacobian_batch(&gripper));
+    let (c_fk, c_jacobian) = (catheter::catheter_fk_batch(&catheter), catheter::catheter_jacobian_batch(&catheter));
+    for (k, q) in gripper.iter().enumerate() {
+        assert_eq!(bits(&g_fk[k]), bits(&gripper::gripper_fk(q)), "{q:?}");
+        assert_eq!(bits(&g_jacobian[k]), bits(&gripper::gripper_jacobian(q)), "{q:?}");
+    }
+    for (k, q) in catheter.iter().enumerate() {
+        assert_eq!(bits(&c_fk[k]), bits(&catheter::catheter_fk(q)), "{q:?}");
+        assert_eq!(bits(&c_jacobian[k]), bits(&catheter::catheter_jacobian(q)), "{q:?}");
+    }
+}
+
 #[test]
 fn generated_code_agrees_with_the_generic_path() {
     let robot = presets::paper_robot();
