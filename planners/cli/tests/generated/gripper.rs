@@ -938,10 +938,10 @@ fn sin_cos_lanes<const AVX2: bool, const N: usize>(x: [f64; N]) -> ([f64; N], [f
 #[inline]
 fn sin_cos_avx2(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
     use std::arch::x86_64::{
-        __m256d, _mm256_add_epi64, _mm256_add_pd as add, _mm256_and_si256, _mm256_andnot_pd, _mm256_blendv_pd,
-        _mm256_castpd_si256, _mm256_castsi256_pd, _mm256_cmp_pd, _mm256_cmpeq_epi64, _mm256_movemask_pd,
-        _mm256_mul_pd as mul, _mm256_set_pd, _mm256_set1_epi64x, _mm256_set1_pd as splat, _mm256_slli_epi64,
-        _mm256_storeu_pd, _mm256_sub_pd as sub, _mm256_xor_pd, _CMP_LT_OQ,
+        __m256d, _CMP_LT_OQ, _mm256_add_epi64, _mm256_add_pd as add, _mm256_and_si256, _mm256_andnot_pd,
+        _mm256_blendv_pd, _mm256_castpd_si256, _mm256_castsi256_pd, _mm256_cmp_pd, _mm256_cmpeq_epi64,
+        _mm256_movemask_pd, _mm256_mul_pd as mul, _mm256_set_pd, _mm256_set1_epi64x, _mm256_set1_pd as splat,
+        _mm256_slli_epi64, _mm256_storeu_pd, _mm256_sub_pd as sub, _mm256_xor_pd,
     };
     let v = _mm256_set_pd(x[3], x[2], x[1], x[0]);
     let shifted = add(mul(v, splat(std::f64::consts::FRAC_2_PI)), splat(6_755_399_441_055_744.0));
@@ -967,10 +967,7 @@ fn sin_cos_avx2(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
     );
     let sin = sub(
         y,
-        sub(
-            sub(mul(z, sub(mul(splat(0.5), tail), mul(cube, p))), tail),
-            mul(cube, splat(-0.166_666_666_666_666_32)),
-        ),
+        sub(sub(mul(z, sub(mul(splat(0.5), tail), mul(cube, p))), tail), mul(cube, splat(-0.166_666_666_666_666_32))),
     );
     let p = add(
         mul(
@@ -998,8 +995,7 @@ fn sin_cos_avx2(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
     let odd = _mm256_castsi256_pd(_mm256_cmpeq_epi64(_mm256_and_si256(quadrant, one), one));
     // the sign bits: bit 1 of n for the sine, of n + 1 for the cosine, moved to bit 63
     let sin_sign = _mm256_castsi256_pd(_mm256_slli_epi64::<62>(_mm256_and_si256(quadrant, two)));
-    let cos_sign =
-        _mm256_castsi256_pd(_mm256_slli_epi64::<62>(_mm256_and_si256(_mm256_add_epi64(quadrant, one), two)));
+    let cos_sign = _mm256_castsi256_pd(_mm256_slli_epi64::<62>(_mm256_and_si256(_mm256_add_epi64(quadrant, one), two)));
     let sin_out: __m256d = _mm256_xor_pd(_mm256_blendv_pd(sin, cos, odd), sin_sign);
     let cos_out: __m256d = _mm256_xor_pd(_mm256_blendv_pd(cos, sin, odd), cos_sign);
     let (mut sines, mut cosines) = ([0.0; 4], [0.0; 4]);
