@@ -254,7 +254,7 @@ impl Function {
             },
             Node::Sinc(a) => {
                 // reuse sin(a) when the formula computes it anyway
-                match Expr::find(Node::Sin(a)).filter(|s| numbers.contains_key(s)) {
+                match trig_batch::local(Node::Sin(a), numbers) {
                     Some(s) => helper("sinc_with_sin", format!("{}, {}", o(a), o(s))),
                     None => helper("sinc", o(a)),
                 }

@@ -62,10 +62,15 @@ pub(super) fn plan(locals: &[Expr]) -> (Vec<Step>, Batch) {
     (first.chain([Step::Batch]).chain(rest).collect(), batch)
 }
 
+/// The node `node`, when it is one of the function's locals (`numbers`).
+pub(super) fn local(node: Node, numbers: &HashMap<Expr, usize>) -> Option<Expr> {
+    Expr::find(node).filter(|x| numbers.contains_key(x))
+}
+
 /// The Rust line of the batch: `let ([sines], [cosines]) = sin_cos_lanes::<AVX2, N>([args]);`
 /// with `_` where a sine or cosine is not used.
 pub(super) fn batch_line(batch: &Batch, operand: impl Fn(Expr) -> String, numbers: &HashMap<Expr, usize>) -> String {
-    let name = |node| Expr::find(node).filter(|x| numbers.contains_key(x)).map_or_else(|| "_".to_owned(), &operand);
+    let name = |node| local(node, numbers).map_or_else(|| "_".to_owned(), &operand);
     let sines: Vec<String> = batch.arguments.iter().map(|a| name(Node::Sin(*a))).collect();
     let cosines: Vec<String> = batch.arguments.iter().map(|a| name(Node::Cos(*a))).collect();
     let arguments: Vec<String> = batch.arguments.iter().map(|a| operand(*a)).collect();
@@ -87,8 +92,7 @@ pub(super) fn lone_line(
     operand: impl Fn(Expr) -> String,
     numbers: &HashMap<Expr, usize>,
 ) -> Option<String> {
-    let local = |node| Expr::find(node).filter(|x| numbers.contains_key(x));
-    match (local(Node::Sin(a)), local(Node::Cos(a))) {
+    match (local(Node::Sin(a), numbers), local(Node::Cos(a), numbers)) {
         (Some(sin), Some(cos)) if e.index() == sin.index().min(cos.index()) => {
             Some(format!("let ({}, {}) = sin_cos({});", operand(sin), operand(cos), operand(a)))
         }
