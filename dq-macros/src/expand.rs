@@ -64,6 +64,17 @@ fn pose_spec(p: &PoseSpec) -> TokenStream {
     quote!(::cc_robot::macro_support::PoseSpec { translation: #t, rotation: #r })
 }
 
+/// `Some(x)` or `None` as tokens.
+fn option_number(value: Option<f64>) -> TokenStream {
+    match value {
+        Some(m) => {
+            let m = lit(m);
+            quote!(::core::option::Option::Some(#m))
+        }
+        None => quote!(::core::option::Option::None),
+    }
+}
+
 fn section_spec(s: &SectionSpec) -> TokenStream {
     let name = &s.name;
     let (length, max_bending, delta) = (lit(s.length), lit(s.max_bending), lits(&s.delta));
@@ -77,23 +88,22 @@ fn section_spec(s: &SectionSpec) -> TokenStream {
     };
     let (extension, twist) = (option(s.extension), option(s.twist));
     let (angles, radius) = (lits(&s.tendons.angles), lit(s.tendons.radius));
-    let max_travel = match s.tendons.max_travel {
-        Some(m) => {
-            let m = lit(m);
-            quote!(::core::option::Option::Some(#m))
-        }
-        None => quote!(::core::option::Option::None),
-    };
+    let max_travel = option_number(s.tendons.max_travel);
     let mechanics = match &s.mechanics {
         Some(m) => {
             let (e, g) = (lit(m.youngs_modulus), lit(m.shear_modulus));
             let (r, ri, disks) = (lit(m.backbone_radius), lit(m.backbone_inner_radius), m.disks);
+            let density = option_number(m.density);
+            let (compliance, pretension) = (lit(m.tendon_compliance), lit(m.pretension));
             quote!(::core::option::Option::Some(::cc_robot::macro_support::Mechanics {
                 youngs_modulus: #e,
                 shear_modulus: #g,
                 backbone_radius: #r,
                 backbone_inner_radius: #ri,
                 disks: #disks,
+                density: #density,
+                tendon_compliance: #compliance,
+                pretension: #pretension,
             }))
         }
         None => quote!(::core::option::Option::None),

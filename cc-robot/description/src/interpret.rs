@@ -314,13 +314,22 @@ impl<L: Clone> Context<L> {
             }
         };
         let length = required(self, "length", "a `length` (mm)");
-        let radius = required(self, "radius", "a tendon `radius` (mm)");
         let tendons = match get("tendons") {
             Some(v) => self.tendons(v, &format!("{path}.tendons")),
             None => {
-                self.error(path, format!("section `{label}` needs `tendons` (a count >= 3 or a list of angles)"));
+                self.error(
+                    path,
+                    format!(
+                        "section `{label}` needs `tendons` (a count >= 3 or a list of angles, or 0 for a plain rod)"
+                    ),
+                );
                 None
             }
+        };
+        // a plain rod (no tendons) needs no tendon radius
+        let radius = match (&tendons, get("radius")) {
+            (Some(t), None) if t.is_empty() => Some(0.0),
+            _ => required(self, "radius", "a tendon `radius` (mm)"),
         };
         // the optional keys are read even when a required one failed, to report every error
         let mut spec = SectionSpec::new(
@@ -480,6 +489,9 @@ impl<L: Clone> Context<L> {
         let radius = read(self, "backbone_radius");
         let inner = read(self, "backbone_inner_radius");
         let disks = read(self, "disks");
+        let density = read(self, "density");
+        let compliance = read(self, "tendon_compliance");
+        let pretension = read(self, "pretension");
         if !ok {
             return None;
         }
@@ -525,6 +537,9 @@ impl<L: Clone> Context<L> {
             backbone_inner_radius: inner.unwrap_or(0.0),
             // the saturating cast keeps absurd counts absurd, and validation refuses them
             disks: disks as usize,
+            density,
+            tendon_compliance: compliance.unwrap_or(0.0),
+            pretension: pretension.unwrap_or(0.0),
         }))
     }
 

@@ -29,8 +29,19 @@ pub struct Mechanics {
     pub backbone_radius: f64,
     /// Inner radius (mm): 0 for a solid rod, else a tube.
     pub backbone_inner_radius: f64,
-    /// Spacer disks of the section, evenly spaced, the last at its end.
+    /// Spacer disks of the section, evenly spaced, the last at its end (for a plain rod,
+    /// the frames a shape reports and the integration grid).
     pub disks: usize,
+    /// Density of the backbone (kg/m^3, as datasheets give it), for its weight under
+    /// gravity; `None`: the section is weightless and gravity cannot act on it.
+    pub density: Option<f64>,
+    /// Compliance of each of the section's tendons (strain per newton, 1/N, as Till writes
+    /// it): a tendon of rest length `l*` carrying tension `t` is `l* (1 + C t)` long. 0: the
+    /// tendons do not stretch.
+    pub tendon_compliance: f64,
+    /// Tension (N) of each of the section's tendons at zero displacement, for
+    /// displacement-driven statics.
+    pub pretension: f64,
 }
 
 impl Mechanics {
@@ -51,6 +62,9 @@ impl Mechanics {
             backbone_radius: radius,
             backbone_inner_radius: 0.0,
             disks,
+            density: None,
+            tendon_compliance: 0.0,
+            pretension: 0.0,
         };
         m.validate("mechanics")?;
         Ok(m)
@@ -76,6 +90,21 @@ impl Mechanics {
     #[must_use]
     pub fn second_moment(&self) -> f64 {
         std::f64::consts::FRAC_PI_4 * (self.backbone_radius.powi(4) - self.backbone_inner_radius.powi(4))
+    }
+
+    /// The weight per length (N/mm) under gravity of `g` m/s^2: `rho A g`, with `rho` in
+    /// kg/m^3 and `A` in mm^2 (so `1e-9 rho A g`); `None` without a density.
+    ///
+    /// ```
+    /// let mut m = cc_description::Mechanics::from_poisson(200_000.0, 0.3, 1.0, 1).unwrap();
+    /// assert_eq!(m.weight_per_length(9.81), None);
+    /// m.density = Some(8000.0);
+    /// let w = m.weight_per_length(9.81).unwrap();
+    /// assert!((w - 8000.0 * std::f64::consts::PI * 9.81e-9).abs() < 1e-18);
+    /// ```
+    #[must_use]
+    pub fn weight_per_length(&self, g: f64) -> Option<f64> {
+        self.density.map(|rho| 1e-9 * rho * self.area() * g)
     }
 
     /// Bending stiffness `E I` (N mm^2).

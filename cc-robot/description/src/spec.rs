@@ -106,6 +106,9 @@ impl Routing {
 /// ```
 pub fn evenly_spaced_angles(count: usize) -> Result<Vec<f64>, DescriptionError> {
     crate::validate::check_tendon_count(count, "tendons")?;
+    if count == 0 {
+        return Ok(Vec::new());
+    }
     let step = std::f64::consts::TAU / count as f64;
     Ok((0..count).map(|j| j as f64 * step).collect())
 }
@@ -139,6 +142,18 @@ impl TendonLayout {
     /// ```
     pub fn evenly_spaced(count: usize, radius: f64) -> Result<Self, DescriptionError> {
         Self::new(evenly_spaced_angles(count)?, radius)
+    }
+
+    /// No tendons: the section is a plain rod, shaped by its loads alone (statics).
+    ///
+    /// ```
+    /// let t = cc_description::TendonLayout::none();
+    /// assert!(t.angles.is_empty());
+    /// assert!(t.validate("tendons").is_ok());
+    /// ```
+    #[must_use]
+    pub fn none() -> Self {
+        Self { angles: Vec::new(), radius: 0.0, routing: Routing::PerSection, max_travel: None }
     }
 
     /// Tendons at the given angles (rad), validated: at least 3, not all on one line

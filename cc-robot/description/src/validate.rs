@@ -21,12 +21,12 @@ fn err(out: &mut Vec<DescriptionError>, path: impl Into<String>, message: impl I
 }
 
 pub(crate) fn check_tendon_count(count: usize, path: &str) -> Result<(), DescriptionError> {
-    if (3..=MAX_TENDONS).contains(&count) {
+    if count == 0 || (3..=MAX_TENDONS).contains(&count) {
         Ok(())
     } else {
         Err(DescriptionError::new(
             path,
-            format!("a section needs 3 to {MAX_TENDONS} tendons to bend in any plane, got {count}"),
+            format!("a section needs 3 to {MAX_TENDONS} tendons to bend in any plane (or 0: a plain rod), got {count}"),
         ))
     }
 }
@@ -49,6 +49,13 @@ pub(crate) fn tendons(t: &TendonLayout, path: &str) -> Vec<DescriptionError> {
     let mut out = Vec::new();
     if let Err(e) = check_tendon_count(t.angles.len(), &format!("{path}.tendons")) {
         out.push(e);
+    }
+    if t.angles.is_empty() {
+        // a plain rod: no radius, routing or travel to check
+        if t.max_travel.is_some() {
+            err(&mut out, format!("{path}.max_travel"), "a section without tendons has no tendon travel to limit");
+        }
+        return out;
     }
     if !(t.radius.is_finite() && t.radius >= MIN_TENDON_RADIUS) {
         err(
@@ -114,6 +121,9 @@ pub(crate) fn section(s: &SectionSpec, path: &str) -> Vec<DescriptionError> {
     out.extend(tendons(&s.tendons, path));
     if let Some(m) = &s.mechanics {
         out.extend(mechanics(m, path));
+        if s.tendons.angles.is_empty() && m.pretension != 0.0 {
+            err(&mut out, format!("{path}.pretension"), "a section without tendons has no tendon to pretension");
+        }
     }
     out
 }
@@ -140,6 +150,21 @@ pub(crate) fn mechanics(m: &Mechanics, path: &str) -> Vec<DescriptionError> {
     }
     if !(1..=MAX_DISKS).contains(&m.disks) {
         err(&mut out, format!("{path}.disks"), format!("a section needs 1 to {MAX_DISKS} disks, got {}", m.disks));
+    }
+    if let Some(rho) = m.density {
+        positive(&mut out, rho, format!("{path}.density"), "kg/m^3");
+    }
+    let c = m.tendon_compliance;
+    if !(c.is_finite() && c >= 0.0) {
+        err(
+            &mut out,
+            format!("{path}.tendon_compliance"),
+            format!("must be a finite strain per newton (1/N) of at least 0, got {c}"),
+        );
+    }
+    let t = m.pretension;
+    if !(t.is_finite() && t >= 0.0) {
+        err(&mut out, format!("{path}.pretension"), format!("must be a finite tension of at least 0 N, got {t}"));
     }
     out
 }
@@ -354,6 +379,8 @@ mod tests {
     #[test]
     fn counts_are_refused_before_allocation() {
         assert!(crate::evenly_spaced_angles(usize::MAX).unwrap_err().message.contains("3 to 1024"));
-        assert!(crate::evenly_spaced_angles(0).is_err());
+        assert!(crate::evenly_spaced_angles(2).is_err());
+        // no tendons: a plain rod
+        assert_eq!(crate::evenly_spaced_angles(0).unwrap(), Vec::<f64>::new());
     }
 }

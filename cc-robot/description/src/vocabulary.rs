@@ -5,7 +5,7 @@
 //!
 //! | item | keys |
 //! |---|---|
-//! | `section` | `name`, `length` (mm), `tendons` (a count or a list of angles), `radius` (mm), `routing` (`per_section` \| `through`), `coordinates` (`phi_delta` \| `uv`), `max_bending` (rad), `delta` (`[min, max]` rad), `extension` (`[min, max]` mm), `twist` (`[min, max]` rad), `max_travel` (mm); for statics `youngs_modulus` (MPa), `poisson` or `shear_modulus` (MPa), `backbone_radius` (mm), `backbone_inner_radius` (mm, default 0), `disks` (a count) |
+//! | `section` | `name`, `length` (mm), `tendons` (a count or a list of angles), `radius` (mm), `routing` (`per_section` \| `through`), `coordinates` (`phi_delta` \| `uv`), `max_bending` (rad), `delta` (`[min, max]` rad), `extension` (`[min, max]` mm), `twist` (`[min, max]` rad), `max_travel` (mm); for statics `youngs_modulus` (MPa), `poisson` or `shear_modulus` (MPa), `backbone_radius` (mm), `backbone_inner_radius` (mm, default 0), `disks` (a count), `density` (kg/m^3, optional), `tendon_compliance` (1/N, default 0), `pretension` (N, default 0); `tendons = 0` is a plain rod (no `radius`) |
 //! | `joint` | `name`, `motion` (`revolute` \| `prismatic`), `limits` (`[min, max]`, rad or mm), `axis` (`[x, y, z]`, default z) or a DH row: `convention` (`dh` \| `mdh`), `theta` (rad), `d` (mm), `a` (mm), `alpha` (rad) |
 //! | `offset`, `base`, `tool` | `translation` (`[x, y, z]` mm), `rotation` (`[w, x, y, z]`) or `axis` (`[x, y, z]`) with `angle` (rad) |
 
@@ -18,8 +18,20 @@ pub const DEFAULT_DELTA: [f64; 2] = [-PI, PI];
 
 /// The item kinds, in the order they may appear: `base` first, `tool` last.
 pub const ITEMS: [&str; 5] = ["base", "section", "joint", "offset", "tool"];
-/// The keys of a section.
-pub const SECTION_KEYS: [&str; 17] = [
+/// The section keys of its mechanics (statics); a section gives all or none of them.
+pub const MECHANICS_KEYS: [&str; 9] = [
+    "youngs_modulus",
+    "poisson",
+    "shear_modulus",
+    "backbone_radius",
+    "backbone_inner_radius",
+    "disks",
+    "density",
+    "tendon_compliance",
+    "pretension",
+];
+/// The keys of a section's kinematics and tendons.
+const KINEMATIC_SECTION_KEYS: [&str; 11] = [
     "name",
     "length",
     "tendons",
@@ -31,16 +43,29 @@ pub const SECTION_KEYS: [&str; 17] = [
     "extension",
     "twist",
     "max_travel",
-    "youngs_modulus",
-    "poisson",
-    "shear_modulus",
-    "backbone_radius",
-    "backbone_inner_radius",
-    "disks",
 ];
-/// The section keys of its mechanics (statics); a section gives all or none of them.
-pub const MECHANICS_KEYS: [&str; 6] =
-    ["youngs_modulus", "poisson", "shear_modulus", "backbone_radius", "backbone_inner_radius", "disks"];
+/// The keys of a section: its kinematics' and tendons', then its mechanics'.
+pub const SECTION_KEYS: [&str; 20] = join(KINEMATIC_SECTION_KEYS, MECHANICS_KEYS);
+
+/// `a` then `b`, at compile time.
+const fn join<const A: usize, const B: usize, const C: usize>(
+    a: [&'static str; A],
+    b: [&'static str; B],
+) -> [&'static str; C] {
+    let mut out = [""; C];
+    let mut i = 0;
+    while i < A {
+        out[i] = a[i];
+        i += 1;
+    }
+    let mut j = 0;
+    while j < B {
+        out[A + j] = b[j];
+        j += 1;
+    }
+    out
+}
+
 /// The keys of a joint: an `axis` (default `[0, 0, 1]`) or a DH row (`convention` = `dh` or
 /// `mdh`, with `theta`, `d`, `a`, `alpha`, each 0 when not given).
 pub const JOINT_KEYS: [&str; 9] = ["name", "motion", "limits", "axis", "convention", "theta", "d", "a", "alpha"];
@@ -62,6 +87,9 @@ pub fn unit_of(key: &str) -> &'static str {
         "youngs_modulus" | "shear_modulus" => "MPa",
         "poisson" => "a ratio",
         "disks" => "a count",
+        "density" => "kg/m^3",
+        "tendon_compliance" => "1/N",
+        "pretension" => "N",
         k if ANGLE_KEYS.contains(&k) => "rad",
         _ => "mm",
     }

@@ -96,6 +96,9 @@ pub fn peer_robot() -> Chain {
             backbone_radius: 0.7,
             backbone_inner_radius: 0.0,
             disks: 10,
+            density: None,
+            tendon_compliance: 0.0,
+            pretension: 0.0,
         });
         LinkSpec::Section(s)
     };

@@ -225,6 +225,15 @@ fn write(spec: &RobotSpec) -> String {
                         let _ = writeln!(out, "backbone_inner_radius = {}", number(m.backbone_inner_radius));
                     }
                     let _ = writeln!(out, "disks = {}", m.disks);
+                    if let Some(rho) = m.density {
+                        let _ = writeln!(out, "density = {}", number(rho));
+                    }
+                    if m.tendon_compliance != 0.0 {
+                        let _ = writeln!(out, "tendon_compliance = {}", number(m.tendon_compliance));
+                    }
+                    if m.pretension != 0.0 {
+                        let _ = writeln!(out, "pretension = {}", number(m.pretension));
+                    }
                 }
             }
         }
