@@ -43,7 +43,7 @@ pub mod symbolic;
 
 pub mod prelude;
 
-pub use ad::{Dual, DualVec, derivative, gradient, jacobian, variables};
+pub use ad::{Dual, DualVec, derivative, gradient, jacobian, variables, variables_from};
 pub use algebra::vec3;
 pub use algebra::{DualQuaternion, Line, Matrix8, Quaternion, UNIT_TOLERANCE, Vec3, Vector8};
 pub use error::DqError;

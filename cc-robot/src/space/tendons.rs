@@ -345,6 +345,15 @@ impl ConfigurationSpace {
         if shortening.len() != sections.len() {
             return Err(RobotError::TendonSections { expected: sections.len(), got: shortening.len() });
         }
+        if let Some(i) = sections.iter().position(|(_, s)| s.tendons.angles.is_empty()) {
+            return Err(RobotError::InvalidArgument {
+                name: "shortening",
+                message: format!(
+                    "section {} has no tendons (a plain rod): tendon lengths do not determine its bending",
+                    i + 1
+                ),
+            });
+        }
         for (i, ((_, s), dl)) in sections.iter().zip(shortening).enumerate() {
             if dl.len() != s.tendons.angles.len() {
                 return Err(RobotError::TendonCount {
@@ -371,16 +380,22 @@ impl ConfigurationSpace {
                     rest_length: rest,
                 });
             }
-            // nor can it lengthen by its whole rest length: beyond that no bend explains it
-            // (and squares of such values overflow in the least-squares solve)
-            if dl <= -rest {
+            // nor lengthen by more than any bend within the limits allows: on each section it
+            // passes, its radius times the largest bend, plus the largest extension (rounding
+            // at that very bend allowed for)
+            let most: f64 = sections[row.first..=row.section]
+                .iter()
+                .map(|(_, s)| row.radius * s.max_bending + s.extension.map_or(0.0, |r| r[1] - s.length))
+                .sum();
+            if -dl > most * (1.0 + 1e-12) {
                 return Err(RobotError::InvalidArgument {
                     name: "shortening",
                     message: format!(
-                        "tendon {} of section {} is lengthened by {} mm, more than its rest length of {rest} mm",
+                        "tendon {} of section {} is lengthened by {} mm, more than any bend within the limits allows ({most} mm)",
                         row.tendon + 1,
                         row.section + 1,
-                        -dl
+                        // a huge value in exponent form, not three hundred digits
+                        if dl.abs() < 1e9 { format!("{}", -dl) } else { format!("{:e}", -dl) }
                     ),
                 });
             }

@@ -1,15 +1,35 @@
 //! Constant curvature from the moment balance: each section an arc whose bending vector is
 //! `L / (E I)` times its bending moment, taken at the section's midpoint; the tendons
 //! crossing a section contribute `tau (e3 x r)` each, the tip load its moment about the
-//! midpoint. With a tip force the moments depend on the shape, so the sections are solved
-//! jointly by Newton (exact Jacobian by forward AD, dense LU by faer).
+//! midpoint, every point wrench beyond the midpoint its moment about it. With forces the
+//! moments depend on the shape, so the sections are solved jointly by Newton (exact Jacobian
+//! by forward AD, dense LU by faer). Gravity, distributed loads and displacement-driven
+//! tendons are not carried: they bend a section unevenly, which one arc cannot describe.
+
+/// A point load on a `cc` shape: its arc length, where it acts, its force and moment (local
+/// frame).
+type PointInShape<S> = (f64, [S; 3], [S; 3], [S; 3]);
+
+/// `Ok` when the `cc` model carries every part of `load`, else which part it does not.
+pub(super) fn check_carried(load: &Load) -> Result<(), StaticsError> {
+    let what = if load.gravity != [0.0; 3] {
+        "gravity"
+    } else if load.distributed_force != [0.0; 3] || load.distributed_moment != [0.0; 3] {
+        "distributed loads"
+    } else if load.has_displacements() {
+        "displacement-driven tendons"
+    } else {
+        return Ok(());
+    };
+    Err(StaticsError::NotInModel { what })
+}
 
 use dq_core::{Dual, DualQuaternion, Scalar, vec3};
 use faer::Mat;
 use faer::linalg::solvers::Solve as _;
 
 use super::continuation::{Solve, backtrack, solve_with_continuation};
-use super::{Load, Shape, Statics, StaticsError, StaticsModel, StaticsOptions};
+use super::{Load, LoadFrame, Shape, Statics, StaticsError, StaticsModel, StaticsOptions, Station};
 use crate::model::arc::arc_pose_uv;
 
 impl Statics {
@@ -41,10 +61,38 @@ impl Statics {
             at = at * arc_pose_uv(u, v, S::from_f64(*length));
         }
         let tip = at.translation();
+        // the point loads: where each acts (local frame) and its force and moment there
+        let points: Vec<PointInShape<S>> = load
+            .point_loads
+            .iter()
+            .map(|p| {
+                let frame = self.cc_frame_at(x, p.s);
+                let (f, m) = match p.frame {
+                    LoadFrame::Base => (lift(self.to_local(p.force)), lift(self.to_local(p.moment))),
+                    LoadFrame::Body => {
+                        let r = frame.rotation();
+                        (
+                            r.rotate(lift(self.section_to_rod(p.s, p.force))),
+                            r.rotate(lift(self.section_to_rod(p.s, p.moment))),
+                        )
+                    }
+                };
+                (p.s, frame.translation(), f, m)
+            })
+            .collect();
         let mut out = Vec::with_capacity(x.len());
+        let mut start = 0.0;
         for (j, ((length, mechanics), mid)) in self.sections.iter().zip(&mids).enumerate() {
             let arm = vec3::sub(tip, mid.translation());
-            let world = vec3::add(moment, vec3::cross(arm, force));
+            let mut world = vec3::add(moment, vec3::cross(arm, force));
+            let s_mid = start + length / 2.0;
+            start += length;
+            for (s, at_point, f, m) in &points {
+                if *s >= s_mid {
+                    let arm = vec3::sub(*at_point, mid.translation());
+                    world = vec3::add(world, vec3::add(*m, vec3::cross(arm, *f)));
+                }
+            }
             let mut m = mid.rotation().conj().rotate(world);
             let seg = &self.rod.segments[j];
             for (r, &tau) in self.rod.tendons[seg.first_tendon..].iter().zip(&load.tensions[seg.first_tendon..]) {
@@ -55,6 +103,30 @@ impl Statics {
             out.extend([k * m[1], -(k * m[0])]);
         }
         out
+    }
+
+    /// The frame (local) at arc length `s` of the `cc` shape of bending vectors `x`.
+    fn cc_frame_at<S: Scalar>(&self, x: &[S], s: f64) -> DualQuaternion<S> {
+        let mut at = DualQuaternion::<S>::identity();
+        let mut start = 0.0;
+        for (j, (length, _)) in self.sections.iter().enumerate() {
+            let (u, v) = (x[2 * j], x[2 * j + 1]);
+            if s <= start + length || j + 1 == self.sections.len() {
+                let f = ((s - start) / length).clamp(0.0, 1.0);
+                return at * arc_pose_uv(u * S::from_f64(f), v * S::from_f64(f), S::from_f64(length * f));
+            }
+            at = at * arc_pose_uv(u, v, S::from_f64(*length));
+            start += length;
+        }
+        at
+    }
+
+    /// The stations of a `cc` shape at arc lengths `arcs`.
+    pub(super) fn cc_stations(&self, shape: &Shape, arcs: &[f64]) -> Vec<Station> {
+        let Some(x) = &shape.cc_bending else {
+            return Vec::new();
+        };
+        arcs.iter().map(|&s| Station { s, pose: self.place_at(s, self.cc_frame_at(x, s)) }).collect()
     }
 
     /// The `cc` shape for `load` (checked by [`solve`](Self::solve)).
@@ -71,7 +143,7 @@ impl Statics {
                 tolerance: options.tolerance,
             },
         )?;
-        Ok(self.cc_shape(&x, iterations, residual))
+        Ok(self.cc_shape(load, &x, iterations, residual))
     }
 
     /// The scaled residual of bending vectors `x`: `x - g(x)` as bending moments (`E I / L`
@@ -128,7 +200,7 @@ impl Statics {
     }
 
     /// Frames, tip and configuration of the bending vectors `x`.
-    fn cc_shape(&self, x: &[f64], iterations: usize, residual: f64) -> Shape {
+    fn cc_shape(&self, load: &Load, x: &[f64], iterations: usize, residual: f64) -> Shape {
         let mut local = vec![DualQuaternion::identity()];
         let mut at = DualQuaternion::identity();
         let mut configuration = Vec::with_capacity(crate::kinematics::Kinematics::dof(&self.chain));
@@ -152,6 +224,11 @@ impl Statics {
             base_moment: None,
             iterations,
             residual,
+            tensions: load.tensions.clone(),
+            slack: Vec::new(),
+            stations: Vec::new(),
+            cc_bending: Some(x.to_vec()),
+            base_strains: [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
         }
     }
 }

@@ -28,7 +28,7 @@ pub enum StaticsError {
         got: usize,
     },
     /// A tension given by a label the robot does not have, or given twice.
-    #[error("{problem} tendon label `{label}` in the tensions: the robot's tendons are {}", known.join(", "))]
+    #[error("{problem} tendon label `{label}`: the robot's tendons are {}", if known.is_empty() { "none".to_owned() } else { known.join(", ") })]
     TendonLabel {
         /// `unknown` or `repeated`.
         problem: &'static str,
@@ -45,10 +45,64 @@ pub enum StaticsError {
         /// The value given.
         value: f64,
     },
-    /// A non-finite tip force or moment.
+    /// Displacements for the wrong number of tendons.
+    #[error("the robot has {expected} tendons, got {got} displacements")]
+    DisplacementCount {
+        /// Tendons of the robot.
+        expected: usize,
+        /// Displacements given (one per tendon, `None` where the tension is given).
+        got: usize,
+    },
+    /// A non-finite displacement.
+    #[error("displacement of tendon {index} = {value} mm: displacements must be finite (mm, pull positive)")]
+    Displacement {
+        /// The tendon (from 1).
+        index: usize,
+        /// The value given.
+        value: f64,
+    },
+    /// A tendon given both a tension and a displacement.
+    #[error("tendon {index} is given both a tension and a displacement: drive each tendon by one of them")]
+    DrivenTwice {
+        /// The tendon (from 1).
+        index: usize,
+    },
+    /// A point load outside the backbone.
+    #[error("point load {index} at s = {s} mm is beyond the backbone: s must be in [0, {length}] mm")]
+    LoadPosition {
+        /// The load (from 1).
+        index: usize,
+        /// The arc length given (mm).
+        s: f64,
+        /// The backbone's length (mm).
+        length: f64,
+    },
+    /// A station outside the backbone.
+    #[error("station {index} at s = {s} mm is beyond the backbone: s must be in [0, {length}] mm")]
+    StationPosition {
+        /// The station (from 1).
+        index: usize,
+        /// The arc length given (mm).
+        s: f64,
+        /// The backbone's length (mm).
+        length: f64,
+    },
+    /// Gravity on a section without a density.
+    #[error("gravity needs the weight of every section, but section `{section}` has no `density` (kg/m^3)")]
+    NoDensity {
+        /// The section's name.
+        section: String,
+    },
+    /// A load the constant-curvature model does not carry.
+    #[error("the cc model carries tendon tensions and point wrenches, not {what}: use the cosserat model")]
+    NotInModel {
+        /// What the load has (`gravity`, `distributed loads`, `displacement-driven tendons`).
+        what: &'static str,
+    },
+    /// A non-finite force, moment or gravity.
     #[error("the {what} must be finite, got {value:?}")]
     Load {
-        /// `tip force (N)` or `tip moment (N mm)`.
+        /// What it is, with its unit (`tip force (N)`, `gravity (m/s^2)`, ...).
         what: &'static str,
         /// The value given.
         value: [f64; 3],

@@ -1,16 +1,26 @@
-//! Statics: the shape of a robot under tendon tensions and a tip load.
+//! Statics: the shape of a robot under its tendons (tensions or displacements), gravity,
+//! distributed loads and point wrenches anywhere on the backbone.
+//!
+//! Units: lengths mm, forces N, moments N mm, gravity m/s^2, densities kg/m^3, tendon
+//! compliance 1/N (strain per newton).
 //!
 //! Two models, on the robot's own description (each section's [`Mechanics`]):
 //!
 //! - [`StaticsModel::ConstantCurvature`] (`cc`): each section an arc whose curvature is its
 //!   bending moment over `E I`; the moment of the tendons crossing the section plus that of
-//!   the tip load about the section's midpoint, solved for all sections jointly by Newton
-//!   (exact Jacobian by forward AD, dense solve by faer). The sections are inextensible.
+//!   the tip load and of every point wrench beyond it about the section's midpoint, solved
+//!   for all sections jointly by Newton (exact Jacobian by forward AD, dense solve by faer).
+//!   The sections are inextensible. It carries tendon tensions and point wrenches; gravity,
+//!   distributed loads and displacement-driven tendons are refused
+//!   ([`StaticsError::NotInModel`]): they bend a section unevenly.
 //! - [`StaticsModel::Cosserat`] (`cosserat`): the backbone as a Cosserat rod with shear,
 //!   extension and continuously routed tendons (Rucker and Webster 2011), integrated by
-//!   fixed-step RK4 and solved by shooting: Newton on the six unknown base strains, with the
-//!   *exact* shooting Jacobian from one integration on 6-tangent duals, a backtracking line
-//!   search, and load continuation where plain Newton does not converge.
+//!   fixed-step RK4 and solved by shooting: Newton on the six unknown base strains (and the
+//!   tension of every displacement-driven tendon), with the *exact* shooting Jacobian from
+//!   integrations on 6-tangent duals, a backtracking line search, and load continuation
+//!   where plain Newton does not converge. Gravity and distributed loads enter the rod's
+//!   equations; point wrenches are exact jumps of the internal wrench; a displacement-driven
+//!   tendon's path length plus its stretch matches its commanded length, or it goes slack.
 //!
 //! A solve that does not meet its tolerance returns [`StaticsError::NotConverged`], never a
 //! shape.
@@ -29,16 +39,23 @@
 mod cc;
 mod continuation;
 mod cosserat;
+mod drive;
 mod error;
 mod linalg;
 mod load;
 mod rod;
+mod schedule;
+mod sensitivity;
+mod shooting;
+mod station;
 
 use cc_description::{LinkSpec, Mechanics, PoseSpec};
 use dq_core::{DualQuaternion, Quaternion};
 
 pub use error::StaticsError;
-pub use load::Load;
+pub use load::{Load, LoadFrame, PointLoad};
+pub use sensitivity::TipSensitivity;
+pub use station::Station;
 
 use crate::chain::Chain;
 use cc_description::Routing;
@@ -141,6 +158,18 @@ pub struct Shape {
     pub iterations: usize,
     /// The final scaled residual (at most the tolerance).
     pub residual: f64,
+    /// Every tendon's tension (N), in the order of [`Load::tensions`]: given, or solved for
+    /// a displacement-driven tendon.
+    pub tensions: Vec<f64>,
+    /// The displacement-driven tendons that went slack (tension 0: their command would need
+    /// them to push), by index, with how much longer than its path each is (mm).
+    pub slack: Vec<(usize, f64)>,
+    /// The backbone at the arc lengths asked for, in their order.
+    pub stations: Vec<Station>,
+    /// `cc`: the bending vectors in the rod's frame, section by section.
+    cc_bending: Option<Vec<f64>>,
+    /// `cosserat`: the base strains `(v0, u0)` in the rod's frame.
+    base_strains: [f64; 6],
 }
 
 impl Shape {
@@ -194,6 +223,11 @@ pub struct Statics {
     base: DualQuaternion<f64>,
     /// The offsets after the last section followed by the robot's tool.
     tool: DualQuaternion<f64>,
+    /// Per section: the weight per length per m/s^2 of gravity (N/mm / (m/s^2)), if it has a
+    /// density.
+    weights: Vec<Option<f64>>,
+    /// Per tendon: compliance (1/N), pretension (N), and the arc length (mm) where it ends.
+    tendon_mechanics: Vec<drive::TendonMechanics>,
 }
 
 /// The turn of `offset` about the backbone if it is one, with no shift (1e-9 mm).
@@ -231,6 +265,7 @@ impl Statics {
         let (mut base, mut tool) = (*chain.base(), *chain.tool());
         let (mut segments, mut tendons, mut sections, mut turns) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         let mut problems = Vec::new();
+        let (mut weights, mut tendon_mechanics) = (Vec::new(), Vec::new());
         let mut turn = 0.0;
         for (k, link) in spec.links.iter().enumerate() {
             let s = match link {
@@ -257,7 +292,7 @@ impl Statics {
                 }
                 LinkSpec::Section(s) => s,
             };
-            if k > first && s.tendons.routing == Routing::PerSection {
+            if k > first && s.tendons.routing == Routing::PerSection && !s.tendons.angles.is_empty() {
                 problems.push(format!(
                     "section `{}` routes its tendons per_section: statics models the tendons of every section after the first routed through the proximal sections (routing = \"through\")",
                     s.name
@@ -271,6 +306,16 @@ impl Statics {
                 continue;
             };
             let first_tendon = tendons.len();
+            let end = sections.iter().map(|(l, _): &(f64, Mechanics)| l).sum::<f64>() + s.length;
+            for _ in &s.tendons.angles {
+                tendon_mechanics.push(drive::TendonMechanics {
+                    compliance: m.tendon_compliance,
+                    pretension: m.pretension,
+                    end,
+                    rest: end,
+                });
+            }
+            weights.push(m.weight_per_length(1.0));
             let (sin, cos) = f64::sin_cos(turn);
             tendons.extend(s.tendons.coefficients().map(|(x, y)| [cos * x - sin * y, sin * x + cos * y]));
             let (kse, kbt) = m.stiffness();
@@ -285,10 +330,25 @@ impl Statics {
             sections.push((s.length, m));
             turns.push(turn);
         }
+        if !spec.links.iter().any(is_section) {
+            problems.push("the robot has no section: statics models a backbone".to_owned());
+        }
         if !problems.is_empty() {
             return Err(StaticsError::Unsupported { problems });
         }
-        Ok(Self { rod: Rod { segments, tendons }, sections, turns, end_turn: turn, chain: chain.clone(), base, tool })
+        let mut statics = Self {
+            rod: Rod { segments, tendons },
+            sections,
+            turns,
+            end_turn: turn,
+            chain: chain.clone(),
+            base,
+            tool,
+            weights,
+            tendon_mechanics,
+        };
+        statics.set_rest_lengths()?;
+        Ok(statics)
     }
 
     /// The number of tendons (the length of [`Load::tensions`]).
@@ -331,9 +391,39 @@ impl Statics {
     /// assert!(e.to_string().starts_with("unknown tendon label `l3.1`"));
     /// ```
     pub fn tensions_by_label(&self, named: &[(&str, f64)]) -> Result<Vec<f64>, StaticsError> {
+        let mut tensions = vec![0.0; self.tendons()];
+        for (i, value) in self.indices_by_label(named)? {
+            tensions[i] = value;
+        }
+        Ok(tensions)
+    }
+
+    /// The displacement vector (in the order of [`Load::tensions`], for
+    /// [`Load::displacements`]) with `named` displacements (mm, pull positive) by tendon
+    /// label and `None` (tension-driven) for the tendons not named.
+    ///
+    /// Errors: [`StaticsError::TendonLabel`] for a label the robot does not have or one given
+    /// twice.
+    ///
+    /// ```
+    /// let s = cc_robot::statics::Statics::new(&cc_robot::presets::peer_robot()).unwrap();
+    /// let d = s.displacements_by_label(&[("l2.1", -2.0)]).unwrap();
+    /// assert_eq!(d, [None, None, None, Some(-2.0), None, None]);
+    /// assert!(s.displacements_by_label(&[("l1.1", 1.0), ("l1.1", 2.0)]).is_err());
+    /// ```
+    pub fn displacements_by_label(&self, named: &[(&str, f64)]) -> Result<Vec<Option<f64>>, StaticsError> {
+        let mut displacements = vec![None; self.tendons()];
+        for (i, value) in self.indices_by_label(named)? {
+            displacements[i] = Some(value);
+        }
+        Ok(displacements)
+    }
+
+    /// Each named value with its tendon's index; every label known and given once.
+    fn indices_by_label(&self, named: &[(&str, f64)]) -> Result<Vec<(usize, f64)>, StaticsError> {
         let known = self.tendon_labels();
-        let mut tensions = vec![0.0; known.len()];
         let mut given = vec![false; known.len()];
+        let mut out = Vec::with_capacity(named.len());
         for &(label, value) in named {
             let problem =
                 |problem| StaticsError::TendonLabel { problem, label: label.to_owned(), known: known.clone() };
@@ -341,9 +431,9 @@ impl Statics {
             if std::mem::replace(&mut given[i], true) {
                 return Err(problem("repeated"));
             }
-            tensions[i] = value;
+            out.push((i, value));
         }
-        Ok(tensions)
+        Ok(out)
     }
 
     /// The rest length of the backbone (mm).
@@ -367,11 +457,58 @@ impl Statics {
     /// assert!(statics.solve(&Load::tensions(vec![1.0]), StaticsModel::Cosserat, &StaticsOptions::default()).is_err());
     /// ```
     pub fn solve(&self, load: &Load, model: StaticsModel, options: &StaticsOptions) -> Result<Shape, StaticsError> {
-        load.check(self.tendons())?;
+        self.solve_with_stations(load, model, options, &[])
+    }
+
+    /// Solves `model` for `load` and reports the backbone at the arc lengths `stations` (mm
+    /// from the start of the first section, each in `[0, L]`, any order) in
+    /// [`Shape::stations`]. Stations are stops of the integration, so asking for them may
+    /// move the Cosserat shape by the integrator's error (below 1e-9 mm for the presets).
+    ///
+    /// ```
+    /// use cc_robot::statics::{Load, Statics, StaticsModel, StaticsOptions};
+    /// let statics = Statics::new(&cc_robot::presets::peer_robot()).unwrap();
+    /// let shape = statics.solve_with_stations(&Load::tensions(vec![0.0; 6]), StaticsModel::Cosserat, &StaticsOptions::default(), &[150.0, 0.0]).unwrap();
+    /// assert_eq!(shape.stations[0].position(), [0.0, 0.0, 150.0]);
+    /// assert_eq!(shape.stations[1].s, 0.0);
+    /// assert!(statics.solve_with_stations(&Load::tensions(vec![0.0; 6]), StaticsModel::Cosserat, &StaticsOptions::default(), &[401.0]).is_err());
+    /// ```
+    pub fn solve_with_stations(
+        &self,
+        load: &Load,
+        model: StaticsModel,
+        options: &StaticsOptions,
+        stations: &[f64],
+    ) -> Result<Shape, StaticsError> {
+        self.check(load, stations)?;
         match model {
-            StaticsModel::ConstantCurvature => self.constant_curvature(load, options),
-            StaticsModel::Cosserat => self.cosserat(load, options),
+            StaticsModel::ConstantCurvature => {
+                cc::check_carried(load)?;
+                let mut shape = self.constant_curvature(load, options)?;
+                shape.stations = self.cc_stations(&shape, stations);
+                Ok(shape)
+            }
+            StaticsModel::Cosserat => self.cosserat(load, options, stations),
         }
+    }
+
+    /// Checks `load` and `stations` against this robot: the load's own rules
+    /// ([`Load::check`]), stations on the backbone, a density wherever gravity acts.
+    fn check(&self, load: &Load, stations: &[f64]) -> Result<(), StaticsError> {
+        let length = self.length();
+        load.check(self.tendons(), length)?;
+        if let Some((i, &s)) =
+            stations.iter().enumerate().find(|(_, s)| !(s.is_finite() && (0.0..=length).contains(*s)))
+        {
+            return Err(StaticsError::StationPosition { index: i + 1, s, length });
+        }
+        if load.gravity != [0.0; 3]
+            && let Some(j) = self.weights.iter().position(Option::is_none)
+        {
+            let section = self.chain.sections().nth(j).map(|s| s.name.clone()).unwrap_or_default();
+            return Err(StaticsError::NoDensity { section });
+        }
+        Ok(())
     }
 
     /// The load's force scale (N), to which residuals are relative: tensions, tip force and
@@ -380,13 +517,62 @@ impl Statics {
     fn force_scale(&self, load: &Load) -> f64 {
         let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
         let floor = self.rod.segments.iter().map(|s| s.kse[2]).fold(0.0, f64::max) * 1e-6;
-        load.tensions.iter().sum::<f64>() + norm(load.tip_force) + norm(load.tip_moment) / self.length() + floor
+        let length = self.length();
+        let weight: f64 = self.sections.iter().zip(&self.weights).map(|((l, _), w)| l * w.unwrap_or(0.0)).sum::<f64>()
+            * norm(load.gravity);
+        let distributed = length * (norm(load.distributed_force) + norm(load.distributed_moment) / length);
+        let points: f64 = load.point_loads.iter().map(|p| norm(p.force) + norm(p.moment) / length).sum();
+        let pretensions: f64 = load
+            .displacements
+            .iter()
+            .zip(&self.tendon_mechanics)
+            .filter(|(d, _)| d.is_some())
+            .map(|(_, t)| t.pretension)
+            .sum();
+        load.tensions.iter().sum::<f64>()
+            + norm(load.tip_force)
+            + norm(load.tip_moment) / length
+            + weight
+            + distributed
+            + points
+            + pretensions
+            + floor
     }
 
-    /// The tip load in the frame of the first section's base (`base^-1`).
+    /// A base-frame vector in the frame of the first section's base (`base^-1`), the rod's
+    /// local frame.
+    fn to_local(&self, v: [f64; 3]) -> [f64; 3] {
+        self.base.rotation().conj().rotate(v)
+    }
+
+    /// The tip load in the rod's local frame.
     fn local_load(&self, load: &Load) -> ([f64; 3], [f64; 3]) {
-        let r: Quaternion<f64> = self.base.rotation().conj();
-        (r.rotate(load.tip_force), r.rotate(load.tip_moment))
+        (self.to_local(load.tip_force), self.to_local(load.tip_moment))
+    }
+
+    /// A vector given in the frame of the section that holds arc length `s` in the rod's
+    /// body frame there (turned by the section's turn).
+    fn section_to_rod(&self, s: f64, v: [f64; 3]) -> [f64; 3] {
+        Quaternion::from_axis_angle([0.0, 0.0, 1.0], self.turn_at(s)).rotate(v)
+    }
+
+    /// The turn (rad) of the section that holds arc length `s` (an inner section's end
+    /// belongs to that section).
+    fn turn_at(&self, s: f64) -> f64 {
+        let mut end = 0.0;
+        for ((length, _), turn) in self.sections.iter().zip(&self.turns) {
+            end += length;
+            if s <= end {
+                return *turn;
+            }
+        }
+        self.end_turn
+    }
+
+    /// A rod frame at arc length `s` placed in the base frame, turned like its section.
+    fn place_at(&self, s: f64, rod_frame: DualQuaternion<f64>) -> DualQuaternion<f64> {
+        let turn = DualQuaternion::from_rotation(Quaternion::from_axis_angle([0.0, 0.0, 1.0], self.turn_at(s)));
+        self.base * rod_frame * turn
     }
 
     /// The rod's frames at the base disk and at every disk after it, and its end, placed in

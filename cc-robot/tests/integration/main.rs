@@ -6,6 +6,7 @@ mod common;
 mod forward_kinematics;
 mod jacobians;
 mod joints;
+mod loads;
 mod robot_files;
 mod scene;
 mod statics;

@@ -257,3 +257,27 @@ fn the_inverse_map_is_solved_section_by_section_and_equals_the_whole_system() {
         assert!(fit.residual > 0.1 && fit.residual < 0.55);
     }
 }
+
+/// A tendon may lengthen by more than its section's rest length (a short section bent far
+/// away from it): the inverse of the forward map's image is the configuration again, up to
+/// the largest bend; beyond every bend the limits allow it is refused with the bound.
+#[test]
+fn a_short_section_bent_far_round_trips() {
+    // three tendons at 1 mm: bent away from the first, it lengthens by r phi (up to pi mm)
+    // while the others shorten by r phi / 2
+    let section =
+        Section::new("short", 2.5, TendonLayout::evenly_spaced(3, 1.0).unwrap()).unwrap().with_max_bending(PI).unwrap();
+    let robot = Chain::builder("short").section(section).build().unwrap();
+    for q in [[3.0, PI - 0.01], [2.8, PI - 0.2], [3.1, 2.95]] {
+        let dl = robot.tendon_shortening(&q).unwrap();
+        assert!(dl[0].iter().any(|d| *d < -2.5), "a tendon lengthened past the rest length: {dl:?}");
+        let back = robot.space().configuration_from_tendons(&dl).unwrap();
+        assert!(back.residual < 1e-9, "{back:?}");
+        assert!(
+            (back.q[0] - q[0]).abs() < 1e-9 && (cc_robot::wrap_angle(back.q[1] - q[1])).abs() < 1e-9,
+            "{q:?} -> {back:?}"
+        );
+    }
+    let e = robot.space().configuration_from_tendons(&[vec![-4.0, 1.0, 1.0]]).unwrap_err();
+    assert!(e.to_string().contains("more than any bend within the limits allows"), "{e}");
+}

@@ -19,6 +19,25 @@ pub fn variables<T: Scalar, const N: usize>(x: [T; N]) -> [DualVec<T, N>; N] {
     })
 }
 
+/// `x` as duals whose unknowns `first..first + N` are seeded (`x[first + k]` with the tangent
+/// `e_k`) and the others constants: one pass of a Jacobian taken `N` columns at a time, for
+/// any number of unknowns.
+///
+/// ```
+/// let x = dq_core::variables_from::<f64, 2>(&[1.0, 2.0, 3.0], 1);
+/// assert_eq!((x[0].eps, x[1].eps, x[2].eps), ([0.0, 0.0], [1.0, 0.0], [0.0, 1.0]));
+/// ```
+#[must_use]
+pub fn variables_from<T: Scalar, const N: usize>(x: &[T], first: usize) -> Vec<DualVec<T, N>> {
+    x.iter()
+        .enumerate()
+        .map(|(i, &xi)| match i.checked_sub(first).filter(|k| *k < N) {
+            Some(k) => DualVec::seeded(xi, k),
+            None => DualVec::constant(xi),
+        })
+        .collect()
+}
+
 /// Value and derivative of a scalar function of one variable.
 ///
 /// ```

@@ -15,4 +15,4 @@ pub mod matrix;
 pub mod rules;
 
 pub use dual::{Dual, DualVec};
-pub use jacobian::{derivative, gradient, jacobian, variables};
+pub use jacobian::{derivative, gradient, jacobian, variables, variables_from};
