@@ -17,6 +17,7 @@
 
 // Lowest first: `error` and `rng` are leaves, `model` wraps the robot models, `ik` solves,
 // `trajectory` plans with it (ARCHITECTURE.md; a test keeps imports pointing down).
+pub mod calibration;
 pub mod control;
 mod error;
 pub mod ik;
