@@ -32,6 +32,9 @@ pub enum AppError {
     /// obstacle failed).
     #[error("{0}")]
     Scenario(String),
+    /// A reference data file that does not read as documented.
+    #[error("{0}")]
+    Data(String),
     /// Writing an output file or drawing a figure failed.
     #[error("cannot write {path}: {message}")]
     Output {

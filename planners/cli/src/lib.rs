@@ -10,6 +10,7 @@
 //! assert_eq!(ccrobot::cli::run(["ccrobot", "fk", "--q=0,0,0,0", "--json"]), 0);
 //! ```
 
+pub mod calibration_plot;
 pub mod cli;
 mod error;
 pub mod figures;
@@ -23,6 +24,7 @@ pub mod obstacles_plot;
 pub mod plot;
 pub mod reference_fk;
 pub mod reproduce;
+pub mod sorosim;
 pub mod statics_plot;
 pub mod trajectory_plot;
 pub mod view;

@@ -90,6 +90,12 @@ pub struct Report {
     pub statics: crate::statics_plot::PeerComparison,
     /// P2 behind a ball, planned without and with the scene (beyond the paper).
     pub obstacles: crate::obstacles_plot::BallScenario,
+    /// SoRoSim's 500 equilibria of a steel rod under gravity and two wrenches (beyond the
+    /// paper).
+    pub sorosim: crate::sorosim::SorosimReport,
+    /// The FTDCR v4 hardware calibrated on its training recording, judged on validation
+    /// (beyond the paper).
+    pub calibration: crate::calibration_plot::Hardware,
 }
 
 fn write(path: &Path, text: &str) -> Result<(), AppError> {
@@ -102,19 +108,19 @@ fn median(mut v: Vec<Duration>) -> f64 {
     v.get(v.len() / 2).map_or(0.0, Duration::as_secs_f64)
 }
 
-/// Runs everything and writes the eleven files into `options.out` (the last, `robot.html`,
+/// Runs everything and writes the fifteen files into `options.out` (the last, `robot.html`,
 /// is the page of `ccrobot view` for the paper robot); `progress(done, total, what)`
 /// is called as work proceeds.
 ///
 /// ```no_run
 /// let report = ccrobot::reproduce::run(&Default::default(), &mut |_, _, _| {}).unwrap();
-/// assert_eq!(report.files.len(), 11);
+/// assert_eq!(report.files.len(), 15);
 /// ```
 pub fn run(options: &ReproduceOptions, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Report, AppError> {
     std::fs::create_dir_all(&options.out)
         .map_err(|e| AppError::Output { path: options.out.display().to_string(), message: e.to_string() })?;
     let robot = presets::paper_robot();
-    let total = 15 + 4;
+    let total = 15 + 6;
     let table = table1(&robot, options, &mut |done, what| progress(done, total, what))?;
     let mut files = Vec::new();
     let csv = options.out.join("table1.csv");
@@ -135,11 +141,17 @@ pub fn run(options: &ReproduceOptions, progress: &mut dyn FnMut(usize, usize, &s
     progress(18, total, "obstacles");
     let obstacles = crate::obstacles_plot::ball_scenario(&options.out)?;
     files.extend(obstacles.files.clone());
+    progress(19, total, "statics (SoRoSim steel rod)");
+    let sorosim = crate::sorosim::reproduce(&options.out)?;
+    files.extend(sorosim.files.clone());
+    progress(20, total, "calibration (FTDCR v4 hardware)");
+    let calibration = crate::calibration_plot::hardware(&options.out)?;
+    files.extend(calibration.files.clone());
     let page = options.out.join("robot.html");
     write(&page, &crate::view::page(&robot, None, None)?)?;
     files.push(page);
-    progress(19, total, "done");
-    Ok(Report { table, files, figure6_max_error, figure5_max_dq_error, statics, obstacles })
+    progress(21, total, "done");
+    Ok(Report { table, files, figure6_max_error, figure5_max_dq_error, statics, obstacles, sorosim, calibration })
 }
 
 fn table1(

@@ -2,6 +2,9 @@
 //! KUKA LWR4's kinematics (against a hand-written loop of DH matrices), and of statics on
 //! the peer benchmark robot (tensions (2, 0, 0, 0, 1, 0) N).
 
+/// Till's tendon robot, for the displacement-control case.
+const TILL_TOML: &str = include_str!("../../../../cc-robot/robots/till_tendon.toml");
+
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -226,11 +229,33 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
     {
         results.push((name, median_ns(n, || drop(black_box(statics.solve(black_box(&load), model, &options))))));
     }
+    // SoRoSim's steel rod, its first equilibrium (gravity and two wrenches), and Till's
+    // displacement control (four tendons, three of them slack, under gravity)
+    let rod = Statics::new(&cc_robot::Chain::from_toml(crate::sorosim::ROD_TOML)?)?;
+    let first = crate::sorosim::read(crate::sorosim::STATICS_CSV)?;
+    let steel = crate::sorosim::load(&first[0]);
+    results.push((
+        "statics/sorosim-steel",
+        median_ns(n, || drop(black_box(rod.solve(black_box(&steel), StaticsModel::Cosserat, &options)))),
+    ));
+    let till = Statics::new(&cc_robot::Chain::from_toml(TILL_TOML)?)?;
+    let displaced = Load::tensions(vec![0.0; 4])
+        .with_gravity([9.81, 0.0, 0.0])
+        .with_displacement(0, 5.0)
+        .with_displacement(1, 0.0)
+        .with_displacement(2, -5.0)
+        .with_displacement(3, 0.0);
+    results.push((
+        "statics/till-displacement",
+        median_ns(n, || drop(black_box(till.solve(black_box(&displaced), StaticsModel::Cosserat, &options)))),
+    ));
     results.push((
         "plan/50",
         median_ns(n.min(11), || drop(black_box(plan_task_space(&robot, None, &target, &PlanOptions::default())))),
     ));
     let get = |name: &str| results.iter().find(|(k, _)| *k == name).map_or(f64::NAN, |(_, v)| *v);
+    // Till's C++ solver takes about 80 ms for the same case on this machine (measured once,
+    // g++ -O2, his ContinuumRobotExamples 01_Statics/06_Tendon_Robot_Variants/Cpp_3)
     let ratios: Vec<(&str, f64)> = vec![
         ("fk/dq / fk/closed-form", get("fk/dq") / get("fk/closed-form")),
         ("fk/macro / fk/closed-form", get("fk/macro") / get("fk/closed-form")),

@@ -64,7 +64,7 @@ pub fn codegen(a: &CodegenArgs) -> Result<i32, CliError> {
     let text = generate_for(&model, &robot, &name, &a.lang, &a.what)?;
     match &a.out {
         Some(path) => {
-            std::fs::write(path, text).map_err(|e| CliError::Failed(format!("cannot write {}: {e}", path.display())))?
+            std::fs::write(path, text).map_err(|e| CliError::Input(format!("cannot write {}: {e}", path.display())))?
         }
         None => print!("{text}"),
     }

@@ -112,7 +112,12 @@ pub fn tendons(a: &TendonArgs) -> Result<i32, CliError> {
             }
             let tendons = chain.space().tendon_rows();
             if tendons.is_empty() && !a.common.json {
-                println!("the robot has no tendons (no sections)");
+                let why = if chain.sections().next().is_none() {
+                    "it has no sections"
+                } else {
+                    "its sections are plain rods (tendons = 0)"
+                };
+                println!("the robot has no tendons: {why}");
                 return Ok(0);
             }
             if a.common.json {
@@ -344,10 +349,9 @@ pub fn plan(a: &PlanArgs) -> Result<i32, CliError> {
         ..PlanOptions::default()
     };
     let traj = plan_task_space(&model, q0.as_deref(), &t, &options)?;
-    std::fs::create_dir_all(&a.out).map_err(|e| CliError::Failed(format!("cannot create {}: {e}", a.out.display())))?;
+    std::fs::create_dir_all(&a.out).map_err(|e| CliError::Input(format!("cannot create {}: {e}", a.out.display())))?;
     let csv = a.out.join("trajectory.csv");
-    std::fs::write(&csv, traj.to_csv())
-        .map_err(|e| CliError::Failed(format!("cannot write {}: {e}", csv.display())))?;
+    std::fs::write(&csv, traj.to_csv()).map_err(|e| CliError::Input(format!("cannot write {}: {e}", csv.display())))?;
     let png = a.out.join("trajectory.png");
     crate::trajectory_plot::trajectory_figure(&traj, &chain, &png, "to target")?;
     let last = traj.points.last().map(|p| p.reached).unwrap_or_default();
@@ -444,7 +448,7 @@ pub fn reproduce(a: &ReproduceArgs) -> Result<i32, CliError> {
     println!("Fig. 5: largest DQ disagreement with the matrix model {:.2e} mm", report.figure5_max_dq_error);
     println!("Fig. 6: 50 points, largest tracking error {:.2e} mm", report.figure6_max_error);
     println!(
-        "statics (peer robot): Cosserat tip within {:.4} mm of the peer's; cc within {:.4} mm of Cosserat",
+        "statics (peer robot): Cosserat tip within {:.4} mm of the peer's; under tendon loads alone, cc within {:.4} mm of Cosserat",
         report.statics.max_peer_error_mm, report.statics.max_cc_gap_mm
     );
     println!(
@@ -453,6 +457,28 @@ pub fn reproduce(a: &ReproduceArgs) -> Result<i32, CliError> {
         report.obstacles.with_scene_mm,
         crate::obstacles_plot::MARGIN
     );
+    let sorosim = &report.sorosim;
+    println!(
+        "statics (SoRoSim steel rod, gravity and two wrenches): {} equilibria, 14 stations each: largest error {:.3} mm, median {:.3} mm ({} equilibria with a station beyond 0.5 mm), {:.3} ms per equilibrium",
+        sorosim.equilibria,
+        sorosim.max_error_mm,
+        sorosim.median_error_mm,
+        sorosim.over_half_mm,
+        sorosim.median_time_s * 1e3
+    );
+    for (r, t) in report.calibration.reports.iter().zip(&report.calibration.times_s) {
+        if let Some((before, after)) = &r.validate {
+            println!(
+                "calibration (FTDCR v4 hardware, {}): validation RMSE {:.2} mm (before {:.2}), training {:.2} mm, {} parameters, {:.2} s",
+                r.model.name(),
+                after.rmse,
+                before.rmse,
+                r.train.rmse,
+                r.parameters.len(),
+                t
+            );
+        }
+    }
     for f in &report.files {
         println!("wrote {}", f.display());
     }

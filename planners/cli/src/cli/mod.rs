@@ -3,6 +3,7 @@
 
 mod args;
 mod bench;
+mod calibrate;
 mod codegen;
 mod commands;
 mod frames;
@@ -61,6 +62,12 @@ enum Command {
     /// The shape under tendon tensions and a tip load: constant curvature or Cosserat rod
     /// (exit status 3 when not converged).
     Statics(statics::StaticsArgs),
+    /// Fit a robot's parameters to a recording of the real robot (tendon pulls and a
+    /// measured point), judged on another recording; writes the calibrated robot file.
+    Calibrate(calibrate::CalibrateArgs),
+    /// From a recording that pulls one actuator at a time: which actuator each pull moved,
+    /// and where the measured point went (the direction of each tendon).
+    Identify(calibrate::IdentifyArgs),
     /// Every backbone sample point's distance to a scene's obstacles, and the nearest (exit
     /// status 3 when a point is inside the margin).
     Clearance(obstacles::ClearanceArgs),
@@ -105,6 +112,8 @@ impl From<crate::AppError> for CliError {
             crate::AppError::Plan(p) => p.into(),
             crate::AppError::Robot(r) => r.into(),
             crate::AppError::Input(m) => Self::Input(m),
+            // an output path that cannot be written is the user's to fix: bad input
+            e @ crate::AppError::Output { .. } => Self::Input(e.to_string()),
             other => Self::Failed(other.to_string()),
         }
     }
@@ -134,7 +143,7 @@ where
                 ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
                     // bad input: one line, as everywhere
                     eprintln!(
-                        "ccrobot: a command is needed: fk, jacobian, tendons, frames, ik, plan, control, clearance, workspace, statics, reproduce, bench, codegen or view (see 'ccrobot --help')"
+                        "ccrobot: a command is needed: fk, jacobian, tendons, frames, ik, plan, control, clearance, workspace, statics, calibrate, identify, reproduce, bench, codegen or view (see 'ccrobot --help')"
                     );
                     2
                 }
@@ -162,6 +171,8 @@ where
         Command::Codegen(a) => codegen::codegen(&a),
         Command::View(a) => view::view(&a),
         Command::Statics(a) => statics::statics(&a),
+        Command::Calibrate(a) => calibrate::calibrate(&a),
+        Command::Identify(a) => calibrate::identify(&a),
         Command::Clearance(a) => obstacles::clearance(&a),
         Command::Control(a) => obstacles::control(&a),
     };

@@ -39,7 +39,7 @@ pub fn view(a: &ViewArgs) -> Result<i32, CliError> {
         None => None,
     };
     let html = page(&chain, scene.as_ref(), plan.as_ref())?;
-    std::fs::write(&a.out, &html).map_err(|e| CliError::Failed(format!("cannot write {}: {e}", a.out.display())))?;
+    std::fs::write(&a.out, &html).map_err(|e| CliError::Input(format!("cannot write {}: {e}", a.out.display())))?;
     println!("wrote {} ({} kB): open it in a browser, no server needed", a.out.display(), html.len().div_ceil(1000));
     Ok(0)
 }

@@ -44,7 +44,7 @@ pub fn workspace(a: &WorkspaceArgs) -> Result<i32, CliError> {
     let chain = a.common.chain()?;
     let model = a.common.model_of(&chain)?;
     let failed =
-        |path: &std::path::Path, e: std::io::Error| CliError::Failed(format!("cannot write {}: {e}", path.display()));
+        |path: &std::path::Path, e: std::io::Error| CliError::Input(format!("cannot write {}: {e}", path.display()));
     if let Some(dir) = a.out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).map_err(|e| failed(dir, e))?;
     }

@@ -449,8 +449,10 @@ where
                     Stroke::None => Ok(()),
                 }
                 .map_err(|e| e.to_string())?;
+                // a scatter (no line) marks every point; a line about 25 of them
+                let scatter = s.stroke == Stroke::None;
                 let keep = style::marked(pts.len());
-                let marked = || pts.iter().enumerate().filter(|(k, _)| keep(*k)).map(|(_, p)| *p);
+                let marked = || pts.iter().enumerate().filter(|(k, _)| scatter || keep(*k)).map(|(_, p)| *p);
                 style::with_marker_shape!(s.marker, color, |shape| chart.draw_series(marked().map(shape)).map(|_| ()))
                     .map_err(|e| e.to_string())?;
             }

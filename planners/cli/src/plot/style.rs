@@ -35,8 +35,8 @@ pub enum Stroke {
     None,
 }
 
-/// The marker drawn on the points of a series (on every point of a short series, on about
-/// 25 evenly spaced points of a long one).
+/// The marker drawn on the points of a series (on every point of a short series or of one
+/// without a line, on about 25 evenly spaced points of a long line).
 ///
 /// ```
 /// use ccrobot::plot::{Marker, Series};

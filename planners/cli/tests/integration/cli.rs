@@ -448,7 +448,7 @@ fn bad_inputs_name_the_input_and_what_is_allowed() {
     let (_, _, err) = ccrobot(&["plan", "--target=369.8146,345.8315,702.9017", "--duration", "1e-320"]);
     assert!(err.contains("duration") && err.contains("1e-6"), "{err}");
     let (_, _, err) = ccrobot(&["tendons", "--shortening=-1e308,0,0,0;0,0,0,0"]);
-    assert!(err.contains("lengthened") && err.contains("rest length"), "{err}");
+    assert!(err.contains("lengthened by 1e308 mm") && err.contains("more than any bend within the limits"), "{err}");
     let (_, _, err) = ccrobot(&["workspace", "--samples", "10", "--out", "/tmp/ccrobot-workspace-without-extension"]);
     assert!(err.contains(".png"), "{err}");
     let (_, _, err) = ccrobot(&["fk", "--q=0,0,0,0", "--robot", "/dev/zero"]);
@@ -657,4 +657,76 @@ fn view_writes_one_offline_page_for_every_robot() {
         assert!(err.contains(message) && err.trim_end().lines().count() == 1, "{args:?}: {err}");
     }
     let _ = std::fs::remove_dir_all(dir);
+}
+
+/// `ccrobot calibrate` on the hardware data: JSON with the errors and parameters, the
+/// calibrated robot file that other commands take, and one line with exit 2 for bad input.
+#[test]
+fn calibrate_fits_the_hardware_and_writes_a_robot_file() {
+    let data = format!("{}/data/ftdcr-v4", env!("CARGO_MANIFEST_DIR"));
+    let robot = format!("{}/../../cc-robot/robots/ftdcr_v4.toml", env!("CARGO_MANIFEST_DIR"));
+    let out = std::env::temp_dir().join(format!("ccrobot-calibrated-{}.toml", std::process::id()));
+    let (train, val) = (format!("{data}/train.csv"), format!("{data}/val.csv"));
+    let columns = ccrobot::calibration_plot::FTDCR_COLUMNS;
+    let args = [
+        "calibrate",
+        "--robot",
+        &robot,
+        "--data",
+        &train,
+        "--validate",
+        &val,
+        "--columns",
+        columns,
+        "--marker",
+        "0,0,8",
+        "--model",
+        "cc",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ];
+    let (status, stdout, stderr) = crate::ccrobot(&args);
+    assert_eq!(status, 0, "{stderr}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert!(v["validate_rmse"].as_f64().unwrap() < 12.5 && v["train_rmse"].as_f64().unwrap() < 14.0);
+    assert!(v["parameters"].as_array().unwrap().iter().any(|p| p["name"] == "radius.seg1"));
+    // the calibrated file is a robot every command takes
+    let (status, _, stderr) = crate::ccrobot(&["fk", "--robot", out.to_str().unwrap(), "--q=0.1,0,0.1,0,0.1,0"]);
+    assert_eq!(status, 0, "{stderr}");
+    let _ = std::fs::remove_file(out);
+    for (bad, says) in [
+        ("servo_99_mm=l1.1", "no column `servo_99_mm`"),
+        ("servo_4_mm=l7.1", "no tendon `l7.1`"),
+        ("servo_4_mm", "has no `=`"),
+    ] {
+        let (status, _, stderr) = crate::ccrobot(&["calibrate", "--robot", &robot, "--data", &train, "--columns", bad]);
+        assert_eq!(status, 2, "{stderr}");
+        assert!(stderr.contains(says) && stderr.trim().lines().count() == 1, "{stderr}");
+    }
+}
+
+/// `ccrobot identify` names the actuator of each pull and the direction the tip went.
+#[test]
+fn identify_finds_each_pulled_actuator() {
+    let pull = format!("{}/data/ftdcr-v4/tendon_pull.csv", env!("CARGO_MANIFEST_DIR"));
+    let columns = "servo_4_mm,servo_3_mm,servo_9_mm,servo_5_mm,servo_2_mm,servo_8_mm,servo_6_mm,servo_1_mm,servo_7_mm";
+    let (status, stdout, stderr) = crate::ccrobot(&["identify", "--data", &pull, "--columns", columns]);
+    assert_eq!(status, 0, "{stderr}");
+    // tendon 0 is servo 4, and pulling it moves the tip towards -x (-175.6 deg)
+    let line = stdout.lines().find(|l| l.starts_with("rep1_tendon0_id4_pull ")).unwrap();
+    assert!(line.contains("servo_4_mm") && line.contains("-175.6 deg"), "{line}");
+}
+
+/// An output path that cannot be written is bad input: one line, exit 2.
+#[test]
+fn an_unwritable_output_exits_2() {
+    for args in [
+        vec!["plan", "--target=369.8146,345.8315,702.9017", "--out", "/proc/no/such/dir"],
+        vec!["reproduce", "--out", "/proc/no/such/dir"],
+    ] {
+        let (status, _, stderr) = crate::ccrobot(&args);
+        assert_eq!(status, 2, "{args:?}: {stderr}");
+        assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
+    }
 }

@@ -21,3 +21,18 @@ fn the_closed_form_reference_is_the_librarys_pose() {
         }
     }
 }
+
+/// SoRoSim's steel rod (opencr-mujoco's data, MIT): the first 50 equilibria, every station
+/// (the reproduction checks all 500).
+#[test]
+fn the_cosserat_statics_reproduces_sorosims_steel_rod() {
+    let all = ccrobot::sorosim::read(ccrobot::sorosim::STATICS_CSV).unwrap();
+    assert_eq!(all.len(), 500);
+    let compared = ccrobot::sorosim::compare(&all[..50]).unwrap();
+    let mut errors: Vec<f64> = compared.iter().flat_map(|c| c.errors.iter().copied()).collect();
+    errors.sort_by(f64::total_cmp);
+    let (max, median) = (errors[errors.len() - 1], errors[errors.len() / 2]);
+    assert!(max < 0.5 && median < 0.2, "max {max} median {median}");
+    // the clamp: the first station is the base
+    assert!(compared.iter().all(|c| c.errors[0] < 1e-12));
+}

@@ -1,4 +1,4 @@
-//! `ccrobot reproduce` writes the eleven files with the right structure and numbers.
+//! `ccrobot reproduce` writes the fifteen files with the right structure and numbers.
 
 use crate::ccrobot;
 
@@ -18,6 +18,10 @@ fn reproduce_writes_all_files() {
         "statics.png",
         "obstacles.csv",
         "obstacles.png",
+        "sorosim.csv",
+        "sorosim.png",
+        "calibration.csv",
+        "calibration.png",
         "robot.html",
     ] {
         assert!(dir.join(f).metadata().map(|m| m.len() > 100).unwrap_or(false), "{f}");
@@ -83,8 +87,23 @@ fn reproduce_writes_all_files() {
             assert!(r[10].parse::<f64>().unwrap() < 0.06, "{r:?}");
         }
     }
+    // SoRoSim: every equilibrium solved; the errors the closing note of issue 41 reports
+    let so = std::fs::read_to_string(dir.join("sorosim.csv")).unwrap();
+    let rows: Vec<Vec<f64>> =
+        so.lines().skip(1).map(|l| l.split(',').skip(1).map(|v| v.parse().unwrap()).collect()).collect();
+    assert_eq!(rows.len(), 500);
+    assert!(rows.iter().all(|r| r[0] < 0.65), "largest station error 0.603 mm when this was written");
+    assert!(rows.iter().filter(|r| r[0] > 0.5).count() <= 3);
+    // calibration: fitted on train, judged on val (the numbers of issue 42's note)
+    let cal = std::fs::read_to_string(dir.join("calibration.csv")).unwrap();
+    let val_after = |model: &str| -> f64 {
+        let row = cal.lines().find(|l| l.starts_with(&format!("{model},val,after,"))).unwrap();
+        row.split(',').nth(3).unwrap().parse().unwrap()
+    };
+    assert!(val_after("cc") < 12.5, "cc: {}", val_after("cc"));
+    assert!(val_after("cc-slack") < 7.0, "cc-slack: {}", val_after("cc-slack"));
     // the book shows these very figures
-    for f in ["figure5.png", "figure6.png", "statics.png", "obstacles.png"] {
+    for f in ["figure5.png", "figure6.png", "statics.png", "obstacles.png", "sorosim.png", "calibration.png"] {
         check_book_figure(&dir.join(f), f);
     }
     let _ = std::fs::remove_dir_all(dir);
