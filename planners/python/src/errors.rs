@@ -141,7 +141,9 @@ impl From<StaticsError> for Failure {
         let message = e.to_string();
         match e {
             StaticsError::NotConverged { .. } => Self::new(Kind::Convergence, message),
-            StaticsError::TensionCount { .. } => Self::new(Kind::Shape, message),
+            StaticsError::TensionCount { .. } | StaticsError::DisplacementCount { .. } => {
+                Self::new(Kind::Shape, message)
+            }
             _ => Self::new(Kind::Input, message),
         }
     }
@@ -170,3 +172,9 @@ fn toml_line(message: &str) -> Option<usize> {
 
 /// A result whose error becomes a `continuum_dq` exception.
 pub type Outcome<T> = Result<T, Failure>;
+
+impl From<planners::calibration::CalibrationError> for Failure {
+    fn from(e: planners::calibration::CalibrationError) -> Self {
+        Self::new(Kind::Input, e.to_string())
+    }
+}

@@ -11,11 +11,13 @@
 
 mod arrays;
 mod batch;
+mod calibrate;
 mod dq;
 mod errors;
 mod kinematics;
 mod robot;
 mod solve;
+mod statics;
 
 use pyo3::prelude::*;
 
@@ -26,7 +28,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<robot::Robot>()?;
     m.add_class::<solve::IkOutcome>()?;
     m.add_class::<solve::Plan>()?;
-    m.add_class::<solve::StaticsResult>()?;
+    m.add_class::<statics::StaticsResult>()?;
+    m.add_class::<calibrate::CalibrationReport>()?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

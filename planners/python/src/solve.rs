@@ -1,10 +1,8 @@
-//! What users solve for: IK, plans, statics, and generated code, with their results as
+//! What users solve for: IK, plans and generated code, with their results as
 //! Python objects of numpy arrays.
 
 use std::path::PathBuf;
-use std::time::Instant;
 
-use cc_robot::statics::{Load, Shape, Statics, StaticsModel, StaticsOptions};
 use cc_robot::{DEFAULT_TAYLOR_ORDER, Kinematics, Scene, codegen};
 use dq_core::Quaternion;
 use dq_core::symbolic::Language;
@@ -12,9 +10,8 @@ use numpy::{PyArray1, PyArray2};
 use planners::trajectory::{PlanOptions, Trajectory, plan_task_space};
 use planners::{AnyModel, IkOptions, IkResult, IkTarget, ModelKind, Solver, solve};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
 
-use crate::arrays::{array1, array2, fixed, vector};
+use crate::arrays::{array1, fixed};
 use crate::dq::Dq;
 use crate::errors::{Failure, Outcome};
 use crate::robot::Robot;
@@ -261,78 +258,6 @@ impl Plan {
     }
 }
 
-/// The shape of a robot under a load (``Robot.statics``).
-#[pyclass(frozen, module = "continuum_dq", name = "StaticsResult")]
-#[derive(Debug, Clone)]
-pub struct StaticsResult {
-    shape: Shape,
-    time_s: f64,
-}
-
-#[pymethods]
-impl StaticsResult {
-    /// ``cc`` (constant curvature) or ``cosserat``.
-    #[getter]
-    fn model(&self) -> &'static str {
-        self.shape.model.name()
-    }
-    /// Every disk's frame (base to tip) as ``vec8`` rows, shape (k, 8).
-    #[getter]
-    fn disks<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let rows: Vec<[f64; 8]> = self.shape.disks.iter().map(|d| d.to_array()).collect();
-        array2(py, &rows)
-    }
-    /// Every disk's position (mm), shape (k, 3).
-    #[getter]
-    fn disk_positions<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        array2(py, &self.shape.disk_positions())
-    }
-    /// The tip pose.
-    #[getter]
-    fn tip(&self) -> Dq {
-        Dq(self.shape.tip)
-    }
-    /// The tip position (mm), shape (3,).
-    #[getter]
-    fn tip_position<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        array1(py, &self.shape.tip_position())
-    }
-    /// The constant-curvature configuration (the ``cc`` model), or ``None``.
-    #[getter]
-    fn configuration<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
-        self.shape.configuration.as_ref().map(|q| array1(py, q))
-    }
-    /// The force on the base (N), or ``None`` (the ``cc`` model).
-    #[getter]
-    fn base_force<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
-        self.shape.base_force.map(|f| array1(py, &f))
-    }
-    /// The moment on the base (N mm), or ``None`` (the ``cc`` model).
-    #[getter]
-    fn base_moment<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
-        self.shape.base_moment.map(|m| array1(py, &m))
-    }
-    /// Newton iterations, over every load step.
-    #[getter]
-    fn iterations(&self) -> usize {
-        self.shape.iterations
-    }
-    /// The scaled residual of the solution.
-    #[getter]
-    fn residual(&self) -> f64 {
-        self.shape.residual
-    }
-    /// Wall time of the solve (s).
-    #[getter]
-    fn time_s(&self) -> f64 {
-        self.time_s
-    }
-    fn __repr__(&self) -> String {
-        let p = self.shape.tip_position();
-        format!("StaticsResult(model={:?}, tip_position=[{}, {}, {}])", self.shape.model.name(), p[0], p[1], p[2])
-    }
-}
-
 #[pymethods]
 impl Robot {
     /// Inverse kinematics to a position ``target`` (x, y, z in mm), optionally with an
@@ -400,45 +325,6 @@ impl Robot {
         let options = PlanOptions { steps, duration, tolerance, scene: self::scene(scene)?, ..PlanOptions::default() };
         let trajectory = py.detach(|| plan_task_space(&m, q0.as_deref(), &t, &options))?;
         Ok(Plan { trajectory })
-    }
-
-    /// The shape under tendon ``tensions`` (N, at least 0: one per tendon in the order of
-    /// ``tendon_labels``, or a dict ``{label: tension}`` with the others 0) and a tip load
-    /// (``tip_force`` in N, ``tip_moment`` in N mm, base frame), by the ``cosserat`` rod
-    /// model or the ``cc`` (constant-curvature) one. The robot needs mechanics (Young's
-    /// modulus, backbone radius, disks). Raises ``ConvergenceError`` if the solve does not
-    /// converge.
-    #[pyo3(signature = (tensions, tip_force = None, tip_moment = None, model = "cosserat"))]
-    fn statics(
-        &self,
-        py: Python<'_>,
-        tensions: &Bound<'_, PyAny>,
-        tip_force: Option<&Bound<'_, PyAny>>,
-        tip_moment: Option<&Bound<'_, PyAny>>,
-        model: &str,
-    ) -> Outcome<StaticsResult> {
-        let kind =
-            StaticsModel::parse(model).ok_or_else(|| Failure::unknown("model", model, "\"cc\" or \"cosserat\""))?;
-        let statics = Statics::new(&self.chain)?;
-        let tensions = match tensions.cast::<PyDict>() {
-            Ok(dict) => {
-                let named: Vec<(String, f64)> = dict
-                    .iter()
-                    .map(|(k, v)| Ok((k.extract::<String>()?, v.extract::<f64>()?)))
-                    .collect::<PyResult<_>>()
-                    .map_err(|_| Failure::shape("tensions", "a dict needs str labels and float tensions"))?;
-                let named: Vec<(&str, f64)> = named.iter().map(|(k, v)| (k.as_str(), *v)).collect();
-                statics.tensions_by_label(&named)?
-            }
-            Err(_) => vector(tensions, "tensions")?,
-        };
-        let force = tip_force.map(|f| fixed::<3>(f, "tip_force")).transpose()?.unwrap_or_default();
-        let moment = tip_moment.map(|m| fixed::<3>(m, "tip_moment")).transpose()?.unwrap_or_default();
-        let load = Load::tensions(tensions).with_tip_force(force).with_tip_moment(moment);
-        load.check(statics.tendons())?;
-        let started = Instant::now();
-        let shape = py.detach(|| statics.solve(&load, kind, &StaticsOptions::default()))?;
-        Ok(StaticsResult { shape, time_s: started.elapsed().as_secs_f64() })
     }
 
     /// The tip pose (``what="fk"``), the geometric Jacobian (``"jacobian"``) or both

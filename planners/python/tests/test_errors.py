@@ -117,3 +117,23 @@ def test_statics_errors() -> None:
         cdq.presets.paper().statics([0.0] * 8)
     with pytest.raises(cdq.ConvergenceError, match="did not converge"):
         peer.statics([1e4, 0.0, 0.0, 0.0, 0.0, 0.0])
+
+
+def test_statics_load_errors() -> None:
+    peer = cdq.presets.peer()
+    with pytest.raises(cdq.InputError, match="density"):
+        peer.statics(gravity=[0.0, 0.0, -9.81])
+    with pytest.raises(cdq.InputError, match="beyond the backbone"):
+        peer.statics(loads=[(500.0, [1.0, 0.0, 0.0], [0.0, 0.0, 0.0])])
+    with pytest.raises(cdq.InputError, match="frame"):
+        peer.statics(loads=[(100.0, [1.0, 0.0, 0.0], [0.0, 0.0, 0.0], "world")])
+    with pytest.raises(cdq.InputError, match="l9.1"):
+        peer.statics(displacements={"l9.1": 1.0})
+    with pytest.raises(cdq.InputError, match="both a tension and a displacement"):
+        peer.statics({"l1.1": 1.0}, displacements={"l1.1": 1.0})
+    with pytest.raises(cdq.InputError, match="not carry|carries"):
+        peer.statics(displacements={"l1.1": 1.0}, model="cc")
+    with pytest.raises(cdq.InputError, match="station"):
+        peer.statics(stations=[401.0])
+    with pytest.raises(cdq.InputError, match="finite"):
+        peer.statics(gravity=[float("nan"), 0.0, 0.0])

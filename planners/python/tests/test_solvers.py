@@ -103,3 +103,62 @@ def test_ik_and_plan_keep_a_scene_clear(tmp_path: Path) -> None:
     with pytest.raises(cdq.DescriptionError) as e:
         robot.plan(target, scene=bad)
     assert e.value.file == str(bad) and e.value.line == 5
+
+
+ROBOTS_DIR = Path(__file__).resolve().parents[3] / "cc-robot" / "robots"
+
+
+def test_statics_by_displacement_names_the_slack_tendons() -> None:
+    # Till's displacement control (the Rust test holds his solver's numbers)
+    till = cdq.Robot.from_file(ROBOTS_DIR / "till_tendon.toml")
+    s = till.statics(
+        gravity=[9.81, 0.0, 0.0],
+        displacements={"l1.1": 5.0, "l1.2": 0.0, "l1.3": -5.0, "l1.4": 0.0},
+        stations=[0.0, 250.0, 500.0],
+    )
+    assert abs(s.tensions[0] - 5.843468) < 1e-4 and np.array_equal(s.tensions[1:], [0.0, 0.0, 0.0])
+    assert s.slack == ["l1.2", "l1.3", "l1.4"]
+    assert np.array_equal(s.station_arcs, [0.0, 250.0, 500.0])
+    assert s.station_positions.shape == (3, 3) and s.station_rotations.shape == (3, 4)
+    assert np.array_equal(s.station_positions[-1], s.tip_position)
+    assert np.linalg.norm(s.tip_position - [81.4278875536, 0.0, 491.3030452275]) < 1e-3
+
+
+def test_statics_of_a_plain_rod_with_point_loads() -> None:
+    rod = cdq.Robot.from_file(ROBOTS_DIR / "sorosim_steel.toml")
+    weight_only = rod.statics(gravity=[0.0, -9.81, 0.0])
+    pushed = rod.statics(gravity=[0.0, -9.81, 0.0], loads=[(300.0, [0.0, 0.05, 0.0], [0.0, 0.0, 0.0])])
+    follower = rod.statics(loads=[(600.0, [0.0, 0.0, -0.1], [0.0, 0.0, 0.0], "body")])
+    assert weight_only.tip_position[1] < -1.0 and pushed.tip_position[1] > weight_only.tip_position[1]
+    assert abs(follower.tip_position[0]) < 1e-9 and follower.tip_position[2] < 600.0
+    assert weight_only.tensions.shape == (0,) and weight_only.slack == []
+    # a distributed force equal to the weight per length, upwards, cancels it exactly
+    w = 1e-9 * 7870.0 * np.pi * 0.64 * 9.81
+    lifted = rod.statics(gravity=[0.0, -9.81, 0.0], distributed=[0.0, w, 0.0, 0.0, 0.0, 0.0])
+    assert np.linalg.norm(lifted.tip_position - [0.0, 0.0, 600.0]) < 1e-9
+
+
+DATA_DIR = Path(__file__).resolve().parents[2] / "cli" / "data" / "ftdcr-v4"
+FTDCR_COLUMNS = {
+    "servo_4_mm": "l1.1", "servo_3_mm": "l1.2", "servo_9_mm": "l1.3",
+    "servo_5_mm": "l2.1", "servo_2_mm": "l2.2", "servo_8_mm": "l2.3",
+    "servo_6_mm": "l3.1", "servo_1_mm": "l3.2", "servo_7_mm": "l3.3",
+}
+
+
+def test_calibrate_the_hardware() -> None:
+    robot = cdq.Robot.from_file(ROBOTS_DIR / "ftdcr_v4.toml")
+    calibrated, report = robot.calibrate(
+        DATA_DIR / "train.csv", FTDCR_COLUMNS, validate=DATA_DIR / "val.csv", model="cc", marker=[0.0, 0.0, 8.0]
+    )
+    assert report.model == "cc" and report.converged
+    assert report.validate_rmse is not None and report.validate_rmse < 12.5 and report.train_rmse < 14.0
+    names = [p["name"] for p in report.parameters]
+    assert "radius.seg1" in names and "marker.z" in names
+    # the calibrated robot is a robot: its straight tip is where the fitted marker is
+    assert calibrated.name.endswith("(calibrated)")
+    assert calibrated.position(np.zeros(6)).shape == (3,)
+    with pytest.raises(cdq.InputError, match="no column"):
+        robot.calibrate(DATA_DIR / "train.csv", {"servo_99": "l1.1"})
+    with pytest.raises(cdq.InputError, match="colour"):
+        robot.calibrate(DATA_DIR / "train.csv", FTDCR_COLUMNS, fit="angles,colour")

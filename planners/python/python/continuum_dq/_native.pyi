@@ -10,7 +10,7 @@ from typing import Dict, List, Optional, Sequence, Tuple, Union, final
 import numpy as np
 import numpy.typing as npt
 
-__all__ = ["DQ", "Robot", "IkResult", "Plan", "StaticsResult", "__version__"]
+__all__ = ["DQ", "Robot", "IkResult", "Plan", "StaticsResult", "CalibrationReport", "__version__"]
 __version__: str
 
 _FloatArray = npt.NDArray[np.float64]
@@ -150,12 +150,31 @@ class Robot:
     ) -> "Plan": ...
     def statics(
         self,
-        tensions: Union[_Vector, Dict[str, float]],
+        tensions: Optional[Union[_Vector, Dict[str, float]]] = None,
         tip_force: Optional[_Vector] = None,
         tip_moment: Optional[_Vector] = None,
         model: str = "cosserat",
+        *,
+        gravity: Optional[_Vector] = None,
+        loads: Optional[Sequence[Union[Tuple[float, _Vector, _Vector], Tuple[float, _Vector, _Vector, str]]]] = None,
+        displacements: Optional[Dict[str, float]] = None,
+        stations: Optional[_Vector] = None,
+        distributed: Optional[_Vector] = None,
     ) -> "StaticsResult": ...
     def codegen(self, lang: str, what: str = "all", name: Optional[str] = None) -> str: ...
+    def calibrate(
+        self,
+        data: _PathLike,
+        columns: Union[str, Dict[str, str]],
+        *,
+        validate: Optional[_PathLike] = None,
+        measured: Optional[List[str]] = None,
+        model: str = "cc-slack",
+        fit: Optional[str] = None,
+        marker: Optional[_Vector] = None,
+        loss: str = "squared",
+        max_iterations: int = 100,
+    ) -> Tuple["Robot", "CalibrationReport"]: ...
 
 @final
 class IkResult:
@@ -247,4 +266,37 @@ class StaticsResult:
     @property
     def residual(self) -> float: ...
     @property
+    def tensions(self) -> _FloatArray: ...
+    @property
+    def slack(self) -> List[str]: ...
+    @property
+    def station_arcs(self) -> _FloatArray: ...
+    @property
+    def station_positions(self) -> _FloatArray: ...
+    @property
+    def station_rotations(self) -> _FloatArray: ...
+    @property
     def time_s(self) -> float: ...
+
+@final
+class CalibrationReport:
+    """The outcome of ``Robot.calibrate``."""
+
+    @property
+    def model(self) -> str: ...
+    @property
+    def train_rmse(self) -> float: ...
+    @property
+    def validate_rmse(self) -> Optional[float]: ...
+    @property
+    def train(self) -> Dict[str, float]: ...
+    @property
+    def train_before(self) -> Dict[str, float]: ...
+    @property
+    def validate(self) -> Optional[Dict[str, float]]: ...
+    @property
+    def parameters(self) -> List[Dict[str, Union[str, float]]]: ...
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def converged(self) -> bool: ...
