@@ -46,12 +46,30 @@ const CRATES: [Layers; 4] = [
     },
     Layers {
         dir: "planners",
-        ranks: &[("error", 0), ("rng", 0), ("model", 1), ("ik", 2), ("control", 3), ("trajectory", 4)],
+        ranks: &[
+            ("error", 0),
+            ("rng", 0),
+            ("model", 1),
+            ("calibration", 2),
+            ("ik", 2),
+            ("control", 3),
+            ("trajectory", 4),
+        ],
         external: &[],
     },
     Layers {
         dir: "planners/python",
-        ranks: &[("errors", 0), ("arrays", 1), ("dq", 2), ("robot", 3), ("kinematics", 4), ("batch", 4), ("solve", 4)],
+        ranks: &[
+            ("errors", 0),
+            ("arrays", 1),
+            ("dq", 2),
+            ("robot", 3),
+            ("kinematics", 4),
+            ("batch", 4),
+            ("solve", 4),
+            ("statics", 4),
+            ("calibrate", 4),
+        ],
         external: &[],
     },
 ];
