@@ -95,6 +95,7 @@ fn section_spec(s: &SectionSpec) -> TokenStream {
             let (r, ri, disks) = (lit(m.backbone_radius), lit(m.backbone_inner_radius), m.disks);
             let density = option_number(m.density);
             let (compliance, pretension) = (lit(m.tendon_compliance), lit(m.pretension));
+            let motor_distance = lit(m.motor_distance);
             quote!(::core::option::Option::Some(::cc_robot::macro_support::Mechanics {
                 youngs_modulus: #e,
                 shear_modulus: #g,
@@ -104,6 +105,7 @@ fn section_spec(s: &SectionSpec) -> TokenStream {
                 density: #density,
                 tendon_compliance: #compliance,
                 pretension: #pretension,
+                motor_distance: #motor_distance,
             }))
         }
         None => quote!(::core::option::Option::None),

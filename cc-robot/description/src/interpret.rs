@@ -492,6 +492,7 @@ impl<L: Clone> Context<L> {
         let density = read(self, "density");
         let compliance = read(self, "tendon_compliance");
         let pretension = read(self, "pretension");
+        let motor_distance = read(self, "motor_distance");
         if !ok {
             return None;
         }
@@ -540,6 +541,7 @@ impl<L: Clone> Context<L> {
             density,
             tendon_compliance: compliance.unwrap_or(0.0),
             pretension: pretension.unwrap_or(0.0),
+            motor_distance: motor_distance.unwrap_or(0.0),
         }))
     }
 

@@ -42,6 +42,10 @@ pub struct Mechanics {
     /// Tension (N) of each of the section's tendons at zero displacement, for
     /// displacement-driven statics.
     pub pretension: f64,
+    /// Length (mm) of each of the section's tendons between its motor and the base of the
+    /// robot, straight and stretching like the rest (Till's `base_to_motor`); 0 by default.
+    /// It adds to the tendon's rest length, not to its path along the backbone.
+    pub motor_distance: f64,
 }
 
 impl Mechanics {
@@ -65,6 +69,7 @@ impl Mechanics {
             density: None,
             tendon_compliance: 0.0,
             pretension: 0.0,
+            motor_distance: 0.0,
         };
         m.validate("mechanics")?;
         Ok(m)

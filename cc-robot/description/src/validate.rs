@@ -124,6 +124,9 @@ pub(crate) fn section(s: &SectionSpec, path: &str) -> Vec<DescriptionError> {
         if s.tendons.angles.is_empty() && m.pretension != 0.0 {
             err(&mut out, format!("{path}.pretension"), "a section without tendons has no tendon to pretension");
         }
+        if s.tendons.angles.is_empty() && m.motor_distance != 0.0 {
+            err(&mut out, format!("{path}.motor_distance"), "a section without tendons has no tendon to reach a motor");
+        }
     }
     out
 }
@@ -165,6 +168,10 @@ pub(crate) fn mechanics(m: &Mechanics, path: &str) -> Vec<DescriptionError> {
     let t = m.pretension;
     if !(t.is_finite() && t >= 0.0) {
         err(&mut out, format!("{path}.pretension"), format!("must be a finite tension of at least 0 N, got {t}"));
+    }
+    let d = m.motor_distance;
+    if !(d.is_finite() && d >= 0.0) {
+        err(&mut out, format!("{path}.motor_distance"), format!("must be a finite length of at least 0 mm, got {d}"));
     }
     out
 }

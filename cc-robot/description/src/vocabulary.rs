@@ -5,7 +5,7 @@
 //!
 //! | item | keys |
 //! |---|---|
-//! | `section` | `name`, `length` (mm), `tendons` (a count or a list of angles), `radius` (mm), `routing` (`per_section` \| `through`), `coordinates` (`phi_delta` \| `uv`), `max_bending` (rad), `delta` (`[min, max]` rad), `extension` (`[min, max]` mm), `twist` (`[min, max]` rad), `max_travel` (mm); for statics `youngs_modulus` (MPa), `poisson` or `shear_modulus` (MPa), `backbone_radius` (mm), `backbone_inner_radius` (mm, default 0), `disks` (a count), `density` (kg/m^3, optional), `tendon_compliance` (1/N, default 0), `pretension` (N, default 0); `tendons = 0` is a plain rod (no `radius`) |
+//! | `section` | `name`, `length` (mm), `tendons` (a count or a list of angles), `radius` (mm), `routing` (`per_section` \| `through`), `coordinates` (`phi_delta` \| `uv`), `max_bending` (rad), `delta` (`[min, max]` rad), `extension` (`[min, max]` mm), `twist` (`[min, max]` rad), `max_travel` (mm); for statics `youngs_modulus` (MPa), `poisson` or `shear_modulus` (MPa), `backbone_radius` (mm), `backbone_inner_radius` (mm, default 0), `disks` (a count), `density` (kg/m^3, optional), `tendon_compliance` (1/N, default 0), `pretension` (N, default 0), `motor_distance` (mm, default 0: tendon between motor and base); `tendons = 0` is a plain rod (no `radius`) |
 //! | `joint` | `name`, `motion` (`revolute` \| `prismatic`), `limits` (`[min, max]`, rad or mm), `axis` (`[x, y, z]`, default z) or a DH row: `convention` (`dh` \| `mdh`), `theta` (rad), `d` (mm), `a` (mm), `alpha` (rad) |
 //! | `offset`, `base`, `tool` | `translation` (`[x, y, z]` mm), `rotation` (`[w, x, y, z]`) or `axis` (`[x, y, z]`) with `angle` (rad) |
 
@@ -19,7 +19,7 @@ pub const DEFAULT_DELTA: [f64; 2] = [-PI, PI];
 /// The item kinds, in the order they may appear: `base` first, `tool` last.
 pub const ITEMS: [&str; 5] = ["base", "section", "joint", "offset", "tool"];
 /// The section keys of its mechanics (statics); a section gives all or none of them.
-pub const MECHANICS_KEYS: [&str; 9] = [
+pub const MECHANICS_KEYS: [&str; 10] = [
     "youngs_modulus",
     "poisson",
     "shear_modulus",
@@ -29,6 +29,7 @@ pub const MECHANICS_KEYS: [&str; 9] = [
     "density",
     "tendon_compliance",
     "pretension",
+    "motor_distance",
 ];
 /// The keys of a section's kinematics and tendons.
 const KINEMATIC_SECTION_KEYS: [&str; 11] = [
@@ -45,7 +46,7 @@ const KINEMATIC_SECTION_KEYS: [&str; 11] = [
     "max_travel",
 ];
 /// The keys of a section: its kinematics' and tendons', then its mechanics'.
-pub const SECTION_KEYS: [&str; 20] = join(KINEMATIC_SECTION_KEYS, MECHANICS_KEYS);
+pub const SECTION_KEYS: [&str; 21] = join(KINEMATIC_SECTION_KEYS, MECHANICS_KEYS);
 
 /// `a` then `b`, at compile time.
 const fn join<const A: usize, const B: usize, const C: usize>(

@@ -99,6 +99,7 @@ pub fn peer_robot() -> Chain {
             density: None,
             tendon_compliance: 0.0,
             pretension: 0.0,
+            motor_distance: 0.0,
         });
         LinkSpec::Section(s)
     };

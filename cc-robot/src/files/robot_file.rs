@@ -234,6 +234,9 @@ fn write(spec: &RobotSpec) -> String {
                     if m.pretension != 0.0 {
                         let _ = writeln!(out, "pretension = {}", number(m.pretension));
                     }
+                    if m.motor_distance != 0.0 {
+                        let _ = writeln!(out, "motor_distance = {}", number(m.motor_distance));
+                    }
                 }
             }
         }

@@ -49,7 +49,7 @@ impl Statics {
     /// [`cosserat`](Self::cosserat) from the unknowns `start` where given (a neighbouring
     /// solution's: the base strains, then the driven tendons' tensions), and the solved
     /// unknowns.
-    pub(super) fn cosserat_from(
+    pub(crate) fn cosserat_from(
         &self,
         load: &Load,
         options: &StaticsOptions,
@@ -152,7 +152,10 @@ impl Statics {
             .gaps
             .iter()
             .enumerate()
-            .map(|(i, gap)| self.tendon(i).rest * (1.0 + self.tendon(i).compliance * load.tensions[i]) - gap)
+            .map(|(i, gap)| {
+                let t = self.tendon(i);
+                t.rest * (1.0 + t.compliance * load.tensions[i]) - gap - t.motor_distance
+            })
             .collect())
     }
 
@@ -251,7 +254,7 @@ impl Statics {
 }
 
 /// The pose of a rod state.
-pub(super) fn frame(s: &State<f64>) -> DualQuaternion<f64> {
+pub(crate) fn frame(s: &State<f64>) -> DualQuaternion<f64> {
     let p: Vec3<f64> = [s[0], s[1], s[2]];
     DualQuaternion::from_rotation_translation(Quaternion::new(s[3], s[4], s[5], s[6]), p)
 }

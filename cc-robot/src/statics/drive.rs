@@ -3,8 +3,11 @@
 //! path along the backbone)
 //!
 //! ```text
-//! gap_i = l*_i (1 + C_i tau_i) - d_i - path_i
+//! gap_i = l*_i (1 + C_i tau_i) - d_i - path_i - m_i
 //! ```
+//!
+//! (`m_i`, the section's `motor_distance`: the straight run from the motor to the base,
+//! part of the rest length `l*_i` and stretching with it, not of the path).
 //!
 //! is complementary to it: `tau_i >= 0`, `gap_i >= 0`, `tau_i gap_i = 0` (taut with no gap,
 //! or slack with no tension; a tendon cannot push). The shooting writes this as
@@ -25,14 +28,16 @@ pub(crate) struct TendonMechanics {
     pub pretension: f64,
     /// Arc length (mm) of the disk where it terminates.
     pub end: f64,
-    /// Rest length `l*` (mm).
+    /// Rest length `l*` (mm), from the motor: the motor distance included.
     pub rest: f64,
+    /// Length (mm) between the motor and the robot's base.
+    pub motor_distance: f64,
 }
 
 impl Statics {
-    /// Sets every tendon's rest length: its end's arc length without pretension (the
-    /// straight, unstrained rod), else its path under the pretensions alone less their
-    /// stretch (one Cosserat solve).
+    /// Sets every tendon's rest length: its end's arc length plus its motor distance
+    /// without pretension (the straight, unstrained rod), else its path under the
+    /// pretensions alone plus the motor distance, less their stretch (one Cosserat solve).
     pub(super) fn set_rest_lengths(&mut self) -> Result<(), StaticsError> {
         if self.tendon_mechanics.iter().all(|t| t.pretension == 0.0) {
             return Ok(());
@@ -40,7 +45,7 @@ impl Statics {
         let load = Load::tensions(self.tendon_mechanics.iter().map(|t| t.pretension).collect());
         let paths = self.path_lengths(&load, &StaticsOptions::default())?;
         for (t, path) in self.tendon_mechanics.iter_mut().zip(paths) {
-            t.rest = path / (1.0 + t.compliance * t.pretension);
+            t.rest = (path + t.motor_distance) / (1.0 + t.compliance * t.pretension);
         }
         Ok(())
     }
@@ -48,7 +53,7 @@ impl Statics {
     /// The length per tension (mm/N) of tendon `i` alone on the straight rod (its stretch,
     /// the rod's compression and its bending by the tendon's offset): the scale of the
     /// tension in its complementarity condition, and of its first guess.
-    pub(super) fn slack_scale(&self, i: usize) -> f64 {
+    pub(crate) fn slack_scale(&self, i: usize) -> f64 {
         let t = &self.tendon_mechanics[i];
         let seg = &self.rod.segments[0];
         let r = self.rod.tendons[i];
@@ -62,7 +67,8 @@ impl Statics {
         self.tendon_mechanics[i].pretension + d / self.slack_scale(i)
     }
 
-    /// The tendons' rest lengths `l*` (mm), in the order of [`Load::tensions`].
+    /// The tendons' rest lengths `l*` (mm, from the motor: each section's `motor_distance`
+    /// included), in the order of [`Load::tensions`].
     ///
     /// ```
     /// let s = cc_robot::statics::Statics::new(&cc_robot::presets::peer_robot()).unwrap();
@@ -74,7 +80,7 @@ impl Statics {
     }
 
     /// The tendon mechanics of tendon `i`.
-    pub(super) fn tendon(&self, i: usize) -> &TendonMechanics {
+    pub(crate) fn tendon(&self, i: usize) -> &TendonMechanics {
         &self.tendon_mechanics[i]
     }
 }

@@ -39,11 +39,11 @@
 mod cc;
 mod continuation;
 mod cosserat;
-mod drive;
+pub(crate) mod drive;
 mod error;
-mod linalg;
+pub(crate) mod linalg;
 mod load;
-mod rod;
+pub(crate) mod rod;
 mod schedule;
 mod sensitivity;
 mod shooting;
@@ -169,7 +169,7 @@ pub struct Shape {
     /// `cc`: the bending vectors in the rod's frame, section by section.
     cc_bending: Option<Vec<f64>>,
     /// `cosserat`: the base strains `(v0, u0)` in the rod's frame.
-    base_strains: [f64; 6],
+    pub(crate) base_strains: [f64; 6],
 }
 
 impl Shape {
@@ -210,24 +210,24 @@ impl Shape {
 /// ```
 #[derive(Debug, Clone)]
 pub struct Statics {
-    rod: Rod,
+    pub(crate) rod: Rod,
     /// Per section: rest length, `E I`, mechanics.
-    sections: Vec<(f64, Mechanics)>,
+    pub(crate) sections: Vec<(f64, Mechanics)>,
     /// Per section: the turn about the backbone (rad) of the offsets between the first
     /// section and it; the rod's frame is continuous, each section's own frame turned by this.
-    turns: Vec<f64>,
+    pub(crate) turns: Vec<f64>,
     /// The turn of the offsets between the first section and the end of the last one.
-    end_turn: f64,
+    pub(crate) end_turn: f64,
     chain: Chain,
     /// The robot's base followed by the offsets before the first section.
-    base: DualQuaternion<f64>,
+    pub(crate) base: DualQuaternion<f64>,
     /// The offsets after the last section followed by the robot's tool.
-    tool: DualQuaternion<f64>,
+    pub(crate) tool: DualQuaternion<f64>,
     /// Per section: the weight per length per m/s^2 of gravity (N/mm / (m/s^2)), if it has a
     /// density.
-    weights: Vec<Option<f64>>,
+    pub(crate) weights: Vec<Option<f64>>,
     /// Per tendon: compliance (1/N), pretension (N), and the arc length (mm) where it ends.
-    tendon_mechanics: Vec<drive::TendonMechanics>,
+    pub(crate) tendon_mechanics: Vec<drive::TendonMechanics>,
 }
 
 /// The turn of `offset` about the backbone if it is one, with no shift (1e-9 mm).
@@ -312,7 +312,8 @@ impl Statics {
                     compliance: m.tendon_compliance,
                     pretension: m.pretension,
                     end,
-                    rest: end,
+                    rest: end + m.motor_distance,
+                    motor_distance: m.motor_distance,
                 });
             }
             weights.push(m.weight_per_length(1.0));
@@ -541,7 +542,7 @@ impl Statics {
 
     /// A base-frame vector in the frame of the first section's base (`base^-1`), the rod's
     /// local frame.
-    fn to_local(&self, v: [f64; 3]) -> [f64; 3] {
+    pub(crate) fn to_local(&self, v: [f64; 3]) -> [f64; 3] {
         self.base.rotation().conj().rotate(v)
     }
 
@@ -552,7 +553,7 @@ impl Statics {
 
     /// A vector given in the frame of the section that holds arc length `s` in the rod's
     /// body frame there (turned by the section's turn).
-    fn section_to_rod(&self, s: f64, v: [f64; 3]) -> [f64; 3] {
+    pub(crate) fn section_to_rod(&self, s: f64, v: [f64; 3]) -> [f64; 3] {
         Quaternion::from_axis_angle([0.0, 0.0, 1.0], self.turn_at(s)).rotate(v)
     }
 
@@ -570,7 +571,7 @@ impl Statics {
     }
 
     /// A rod frame at arc length `s` placed in the base frame, turned like its section.
-    fn place_at(&self, s: f64, rod_frame: DualQuaternion<f64>) -> DualQuaternion<f64> {
+    pub(crate) fn place_at(&self, s: f64, rod_frame: DualQuaternion<f64>) -> DualQuaternion<f64> {
         let turn = DualQuaternion::from_rotation(Quaternion::from_axis_angle([0.0, 0.0, 1.0], self.turn_at(s)));
         self.base * rod_frame * turn
     }

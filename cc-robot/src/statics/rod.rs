@@ -134,12 +134,12 @@ fn c<S: Scalar>(x: f64) -> S {
 }
 
 /// `diag(k) a`.
-fn diag<S: Scalar>(k: [f64; 3], a: Vec3<S>) -> Vec3<S> {
+pub(crate) fn diag<S: Scalar>(k: [f64; 3], a: Vec3<S>) -> Vec3<S> {
     [c::<S>(k[0]) * a[0], c::<S>(k[1]) * a[1], c::<S>(k[2]) * a[2]]
 }
 
 /// `r^ m` for `r = (x, y, 0)`: the cross product matrix applied from the left.
-fn hat_mul<S: Scalar>(r: Vec3<S>, m: [[S; 3]; 3]) -> [[S; 3]; 3] {
+pub(crate) fn hat_mul<S: Scalar>(r: Vec3<S>, m: [[S; 3]; 3]) -> [[S; 3]; 3] {
     std::array::from_fn(|i| {
         std::array::from_fn(|j| match i {
             0 => r[1] * m[2][j] - r[2] * m[1][j],
@@ -150,14 +150,14 @@ fn hat_mul<S: Scalar>(r: Vec3<S>, m: [[S; 3]; 3]) -> [[S; 3]; 3] {
 }
 
 /// `m r^`.
-fn mul_hat<S: Scalar>(m: [[S; 3]; 3], r: Vec3<S>) -> [[S; 3]; 3] {
+pub(crate) fn mul_hat<S: Scalar>(m: [[S; 3]; 3], r: Vec3<S>) -> [[S; 3]; 3] {
     // (m r^)_ij = sum_k m_ik r^_kj, with r^ = [[0, -z, y], [z, 0, -x], [-y, x, 0]]
     std::array::from_fn(|i| {
         [m[i][1] * r[2] - m[i][2] * r[1], m[i][2] * r[0] - m[i][0] * r[2], m[i][0] * r[1] - m[i][1] * r[0]]
     })
 }
 
-fn position<S: Scalar>(r: [f64; 2]) -> Vec3<S> {
+pub(crate) fn position<S: Scalar>(r: [f64; 2]) -> Vec3<S> {
     [c(r[0]), c(r[1]), S::zero()]
 }
 

@@ -126,7 +126,7 @@ impl<'a> Shooting<'a> {
             let tau = x[6 + k];
             let stretched = (tau * t.compliance + 1.0) * t.rest;
             let d = self.load.displacements[i].unwrap_or(0.0);
-            let gap = stretched - d - lengths[i];
+            let gap = stretched - d - lengths[i] - t.motor_distance;
             r.push(complementarity(tau * self.statics.slack_scale(i), gap));
             gaps.push(gap);
         }
