@@ -42,6 +42,7 @@ mod baselines;
 mod batch;
 mod chain;
 pub mod codegen;
+pub mod dynamics;
 mod files;
 mod jacobians;
 mod kinematics;

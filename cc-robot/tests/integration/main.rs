@@ -3,6 +3,7 @@
 
 mod batches;
 mod common;
+mod dynamics;
 mod forward_kinematics;
 mod jacobians;
 mod joints;

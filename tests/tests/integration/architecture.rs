@@ -40,6 +40,7 @@ const CRATES: [Layers; 4] = [
             ("statics", 5),
             ("scene", 5),
             ("codegen", 5),
+            ("dynamics", 6),
             ("files", 6),
         ],
         external: &["continuum_robot", "dq_core", "description"],

@@ -1,0 +1,116 @@
+//! The spatial grid: the backbone cut at section ends, point loads and stations into pieces
+//! of equal explicit-Euler steps, about `L / (nodes - 1)` each; and the columns (one per
+//! node, one more after each jump of the internal wrench) whose time derivatives the
+//! BDF-alpha history keeps.
+
+use crate::statics::rod::Segment;
+
+/// What happens at the end of a piece.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Mark {
+    /// A station (its index in the scenario's stations): its pose is recorded.
+    Station(usize),
+    /// A point load (its index in the rod's inner points): the internal wrench jumps.
+    Point(usize),
+    /// The end of a segment that is not the last: stiffness and tendons change.
+    SectionEnd,
+    /// The end of the backbone.
+    Tip,
+}
+
+/// `steps` Euler steps of `h` mm in `segment`, then `mark`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Piece {
+    pub segment: usize,
+    pub steps: usize,
+    pub h: f64,
+    pub mark: Mark,
+}
+
+/// The pieces from the base to the tip, and the number of columns they make.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Grid {
+    pub pieces: Vec<Piece>,
+    pub columns: usize,
+}
+
+impl Grid {
+    /// The grid of `segments` with `nodes` nodes (at least 3) spread evenly, cut at the
+    /// inner point loads `points` (arc lengths in `(0, L)`) and at `stations` (in `[0, L]`).
+    pub(crate) fn new(segments: &[Segment], nodes: usize, points: &[f64], stations: &[f64]) -> Self {
+        let length: f64 = segments.iter().map(|s| s.length).sum();
+        let ds = length / (nodes - 1) as f64;
+        // every cut, in order of arc length: at one arc length, stations come before the
+        // jump of a point load, which comes before the end of the section
+        let mut cuts: Vec<(f64, u8, Mark)> = Vec::new();
+        let mut end = 0.0;
+        for (j, s) in segments.iter().enumerate() {
+            end += s.length;
+            cuts.push((end, 2, if j + 1 == segments.len() { Mark::Tip } else { Mark::SectionEnd }));
+        }
+        cuts.extend(points.iter().enumerate().map(|(i, &s)| (s, 1, Mark::Point(i))));
+        cuts.extend(stations.iter().enumerate().map(|(i, &s)| (s, 0, Mark::Station(i))));
+        cuts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        let (mut pieces, mut columns) = (Vec::with_capacity(cuts.len()), 1);
+        let (mut segment, mut at, mut segment_end) = (0, 0.0, segments[0].length);
+        for (s, _, mark) in cuts {
+            // a station at a section end belongs to the section that ends there
+            let span = (s.min(segment_end) - at).max(0.0);
+            let steps = if span > 0.0 { ((span / ds).round() as usize).max(1) } else { 0 };
+            let h = if steps > 0 { span / steps as f64 } else { 0.0 };
+            pieces.push(Piece { segment, steps, h, mark });
+            columns += steps;
+            at += span;
+            match mark {
+                Mark::Point(_) => columns += 1,
+                Mark::SectionEnd => {
+                    columns += 1;
+                    segment += 1;
+                    segment_end += segments[segment].length;
+                }
+                Mark::Station(_) | Mark::Tip => {}
+            }
+        }
+        Self { pieces, columns }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn segment(length: f64) -> Segment {
+        Segment { length, disks: 1, kse: [1.0; 3], kbt: [1.0; 3], first_tendon: 0, end_tendon: 0 }
+    }
+
+    #[test]
+    fn one_section_has_nodes_minus_one_steps() {
+        let g = Grid::new(&[segment(714.4)], 200, &[], &[]);
+        assert_eq!(g.pieces.len(), 1);
+        assert_eq!(g.pieces[0].steps, 199);
+        assert_eq!(g.columns, 200);
+    }
+
+    #[test]
+    fn cuts_make_pieces_and_jumps_make_columns() {
+        let g = Grid::new(&[segment(300.0), segment(300.0)], 101, &[300.0, 450.0], &[0.0, 300.0, 600.0]);
+        let marks: Vec<Mark> = g.pieces.iter().map(|p| p.mark).collect();
+        assert_eq!(
+            marks,
+            [
+                Mark::Station(0),
+                Mark::Station(1),
+                Mark::Point(0),
+                Mark::SectionEnd,
+                Mark::Point(1),
+                Mark::Station(2),
+                Mark::Tip
+            ]
+        );
+        let steps: usize = g.pieces.iter().map(|p| p.steps).sum();
+        assert_eq!(steps, 100);
+        assert_eq!(g.columns, 1 + 100 + 3); // two point loads and one section end
+        let length: f64 = g.pieces.iter().map(|p| p.h * p.steps as f64).sum();
+        assert!((length - 600.0).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,172 @@
+//! Dynamics: Till's tendon robot against his C++ (his output, run here, in
+//! `planners/cli/data/till-dynamics/`), free oscillations that do not gain energy, and bad
+//! scenarios as typed errors.
+
+use cc_robot::Chain;
+use cc_robot::dynamics::{
+    Command, Damping, Drive, DynamicsError, HeldLoad, Scenario, ScenarioFile, Simulation, TendonCommand,
+};
+use cc_robot::statics::PointLoad;
+
+fn till_robot() -> Chain {
+    Chain::from_toml(include_str!("../../robots/till_dynamics.toml")).unwrap()
+}
+
+/// His tip (mm) at every step, at his settings.
+fn till_tips() -> Vec<[f64; 3]> {
+    include_str!("../../../planners/cli/data/till-dynamics/tip_n200.csv")
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').map(|c| c.parse().unwrap()).collect();
+            [v[1], v[2], v[3]]
+        })
+        .collect()
+}
+
+#[test]
+fn tills_tendon_robot_follows_his_solver_through_the_pull_the_swing_and_the_release() {
+    let file = ScenarioFile::from_toml(include_str!("../../scenarios/till_tendon.toml")).unwrap();
+    // all 25 s: at rest, the pull (3.652 to 3.967 s), the swings, the release
+    let mut sim = Simulation::new(&till_robot(), &file.scenario).unwrap();
+    let ours = sim.run().unwrap();
+    let his = till_tips();
+    assert_eq!((ours.len(), his.len()), (501, 500));
+    let mut worst: f64 = 0.0;
+    for (o, h) in ours.iter().zip(&his) {
+        worst = worst.max(dq_core::vec3::distance(o.tip_position(), *h));
+    }
+    // the goal: within 2 mm at every step at his settings (`ccrobot reproduce`
+    // also compares both at 800 nodes and 12.5 ms, where they come closer)
+    assert!(worst < 2.0, "largest tip distance {worst} mm");
+    // the swing is there: the tip goes from -149 mm to beyond +300 mm
+    let peak = ours.iter().map(|s| s.tip_position()[0]).fold(f64::MIN, f64::max);
+    assert!(peak > 300.0, "{peak}");
+    assert!(ours.iter().all(|s| s.slack.is_empty() && s.tensions[0] > 0.0));
+}
+
+/// The steel rod of SoRoSim, under gravity across it, held bent by a tip force that is let
+/// go at t = 0, without damping.
+fn released(alpha: f64) -> Vec<f64> {
+    let rod = Chain::from_toml(include_str!("../../robots/sorosim_steel.toml")).unwrap();
+    let scenario = Scenario {
+        duration: 1.5,
+        dt: 0.01,
+        nodes: 31,
+        alpha,
+        gravity: [-9.81, 0.0, 0.0],
+        loads: vec![HeldLoad { load: PointLoad::new(600.0, [0.02, 0.0, 0.0], [0.0; 3]), until: Some(0.0) }],
+        ..Default::default()
+    };
+    let mut sim = Simulation::new(&rod, &scenario).unwrap();
+    sim.run().unwrap().iter().map(|s| s.tip_position()[0]).collect()
+}
+
+#[test]
+fn a_released_rod_without_damping_swings_and_never_gains_energy() {
+    for alpha in [0.0, -0.3] {
+        let x = released(alpha);
+        // the equilibrium under gravity alone, about which it swings
+        let mean = x.iter().sum::<f64>() / x.len() as f64;
+        let amplitude = |part: &[f64]| part.iter().map(|v| (v - mean).abs()).fold(0.0, f64::max);
+        let (first, last) = (amplitude(&x[1..50]), amplitude(&x[100..]));
+        assert!(first > 10.0, "it swings: {first} mm");
+        // BDF-alpha dissipates a little (BDF2 at alpha = 0 most), never adds energy
+        assert!(last <= first * 1.001, "alpha {alpha}: amplitude {first} then {last} mm");
+    }
+}
+
+#[test]
+fn damping_makes_the_swing_decay() {
+    let rod = Chain::from_toml(include_str!("../../robots/sorosim_steel.toml")).unwrap();
+    let scenario = Scenario {
+        duration: 1.5,
+        dt: 0.01,
+        nodes: 31,
+        gravity: [-9.81, 0.0, 0.0],
+        damping: Damping { bending: [2e-3; 3], ..Default::default() },
+        loads: vec![HeldLoad { load: PointLoad::new(600.0, [0.02, 0.0, 0.0], [0.0; 3]), until: Some(0.0) }],
+        ..Default::default()
+    };
+    let damped: Vec<f64> =
+        Simulation::new(&rod, &scenario).unwrap().run().unwrap().iter().map(|s| s.tip_position()[0]).collect();
+    let free = released(0.0);
+    let late = |x: &[f64]| {
+        let end = x[x.len() - 1];
+        x[100..].iter().map(|v| (v - end).abs()).fold(0.0, f64::max)
+    };
+    assert!(late(&damped) < 0.5 * late(&free), "{} vs {}", late(&damped), late(&free));
+}
+
+#[test]
+fn a_slack_tendon_is_reported_and_carries_nothing() {
+    // pushing the tendon 5 mm: it cannot push, so it goes slack
+    let push = Command::new(vec![(0.0, 0.0), (0.1, -5.0)]).unwrap();
+    let scenario = Scenario {
+        duration: 0.2,
+        dt: 0.05,
+        nodes: 30,
+        tendons: vec![TendonCommand { label: "l1.1".into(), drive: Drive::Displacement(push) }],
+        ..Default::default()
+    };
+    let states = Simulation::new(&till_robot(), &scenario).unwrap().run().unwrap();
+    let last = states.last().unwrap();
+    assert_eq!(last.slack, [0]);
+    assert_eq!(last.tensions[0], 0.0);
+    // straight: nothing loads the rod
+    assert!(last.tip_position()[0].abs() < 1e-9, "{:?}", last.tip_position());
+}
+
+#[test]
+fn bad_scenarios_are_errors_that_name_the_field() {
+    let robot = till_robot();
+    let err = |s: Scenario| Simulation::new(&robot, &s).unwrap_err().to_string();
+    assert!(err(Scenario { dt: 0.0, ..Default::default() }).contains("dt must be a positive time"));
+    assert!(err(Scenario { duration: -1.0, ..Default::default() }).contains("duration"));
+    assert!(err(Scenario { alpha: 0.5, ..Default::default() }).contains("alpha must be in [-0.5, 0]"));
+    assert!(err(Scenario { nodes: 2, ..Default::default() }).contains("nodes must be 3 to"));
+    assert!(err(Scenario { gravity: [f64::NAN, 0.0, 0.0], ..Default::default() }).contains("gravity"));
+    let unknown = TendonCommand { label: "l2.1".into(), drive: Drive::Tension(Command::constant(1.0)) };
+    assert!(err(Scenario { tendons: vec![unknown], ..Default::default() }).contains("unknown tendon label `l2.1`"));
+    let push = TendonCommand { label: "l1.1".into(), drive: Drive::Tension(Command::constant(-1.0)) };
+    assert!(err(Scenario { tendons: vec![push], ..Default::default() }).contains("tendons[1].tension"));
+    let beyond = HeldLoad { load: PointLoad::new(800.0, [0.0; 3], [0.0; 3]), until: None };
+    assert!(err(Scenario { loads: vec![beyond], ..Default::default() }).contains("beyond the backbone"));
+    assert!(err(Scenario { stations: vec![-1.0], ..Default::default() }).contains("station"));
+    // a robot without a density has no mass
+    let e = Simulation::new(&cc_robot::presets::peer_robot(), &Scenario::default()).unwrap_err();
+    assert!(matches!(e, DynamicsError::Unsupported { .. }), "{e}");
+    // scenario files: unknown keys and wrong kinds
+    for (text, says) in [
+        ("duraton = 1", "unknown key `duraton`"),
+        ("gravity = [1, 2]", "`gravity` takes three numbers"),
+        ("[[tendons]]\nlabel = \"l1.1\"", "one of `displacement` (mm) or `tension` (N)"),
+        ("[[tendons]]\nlabel = \"l1.1\"\ntension = [[1, 0], [0, 1]]", "times must increase"),
+        ("[[loads]]\nforce = [0, 0, 0]", "`loads[1].at` (mm) is missing"),
+        ("[[loads]]\nat = 1\nframe = \"tool\"", "\"world\" (or \"base\") or \"body\""),
+        ("nodes = 2.5", "nodes must be a whole number"),
+    ] {
+        let e = ScenarioFile::from_toml(text).unwrap_err().to_string();
+        assert!(e.contains(says), "{text}: {e}");
+    }
+}
+
+#[test]
+fn a_step_that_cannot_converge_is_an_error_and_the_simulation_stays_put() {
+    // one Newton iteration cannot follow a sudden 20 mm pull
+    let pull = Command::new(vec![(0.0, 0.0), (0.05, 20.0)]).unwrap();
+    let scenario = Scenario {
+        duration: 0.1,
+        dt: 0.05,
+        nodes: 30,
+        max_iterations: 1,
+        tendons: vec![TendonCommand { label: "l1.1".into(), drive: Drive::Displacement(pull) }],
+        ..Default::default()
+    };
+    let mut sim = Simulation::new(&till_robot(), &scenario).unwrap();
+    let before = sim.snapshot().clone();
+    let e = sim.step().unwrap_err();
+    assert!(matches!(e, DynamicsError::StepNotConverged { .. }), "{e}");
+    assert!(e.to_string().contains("t = 0.05 s did not converge"));
+    assert_eq!(sim.snapshot(), &before);
+}
