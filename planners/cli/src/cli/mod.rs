@@ -1,5 +1,5 @@
 //! The `ccrobot` command-line program: `fk`, `jacobian`, `tendons`, `frames`, `ik`, `plan`, `workspace`,
-//! `statics`, `reproduce`, `bench`, `codegen`, `view`. Bad input exits with status 2 and one line on stderr.
+//! `statics`, `simulate`, `reproduce`, `bench`, `codegen`, `view`. Bad input exits with status 2 and one line on stderr.
 
 mod args;
 mod bench;
@@ -8,6 +8,7 @@ mod codegen;
 mod commands;
 mod frames;
 mod obstacles;
+mod simulate;
 mod statics;
 mod view;
 mod workspace;
@@ -62,6 +63,9 @@ enum Command {
     /// The shape under tendon tensions and a tip load: constant curvature or Cosserat rod
     /// (exit status 3 when not converged).
     Statics(statics::StaticsArgs),
+    /// A robot in time under a scenario file (Cosserat-rod dynamics, BDF-alpha): CSV, PNG
+    /// and a summary (exit status 3 when a step does not converge).
+    Simulate(simulate::SimulateArgs),
     /// Fit a robot's parameters to a recording of the real robot (tendon pulls and a
     /// measured point), judged on another recording; writes the calibrated robot file.
     Calibrate(calibrate::CalibrateArgs),
@@ -171,6 +175,7 @@ where
         Command::Codegen(a) => codegen::codegen(&a),
         Command::View(a) => view::view(&a),
         Command::Statics(a) => statics::statics(&a),
+        Command::Simulate(a) => simulate::simulate(&a),
         Command::Calibrate(a) => calibrate::calibrate(&a),
         Command::Identify(a) => calibrate::identify(&a),
         Command::Clearance(a) => obstacles::clearance(&a),
