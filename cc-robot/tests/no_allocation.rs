@@ -1,17 +1,26 @@
 //! Forward kinematics and Jacobians of a fixed-size chain do not touch the heap.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 use cc_robot::prelude::*;
 use cc_robot::presets;
 
 struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    /// Allocations by this thread: the test harness's own threads (reporting another
+    /// test's result, say) do not count in a measurement.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count() -> usize {
+    ALLOCATIONS.try_with(Cell::get).unwrap_or(0)
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -22,23 +31,14 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-/// The counter is global: the tests of this file take turns, each holding this for its
-/// whole run (another test's setup would count in its measurement).
-static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
-
-fn turn() -> std::sync::MutexGuard<'static, ()> {
-    ONE_AT_A_TIME.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
-}
-
 fn allocations_during(f: impl FnOnce()) -> usize {
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let before = count();
     f();
-    ALLOCATIONS.load(Ordering::SeqCst) - before
+    count() - before
 }
 
 #[test]
 fn fk_and_jacobians_do_not_allocate() {
-    let _turn = turn();
     let robot = presets::paper_robot();
     let dh = DhModel::exact(&robot);
     let q = [0.5, 0.8, 1.0, 0.6];
@@ -63,7 +63,6 @@ fn fk_and_jacobians_do_not_allocate() {
 
 #[test]
 fn a_dynamics_step_does_not_allocate_after_the_first() {
-    let _turn = turn();
     use cc_robot::dynamics::{Command, Drive, Scenario, Simulation, TendonCommand};
     let robot = cc_robot::Chain::from_toml(include_str!("../robots/till_dynamics.toml")).unwrap();
     let pull = Command::new(vec![(0.0, 0.0), (1.0, 10.0)]).unwrap();

@@ -36,6 +36,8 @@ pub mod book {
     pub mod trajectory {}
     #[doc = include_str!("../../book/src/statics.md")]
     pub mod statics {}
+    #[doc = include_str!("../../book/src/dynamics.md")]
+    pub mod dynamics {}
     #[doc = include_str!("../../book/src/calibration.md")]
     pub mod calibration {}
     #[doc = include_str!("../../book/src/symbolic.md")]

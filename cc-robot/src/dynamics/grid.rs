@@ -1,7 +1,7 @@
 //! The spatial grid: the backbone cut at section ends, point loads and stations into pieces
-//! of equal explicit-Euler steps, about `L / (nodes - 1)` each; and the columns (one per
-//! node, one more after each jump of the internal wrench) whose time derivatives the
-//! BDF-alpha history keeps.
+//! of equal steps, about `L / (nodes - 1)` each; and the columns (one per evaluation of the
+//! rod's equations: one per Euler step, four per RK4 step, one more after each jump of the
+//! internal wrench and at the tip) whose time derivatives the BDF-alpha history keeps.
 
 use crate::statics::rod::Segment;
 
@@ -18,7 +18,66 @@ pub(crate) enum Mark {
     Tip,
 }
 
-/// `steps` Euler steps of `h` mm in `segment`, then `mark`.
+/// How the rod's equations are integrated along the arc between nodes.
+///
+/// ```
+/// use cc_robot::dynamics::SpaceIntegrator;
+/// assert_eq!(SpaceIntegrator::parse("rk4"), Some(SpaceIntegrator::Rk4));
+/// assert_eq!(SpaceIntegrator::Euler.stages(), 1);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SpaceIntegrator {
+    /// Explicit Euler, first order: one evaluation per step (Till's examples).
+    Euler,
+    /// The classical Runge-Kutta method: four evaluations per step, each keeping its own
+    /// time history.
+    #[default]
+    Rk4,
+}
+
+impl SpaceIntegrator {
+    /// Evaluations of the rod's equations per step.
+    ///
+    /// ```
+    /// assert_eq!(cc_robot::dynamics::SpaceIntegrator::Rk4.stages(), 4);
+    /// ```
+    #[must_use]
+    pub fn stages(self) -> usize {
+        match self {
+            Self::Euler => 1,
+            Self::Rk4 => 4,
+        }
+    }
+
+    /// `euler` or `rk4`.
+    ///
+    /// ```
+    /// assert_eq!(cc_robot::dynamics::SpaceIntegrator::Euler.name(), "euler");
+    /// ```
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Euler => "euler",
+            Self::Rk4 => "rk4",
+        }
+    }
+
+    /// Parses `euler` or `rk4`.
+    ///
+    /// ```
+    /// assert_eq!(cc_robot::dynamics::SpaceIntegrator::parse("rk2"), None);
+    /// ```
+    #[must_use]
+    pub fn parse(word: &str) -> Option<Self> {
+        match word {
+            "euler" => Some(Self::Euler),
+            "rk4" => Some(Self::Rk4),
+            _ => None,
+        }
+    }
+}
+
+/// `steps` steps of `h` mm in `segment`, then `mark`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Piece {
     pub segment: usize,
@@ -32,12 +91,19 @@ pub(crate) struct Piece {
 pub(crate) struct Grid {
     pub pieces: Vec<Piece>,
     pub columns: usize,
+    pub integrator: SpaceIntegrator,
 }
 
 impl Grid {
     /// The grid of `segments` with `nodes` nodes (at least 3) spread evenly, cut at the
     /// inner point loads `points` (arc lengths in `(0, L)`) and at `stations` (in `[0, L]`).
-    pub(crate) fn new(segments: &[Segment], nodes: usize, points: &[f64], stations: &[f64]) -> Self {
+    pub(crate) fn new(
+        segments: &[Segment],
+        nodes: usize,
+        points: &[f64],
+        stations: &[f64],
+        integrator: SpaceIntegrator,
+    ) -> Self {
         let length: f64 = segments.iter().map(|s| s.length).sum();
         let ds = length / (nodes - 1) as f64;
         // every cut, in order of arc length: at one arc length, stations come before the
@@ -59,7 +125,7 @@ impl Grid {
             let steps = if span > 0.0 { ((span / ds).round() as usize).max(1) } else { 0 };
             let h = if steps > 0 { span / steps as f64 } else { 0.0 };
             pieces.push(Piece { segment, steps, h, mark });
-            columns += steps;
+            columns += steps * integrator.stages();
             at += span;
             match mark {
                 Mark::Point(_) => columns += 1,
@@ -71,7 +137,7 @@ impl Grid {
                 Mark::Station(_) | Mark::Tip => {}
             }
         }
-        Self { pieces, columns }
+        Self { pieces, columns, integrator }
     }
 }
 
@@ -85,7 +151,7 @@ mod tests {
 
     #[test]
     fn one_section_has_nodes_minus_one_steps() {
-        let g = Grid::new(&[segment(714.4)], 200, &[], &[]);
+        let g = Grid::new(&[segment(714.4)], 200, &[], &[], SpaceIntegrator::Euler);
         assert_eq!(g.pieces.len(), 1);
         assert_eq!(g.pieces[0].steps, 199);
         assert_eq!(g.columns, 200);
@@ -93,7 +159,13 @@ mod tests {
 
     #[test]
     fn cuts_make_pieces_and_jumps_make_columns() {
-        let g = Grid::new(&[segment(300.0), segment(300.0)], 101, &[300.0, 450.0], &[0.0, 300.0, 600.0]);
+        let g = Grid::new(
+            &[segment(300.0), segment(300.0)],
+            101,
+            &[300.0, 450.0],
+            &[0.0, 300.0, 600.0],
+            SpaceIntegrator::Euler,
+        );
         let marks: Vec<Mark> = g.pieces.iter().map(|p| p.mark).collect();
         assert_eq!(
             marks,
@@ -112,5 +184,13 @@ mod tests {
         assert_eq!(g.columns, 1 + 100 + 3); // two point loads and one section end
         let length: f64 = g.pieces.iter().map(|p| p.h * p.steps as f64).sum();
         assert!((length - 600.0).abs() < 1e-12);
+        let rk4 = Grid::new(
+            &[segment(300.0), segment(300.0)],
+            101,
+            &[300.0, 450.0],
+            &[0.0, 300.0, 600.0],
+            SpaceIntegrator::Rk4,
+        );
+        assert_eq!(rk4.columns, 1 + 4 * 100 + 3);
     }
 }

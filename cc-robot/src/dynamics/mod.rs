@@ -10,8 +10,10 @@
 //! `B_bt` and air drag `C`. Time is discretised implicitly by BDF-alpha (`alpha` in
 //! `[-0.5, 0]`, second order; 0 is BDF2, -0.5 the trapezoidal rule): each time derivative is `c0 x + x_h` with a history `x_h` of
 //! earlier steps, so every step is a boundary-value problem in space, integrated from the
-//! clamped base (`q = w = 0`) to the tip by explicit Euler over the grid's nodes (first
-//! order in space, as in Till's examples) and solved by shooting: Newton on the six base
+//! clamped base (`q = w = 0`) to the tip over the grid's nodes, by the classical RK4
+//! ([`SpaceIntegrator::Rk4`], the default: every stage a column with its own time history;
+//! fourth order in space, tested) or by explicit Euler ([`SpaceIntegrator::Euler`], first
+//! order, as in Till's examples), and solved by shooting: Newton on the six base
 //! strains and the tension of every displacement-driven tendon, with the exact Jacobian
 //! from one pass on duals, warm-started from the previous step. Point loads are exact jumps
 //! of the internal wrench; a displacement-driven tendon is taut or slack by the statics'
@@ -48,6 +50,7 @@ mod simulation;
 
 pub use command::Command;
 pub use error::DynamicsError;
+pub use grid::SpaceIntegrator;
 pub use scenario::{Damping, Drive, HeldLoad, MAX_NODES, MAX_STEPS, Scenario, TendonCommand};
 pub use scenario_file::{SCENARIO_KEYS, ScenarioFile};
 pub use simulation::{Simulation, Snapshot};

@@ -3,7 +3,7 @@
 
 use dq_core::{Quaternion, Scalar, Vec3, vec3};
 
-use super::grid::{Grid, Mark};
+use super::grid::{Grid, Mark, SpaceIntegrator};
 use super::pde::{Material, Rates, State, Tendons, evaluate, pulls, rod_wrench, strains_for};
 use crate::statics::Statics;
 
@@ -52,6 +52,8 @@ pub(crate) struct Model {
     pub point_body: Vec<bool>,
     /// The column of each station.
     pub station_columns: Vec<usize>,
+    /// The columns of the nodes' states, base to tip.
+    pub node_columns: Vec<usize>,
     /// The driven tendons in order: unknowns `6..`.
     pub driven_tendons: Vec<usize>,
     /// Per driven tendon (in order): the tension's scale in its complementarity (mm/N).
@@ -79,7 +81,7 @@ impl Model {
     }
 
     /// Integrates the rod for unknowns `x` (base strains `v0, u0`, then each driven
-    /// tendon's tension) by explicit Euler over the grid, handing every column's state and
+    /// tendon's tension) over the grid (RK4 or Euler), handing every column's state and
     /// rates to `record`.
     pub(crate) fn integrate<S: Scalar>(
         &self,
@@ -101,24 +103,64 @@ impl Model {
         for piece in &self.grid.pieces {
             let seg = &rod.segments[piece.segment];
             let mat = &self.materials[piece.segment];
-            for _ in 0..piece.steps {
-                let (dy, z) = evaluate(mat, inputs.c0, &tendons, seg.first_tendon, &y, &inputs.history[col]);
-                record(col, &y, &z);
+            let h = piece.h;
+            // each tendon's speed |u x r + v| at a state, for its path length
+            let speeds = |y: &State<S>, out: &mut [S; MAX_TENDONS]| {
                 let (v, u) = ([y[7], y[8], y[9]], [y[10], y[11], y[12]]);
                 for &i in &self.driven_tendons {
                     if i >= seg.first_tendon {
-                        let pb = vec3::add(vec3::cross(u, crate::statics::rod::position(rod.tendons[i])), v);
-                        lengths[i] += vec3::norm(pb) * piece.h;
+                        out[i] =
+                            vec3::norm(vec3::add(vec3::cross(u, crate::statics::rod::position(rod.tendons[i])), v));
                     }
                 }
-                for k in 0..19 {
-                    y[k] += dy[k] * piece.h;
-                }
-                let norm = (y[3] * y[3] + y[4] * y[4] + y[5] * y[5] + y[6] * y[6]).sqrt().recip();
+            };
+            let mut eval = |y: &State<S>, col: usize| {
+                let (dy, z) = evaluate(mat, inputs.c0, &tendons, seg.first_tendon, y, &inputs.history[col]);
+                record(col, y, &z);
+                dy
+            };
+            let axpy = |y: &State<S>, k: f64, d: &State<S>| -> State<S> { std::array::from_fn(|i| y[i] + d[i] * k) };
+            for _ in 0..piece.steps {
+                let mut speed = [zero; MAX_TENDONS];
+                let mut next = match self.grid.integrator {
+                    SpaceIntegrator::Euler => {
+                        let dy = eval(&y, col);
+                        speeds(&y, &mut speed);
+                        for &i in &self.driven_tendons {
+                            lengths[i] += speed[i] * h;
+                        }
+                        axpy(&y, h, &dy)
+                    }
+                    SpaceIntegrator::Rk4 => {
+                        // each stage a column of its own: its history is its own past
+                        let k1 = eval(&y, col);
+                        let y2 = axpy(&y, h / 2.0, &k1);
+                        let k2 = eval(&y2, col + 1);
+                        let y3 = axpy(&y, h / 2.0, &k2);
+                        let k3 = eval(&y3, col + 2);
+                        let y4 = axpy(&y, h, &k3);
+                        let k4 = eval(&y4, col + 3);
+                        let mut s2 = [zero; MAX_TENDONS];
+                        speeds(&y, &mut speed);
+                        for (stage, w) in [(&y2, 2.0), (&y3, 2.0), (&y4, 1.0)] {
+                            speeds(stage, &mut s2);
+                            for &i in &self.driven_tendons {
+                                speed[i] += s2[i] * w;
+                            }
+                        }
+                        for &i in &self.driven_tendons {
+                            lengths[i] += speed[i] * (h / 6.0);
+                        }
+                        std::array::from_fn(|i| y[i] + (k1[i] + (k2[i] + k3[i]) * 2.0 + k4[i]) * (h / 6.0))
+                    }
+                };
+                let norm =
+                    (next[3] * next[3] + next[4] * next[4] + next[5] * next[5] + next[6] * next[6]).sqrt().recip();
                 for k in 3..7 {
-                    y[k] *= norm;
+                    next[k] *= norm;
                 }
-                col += 1;
+                y = next;
+                col += self.grid.integrator.stages();
             }
             match piece.mark {
                 Mark::Station(_) => {}

@@ -2,7 +2,7 @@
 //! gravity, damping, the stations recorded, the point loads held (and when they are let go)
 //! and a command per tendon.
 
-use super::{Command, DynamicsError};
+use super::{Command, DynamicsError, SpaceIntegrator};
 use crate::statics::PointLoad;
 
 /// The rod's damping and air drag, in SI as Till, Aloi and Rucker give them.
@@ -109,6 +109,8 @@ pub struct Scenario {
     /// Spatial nodes over the backbone, base and tip included (at least 3); point loads,
     /// stations and section ends are nodes too.
     pub nodes: usize,
+    /// The integration along the arc (RK4 by default; Euler as in Till's examples).
+    pub space: SpaceIntegrator,
     /// BDF-alpha's `alpha`, in `[-0.5, 0]`: 0 is BDF2 (damps the highest frequencies),
     /// -0.5 the trapezoidal rule (damps none).
     pub alpha: f64,
@@ -135,13 +137,18 @@ impl Default for Scenario {
             duration: 1.0,
             dt: 0.01,
             nodes: 100,
+            space: SpaceIntegrator::Rk4,
             alpha: 0.0,
             gravity: [0.0; 3],
             damping: Damping::default(),
             stations: Vec::new(),
             loads: Vec::new(),
             tendons: Vec::new(),
-            tolerance: 1e-9,
+            // the shooting of a stiff rod at small time steps amplifies rounding along the
+            // arc (bending grows like exp((rho A c0^2 / E I)^(1/4) s): e^16 for SoRoSim's
+            // steel rod at 1 ms), which leaves the tip's residual near 1e-8 of the force
+            // scale; 1e-7 stays above it (5e-8 N for that rod, against Till's 1e-6)
+            tolerance: 1e-7,
             max_iterations: 30,
         }
     }

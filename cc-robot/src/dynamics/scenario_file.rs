@@ -5,6 +5,7 @@
 //! duration = 25.0             # s
 //! dt = 0.05                   # s
 //! nodes = 200                 # spatial nodes over the backbone
+//! space = "euler"             # the integration along the arc: "rk4" (default) or "euler"
 //! alpha = 0.0                 # BDF-alpha, in [-0.5, 0]
 //! gravity = [-9.81, 0, 0]     # m/s^2, base frame
 //! damping = { shear = [0, 0, 0], bending = [5e-4, 5e-4, 5e-4], air = [1e-4, 1e-4, 1e-4] }   # SI: N s, N m^2 s, kg/m^2
@@ -26,11 +27,12 @@ use super::{Command, Damping, Drive, DynamicsError, HeldLoad, Scenario, TendonCo
 use crate::statics::{LoadFrame, PointLoad};
 
 /// The keys of a scenario file.
-pub const SCENARIO_KEYS: [&str; 12] = [
+pub const SCENARIO_KEYS: [&str; 13] = [
     "robot",
     "duration",
     "dt",
     "nodes",
+    "space",
     "alpha",
     "gravity",
     "damping",
@@ -151,6 +153,12 @@ impl ScenarioFile {
                     });
                 }
             };
+        }
+        if let Some(v) = get("space") {
+            s.space = v
+                .as_str()
+                .and_then(super::SpaceIntegrator::parse)
+                .ok_or_else(|| file("`space` takes \"rk4\" or \"euler\" (the integration along the arc)".to_owned()))?;
         }
         if let Some(v) = get("alpha") {
             s.alpha = number(v, "alpha")?;

@@ -1,5 +1,5 @@
 //! The simulation: a robot and a scenario prepared once, then stepped in time. Each step is
-//! the boundary-value problem of the rod at the new time (BDF-alpha in time, explicit Euler
+//! the boundary-value problem of the rod at the new time (BDF-alpha in time, RK4 or Euler
 //! over the grid), solved by Newton on the base strains and the driven tendons' tensions
 //! with the exact Jacobian from one pass on duals, warm-started from the previous step.
 
@@ -212,11 +212,13 @@ impl Simulation {
                 LoadPlace::Inner(inner.len() - 1)
             });
         }
-        let grid = Grid::new(&statics.rod.segments, scenario.nodes, &inner, &scenario.stations);
+        let grid = Grid::new(&statics.rod.segments, scenario.nodes, &inner, &scenario.stations, scenario.space);
         let station_columns = Self::station_columns(&grid, scenario.stations.len());
+        let node_columns = Self::node_columns(&grid);
         let columns = grid.columns;
         let unknowns = 6 + driven_tendons.len();
-        let model = Model { statics, materials, grid, point_body, station_columns, driven_tendons, slack_scales };
+        let model =
+            Model { statics, materials, grid, point_body, station_columns, node_columns, driven_tendons, slack_scales };
         let mut sim = Self {
             model,
             scenario: scenario.clone(),
@@ -293,13 +295,32 @@ impl Simulation {
         let mut columns = vec![0; stations];
         let mut col = 0;
         for piece in &grid.pieces {
-            col += piece.steps;
+            col += piece.steps * grid.integrator.stages();
             match piece.mark {
                 Mark::Station(i) => columns[i] = col,
                 Mark::Point(_) | Mark::SectionEnd => col += 1,
                 Mark::Tip => {}
             }
         }
+        columns
+    }
+
+    /// The columns that hold the nodes' states (the first stage of each step, and the states
+    /// after each jump and at the tip), base to tip.
+    fn node_columns(grid: &Grid) -> Vec<usize> {
+        let mut columns = Vec::with_capacity(grid.columns);
+        let mut col = 0;
+        for piece in &grid.pieces {
+            for _ in 0..piece.steps {
+                columns.push(col);
+                col += grid.integrator.stages();
+            }
+            if matches!(piece.mark, Mark::Point(_) | Mark::SectionEnd) {
+                columns.push(col);
+                col += 1;
+            }
+        }
+        columns.push(col);
         columns
     }
 
@@ -686,7 +707,11 @@ impl Simulation {
     #[must_use]
     pub fn backbone(&self) -> Vec<[f64; 3]> {
         let base = &self.model.statics.base;
-        self.states.iter().map(|y| base.transform_point([y[0], y[1], y[2]])).collect()
+        self.model
+            .node_columns
+            .iter()
+            .map(|&c| base.transform_point([self.states[c][0], self.states[c][1], self.states[c][2]]))
+            .collect()
     }
 
     /// The tendons' labels, in the order of [`Snapshot::tensions`].

@@ -4,7 +4,8 @@
 
 use cc_robot::Chain;
 use cc_robot::dynamics::{
-    Command, Damping, Drive, DynamicsError, HeldLoad, Scenario, ScenarioFile, Simulation, TendonCommand,
+    Command, Damping, Drive, DynamicsError, HeldLoad, Scenario, ScenarioFile, Simulation, SpaceIntegrator,
+    TendonCommand,
 };
 use cc_robot::statics::PointLoad;
 
@@ -169,4 +170,29 @@ fn a_step_that_cannot_converge_is_an_error_and_the_simulation_stays_put() {
     assert!(matches!(e, DynamicsError::StepNotConverged { .. }), "{e}");
     assert!(e.to_string().contains("t = 0.05 s did not converge"));
     assert_eq!(sim.snapshot(), &before);
+}
+
+#[test]
+fn rk4_along_the_arc_converges_at_fourth_order_and_euler_at_first() {
+    let rod = Chain::from_toml(include_str!("../../robots/sorosim_steel.toml")).unwrap();
+    let tip_after = |nodes: usize, space: SpaceIntegrator| {
+        let scenario = Scenario {
+            duration: 0.2,
+            dt: 0.01,
+            nodes,
+            space,
+            gravity: [-9.81, 0.0, 0.0],
+            loads: vec![HeldLoad { load: PointLoad::new(600.0, [0.02, 0.0, 0.0], [0.0; 3]), until: Some(0.0) }],
+            ..Default::default()
+        };
+        Simulation::new(&rod, &scenario).unwrap().run().unwrap().last().unwrap().tip_position()[0]
+    };
+    let reference = tip_after(65, SpaceIntegrator::Rk4);
+    let rk4: Vec<f64> = [5, 9, 17].iter().map(|&n| (tip_after(n, SpaceIntegrator::Rk4) - reference).abs()).collect();
+    // halving the step divides the error by about 16
+    assert!(rk4[1] < rk4[0] / 10.0 && rk4[2] < rk4[1] / 10.0, "{rk4:?}");
+    assert!(rk4[1] < 1e-2, "{rk4:?} mm");
+    let euler: Vec<f64> = [17, 33].iter().map(|&n| (tip_after(n, SpaceIntegrator::Euler) - reference).abs()).collect();
+    // by about 2
+    assert!(euler[1] > euler[0] / 3.0 && euler[1] < euler[0] / 1.5, "{euler:?}");
 }

@@ -48,11 +48,14 @@ pub struct ReproduceOptions {
     pub meta_repeats: usize,
     /// Seed of the metaheuristics.
     pub seed: u64,
+    /// Skip the comparisons at settings finer than the references' own (Till's dynamics at
+    /// 800 nodes and 12.5 ms: 2 s optimised, a minute unoptimised, as the tests build it).
+    pub quick: bool,
 }
 
 impl Default for ReproduceOptions {
     fn default() -> Self {
-        Self { out: PathBuf::from("results"), repeats: 51, meta_repeats: 5, seed: 1 }
+        Self { out: PathBuf::from("results"), repeats: 51, meta_repeats: 5, seed: 1, quick: false }
     }
 }
 
@@ -96,6 +99,8 @@ pub struct Report {
     /// The FTDCR v4 hardware calibrated on its training recording, judged on validation
     /// (beyond the paper).
     pub calibration: crate::calibration_plot::Hardware,
+    /// Till's tendon robot in time against his solver (beyond the paper).
+    pub till: crate::till::TillReport,
 }
 
 fn write(path: &Path, text: &str) -> Result<(), AppError> {
@@ -108,19 +113,19 @@ fn median(mut v: Vec<Duration>) -> f64 {
     v.get(v.len() / 2).map_or(0.0, Duration::as_secs_f64)
 }
 
-/// Runs everything and writes the fifteen files into `options.out` (the last, `robot.html`,
+/// Runs everything and writes the seventeen files into `options.out` (the last, `robot.html`,
 /// is the page of `ccrobot view` for the paper robot); `progress(done, total, what)`
 /// is called as work proceeds.
 ///
 /// ```no_run
 /// let report = ccrobot::reproduce::run(&Default::default(), &mut |_, _, _| {}).unwrap();
-/// assert_eq!(report.files.len(), 15);
+/// assert_eq!(report.files.len(), 17);
 /// ```
 pub fn run(options: &ReproduceOptions, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Report, AppError> {
     std::fs::create_dir_all(&options.out)
         .map_err(|e| AppError::Output { path: options.out.display().to_string(), message: e.to_string() })?;
     let robot = presets::paper_robot();
-    let total = 15 + 6;
+    let total = 15 + 7;
     let table = table1(&robot, options, &mut |done, what| progress(done, total, what))?;
     let mut files = Vec::new();
     let csv = options.out.join("table1.csv");
@@ -147,11 +152,14 @@ pub fn run(options: &ReproduceOptions, progress: &mut dyn FnMut(usize, usize, &s
     progress(20, total, "calibration (FTDCR v4 hardware)");
     let calibration = crate::calibration_plot::hardware(&options.out)?;
     files.extend(calibration.files.clone());
+    progress(21, total, "dynamics (Till's tendon robot)");
+    let till = crate::till::reproduce(&options.out, !options.quick)?;
+    files.extend(till.files.clone());
     let page = options.out.join("robot.html");
     write(&page, &crate::view::page(&robot, None, None)?)?;
     files.push(page);
-    progress(21, total, "done");
-    Ok(Report { table, files, figure6_max_error, figure5_max_dq_error, statics, obstacles, sorosim, calibration })
+    progress(22, total, "done");
+    Ok(Report { table, files, figure6_max_error, figure5_max_dq_error, statics, obstacles, sorosim, calibration, till })
 }
 
 fn table1(

@@ -44,9 +44,9 @@ pub fn read_scenario(path: &Path, robot_override: Option<&Path>) -> Result<(Chai
 /// w, x, y, z); the tip's position; each tendon's tension (N), by label.
 ///
 /// ```
-/// let states = vec![cc_robot::dynamics::Snapshot::default()];
-/// let csv = ccrobot::simulation_output::csv(&states, &["l1.1".to_owned()]);
-/// assert!(csv.starts_with("t_s,tip_x_mm,tip_y_mm,tip_z_mm,l1.1_tension_N\n0,0,0,0,"));
+/// let state = cc_robot::dynamics::Snapshot { tensions: vec![0.5], ..Default::default() };
+/// let csv = ccrobot::simulation_output::csv(&[state], &["l1.1".to_owned()]);
+/// assert_eq!(csv, "t_s,tip_x_mm,tip_y_mm,tip_z_mm,l1.1_tension_N\n0,0,0,0,0.5\n");
 /// ```
 #[must_use]
 pub fn csv(states: &[Snapshot], labels: &[String]) -> String {

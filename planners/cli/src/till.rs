@@ -95,11 +95,25 @@ pub fn compare(finer: Option<(usize, f64)>, his: Vec<TillState>) -> Result<Compa
     Ok(Comparison { ours, his, worst, rms, seconds })
 }
 
-/// `ccrobot reproduce`'s part: both comparisons, `till.csv` (time, his and our tip x and z,
-/// the tension) and `till.png` (tip x against time, his over ours), and the summary lines.
-pub fn reproduce(out: &Path) -> Result<Vec<String>, AppError> {
+/// What `ccrobot reproduce` found: the summary lines and the files.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TillReport {
+    /// Largest tip distance at his settings (mm).
+    pub worst_mm: f64,
+    /// Largest tip distance at 800 nodes and 12.5 ms (mm), unless skipped.
+    pub fine_worst_mm: Option<f64>,
+    /// Lines for the terminal.
+    pub lines: Vec<String>,
+    /// `till.csv`, `till.png`.
+    pub files: Vec<std::path::PathBuf>,
+}
+
+/// `ccrobot reproduce`'s part: the comparison at his settings and (with `fine`) at 800
+/// nodes and 12.5 ms; `till.csv` (time, his and our tip x and z and tension at his
+/// settings) and `till.png` (tip x against time, his over ours).
+pub fn reproduce(out: &Path, fine: bool) -> Result<TillReport, AppError> {
     let his = compare(None, read(TIP_N200)?)?;
-    let fine = compare(Some((800, 0.0125)), read(TIP_N800)?)?;
+    let finer = if fine { Some(compare(Some((800, 0.0125)), read(TIP_N800)?)?) } else { None };
     let mut csv =
         String::from("t_s,till_tip_x_mm,ours_tip_x_mm,till_tip_z_mm,ours_tip_z_mm,till_tension_N,ours_tension_N\n");
     for (h, o) in his.his.iter().zip(&his.ours) {
@@ -109,21 +123,26 @@ pub fn reproduce(out: &Path) -> Result<Vec<String>, AppError> {
     let csv_path = out.join("till.csv");
     crate::simulation_output::write(&csv_path, &csv)?;
     let png = out.join("till.png");
-    plot(&png, &his, &fine)?;
-    Ok(vec![
-        format!(
-            "Till's tendon robot in time (25 s): at his settings (200 nodes, 50 ms) the tip within {:.2} mm of his at every step (RMS {:.2} mm), {:.0} ms ({:.0}x faster than real time); at 800 nodes and 12.5 ms within {:.2} mm",
-            his.worst,
-            his.rms,
-            his.seconds * 1e3,
-            25.0 / his.seconds,
-            fine.worst
-        ),
-        format!("  {} and {}", csv_path.display(), png.display()),
-    ])
+    plot(&png, &his, finer.as_ref())?;
+    let mut line = format!(
+        "dynamics (Till's tendon robot, 25 s): at his settings (200 nodes, 50 ms) the tip within {:.2} mm of his C++ at every step (RMS {:.2} mm), {:.0} ms ({:.0}x faster than real time)",
+        his.worst,
+        his.rms,
+        his.seconds * 1e3,
+        25.0 / his.seconds
+    );
+    if let Some(f) = &finer {
+        line.push_str(&format!("; at 800 nodes and 12.5 ms within {:.2} mm of his at the same settings", f.worst));
+    }
+    Ok(TillReport {
+        worst_mm: his.worst,
+        fine_worst_mm: finer.as_ref().map(|f| f.worst),
+        lines: vec![line],
+        files: vec![csv_path, png],
+    })
 }
 
-fn plot(path: &Path, his: &Comparison, fine: &Comparison) -> Result<(), AppError> {
+fn plot(path: &Path, his: &Comparison, fine: Option<&Comparison>) -> Result<(), AppError> {
     use crate::plot::{Marker, Panel, Series, Stroke, line_charts};
     let series = |c: &Comparison, who: &str| {
         vec![
@@ -132,14 +151,20 @@ fn plot(path: &Path, his: &Comparison, fine: &Comparison) -> Result<(), AppError
                 .with_stroke(Stroke::Dashed),
             Series::new(format!("this project, {who}"), c.ours.iter().map(|o| (o.t, o.tip_position()[0])).collect())
                 .styled(1)
+                .with_stroke(Stroke::Dashed)
                 .with_marker(Marker::None),
         ]
     };
-    let panels = [
+    let mut panels = vec![
         Panel::new("tip x at his settings (200 nodes, 50 ms)", "t [s]", "tip x [mm]", series(his, "200 nodes"))
             .note(format!("largest distance {:.2} mm", his.worst)),
-        Panel::new("tip x at 800 nodes, 12.5 ms", "t [s]", "tip x [mm]", series(fine, "800 nodes"))
-            .note(format!("largest distance {:.2} mm", fine.worst)),
     ];
-    line_charts(path, &panels, 2, (1500, 550))
+    if let Some(fine) = fine {
+        panels.push(
+            Panel::new("tip x at 800 nodes, 12.5 ms", "t [s]", "tip x [mm]", series(fine, "800 nodes"))
+                .note(format!("largest distance {:.2} mm", fine.worst)),
+        );
+    }
+    let columns = panels.len();
+    line_charts(path, &panels, columns, (750 * columns as u32, 550))
 }

@@ -249,6 +249,17 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
         "statics/till-displacement",
         median_ns(n, || drop(black_box(till.solve(black_box(&displaced), StaticsModel::Cosserat, &options)))),
     ));
+    // Till's 25 s tendon-robot dynamics at his settings (200 nodes, 50 ms: 500 steps),
+    // the initial equilibrium included; his C++ takes about 3.6 s for it on one idle core
+    // (g++ -O2, ContinuumRobotExamples 02_Dynamics/03_Tendon_Robot, measured side by side)
+    let (chain, scenario) = crate::till::scenario(None)?;
+    results.push((
+        "dynamics/till-25s",
+        median_ns(n.min(5), || {
+            let run = cc_robot::dynamics::Simulation::new(&chain, &scenario).and_then(|mut s| s.run());
+            drop(black_box(run));
+        }),
+    ));
     results.push((
         "plan/50",
         median_ns(n.min(11), || drop(black_box(plan_task_space(&robot, None, &target, &PlanOptions::default())))),
@@ -266,6 +277,7 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
         ("jacobian/lwr4 / fk/lwr4", get("jacobian/lwr4") / get("fk/lwr4")),
         ("fk/batch / fk/dq", get("fk/batch") / get("fk/dq")),
         ("fk/batch / fk/batch-parallel", get("fk/batch") / get("fk/batch-parallel")),
+        ("real time / dynamics/till-25s", 25e9 / get("dynamics/till-25s")),
     ];
     if a.json {
         let list: Vec<_> = results.iter().map(|(k, v)| json!({"name": k, "median_ns": v})).collect();

@@ -413,6 +413,10 @@ pub struct ReproduceArgs {
     /// Seed of the metaheuristics.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Skip the comparisons at settings finer than the references' own (Till's dynamics at
+    /// 800 nodes: 2 s in a release build, a minute in a debug one).
+    #[arg(long)]
+    quick: bool,
 }
 
 /// `ccrobot reproduce`.
@@ -422,10 +426,11 @@ pub fn reproduce(a: &ReproduceArgs) -> Result<i32, CliError> {
         out: a.out.clone(),
         repeats: a.repeats.max(1),
         seed: a.seed,
+        quick: a.quick,
         ..Default::default()
     };
     // indicatif draws only when stderr is a terminal
-    let bar = ProgressBar::new(19);
+    let bar = ProgressBar::new(22);
     bar.set_style(
         ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}").unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
@@ -478,6 +483,9 @@ pub fn reproduce(a: &ReproduceArgs) -> Result<i32, CliError> {
                 t
             );
         }
+    }
+    for line in &report.till.lines {
+        println!("{line}");
     }
     for f in &report.files {
         println!("wrote {}", f.display());

@@ -1,11 +1,12 @@
-//! `ccrobot reproduce` writes the fifteen files with the right structure and numbers.
+//! `ccrobot reproduce` writes the seventeen files with the right structure and numbers.
 
 use crate::ccrobot;
 
 #[test]
 fn reproduce_writes_all_files() {
     let dir = std::env::temp_dir().join(format!("ccrobot-reproduce-{}", std::process::id()));
-    let (status, _, stderr) = ccrobot(&["reproduce", "--repeats", "3", "--out", dir.to_str().unwrap()]);
+    // --quick: Till's dynamics at his settings only (at 800 nodes it takes a minute unoptimised)
+    let (status, stdout, stderr) = ccrobot(&["reproduce", "--repeats", "3", "--quick", "--out", dir.to_str().unwrap()]);
     assert_eq!(status, 0, "{stderr}");
     for f in [
         "table1.csv",
@@ -22,6 +23,8 @@ fn reproduce_writes_all_files() {
         "sorosim.png",
         "calibration.csv",
         "calibration.png",
+        "till.csv",
+        "till.png",
         "robot.html",
     ] {
         assert!(dir.join(f).metadata().map(|m| m.len() > 100).unwrap_or(false), "{f}");
@@ -102,8 +105,18 @@ fn reproduce_writes_all_files() {
     };
     assert!(val_after("cc") < 12.5, "cc: {}", val_after("cc"));
     assert!(val_after("cc-slack") < 7.0, "cc-slack: {}", val_after("cc-slack"));
+    // dynamics: Till's tendon robot within 2 mm of his solver at every step
+    let till = std::fs::read_to_string(dir.join("till.csv")).unwrap();
+    let rows: Vec<Vec<f64>> =
+        till.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    assert_eq!(rows.len(), 500);
+    assert!(rows.iter().all(|r| ((r[1] - r[2]).powi(2) + (r[3] - r[4]).powi(2)).sqrt() < 2.0));
+    assert!(stdout.contains("dynamics (Till's tendon robot, 25 s)"), "{stdout}");
     // the book shows these very figures
-    for f in ["figure5.png", "figure6.png", "statics.png", "obstacles.png", "sorosim.png", "calibration.png"] {
+    // (till.png as --quick draws it: his settings only)
+    for f in
+        ["figure5.png", "figure6.png", "statics.png", "obstacles.png", "sorosim.png", "calibration.png", "till.png"]
+    {
         check_book_figure(&dir.join(f), f);
     }
     let _ = std::fs::remove_dir_all(dir);
