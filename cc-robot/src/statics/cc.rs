@@ -192,7 +192,7 @@ impl Statics {
             let solved = jacobian.partial_piv_lu().solve(&rhs);
             let dx: Vec<f64> = (0..n).map(|i| solved[(i, 0)]).collect();
             match backtrack(&x, &dx, current, |trial| self.cc_residual(load, trial, scale)) {
-                Some(trial) => x = trial,
+                Some((trial, _)) => x = trial,
                 None => return Err((iteration + 1, best)),
             }
         }

@@ -245,7 +245,9 @@ impl Statics {
             };
             let size_at = |trial: &[f64]| shooting.size(&shooting.residual(trial), scale);
             match backtrack(&x, dx.as_slice(), size, size_at) {
-                Some(trial) => x = trial,
+                // the trial's residual is known: a solution needs no further dual pass
+                Some((trial, at)) if at <= options.tolerance => return Ok((trial, iteration + 1, at)),
+                Some((trial, _)) => x = trial,
                 None => return Err((iteration + 1, best)),
             }
         }
