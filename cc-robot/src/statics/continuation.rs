@@ -19,12 +19,7 @@ const STEP_ITERATIONS: usize = 12;
 /// The backtracking line search of both models' Newton steps: the largest `alpha` in
 /// `1, 1/2, ..., 1/64` whose point `x + alpha dx` lowers `size` by the Armijo fraction of
 /// `current`, or `None`.
-pub(crate) fn backtrack(
-    x: &[f64],
-    dx: &[f64],
-    current: f64,
-    size: impl Fn(&[f64]) -> f64,
-) -> Option<(Vec<f64>, f64)> {
+pub(crate) fn backtrack(x: &[f64], dx: &[f64], current: f64, size: impl Fn(&[f64]) -> f64) -> Option<(Vec<f64>, f64)> {
     let mut alpha = 1.0;
     while alpha >= 1.0 / 64.0 {
         let trial: Vec<f64> = x.iter().zip(dx).map(|(a, d)| a + alpha * d).collect();

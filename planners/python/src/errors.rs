@@ -149,6 +149,17 @@ impl From<StaticsError> for Failure {
     }
 }
 
+impl From<cc_robot::dynamics::DynamicsError> for Failure {
+    fn from(e: cc_robot::dynamics::DynamicsError) -> Self {
+        use cc_robot::dynamics::DynamicsError;
+        match e {
+            DynamicsError::Statics(s) => s.into(),
+            DynamicsError::StepNotConverged { .. } => Self::new(Kind::Convergence, e.to_string()),
+            other => Self::new(Kind::Input, other.to_string()),
+        }
+    }
+}
+
 impl From<SceneError> for Failure {
     fn from(e: SceneError) -> Self {
         let message = e.to_string();

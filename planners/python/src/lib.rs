@@ -7,6 +7,7 @@
 //! - `dq`: the `DQ` class; `robot`: `Robot`, its description, coordinates and limits;
 //! - `kinematics`: pose, Jacobians, frames, tendons; `batch`: many configurations at once;
 //! - `solve`: IK, plans, statics and generated code, and their result classes;
+//!   `simulate`: dynamics in time;
 //! - `arrays`: numpy in and out, checked; `errors`: Rust errors as Python exceptions.
 
 mod arrays;
@@ -16,6 +17,7 @@ mod dq;
 mod errors;
 mod kinematics;
 mod robot;
+mod simulate;
 mod solve;
 mod statics;
 
@@ -29,6 +31,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<solve::IkOutcome>()?;
     m.add_class::<solve::Plan>()?;
     m.add_class::<statics::StaticsResult>()?;
+    m.add_class::<simulate::SimulationResult>()?;
     m.add_class::<calibrate::CalibrationReport>()?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -162,3 +162,31 @@ def test_calibrate_the_hardware() -> None:
         robot.calibrate(DATA_DIR / "train.csv", {"servo_99": "l1.1"})
     with pytest.raises(cdq.InputError, match="colour"):
         robot.calibrate(DATA_DIR / "train.csv", FTDCR_COLUMNS, fit="angles,colour")
+
+
+SCENARIOS_DIR = Path(__file__).resolve().parents[3] / "cc-robot" / "scenarios"
+
+
+def test_simulate_tills_tendon_robot() -> None:
+    till = cdq.Robot.from_file(ROBOTS_DIR / "till_dynamics.toml")
+    scenario = (SCENARIOS_DIR / "till_tendon.toml").read_text().replace("duration = 25.0", "duration = 5.0")
+    run = till.simulate(scenario)
+    assert len(run) == 101 and run.t.shape == (101,) and run.t[-1] == pytest.approx(5.0)
+    assert run.tip_positions.shape == (101, 3)
+    assert abs(run.tip_positions[0, 0] + 149.1) < 0.5  # sagging under gravity, at rest
+    assert run.tip_positions[:, 0].max() > 300.0  # the swing after the pull at 3.652 s
+    assert run.station_positions.shape == (101, 2, 3)
+    assert np.array_equal(run.station_positions[:, 1], run.tip_positions)
+    assert run.tendon_labels == ["l1.1", "l1.2", "l1.3", "l1.4"] and run.tensions.shape == (101, 4)
+    assert run.tensions[-1, 0] > run.tensions[0, 0] > 0.0 and np.all(run.tensions[:, 1:] == 0.0)
+    assert run.real_time_factor > 1.0
+
+
+def test_simulate_bad_scenarios_raise_input_errors() -> None:
+    till = cdq.Robot.from_file(ROBOTS_DIR / "till_dynamics.toml")
+    with pytest.raises(cdq.InputError, match="dt must be a positive time"):
+        till.simulate("dt = 0")
+    with pytest.raises(cdq.InputError, match="unknown tendon label `l9.1`"):
+        till.simulate('[[tendons]]\nlabel = "l9.1"\ntension = 1.0')
+    with pytest.raises(cdq.InputError, match="no `density`"):
+        cdq.presets.peer().simulate("duration = 0.1")

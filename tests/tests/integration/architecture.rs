@@ -69,6 +69,7 @@ const CRATES: [Layers; 4] = [
             ("batch", 4),
             ("solve", 4),
             ("statics", 4),
+            ("simulate", 4),
             ("calibrate", 4),
         ],
         external: &[],

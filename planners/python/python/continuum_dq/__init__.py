@@ -16,7 +16,7 @@ array([  0.,   0., 960.])
 from __future__ import annotations
 
 from . import errors, presets
-from ._native import DQ, CalibrationReport, IkResult, Plan, Robot, StaticsResult, __version__
+from ._native import DQ, CalibrationReport, IkResult, Plan, Robot, SimulationResult, StaticsResult, __version__
 from .errors import (
     ConvergenceError,
     DescriptionError,
@@ -33,6 +33,7 @@ __all__ = [
     "IkResult",
     "Plan",
     "StaticsResult",
+    "SimulationResult",
     "CalibrationReport",
     "presets",
     "errors",
