@@ -6,17 +6,13 @@ use dq_core::{Quaternion, Scalar, Vec3, vec3};
 use super::grid::{Grid, Mark, SpaceIntegrator};
 use super::pde::{Material, Rates, State, Tendons, evaluate, pulls, rod_wrench, strains_for};
 use crate::statics::Statics;
+use crate::statics::rod::settle_strains;
 
 /// Most tendons the dynamics takes: the shooting's unknowns (six base strains and a tension
 /// per displacement-driven tendon) fit on stack duals.
 pub(crate) const MAX_TENDONS: usize = 10;
 /// Most unknowns of a step's shooting.
 pub(crate) const MAX_UNKNOWNS: usize = 6 + MAX_TENDONS;
-
-/// Most fixed-point iterations of the balance across a jump.
-const MAX_JUMP_ITERATIONS: usize = 200;
-/// Iterations after the values stopped changing, for the tangents.
-const SETTLE_ITERATIONS: usize = 3;
 
 /// What one step's integration needs besides the unknowns.
 pub(crate) struct Inputs<'a> {
@@ -260,28 +256,14 @@ impl Model {
     ) {
         let h = &inputs.history[col];
         let crossing = (first..tendons.positions.len()).any(|i| tendons.active[i]);
-        let (mut v1, mut u1) = ([y[7], y[8], y[9]], [y[10], y[11], y[12]]);
-        if crossing {
-            let mut settled = None;
-            for k in 0..MAX_JUMP_ITERATIONS {
+        let (v1, u1) = if crossing {
+            settle_strains(([y[7], y[8], y[9]], [y[10], y[11], y[12]]), |v1, u1| {
                 let (f, t) = pulls(tendons, first..tendons.positions.len(), v1, u1);
-                let (v2, u2) = strains_for(mat, inputs.c0, vec3::sub(total_n, f), vec3::sub(total_m, t), h);
-                let close = |a: f64, b: f64| (a - b).abs() <= 4.0 * f64::EPSILON * a.abs().max(b.abs());
-                let same = (0..3).all(|i| close(v2[i].re(), v1[i].re()) && close(u2[i].re(), u1[i].re()));
-                (v1, u1) = (v2, u2);
-                match settled {
-                    None if same => settled = Some(k),
-                    Some(at) if k >= at + SETTLE_ITERATIONS => break,
-                    _ => {}
-                }
-            }
-            if settled.is_none() {
-                let nan = S::from_f64(f64::NAN);
-                (v1, u1) = ([nan; 3], [nan; 3]);
-            }
+                strains_for(mat, inputs.c0, vec3::sub(total_n, f), vec3::sub(total_m, t), h)
+            })
         } else {
-            (v1, u1) = strains_for(mat, inputs.c0, total_n, total_m, h);
-        }
+            strains_for(mat, inputs.c0, total_n, total_m, h)
+        };
         y[7..10].copy_from_slice(&v1);
         y[10..13].copy_from_slice(&u1);
     }

@@ -177,6 +177,39 @@ pub(crate) fn tendon_tangent<S: Scalar>(r: [f64; 2], v: Vec3<S>, u: Vec3<S>) -> 
     vec3::scale(vec3::norm(pb).recip(), pb)
 }
 
+/// Iterates `map` on the strains `(v, u)` from `start` until they change by at most 4 ulps
+/// (an exact comparison can cycle in the last bit), then [`SETTLE_ITERATIONS`] more so that
+/// the tangents of duals (which converge at the same rate, one step behind) settle too; NaN
+/// strains where it does not settle in [`MAX_DISK_ITERATIONS`] (a map that does not
+/// contract), so that the solve fails. The balance across a disk or a point load, in the
+/// statics and in the dynamics.
+pub(crate) fn settle_strains<S: Scalar>(
+    start: (Vec3<S>, Vec3<S>),
+    mut map: impl FnMut(Vec3<S>, Vec3<S>) -> (Vec3<S>, Vec3<S>),
+) -> (Vec3<S>, Vec3<S>) {
+    let (mut v1, mut u1) = start;
+    let mut settled = None;
+    for k in 0..MAX_DISK_ITERATIONS {
+        let (v2, u2) = map(v1, u1);
+        let close = |a: f64, b: f64| (a - b).abs() <= 4.0 * f64::EPSILON * a.abs().max(b.abs());
+        let same = (0..3).all(|i| close(v2[i].re(), v1[i].re()) && close(u2[i].re(), u1[i].re()));
+        (v1, u1) = (v2, u2);
+        match settled {
+            None if same => settled = Some(k),
+            Some(at) if k >= at + SETTLE_ITERATIONS => return (v1, u1),
+            _ => {}
+        }
+    }
+    match settled {
+        // settled near the end of the budget: the values are final
+        Some(_) => (v1, u1),
+        None => {
+            let nan = S::from_f64(f64::NAN);
+            ([nan; 3], [nan; 3])
+        }
+    }
+}
+
 impl Rod {
     /// The derivative of the state along the arc in segment `seg`.
     pub(crate) fn derivative<S: Scalar>(
@@ -354,31 +387,15 @@ impl Rod {
         total_m: Vec3<S>,
         x: &mut State<S>,
     ) {
-        let (v, u) = strains(x);
         let continuing = next.first_tendon..self.tendons.len();
-        let (mut v1, mut u1) = (v, u);
-        let mut settled = None;
-        for k in 0..MAX_DISK_ITERATIONS {
+        let (v1, u1) = settle_strains(strains(x), |v1, u1| {
             let (f1, t1) = self.pulls(continuing.clone(), tensions, v1, u1);
             let (n1, m1) = (vec3::sub(total_n, f1), vec3::sub(total_m, t1));
             let mut v2: Vec3<S> = std::array::from_fn(|i| n1[i] / c::<S>(next.kse[i]));
             v2[2] += S::one();
             let u2: Vec3<S> = std::array::from_fn(|i| m1[i] / c::<S>(next.kbt[i]));
-            // settled to rounding: a change of at most a few ulps (an exact comparison can
-            // cycle in the last bit)
-            let close = |a: f64, b: f64| (a - b).abs() <= 4.0 * f64::EPSILON * a.abs().max(b.abs());
-            let same = (0..3).all(|i| close(v2[i].re(), v1[i].re()) && close(u2[i].re(), u1[i].re()));
-            (v1, u1) = (v2, u2);
-            match settled {
-                None if same => settled = Some(k),
-                Some(at) if k >= at + SETTLE_ITERATIONS => break,
-                _ => {}
-            }
-        }
-        if settled.is_none() {
-            let nan = S::from_f64(f64::NAN);
-            (v1, u1) = ([nan; 3], [nan; 3]);
-        }
+            (v2, u2)
+        });
         x[7..10].copy_from_slice(&v1);
         x[10..13].copy_from_slice(&u1);
     }
