@@ -86,12 +86,18 @@ pub(crate) struct Piece {
     pub mark: Mark,
 }
 
-/// The pieces from the base to the tip, and the number of columns they make.
+/// The pieces from the base to the tip, the number of columns they make, and which columns
+/// hold the stations and the nodes.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Grid {
     pub pieces: Vec<Piece>,
     pub columns: usize,
     pub integrator: SpaceIntegrator,
+    /// The column of each station.
+    pub station_columns: Vec<usize>,
+    /// The columns of the nodes' states (the first stage of each step, the state after each
+    /// jump, the tip), base to tip.
+    pub node_columns: Vec<usize>,
 }
 
 impl Grid {
@@ -117,27 +123,36 @@ impl Grid {
         cuts.extend(points.iter().enumerate().map(|(i, &s)| (s, 1, Mark::Point(i))));
         cuts.extend(stations.iter().enumerate().map(|(i, &s)| (s, 0, Mark::Station(i))));
         cuts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-        let (mut pieces, mut columns) = (Vec::with_capacity(cuts.len()), 1);
-        let (mut segment, mut at, mut segment_end) = (0, 0.0, segments[0].length);
+        let mut pieces = Vec::with_capacity(cuts.len());
+        let (mut station_columns, mut node_columns) = (vec![0; stations.len()], Vec::new());
+        let (mut segment, mut at, mut segment_end, mut col) = (0, 0.0, segments[0].length, 0);
         for (s, _, mark) in cuts {
             // a station at a section end belongs to the section that ends there
             let span = (s.min(segment_end) - at).max(0.0);
             let steps = if span > 0.0 { ((span / ds).round() as usize).max(1) } else { 0 };
             let h = if steps > 0 { span / steps as f64 } else { 0.0 };
             pieces.push(Piece { segment, steps, h, mark });
-            columns += steps * integrator.stages();
+            for _ in 0..steps {
+                node_columns.push(col);
+                col += integrator.stages();
+            }
             at += span;
             match mark {
-                Mark::Point(_) => columns += 1,
+                Mark::Station(i) => station_columns[i] = col,
+                Mark::Point(_) => {
+                    node_columns.push(col);
+                    col += 1;
+                }
                 Mark::SectionEnd => {
-                    columns += 1;
+                    node_columns.push(col);
+                    col += 1;
                     segment += 1;
                     segment_end += segments[segment].length;
                 }
-                Mark::Station(_) | Mark::Tip => {}
+                Mark::Tip => node_columns.push(col),
             }
         }
-        Self { pieces, columns, integrator }
+        Self { pieces, columns: col + 1, integrator, station_columns, node_columns }
     }
 }
 
@@ -182,6 +197,8 @@ mod tests {
         let steps: usize = g.pieces.iter().map(|p| p.steps).sum();
         assert_eq!(steps, 100);
         assert_eq!(g.columns, 1 + 100 + 3); // two point loads and one section end
+        assert_eq!(g.node_columns.len(), g.columns);
+        assert_eq!(g.station_columns, [0, 50, 103]);
         let length: f64 = g.pieces.iter().map(|p| p.h * p.steps as f64).sum();
         assert!((length - 600.0).abs() < 1e-12);
         let rk4 = Grid::new(
@@ -192,5 +209,7 @@ mod tests {
             SpaceIntegrator::Rk4,
         );
         assert_eq!(rk4.columns, 1 + 4 * 100 + 3);
+        assert_eq!(rk4.node_columns.len(), 1 + 100 + 3);
+        assert_eq!(rk4.station_columns, [0, 200, 403]);
     }
 }

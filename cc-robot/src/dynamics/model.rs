@@ -7,6 +7,7 @@ use super::grid::{Grid, Mark, SpaceIntegrator};
 use super::pde::{Material, Rates, State, Tendons, evaluate, pulls, rod_wrench, strains_for};
 use crate::statics::Statics;
 use crate::statics::rod::settle_strains;
+use crate::statics::shooting::complementarity;
 
 /// Most tendons the dynamics takes: the shooting's unknowns (six base strains and a tension
 /// per displacement-driven tendon) fit on stack duals.
@@ -46,10 +47,6 @@ pub(crate) struct Model {
     pub grid: Grid,
     /// Per inner point load: arc length and whether it follows the body.
     pub point_body: Vec<bool>,
-    /// The column of each station.
-    pub station_columns: Vec<usize>,
-    /// The columns of the nodes' states, base to tip.
-    pub node_columns: Vec<usize>,
     /// The driven tendons in order: unknowns `6..`.
     pub driven_tendons: Vec<usize>,
     /// Per driven tendon (in order): the tension's scale in its complementarity (mm/N).
@@ -158,17 +155,21 @@ impl Model {
                 y = next;
                 col += self.grid.integrator.stages();
             }
+            if !matches!(piece.mark, Mark::Station(_)) {
+                // a column of its own before a jump and at the tip: its rates for the history
+                let (_, z) = evaluate(mat, inputs.c0, &tendons, seg.first_tendon, &y, &inputs.history[col]);
+                record(col, &y, &z);
+            }
+            let all = seg.first_tendon..rod.tendons.len();
             match piece.mark {
                 Mark::Station(_) => {}
                 Mark::Point(i) => {
-                    let (_, z) = evaluate(mat, inputs.c0, &tendons, seg.first_tendon, &y, &inputs.history[col]);
-                    record(col, &y, &z);
                     let (mut f, mut m) = (inputs.points[i].0.map(c::<S>), inputs.points[i].1.map(c::<S>));
                     if !self.point_body[i] {
                         let back = Quaternion::new(y[3], y[4], y[5], y[6]).conj();
                         (f, m) = (back.rotate(f), back.rotate(m));
                     }
-                    let (n, mo) = self.total_wrench(mat, inputs, &tendons, seg.first_tendon, &y, col);
+                    let (n, mo) = self.total_wrench(mat, inputs, &tendons, all, &y, col);
                     self.rebalance(
                         mat,
                         inputs,
@@ -182,21 +183,16 @@ impl Model {
                     col += 1;
                 }
                 Mark::SectionEnd => {
-                    let (_, z) = evaluate(mat, inputs.c0, &tendons, seg.first_tendon, &y, &inputs.history[col]);
-                    record(col, &y, &z);
-                    let (n, mo) = self.total_wrench(mat, inputs, &tendons, seg.first_tendon, &y, col);
+                    let (n, mo) = self.total_wrench(mat, inputs, &tendons, all, &y, col);
                     let next = &rod.segments[piece.segment + 1];
                     let next_mat = &self.materials[piece.segment + 1];
                     self.rebalance(next_mat, inputs, &tendons, next.first_tendon, n, mo, &mut y, col + 1);
                     col += 1;
                 }
                 Mark::Tip => {
-                    let (_, z) = evaluate(mat, inputs.c0, &tendons, seg.first_tendon, &y, &inputs.history[col]);
-                    record(col, &y, &z);
-                    let (n, mo) = rod_wrench(mat, inputs.c0, &y, &inputs.history[col]);
-                    let (f, t) =
-                        pulls(&tendons, seg.first_tendon..seg.end_tendon, [y[7], y[8], y[9]], [y[10], y[11], y[12]]);
-                    tip = Some((vec3::add(n, f), vec3::add(mo, t), y));
+                    // the rod's wrench and the pulls of the tendons ending here
+                    let (n, mo) = self.total_wrench(mat, inputs, &tendons, seg.first_tendon..seg.end_tendon, &y, col);
+                    tip = Some((n, mo, y));
                 }
             }
         }
@@ -215,26 +211,25 @@ impl Model {
             let tau = x[6 + k];
             let d = inputs.displacements[i].unwrap_or(0.0);
             let gap = (tau * t.compliance + 1.0) * t.rest - d - lengths[i] - t.motor_distance;
-            residual[6 + k] =
-                if (tau * self.slack_scales[k]).re() <= gap.re() { tau * self.slack_scales[k] } else { gap };
+            residual[6 + k] = complementarity(tau * self.slack_scales[k], gap);
             gaps[k] = gap;
         }
         Outcome { residual, gaps }
     }
 
-    /// The total wrench through the cross-section at column `col` of `mat`: the rod's plus
-    /// the pulls of the tendons `first..` crossing it.
+    /// The wrench at column `col` of `mat`: the rod's plus the pulls of the tendons `range`
+    /// (those crossing the cross-section, or those ending at the tip).
     fn total_wrench<S: Scalar>(
         &self,
         mat: &Material,
         inputs: &Inputs<'_>,
         tendons: &Tendons<'_, S>,
-        first: usize,
+        range: std::ops::Range<usize>,
         y: &State<S>,
         col: usize,
     ) -> (Vec3<S>, Vec3<S>) {
         let (n, m) = rod_wrench(mat, inputs.c0, y, &inputs.history[col]);
-        let (f, t) = pulls(tendons, first..tendons.positions.len(), [y[7], y[8], y[9]], [y[10], y[11], y[12]]);
+        let (f, t) = pulls(tendons, range, [y[7], y[8], y[9]], [y[10], y[11], y[12]]);
         (vec3::add(n, f), vec3::add(m, t))
     }
 

@@ -24,7 +24,7 @@
 use dq_core::{Quaternion, Scalar, Vec3, vec3};
 
 use crate::statics::linalg::solve_spd;
-use crate::statics::rod::{diag, hat_mul, mul_hat, position, tendon_tangent};
+use crate::statics::rod::{diag, position, tendon_tangent, tendon_terms};
 
 /// The state at a node: `p` (0..3), `h` (3..7, `[w, x, y, z]`), `v` (7..10), `u` (10..13),
 /// `q` (13..16), `w` (16..19).
@@ -140,39 +140,8 @@ pub(crate) fn evaluate<S: Scalar>(
     let zero = S::zero();
     let orientation = Quaternion::new(y[3], y[4], y[5], y[6]);
     let (v, u, q, w) = (vec(y, 7), vec(y, 10), vec(y, 13), vec(y, 16));
-    let mut mat = [[zero; 6]; 6];
-    let (mut a_sum, mut b_sum) = ([zero; 3], [zero; 3]);
-    let mut coupled = false;
-    for i in first..tendons.positions.len() {
-        if !tendons.active[i] {
-            continue;
-        }
-        coupled = true;
-        let r = position::<S>(tendons.positions[i]);
-        let pb = vec3::add(vec3::cross(u, r), v);
-        let norm = vec3::norm(pb);
-        let t = vec3::scale(norm.recip(), pb);
-        let k = tendons.tensions[i] / norm;
-        let a: [[S; 3]; 3] =
-            std::array::from_fn(|i| std::array::from_fn(|j| k * (if i == j { S::one() } else { zero } - t[i] * t[j])));
-        let ai = {
-            let uxp = vec3::cross(u, pb);
-            [vec3::dot(a[0], uxp), vec3::dot(a[1], uxp), vec3::dot(a[2], uxp)]
-        };
-        a_sum = vec3::add(a_sum, ai);
-        b_sum = vec3::add(b_sum, vec3::cross(r, ai));
-        let g = mul_hat(a, r);
-        let b = hat_mul(r, a);
-        let hh = mul_hat(b, r);
-        for i in 0..3 {
-            for j in 0..3 {
-                mat[i][j] += a[i][j];
-                mat[i][j + 3] -= g[i][j];
-                mat[i + 3][j] += b[i][j];
-                mat[i + 3][j + 3] -= hh[i][j];
-            }
-        }
-    }
+    let (mut mat, a_sum, b_sum, coupled) =
+        tendon_terms(tendons.positions, first, |i| tendons.active[i], tendons.tensions, v, u);
     for i in 0..3 {
         mat[i][i] += c::<S>(m.kse[i] + c0 * m.bse[i]);
         mat[i + 3][i + 3] += c::<S>(m.kbt[i] + c0 * m.bbt[i]);

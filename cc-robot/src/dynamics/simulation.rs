@@ -6,7 +6,7 @@
 use dq_core::{DualQuaternion, DualVec, Quaternion};
 
 use super::bdf::BdfAlpha;
-use super::grid::{Grid, Mark};
+use super::grid::Grid;
 use super::model::{Inputs, MAX_TENDONS, MAX_UNKNOWNS, Model};
 use super::pde::{Material, Rates, State};
 use super::{Drive, DynamicsError, Scenario};
@@ -213,12 +213,9 @@ impl Simulation {
             });
         }
         let grid = Grid::new(&statics.rod.segments, scenario.nodes, &inner, &scenario.stations, scenario.space);
-        let station_columns = Self::station_columns(&grid, scenario.stations.len());
-        let node_columns = Self::node_columns(&grid);
         let columns = grid.columns;
         let unknowns = 6 + driven_tendons.len();
-        let model =
-            Model { statics, materials, grid, point_body, station_columns, node_columns, driven_tendons, slack_scales };
+        let model = Model { statics, materials, grid, point_body, driven_tendons, slack_scales };
         let mut sim = Self {
             model,
             scenario: scenario.clone(),
@@ -288,40 +285,6 @@ impl Simulation {
                 }
             })
             .collect()
-    }
-
-    /// The column of each station.
-    fn station_columns(grid: &Grid, stations: usize) -> Vec<usize> {
-        let mut columns = vec![0; stations];
-        let mut col = 0;
-        for piece in &grid.pieces {
-            col += piece.steps * grid.integrator.stages();
-            match piece.mark {
-                Mark::Station(i) => columns[i] = col,
-                Mark::Point(_) | Mark::SectionEnd => col += 1,
-                Mark::Tip => {}
-            }
-        }
-        columns
-    }
-
-    /// The columns that hold the nodes' states (the first stage of each step, and the states
-    /// after each jump and at the tip), base to tip.
-    fn node_columns(grid: &Grid) -> Vec<usize> {
-        let mut columns = Vec::with_capacity(grid.columns);
-        let mut col = 0;
-        for piece in &grid.pieces {
-            for _ in 0..piece.steps {
-                columns.push(col);
-                col += grid.integrator.stages();
-            }
-            if matches!(piece.mark, Mark::Point(_) | Mark::SectionEnd) {
-                columns.push(col);
-                col += 1;
-            }
-        }
-        columns.push(col);
-        columns
     }
 
     /// Sets this step's inputs (tensions, displacements, point loads) for time `t`, and
@@ -557,7 +520,7 @@ impl Simulation {
         snap.t = t;
         snap.iterations = iterations;
         snap.stations.clear();
-        for (&s, &col) in self.scenario.stations.iter().zip(&self.model.station_columns) {
+        for (&s, &col) in self.scenario.stations.iter().zip(&self.model.grid.station_columns) {
             snap.stations.push(Station { s, pose: statics.place_at(s, frame(&self.states[col])) });
         }
         let tip = self.states[self.states.len() - 1];
@@ -708,6 +671,7 @@ impl Simulation {
     pub fn backbone(&self) -> Vec<[f64; 3]> {
         let base = &self.model.statics.base;
         self.model
+            .grid
             .node_columns
             .iter()
             .map(|&c| base.transform_point([self.states[c][0], self.states[c][1], self.states[c][2]]))

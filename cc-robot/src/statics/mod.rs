@@ -46,7 +46,7 @@ mod load;
 pub(crate) mod rod;
 mod schedule;
 mod sensitivity;
-mod shooting;
+pub(crate) mod shooting;
 mod station;
 
 use cc_description::{LinkSpec, Mechanics, PoseSpec};

@@ -139,7 +139,7 @@ pub(crate) fn diag<S: Scalar>(k: [f64; 3], a: Vec3<S>) -> Vec3<S> {
 }
 
 /// `r^ m` for `r = (x, y, 0)`: the cross product matrix applied from the left.
-pub(crate) fn hat_mul<S: Scalar>(r: Vec3<S>, m: [[S; 3]; 3]) -> [[S; 3]; 3] {
+fn hat_mul<S: Scalar>(r: Vec3<S>, m: [[S; 3]; 3]) -> [[S; 3]; 3] {
     std::array::from_fn(|i| {
         std::array::from_fn(|j| match i {
             0 => r[1] * m[2][j] - r[2] * m[1][j],
@@ -150,7 +150,7 @@ pub(crate) fn hat_mul<S: Scalar>(r: Vec3<S>, m: [[S; 3]; 3]) -> [[S; 3]; 3] {
 }
 
 /// `m r^`.
-pub(crate) fn mul_hat<S: Scalar>(m: [[S; 3]; 3], r: Vec3<S>) -> [[S; 3]; 3] {
+fn mul_hat<S: Scalar>(m: [[S; 3]; 3], r: Vec3<S>) -> [[S; 3]; 3] {
     // (m r^)_ij = sum_k m_ik r^_kj, with r^ = [[0, -z, y], [z, 0, -x], [-y, x, 0]]
     std::array::from_fn(|i| {
         [m[i][1] * r[2] - m[i][2] * r[1], m[i][2] * r[0] - m[i][0] * r[2], m[i][0] * r[1] - m[i][1] * r[0]]
@@ -175,6 +175,57 @@ fn rod_loads<S: Scalar>(seg: &Segment, v: Vec3<S>, u: Vec3<S>) -> (Vec3<S>, Vec3
 pub(crate) fn tendon_tangent<S: Scalar>(r: [f64; 2], v: Vec3<S>, u: Vec3<S>) -> Vec3<S> {
     let pb = vec3::add(vec3::cross(u, position(r)), v);
     vec3::scale(vec3::norm(pb).recip(), pb)
+}
+
+/// The tendons' part of the rod's `(v', u')` system at strains `(v, u)`, for the tendons
+/// `first..` for which `pulls(i)` holds (an exact zero tension contributes exactly nothing):
+/// the matrix `sum W_i^T A_i W_i`, the right-hand sides' `sum a_i` and `sum r_i x a_i`, and
+/// whether any tendon pulls. The statics and the dynamics add their own stiffness to it.
+#[allow(clippy::type_complexity)]
+pub(crate) fn tendon_terms<S: Scalar>(
+    positions: &[[f64; 2]],
+    first: usize,
+    pulls: impl Fn(usize) -> bool,
+    tensions: &[S],
+    v: Vec3<S>,
+    u: Vec3<S>,
+) -> ([[S; 6]; 6], Vec3<S>, Vec3<S>, bool) {
+    let zero = S::zero();
+    let mut m = [[zero; 6]; 6];
+    let (mut a_sum, mut b_sum) = ([zero; 3], [zero; 3]);
+    let mut coupled = false;
+    for (i, r) in positions.iter().enumerate().skip(first) {
+        if !pulls(i) {
+            continue;
+        }
+        coupled = true;
+        let tau = tensions[i];
+        let r = position::<S>(*r);
+        let pb = vec3::add(vec3::cross(u, r), v);
+        let n = vec3::norm(pb);
+        let t = vec3::scale(n.recip(), pb);
+        let k = tau / n;
+        let a: [[S; 3]; 3] =
+            std::array::from_fn(|i| std::array::from_fn(|j| k * (if i == j { S::one() } else { zero } - t[i] * t[j])));
+        let ai = {
+            let w = vec3::cross(u, pb);
+            [vec3::dot(a[0], w), vec3::dot(a[1], w), vec3::dot(a[2], w)]
+        };
+        a_sum = vec3::add(a_sum, ai);
+        b_sum = vec3::add(b_sum, vec3::cross(r, ai));
+        let g = mul_hat(a, r); // A r^ (G_i = -A r^)
+        let b = hat_mul(r, a); // r^ A
+        let h = mul_hat(b, r); // r^ A r^ (H_i = -r^ A r^)
+        for i in 0..3 {
+            for j in 0..3 {
+                m[i][j] += a[i][j];
+                m[i][j + 3] -= g[i][j];
+                m[i + 3][j] += b[i][j];
+                m[i + 3][j + 3] -= h[i][j];
+            }
+        }
+    }
+    (m, a_sum, b_sum, coupled)
 }
 
 /// Iterates `map` on the strains `(v, u)` from `start` until they change by at most 4 ulps
@@ -223,41 +274,8 @@ impl Rod {
         let v = [x[7], x[8], x[9]];
         let u = [x[10], x[11], x[12]];
         let zero = S::zero();
-        let mut m = [[zero; 6]; 6];
-        let (mut a_sum, mut b_sum) = ([zero; 3], [zero; 3]);
-        let mut coupled = false;
-        for (i, r) in self.tendons.iter().enumerate().skip(seg.first_tendon) {
-            if tensions.is_idle(i) {
-                continue; // an exact zero contributes exactly nothing
-            }
-            coupled = true;
-            let tau = tensions.values[i];
-            let r = position::<S>(*r);
-            let pb = vec3::add(vec3::cross(u, r), v);
-            let n = vec3::norm(pb);
-            let t = vec3::scale(n.recip(), pb);
-            let k = tau / n;
-            let a: [[S; 3]; 3] = std::array::from_fn(|i| {
-                std::array::from_fn(|j| k * (if i == j { S::one() } else { zero } - t[i] * t[j]))
-            });
-            let ai = {
-                let w = vec3::cross(u, pb);
-                [vec3::dot(a[0], w), vec3::dot(a[1], w), vec3::dot(a[2], w)]
-            };
-            a_sum = vec3::add(a_sum, ai);
-            b_sum = vec3::add(b_sum, vec3::cross(r, ai));
-            let g = mul_hat(a, r); // A r^ (G_i = -A r^)
-            let b = hat_mul(r, a); // r^ A
-            let h = mul_hat(b, r); // r^ A r^ (H_i = -r^ A r^)
-            for i in 0..3 {
-                for j in 0..3 {
-                    m[i][j] += a[i][j];
-                    m[i][j + 3] -= g[i][j];
-                    m[i + 3][j] += b[i][j];
-                    m[i + 3][j + 3] -= h[i][j];
-                }
-            }
-        }
+        let (mut m, a_sum, b_sum, coupled) =
+            tendon_terms(&self.tendons, seg.first_tendon, |i| !tensions.is_idle(i), tensions.values, v, u);
         for i in 0..3 {
             m[i][i] += c::<S>(seg.kse[i]);
             m[i + 3][i + 3] += c::<S>(seg.kbt[i]);

@@ -14,7 +14,7 @@ use super::{Load, LoadFrame, Statics};
 /// semismooth Newton on the complementarity: each step solves the taut (`b = 0`) or the slack
 /// (`a = 0`) equation of every tendon, whichever is active at the iterate, so once the set
 /// of slack tendons is right it converges as fast as with given tensions.
-fn complementarity<S: Scalar>(a: S, b: S) -> S {
+pub(crate) fn complementarity<S: Scalar>(a: S, b: S) -> S {
     if a.re() <= b.re() { a } else { b }
 }
 
