@@ -11,6 +11,11 @@
 //! with `a` in `[-0.5, 0]`, second order throughout (exact on quadratics): `a = 0` is BDF2,
 //! which damps the highest frequencies (L-stable), `a = -0.5` the trapezoidal rule, which
 //! damps nothing; values between blend the two.
+//!
+//! The first step from rest is one implicit Euler step (`x_t(1) = (x(1) - x(0)) / dt`):
+//! BDF-alpha's own start (`x(-1) = x(0)`, `x_t(0) = 0`) assumes no acceleration at `t = 0`,
+//! which a load let go at `t = 0` breaks, and the error it leaves in the rates is first
+//! order in `dt` for the whole run. One Euler step errs by `O(dt^2)` once.
 
 /// The coefficients of BDF-alpha for one time step `dt` (s) and `alpha`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -32,8 +37,26 @@ impl BdfAlpha {
 
     /// The history of the first step after rest at `x0` (the same value at every earlier
     /// step, no rate): `(c1 + c2) x0`.
+    #[cfg(test)]
     pub(crate) fn at_rest(&self, x0: f64) -> f64 {
         (self.c1 + self.c2) * x0
+    }
+
+    /// The weight of the present value in the first step, implicit Euler's `1 / dt`.
+    pub(crate) fn first_c0(&self) -> f64 {
+        -self.c1 / 2.0
+    }
+
+    /// The history of the first (implicit Euler) step from rest at `x0`: `-x0 / dt`.
+    pub(crate) fn first_history(&self, x0: f64) -> f64 {
+        -self.first_c0() * x0
+    }
+
+    /// The history of the second step from the first step's value `x1` and the start's
+    /// `x0`: BDF-alpha's with the first step's rate `(x1 - x0) / dt`.
+    pub(crate) fn after_first(&self, x1: f64, x0: f64) -> f64 {
+        let rate = self.first_c0() * (x1 - x0);
+        self.c1 * x1 + self.c2 * x0 + self.d1 * rate
     }
 
     /// The history of the next step from this step's value `x`, the previous step's value
@@ -74,6 +97,44 @@ mod tests {
             assert!(worst(alpha, |t| 2.0 - 3.0 * t, |_| -3.0) < 1e-12, "alpha {alpha}");
             assert!(worst(alpha, |t| 1.0 + t - 4.0 * t * t, |t| 1.0 - 8.0 * t) < 1e-11, "alpha {alpha}");
             assert!(worst(alpha, |t| t * t * t, |t| 3.0 * t * t) > 1e-5, "alpha {alpha}");
+        }
+    }
+
+    #[test]
+    fn the_euler_start_is_exact_on_lines_and_second_order_after_it() {
+        // x = 2 + 3 t from t = 0 (a rate at the start: no longer at rest)
+        for alpha in [-0.5, -0.2, 0.0] {
+            let dt = 0.01;
+            let b = BdfAlpha::new(dt, alpha);
+            let x = |t: f64| 2.0 + 3.0 * t;
+            assert!((b.first_c0() * x(dt) + b.first_history(x(0.0)) - 3.0).abs() < 1e-10);
+            let h2 = b.after_first(x(dt), x(0.0));
+            assert!((b.c0 * x(2.0 * dt) + h2 - 3.0).abs() < 1e-10, "alpha {alpha}");
+        }
+    }
+
+    #[test]
+    fn a_start_with_a_rate_errs_by_dt_at_rest_and_not_with_euler() {
+        // x_t = 1 from t = 0 on (a velocity that starts at once, as a load let go gives
+        // the acceleration): x(n) solved from c0 x(n) + x_h(n) = 1, ten steps
+        let end_error = |dt: f64, alpha: f64, euler: bool| {
+            let b = BdfAlpha::new(dt, alpha);
+            let x0 = 0.0;
+            let x1 = if euler { (1.0 - b.first_history(x0)) / b.first_c0() } else { (1.0 - b.at_rest(x0)) / b.c0 };
+            let mut h = if euler { b.after_first(x1, x0) } else { b.advance(x1, x0, b.at_rest(x0)) };
+            let mut x = x1;
+            for _ in 2..=10 {
+                let next = (1.0 - h) / b.c0;
+                h = b.advance(next, x, h);
+                x = next;
+            }
+            (x - 10.0 * dt).abs()
+        };
+        for alpha in [-0.5, -0.2, 0.0] {
+            assert!(end_error(0.01, alpha, true) < 1e-12, "alpha {alpha}");
+            // at rest, BDF2 takes 2/3 of the first step's rise and keeps the lag
+            let lag = end_error(0.01, alpha, false);
+            assert!(lag > 1e-4 && (end_error(0.005, alpha, false) / lag - 0.5).abs() < 0.1, "alpha {alpha}: {lag}");
         }
     }
 

@@ -13,10 +13,16 @@ use crate::statics::PointLoad;
 ///   `B_bt u_t`.
 /// - `air`: `C` (kg/m^2, that is N s^2/m^3 per m of rod), the quadratic drag `C q |q|`
 ///   per length against the cross-section's velocity `q` (body frame).
+/// - `ratio`: `d` (s), damping proportional to each section's stiffness, added to the two
+///   above: `B_se += d K_se`, `B_bt += d K_bt`. This is the damping of SoRoSim's
+///   tip-release reference runs as opencr-mujoco applies them (their files' "damping
+///   ratio" times the stiffness); every mode then decays at `d omega^2 / 2` (1/s).
+///   SoRoSim's own material damping `eta` (Pa s) is `B_bt = eta diag(3 I, 3 I, J)`,
+///   `B_se = eta diag(A, A, 3 A)`: the same in bending and extension for `d = 3 eta / E`.
 ///
 /// ```
 /// let d = cc_robot::dynamics::Damping::default();
-/// assert_eq!(d.bending, [0.0; 3]);
+/// assert_eq!((d.bending, d.ratio), ([0.0; 3], 0.0));
 /// ```
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Damping {
@@ -26,6 +32,8 @@ pub struct Damping {
     pub bending: [f64; 3],
     /// `C` (kg/m^2).
     pub air: [f64; 3],
+    /// `d` (s): `B += d K` in every section.
+    pub ratio: f64,
 }
 
 /// How a tendon is driven in time.
@@ -198,6 +206,9 @@ impl Scenario {
             if v.iter().any(|x| !(x.is_finite() && *x >= 0.0)) {
                 return bad(name, format!("must be finite and at least 0, got {v:?}"));
             }
+        }
+        if !(d.ratio.is_finite() && d.ratio >= 0.0) {
+            return bad("damping.ratio", format!("must be a time of at least 0 s, got {}", d.ratio));
         }
         if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
             return bad("tolerance", format!("must be positive, got {}", self.tolerance));

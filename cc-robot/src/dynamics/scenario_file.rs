@@ -9,6 +9,7 @@
 //! alpha = 0.0                 # BDF-alpha, in [-0.5, 0]
 //! gravity = [-9.81, 0, 0]     # m/s^2, base frame
 //! damping = { shear = [0, 0, 0], bending = [5e-4, 5e-4, 5e-4], air = [1e-4, 1e-4, 1e-4] }   # SI: N s, N m^2 s, kg/m^2
+//! # or, proportional to the stiffness as SoRoSim's reference runs: damping = { ratio = 0.0041 }   # s
 //! stations = [357.2, 714.4]   # mm: the poses recorded at every step
 //! [[loads]]                   # point wrenches: at (mm), force (N), moment (N mm), frame, until (s)
 //! at = 714.4
@@ -42,7 +43,7 @@ pub const SCENARIO_KEYS: [&str; 13] = [
     "tolerance",
     "max_iterations",
 ];
-const DAMPING_KEYS: [&str; 3] = ["shear", "bending", "air"];
+const DAMPING_KEYS: [&str; 4] = ["shear", "bending", "air", "ratio"];
 const LOAD_KEYS: [&str; 5] = ["at", "force", "moment", "frame", "until"];
 const TENDON_KEYS: [&str; 3] = ["label", "displacement", "tension"];
 
@@ -176,13 +177,16 @@ impl ScenarioFile {
             };
         }
         if let Some(v) = get("damping") {
-            let d = v.as_table().ok_or_else(|| file("`damping` takes a table { shear, bending, air }".to_owned()))?;
+            let d = v
+                .as_table()
+                .ok_or_else(|| file("`damping` takes a table { shear, bending, air, ratio }".to_owned()))?;
             unknown_keys(d, &DAMPING_KEYS, "damping.")?;
             let part = |k: &str| d.get(k).map(|v| vector(v, &format!("damping.{k}"))).transpose();
             s.damping = Damping {
                 shear: part("shear")?.unwrap_or([0.0; 3]),
                 bending: part("bending")?.unwrap_or([0.0; 3]),
                 air: part("air")?.unwrap_or([0.0; 3]),
+                ratio: d.get("ratio").map(|v| number(v, "damping.ratio")).transpose()?.unwrap_or(0.0),
             };
         }
         if let Some(v) = get("stations") {

@@ -259,8 +259,9 @@ impl Simulation {
     }
 
     /// Each segment's material in the units of the rod's equations: damping from SI
-    /// (`B_bt` N m^2 s to N mm^2 s, `C` kg/m^2 to t/mm^2), masses in tonnes, gravity in the
-    /// rod's local frame.
+    /// (`B_bt` N m^2 s to N mm^2 s, `C` kg/m^2 to t/mm^2) plus the stiffness-proportional
+    /// part (`d K`, already N s and N mm^2 s), masses in tonnes, gravity in the rod's local
+    /// frame.
     fn materials(statics: &Statics, scenario: &Scenario) -> Vec<Material> {
         let gravity = statics.to_local(scenario.gravity);
         let d = &scenario.damping;
@@ -276,8 +277,8 @@ impl Simulation {
                 Material {
                     kse: seg.kse,
                     kbt: seg.kbt,
-                    bse: d.shear,
-                    bbt: d.bending.map(|b| b * 1e6),
+                    bse: std::array::from_fn(|i| d.shear[i] + d.ratio * seg.kse[i]),
+                    bbt: std::array::from_fn(|i| d.bending[i] * 1e6 + d.ratio * seg.kbt[i]),
                     drag: d.air.map(|c| c * 1e-9),
                     rho_a: rho * m.area(),
                     rho_j: [rho * i, rho * i, 2.0 * rho * i],
@@ -487,7 +488,8 @@ impl Simulation {
     }
 
     /// The initial equilibrium: the statics' Cosserat solve for the start, refined in the
-    /// simulation's discretisation with `c0 = 0` and no history; the history at rest.
+    /// simulation's discretisation with `c0 = 0` and no history; the history of a first
+    /// implicit Euler step from rest.
     fn initial_equilibrium(&mut self) -> Result<(), DynamicsError> {
         self.set_inputs(0.0);
         let mut load = Load::tensions(self.tensions.clone()).with_gravity(self.scenario.gravity);
@@ -502,7 +504,7 @@ impl Simulation {
         for col in 0..self.rates.len() {
             self.previous[col] = self.rates[col];
             for k in 0..18 {
-                self.history[col][k] = self.bdf.at_rest(self.rates[col][k]);
+                self.history[col][k] = self.bdf.first_history(self.rates[col][k]);
             }
         }
         Ok(())
@@ -562,7 +564,10 @@ impl Simulation {
                 self.x[i] = 2.0 * now[i] - self.x_before[i];
             }
         }
-        let iterations = match self.newton(t, self.bdf.c0) {
+        // the first step is implicit Euler (see `bdf`): a load let go at t = 0 accelerates
+        // the rod at once, which BDF-alpha's start at rest would lag by O(dt)
+        let c0 = if self.step == 0 { self.bdf.first_c0() } else { self.bdf.c0 };
+        let iterations = match self.newton(t, c0) {
             Ok(k) => k,
             Err(e) => {
                 self.x = now;
@@ -570,12 +575,14 @@ impl Simulation {
             }
         };
         self.x_before = now;
+        let first = self.step == 0;
         self.step += 1;
         self.accept(t, iterations);
         for col in 0..self.rates.len() {
             for k in 0..18 {
                 let (now, before, h) = (self.rates[col][k], self.previous[col][k], self.history[col][k]);
-                self.history[col][k] = self.bdf.advance(now, before, h);
+                self.history[col][k] =
+                    if first { self.bdf.after_first(now, before) } else { self.bdf.advance(now, before, h) };
             }
             self.previous[col] = self.rates[col];
         }
@@ -707,7 +714,7 @@ mod tests {
             dt: 0.05,
             nodes: 30,
             gravity: [-9.81, 0.0, 2.0],
-            damping: crate::dynamics::Damping { shear: [1e-3; 3], bending: [5e-4; 3], air: [1e-4; 3] },
+            damping: crate::dynamics::Damping { shear: [1e-3; 3], bending: [5e-4; 3], air: [1e-4; 3], ratio: 1e-4 },
             loads: vec![
                 HeldLoad { load: PointLoad::new(300.0, [0.01, 0.02, 0.0], [0.5, 0.0, 0.0]), until: None },
                 HeldLoad {

@@ -134,6 +134,11 @@ fn bad_scenarios_are_errors_that_name_the_field() {
     let beyond = HeldLoad { load: PointLoad::new(800.0, [0.0; 3], [0.0; 3]), until: None };
     assert!(err(Scenario { loads: vec![beyond], ..Default::default() }).contains("beyond the backbone"));
     assert!(err(Scenario { stations: vec![-1.0], ..Default::default() }).contains("station"));
+    let negative = Damping { ratio: -1e-3, ..Default::default() };
+    assert!(
+        err(Scenario { damping: negative, ..Default::default() })
+            .contains("damping.ratio must be a time of at least 0 s")
+    );
     // a robot without a density has no mass
     let e = Simulation::new(&cc_robot::presets::peer_robot(), &Scenario::default()).unwrap_err();
     assert!(matches!(e, DynamicsError::Unsupported { .. }), "{e}");
@@ -146,10 +151,18 @@ fn bad_scenarios_are_errors_that_name_the_field() {
         ("[[loads]]\nforce = [0, 0, 0]", "`loads[1].at` (mm) is missing"),
         ("[[loads]]\nat = 1\nframe = \"tool\"", "\"world\" (or \"base\") or \"body\""),
         ("nodes = 2.5", "nodes must be a whole number"),
+        ("damping = { ratio = \"high\" }", "`damping.ratio` takes a number"),
+        ("damping = { ration = 1e-3 }", "unknown key `damping.ration`"),
     ] {
         let e = ScenarioFile::from_toml(text).unwrap_err().to_string();
         assert!(e.contains(says), "{text}: {e}");
     }
+}
+
+#[test]
+fn a_damping_ratio_in_a_file_is_the_scenarios() {
+    let file = ScenarioFile::from_toml("damping = { ratio = 0.0041, bending = [1e-4, 1e-4, 0] }").unwrap();
+    assert_eq!(file.scenario.damping, Damping { ratio: 0.0041, bending: [1e-4, 1e-4, 0.0], ..Default::default() });
 }
 
 #[test]
@@ -195,4 +208,47 @@ fn rk4_along_the_arc_converges_at_fourth_order_and_euler_at_first() {
     let euler: Vec<f64> = [17, 33].iter().map(|&n| (tip_after(n, SpaceIntegrator::Euler) - reference).abs()).collect();
     // by about 2
     assert!(euler[1] > euler[0] / 3.0 && euler[1] < euler[0] / 1.5, "{euler:?}");
+}
+
+/// The steel rod (600 mm, radius 0.8 mm, E 200 GPa, 7870 kg/m^3) as a cantilever without
+/// gravity, let go from a small tip force, with damping proportional to the stiffness
+/// (`ratio`): its period and decay against Euler-Bernoulli theory, an independent formula
+/// (the first mode's `omega = (1.8751 / L)^2 sqrt(E I / rho A)`, which every mode of
+/// `B = d K` damps at `d omega^2 / 2`, ratio `zeta = d omega / 2`).
+#[test]
+fn a_small_swing_has_the_cantilevers_period_and_the_dampings_decay() {
+    let rod = Chain::from_toml(include_str!("../../robots/sorosim_steel.toml")).unwrap();
+    let d = 0.0027;
+    let scenario = Scenario {
+        duration: 1.6,
+        dt: 0.001,
+        nodes: 21,
+        damping: Damping { ratio: d, ..Default::default() },
+        stations: vec![600.0],
+        loads: vec![HeldLoad { load: PointLoad::new(600.0, [0.005, 0.0, 0.0], [0.0; 3]), until: Some(0.0) }],
+        ..Default::default()
+    };
+    let states = Simulation::new(&rod, &scenario).unwrap().run().unwrap();
+    let x: Vec<(f64, f64)> = states.iter().map(|s| (s.t, s.tip_position()[0])).collect();
+    // theory (SI)
+    let (e, rho, r, l): (f64, f64, f64, f64) = (200e9, 7870.0, 0.8e-3, 0.6);
+    let omega = (1.875_104_068_7_f64 / l).powi(2) * (e * r * r / (4.0 * rho)).sqrt();
+    let zeta = d * omega / 2.0;
+    let period = 2.0 * std::f64::consts::PI / (omega * (1.0 - zeta * zeta).sqrt());
+    // after 0.3 s (the higher modes, damped at d omega_k^2 / 2 >= 20/s, are gone): the
+    // downward zero crossings and the peaks
+    let late: Vec<(f64, f64)> = x.iter().copied().filter(|(t, _)| *t > 0.3).collect();
+    let crossings: Vec<f64> = late
+        .windows(2)
+        .filter(|w| w[0].1 > 0.0 && w[1].1 <= 0.0)
+        .map(|w| w[0].0 + (w[1].0 - w[0].0) * w[0].1 / (w[0].1 - w[1].1))
+        .collect();
+    assert!(crossings.len() >= 3, "{crossings:?}");
+    let measured = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+    // measured 1.3e-4 long at 1 ms (BDF2's phase error, second order: 1e-5 at 0.25 ms)
+    assert!((measured / period - 1.0).abs() < 3e-4, "period {measured} s against {period} s");
+    let peaks: Vec<f64> = late.windows(3).filter(|w| w[1].1 > w[0].1 && w[1].1 >= w[2].1).map(|w| w[1].1).collect();
+    let rate = (peaks[0] / peaks[peaks.len() - 1]).ln() / ((peaks.len() - 1) as f64 * measured);
+    // measured 0.5235/s against 0.5236/s
+    assert!((rate / (zeta * omega) - 1.0).abs() < 0.005, "decay {rate}/s against {}/s", zeta * omega);
 }

@@ -26,6 +26,7 @@ pub mod reference_fk;
 pub mod reproduce;
 pub mod simulation_output;
 pub mod sorosim;
+pub mod sorosim_release;
 pub mod statics_plot;
 pub mod till;
 pub mod trajectory_plot;

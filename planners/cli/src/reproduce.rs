@@ -48,8 +48,9 @@ pub struct ReproduceOptions {
     pub meta_repeats: usize,
     /// Seed of the metaheuristics.
     pub seed: u64,
-    /// Skip the comparisons at settings finer than the references' own (Till's dynamics at
-    /// 800 nodes and 12.5 ms: 2 s optimised, a minute unoptimised, as the tests build it).
+    /// Shorten the long comparisons: Till's dynamics at his settings only (800 nodes and
+    /// 12.5 ms: 2 s optimised, a minute unoptimised, as the tests build it), SoRoSim's tip
+    /// releases over their first 0.25 s (the ten 10 s runs take about 3.5 s optimised).
     pub quick: bool,
 }
 
@@ -101,6 +102,8 @@ pub struct Report {
     pub calibration: crate::calibration_plot::Hardware,
     /// Till's tendon robot in time against his solver (beyond the paper).
     pub till: crate::till::TillReport,
+    /// SoRoSim's ten tip releases of the steel rod (beyond the paper).
+    pub release: crate::sorosim_release::ReleaseReport,
 }
 
 fn write(path: &Path, text: &str) -> Result<(), AppError> {
@@ -113,19 +116,19 @@ fn median(mut v: Vec<Duration>) -> f64 {
     v.get(v.len() / 2).map_or(0.0, Duration::as_secs_f64)
 }
 
-/// Runs everything and writes the seventeen files into `options.out` (the last, `robot.html`,
+/// Runs everything and writes the nineteen files into `options.out` (the last, `robot.html`,
 /// is the page of `ccrobot view` for the paper robot); `progress(done, total, what)`
 /// is called as work proceeds.
 ///
 /// ```no_run
 /// let report = ccrobot::reproduce::run(&Default::default(), &mut |_, _, _| {}).unwrap();
-/// assert_eq!(report.files.len(), 17);
+/// assert_eq!(report.files.len(), 19);
 /// ```
 pub fn run(options: &ReproduceOptions, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Report, AppError> {
     std::fs::create_dir_all(&options.out)
         .map_err(|e| AppError::Output { path: options.out.display().to_string(), message: e.to_string() })?;
     let robot = presets::paper_robot();
-    let total = 15 + 7;
+    let total = 15 + 8;
     let table = table1(&robot, options, &mut |done, what| progress(done, total, what))?;
     let mut files = Vec::new();
     let csv = options.out.join("table1.csv");
@@ -155,11 +158,25 @@ pub fn run(options: &ReproduceOptions, progress: &mut dyn FnMut(usize, usize, &s
     progress(21, total, "dynamics (Till's tendon robot)");
     let till = crate::till::reproduce(&options.out, !options.quick)?;
     files.extend(till.files.clone());
+    progress(22, total, "dynamics (SoRoSim tip releases)");
+    let release = crate::sorosim_release::reproduce(&options.out, options.quick)?;
+    files.extend(release.files.clone());
     let page = options.out.join("robot.html");
     write(&page, &crate::view::page(&robot, None, None)?)?;
     files.push(page);
-    progress(22, total, "done");
-    Ok(Report { table, files, figure6_max_error, figure5_max_dq_error, statics, obstacles, sorosim, calibration, till })
+    progress(23, total, "done");
+    Ok(Report {
+        table,
+        files,
+        figure6_max_error,
+        figure5_max_dq_error,
+        statics,
+        obstacles,
+        sorosim,
+        calibration,
+        till,
+        release,
+    })
 }
 
 fn table1(

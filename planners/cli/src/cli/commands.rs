@@ -413,8 +413,8 @@ pub struct ReproduceArgs {
     /// Seed of the metaheuristics.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Skip the comparisons at settings finer than the references' own (Till's dynamics at
-    /// 800 nodes: 2 s in a release build, a minute in a debug one).
+    /// Shorten the long comparisons: Till's dynamics at his settings only (not at 800
+    /// nodes), SoRoSim's tip releases over their first 0.25 s (not 10 s).
     #[arg(long)]
     quick: bool,
 }
@@ -484,7 +484,7 @@ pub fn reproduce(a: &ReproduceArgs) -> Result<i32, CliError> {
             );
         }
     }
-    for line in &report.till.lines {
+    for line in report.till.lines.iter().chain(&report.release.lines) {
         println!("{line}");
     }
     for f in &report.files {

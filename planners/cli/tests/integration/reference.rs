@@ -36,3 +36,45 @@ fn the_cosserat_statics_reproduces_sorosims_steel_rod() {
     // the clamp: the first station is the base
     assert!(compared.iter().all(|c| c.errors[0] < 1e-12));
 }
+
+/// SoRoSim's tip releases (opencr-mujoco's data, MIT): run 9, one of the two with the
+/// largest errors, over its first second at the reproduction's settings (1 ms, 21 nodes);
+/// `ccrobot reproduce` runs all ten over 10 s.
+#[test]
+fn the_dynamics_follows_a_sorosim_tip_release() {
+    use ccrobot::sorosim_release::{RUNS, Settings, compare, read};
+    let run = read(RUNS[8]).unwrap();
+    assert_eq!((run.damping_ratio, run.samples.len()), (0.0039, 2001));
+    let c = compare(&run, &Settings { duration: 1.0, ..Settings::default() }).unwrap();
+    assert_eq!(c.samples.len(), 201);
+    // at t = 0 the held equilibrium, within 0.11 mm (the file rounds to 0.1 mm)
+    assert!(c.samples[0].tip_distance < 0.2 && c.samples[0].mid_distance < 0.2, "{:?}", c.samples[0]);
+    // measured: tip RMS 1.37 mm, middle 0.47 mm over the first second (the swing is
+    // largest then; 0.94 and 0.32 over the whole 10 s)
+    assert!(c.tip_rms < 1.5 && c.mid_rms < 0.55, "tip {} middle {}", c.tip_rms, c.mid_rms);
+    // the swing is there: the tip moves hundreds of mm
+    let xs: Vec<f64> = c.samples.iter().map(|s| s.tip[0]).collect();
+    let span = xs.iter().copied().fold(f64::MIN, f64::max) - xs.iter().copied().fold(f64::MAX, f64::min);
+    assert!(span > 200.0, "{span}");
+}
+
+#[test]
+fn a_time_step_that_does_not_divide_the_sampling_interval_is_refused() {
+    use ccrobot::sorosim_release::{RUNS, Settings, compare, read};
+    let run = read(RUNS[0]).unwrap();
+    let e = compare(&run, &Settings { dt: 0.003, duration: 0.01, ..Settings::default() }).unwrap_err();
+    assert!(e.to_string().contains("must divide the reference's 5 ms"), "{e}");
+    assert!(read("1\t2\n").is_err());
+}
+
+/// The example scenario file of run 1 is the reproduction's scenario.
+#[test]
+fn the_scenario_file_of_release_1_is_the_reproductions() {
+    use ccrobot::sorosim_release::{RUNS, Settings, read, scenario};
+    let file = cc_robot::dynamics::ScenarioFile::from_toml(include_str!(
+        "../../../../cc-robot/scenarios/sorosim_release_1.toml"
+    ))
+    .unwrap();
+    assert_eq!(file.robot.as_deref(), Some("../robots/sorosim_steel.toml"));
+    assert_eq!(file.scenario, scenario(&read(RUNS[0]).unwrap(), &Settings::default()));
+}

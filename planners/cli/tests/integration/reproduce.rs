@@ -1,11 +1,12 @@
-//! `ccrobot reproduce` writes the seventeen files with the right structure and numbers.
+//! `ccrobot reproduce` writes the nineteen files with the right structure and numbers.
 
 use crate::ccrobot;
 
 #[test]
 fn reproduce_writes_all_files() {
     let dir = std::env::temp_dir().join(format!("ccrobot-reproduce-{}", std::process::id()));
-    // --quick: Till's dynamics at his settings only (at 800 nodes it takes a minute unoptimised)
+    // --quick: Till's dynamics at his settings only (at 800 nodes it takes a minute
+    // unoptimised), SoRoSim's releases over 0.25 s
     let (status, stdout, stderr) = ccrobot(&["reproduce", "--repeats", "3", "--quick", "--out", dir.to_str().unwrap()]);
     assert_eq!(status, 0, "{stderr}");
     for f in [
@@ -25,6 +26,8 @@ fn reproduce_writes_all_files() {
         "calibration.png",
         "till.csv",
         "till.png",
+        "sorosim_release.csv",
+        "sorosim_release.png",
         "robot.html",
     ] {
         assert!(dir.join(f).metadata().map(|m| m.len() > 100).unwrap_or(false), "{f}");
