@@ -45,7 +45,7 @@ pub enum DynamicsError {
     Statics(#[from] StaticsError),
     /// A time step whose shooting did not meet the tolerance: the simulation stops there.
     #[error(
-        "the step to t = {t} s did not converge: scaled residual {residual:.3e} after {iterations} Newton iterations (tolerance {tolerance:e}); a smaller dt or more nodes may help"
+        "the step to t = {t} s did not converge: scaled residual {residual:.3e} after {iterations} Newton iterations (tolerance {tolerance:e}); {advice}"
     )]
     StepNotConverged {
         /// The time of the step (s).
@@ -56,5 +56,10 @@ pub enum DynamicsError {
         residual: f64,
         /// The tolerance.
         tolerance: f64,
+        /// What may help: where the shooting amplifies rounding a millionfold or more along
+        /// the rod (stiff, light rods at small time steps: bending grows like
+        /// `exp((rho A c0^2 / (E I + c0 B_bt))^(1/4) s)`), a larger time step or damping;
+        /// else a smaller time step or more nodes.
+        advice: String,
     },
 }

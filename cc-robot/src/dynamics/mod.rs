@@ -18,7 +18,9 @@
 //! from one pass on duals, warm-started from the previous step. Point loads are exact jumps
 //! of the internal wrench; a displacement-driven tendon is taut or slack by the statics'
 //! complementarity. The simulation starts from the static equilibrium in its own
-//! discretisation, at rest.
+//! discretisation, at rest; its first step is implicit Euler (a load let go at `t = 0`
+//! accelerates the rod at once, which BDF-alpha's start at rest would lag by `O(dt)`).
+//! Every snapshot carries the rod's mechanical [`Energy`].
 //!
 //! ```
 //! use cc_robot::dynamics::{Command, Drive, Scenario, Simulation, TendonCommand};
@@ -40,6 +42,7 @@
 
 mod bdf;
 mod command;
+mod energy;
 mod error;
 mod grid;
 mod model;
@@ -49,6 +52,7 @@ mod scenario_file;
 mod simulation;
 
 pub use command::Command;
+pub use energy::Energy;
 pub use error::DynamicsError;
 pub use grid::SpaceIntegrator;
 pub use scenario::{Damping, Drive, HeldLoad, MAX_NODES, MAX_STEPS, Scenario, TendonCommand};

@@ -6,10 +6,11 @@
 use dq_core::{DualQuaternion, DualVec, Quaternion};
 
 use super::bdf::BdfAlpha;
+use super::energy::energy;
 use super::grid::Grid;
 use super::model::{Inputs, MAX_TENDONS, MAX_UNKNOWNS, Model};
 use super::pde::{Material, Rates, State};
-use super::{Drive, DynamicsError, Scenario};
+use super::{Drive, DynamicsError, Energy, Scenario};
 use crate::chain::Chain;
 use crate::statics::{Load, LoadFrame, Statics, StaticsOptions, Station};
 
@@ -35,6 +36,8 @@ pub struct Snapshot {
     pub slack: Vec<usize>,
     /// Newton iterations of the step (0 for the initial equilibrium's own solve count).
     pub iterations: usize,
+    /// The rod's mechanical energy (kinetic, strain, gravitational; N mm).
+    pub energy: Energy,
 }
 
 impl Snapshot {
@@ -484,7 +487,38 @@ impl Simulation {
             return Ok(iterations);
         }
         self.jacobian_cache = None;
-        Err(DynamicsError::StepNotConverged { t, iterations, residual: best, tolerance })
+        Err(DynamicsError::StepNotConverged { t, iterations, residual: best, tolerance, advice: self.advice() })
+    }
+
+    /// How much the shooting amplifies a perturbation along the rod at this time step:
+    /// `exp(sum over segments of (rho A c0^2 / (E I + c0 B_bt))^(1/4) length)`, the growth
+    /// of bending in the semi-discretised rod (with the first step's and the later steps'
+    /// larger `c0`).
+    fn amplification(&self) -> f64 {
+        let c0 = self.bdf.c0.max(self.bdf.first_c0());
+        let exponent: f64 = self
+            .model
+            .materials
+            .iter()
+            .zip(&self.model.statics.rod.segments)
+            .map(|(m, seg)| {
+                let stiffness = (m.kbt[0] + c0 * m.bbt[0]).min(m.kbt[1] + c0 * m.bbt[1]);
+                (m.rho_a * c0 * c0 / stiffness).powf(0.25) * seg.length
+            })
+            .sum();
+        exponent.exp()
+    }
+
+    /// The advice of a step that did not converge.
+    fn advice(&self) -> String {
+        let amplification = self.amplification();
+        if amplification >= 1e6 {
+            format!(
+                "at this dt the shooting amplifies rounding about {amplification:.0e}-fold along the rod (a stiff, light rod at a small time step): a larger dt or damping lowers it"
+            )
+        } else {
+            "a smaller dt or more nodes may help".to_owned()
+        }
     }
 
     /// The initial equilibrium: the statics' Cosserat solve for the start, refined in the
@@ -525,6 +559,7 @@ impl Simulation {
         for (&s, &col) in self.scenario.stations.iter().zip(&self.model.grid.station_columns) {
             snap.stations.push(Station { s, pose: statics.place_at(s, frame(&self.states[col])) });
         }
+        snap.energy = energy(&self.model.grid, &self.model.materials, &self.states);
         let tip = self.states[self.states.len() - 1];
         let turn = DualQuaternion::from_rotation(Quaternion::from_axis_angle([0.0, 0.0, 1.0], statics.end_turn));
         snap.tip = statics.base * frame(&tip) * turn * statics.tool;

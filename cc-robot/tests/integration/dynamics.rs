@@ -252,3 +252,54 @@ fn a_small_swing_has_the_cantilevers_period_and_the_dampings_decay() {
     // measured 0.5235/s against 0.5236/s
     assert!((rate / (zeta * omega) - 1.0).abs() < 0.005, "decay {rate}/s against {}/s", zeta * omega);
 }
+
+/// The energy at rest under a little gravity against the cantilever's strain energy under a
+/// uniform load, `w^2 L^5 / (40 E I)`, and Clapeyron's theorem (strain energy half the
+/// load's work), both of linear elasticity, independent of the rod code.
+#[test]
+fn the_sagging_rods_energy_is_the_cantilevers() {
+    let rod = Chain::from_toml(include_str!("../../robots/sorosim_steel.toml")).unwrap();
+    let scenario = Scenario { duration: 0.0, nodes: 81, gravity: [-0.05, 0.0, 0.0], ..Default::default() };
+    let e = Simulation::new(&rod, &scenario).unwrap().snapshot().energy;
+    let (area, inertia) = (std::f64::consts::PI * 0.64, std::f64::consts::PI * 0.8_f64.powi(4) / 4.0);
+    let w = 7870e-12 * area * 0.05e3; // N/mm: t/mm^3 mm^2 mm/s^2
+    let expected = w * w * 600.0_f64.powi(5) / (40.0 * 200e3 * inertia);
+    assert!((e.strain / expected - 1.0).abs() < 1e-3, "{} against {expected} N mm", e.strain);
+    assert!((e.strain / (-0.5 * e.gravity) - 1.0).abs() < 1e-3, "{e:?}");
+    assert_eq!(e.kinetic, 0.0);
+}
+
+/// Let go without damping, the rod's energy never grows (BDF-alpha dissipates a little,
+/// BDF2 most); with damping it falls fast.
+#[test]
+fn a_released_rods_energy_never_grows() {
+    let rod = Chain::from_toml(include_str!("../../robots/sorosim_steel.toml")).unwrap();
+    let mut lost = Vec::new();
+    for (alpha, ratio) in [(0.0, 0.0), (-0.3, 0.0), (0.0, 0.003)] {
+        let scenario = Scenario {
+            duration: 0.6,
+            dt: 0.002,
+            nodes: 41,
+            alpha,
+            gravity: [-9.81, 0.0, 0.0],
+            damping: Damping { ratio, ..Default::default() },
+            loads: vec![HeldLoad { load: PointLoad::new(600.0, [0.02, 0.0, 0.0], [0.0; 3]), until: Some(0.0) }],
+            ..Default::default()
+        };
+        let states = Simulation::new(&rod, &scenario).unwrap().run().unwrap();
+        // from the first step on (the held state's energy leaves out the load's potential)
+        let totals: Vec<f64> = states[1..].iter().map(|s| s.energy.total()).collect();
+        let (first, last) = (totals[0], totals[totals.len() - 1]);
+        let swing = states.iter().map(|s| s.energy.kinetic).fold(0.0, f64::max);
+        assert!(swing > 0.1, "it swings: {swing} N mm");
+        // the trapezoidal rule's error in the energy itself lets it wobble: the largest rise
+        // above the first value was 7e-3, 7e-4 and 0 of it at 21, 41 and 81 nodes (alpha
+        // -0.3), so it is the measure's error, not energy made
+        let above = totals.iter().map(|t| (t - first) / first.abs()).fold(f64::MIN, f64::max);
+        assert!(above < 1e-3, "alpha {alpha}, d {ratio}: {above}");
+        assert!(last < first, "alpha {alpha}, d {ratio}: {first} then {last} N mm");
+        lost.push(first - last);
+    }
+    // BDF2 dissipates more than alpha = -0.3; damping d = 3 ms far more than either
+    assert!(lost[0] > lost[1] && lost[2] > 10.0 * lost[0], "{lost:?}");
+}

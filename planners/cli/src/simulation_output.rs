@@ -41,12 +41,16 @@ pub fn read_scenario(path: &Path, robot_override: Option<&Path>) -> Result<(Chai
 }
 
 /// The CSV of `states`: time (s); each station's position (mm) and rotation (quaternion
-/// w, x, y, z); the tip's position; each tendon's tension (N), by label.
+/// w, x, y, z); the tip's position; each tendon's tension (N), by label; the rod's kinetic,
+/// strain and gravitational energy (N mm = mJ).
 ///
 /// ```
 /// let state = cc_robot::dynamics::Snapshot { tensions: vec![0.5], ..Default::default() };
 /// let csv = ccrobot::simulation_output::csv(&[state], &["l1.1".to_owned()]);
-/// assert_eq!(csv, "t_s,tip_x_mm,tip_y_mm,tip_z_mm,l1.1_tension_N\n0,0,0,0,0.5\n");
+/// assert_eq!(
+///     csv,
+///     "t_s,tip_x_mm,tip_y_mm,tip_z_mm,l1.1_tension_N,kinetic_Nmm,strain_Nmm,gravity_Nmm\n0,0,0,0,0.5,0,0,0\n"
+/// );
 /// ```
 #[must_use]
 pub fn csv(states: &[Snapshot], labels: &[String]) -> String {
@@ -63,7 +67,7 @@ pub fn csv(states: &[Snapshot], labels: &[String]) -> String {
     for l in labels {
         let _ = write!(out, ",{l}_tension_N");
     }
-    out.push('\n');
+    out.push_str(",kinetic_Nmm,strain_Nmm,gravity_Nmm\n");
     for state in states {
         let _ = write!(out, "{}", state.t);
         for s in &state.stations {
@@ -78,7 +82,8 @@ pub fn csv(states: &[Snapshot], labels: &[String]) -> String {
         for t in &state.tensions {
             let _ = write!(out, ",{t}");
         }
-        out.push('\n');
+        let e = &state.energy;
+        let _ = writeln!(out, ",{},{},{}", e.kinetic, e.strain, e.gravity);
     }
     out
 }

@@ -54,6 +54,13 @@ impl SimulationResult {
         let flat: Vec<f64> = self.states.iter().flat_map(|s| s.tensions.iter().copied()).collect();
         PyArray1::from_vec(py, flat).reshape([n, m])
     }
+    /// The rod's kinetic, strain and gravitational energy at each state (N mm), shape (n, 3).
+    #[getter]
+    fn energy<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let rows: Vec<[f64; 3]> =
+            self.states.iter().map(|s| [s.energy.kinetic, s.energy.strain, s.energy.gravity]).collect();
+        array2(py, &rows)
+    }
     /// The tendons' labels.
     #[getter]
     fn tendon_labels(&self) -> Vec<String> {

@@ -180,6 +180,8 @@ def test_simulate_tills_tendon_robot() -> None:
     assert run.tendon_labels == ["l1.1", "l1.2", "l1.3", "l1.4"] and run.tensions.shape == (101, 4)
     assert run.tensions[-1, 0] > run.tensions[0, 0] > 0.0 and np.all(run.tensions[:, 1:] == 0.0)
     assert run.real_time_factor > 1.0
+    # kinetic, strain, gravity (N mm): at rest at first, moving in the swing
+    assert run.energy.shape == (101, 3) and run.energy[0, 0] == 0.0 and run.energy[:, 0].max() > 0.0
 
 
 def test_simulate_bad_scenarios_raise_input_errors() -> None:

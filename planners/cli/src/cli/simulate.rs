@@ -22,8 +22,9 @@ pub struct SimulateArgs {
     /// Directory for simulation.csv and simulation.png.
     #[arg(long, default_value = "results")]
     out: PathBuf,
-    /// One JSON object on stdout: "t" (s), "stations" (per station, per step, position in
-    /// mm), "tip", "tensions" (N, per tendon label), "real_time_factor".
+    /// One JSON object on stdout: "converged", "t" (s), "stations" (per station, per step,
+    /// position in mm), "tip" (mm), "tensions" (N, per tendon label), "energy" (kinetic,
+    /// strain, gravity: N mm per step), "steps", "wall_time_s", "real_time_factor".
     #[arg(long)]
     json: bool,
 }
@@ -90,9 +91,14 @@ pub fn simulate(a: &SimulateArgs) -> Result<i32, CliError> {
             .enumerate()
             .map(|(i, l)| (l.clone(), json!(states.iter().map(|s| s.tensions[i]).collect::<Vec<f64>>())))
             .collect();
+        let energy = json!({
+            "kinetic": states.iter().map(|s| s.energy.kinetic).collect::<Vec<f64>>(),
+            "strain": states.iter().map(|s| s.energy.strain).collect::<Vec<f64>>(),
+            "gravity": states.iter().map(|s| s.energy.gravity).collect::<Vec<f64>>(),
+        });
         let mut out = json!({
             "converged": converged, "t": t, "stations": stations, "tip": tip, "tensions": tensions,
-            "steps": states.len() - 1, "wall_time_s": seconds,
+            "energy": energy, "steps": states.len() - 1, "wall_time_s": seconds,
         });
         if factor.is_finite() {
             out["real_time_factor"] = json!(factor);

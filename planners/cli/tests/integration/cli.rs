@@ -730,3 +730,74 @@ fn an_unwritable_output_exits_2() {
         assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
     }
 }
+
+/// A scenario file in a fresh directory, its robot the steel rod of the repository.
+fn scenario_file(name: &str, body: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("ccrobot-simulate-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let robot = concat!(env!("CARGO_MANIFEST_DIR"), "/../../cc-robot/robots/sorosim_steel.toml");
+    let path = dir.join("scenario.toml");
+    std::fs::write(&path, format!("robot = {robot:?}\n{body}")).unwrap();
+    path
+}
+
+#[test]
+fn simulate_prints_the_documented_json_and_writes_its_files() {
+    let body = "duration = 0.05\ndt = 0.005\nnodes = 11\ngravity = [-9.81, 0, 0]\ndamping = { ratio = 0.004 }\n\
+                stations = [300]\n[[loads]]\nat = 600\nforce = [0.02, 0, 0]\nuntil = 0.0\n";
+    let path = scenario_file("json", body);
+    let out_dir = path.parent().unwrap().join("out");
+    let (code, out, err) = ccrobot(&["simulate", path.to_str().unwrap(), "--out", out_dir.to_str().unwrap(), "--json"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!out.contains("null") && !out.contains("NaN"), "{out}");
+    let v = json(&out);
+    assert_eq!(v["converged"], true);
+    assert_eq!(v["steps"], 10);
+    assert_eq!(v["t"].as_array().unwrap().len(), 11);
+    assert_eq!(v["stations"][0]["s"], 300.0);
+    assert_eq!(v["stations"][0]["positions"].as_array().unwrap().len(), 11);
+    for part in ["kinetic", "strain", "gravity"] {
+        assert_eq!(v["energy"][part].as_array().unwrap().len(), 11, "{part}");
+    }
+    // at rest at first, moving after the release
+    assert_eq!(v["energy"]["kinetic"][0], 0.0);
+    assert!(v["energy"]["kinetic"][5].as_f64().unwrap() > 0.0);
+    assert!(v["real_time_factor"].as_f64().unwrap() > 0.0);
+    let csv = std::fs::read_to_string(out_dir.join("simulation.csv")).unwrap();
+    assert!(csv.lines().next().unwrap().ends_with(",tip_x_mm,tip_y_mm,tip_z_mm,kinetic_Nmm,strain_Nmm,gravity_Nmm"));
+    assert_eq!(csv.lines().count(), 12);
+    assert!(out_dir.join("simulation.png").metadata().unwrap().len() > 1000);
+}
+
+#[test]
+fn simulate_refuses_bad_scenarios_with_one_line_and_exit_2() {
+    for (name, body, says) in [
+        ("negative", "duration = -1\n", "duration must be a time of at least 0 s"),
+        ("label", "[[tendons]]\nlabel = \"l1.1\"\ntension = 1\n", "unknown tendon label `l1.1`"),
+        ("ratio", "damping = { ratio = -0.1 }\n", "damping.ratio must be a time of at least 0 s"),
+        ("key", "dt = 0.01\nnodez = 3\n", "unknown key `nodez`"),
+    ] {
+        let path = scenario_file(name, body);
+        let (code, out, err) = ccrobot(&["simulate", path.to_str().unwrap(), "--out", "/tmp"]);
+        assert_eq!(code, 2, "{name}: {out} {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{name}: {err}");
+        assert!(err.contains(says), "{name}: {err}");
+    }
+    let (code, _, err) = ccrobot(&["simulate", "/nonexistent/scenario.toml"]);
+    assert_eq!(code, 2, "{err}");
+}
+
+#[test]
+fn a_step_that_does_not_converge_exits_3_and_says_what_may_help() {
+    // the undamped steel rod at 0.5 ms: single shooting amplifies rounding 1e10-fold
+    let body = "duration = 0.01\ndt = 0.0005\nnodes = 21\ngravity = [-9.81, 0, 0]\n\
+                [[loads]]\nat = 600\nforce = [0.02, 0, 0]\nuntil = 0.0\n";
+    let path = scenario_file("stiff", body);
+    let out_dir = path.parent().unwrap().join("out");
+    let (code, out, err) = ccrobot(&["simulate", path.to_str().unwrap(), "--out", out_dir.to_str().unwrap(), "--json"]);
+    assert_eq!(code, 3, "{out} {err}");
+    assert!(err.contains("did not converge") && err.contains("a larger dt or damping lowers it"), "{err}");
+    let v = json(&out);
+    assert_eq!(v["converged"], false);
+    assert!(!out.contains("null"), "{out}");
+}
