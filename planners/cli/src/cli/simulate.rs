@@ -24,7 +24,9 @@ pub struct SimulateArgs {
     out: PathBuf,
     /// One JSON object on stdout: "converged", "t" (s), "stations" (per station, per step,
     /// position in mm), "tip" (mm), "tensions" (N, per tendon label), "energy" (kinetic,
-    /// strain, gravity: N mm per step), "steps", "wall_time_s", "real_time_factor".
+    /// strain, gravity: N mm per step), "steps", "wall_time_s", "real_time_factor", and
+    /// "playback" ("t" and "backbone": at most 1000 frames of at most 61 points, mm) for
+    /// `ccrobot view --simulation`.
     #[arg(long)]
     json: bool,
 }
@@ -52,6 +54,12 @@ pub fn simulate(a: &SimulateArgs) -> Result<i32, CliError> {
     let instants: Vec<usize> = (0..5).map(|k| k * scenario.steps() / 4).collect();
     let mut shapes = vec![(0.0, sim.backbone())];
     let mut states = vec![sim.snapshot().clone()];
+    // the playback's frames: every k-th step, and each frame's backbone thinned
+    let frames = crate::view::thinned(scenario.steps() + 1, crate::view::MAX_FRAMES);
+    let points = crate::view::thinned(shapes[0].1.len(), crate::view::MAX_POINTS);
+    let thin = |b: Vec<[f64; 3]>| points.iter().map(|&i| b[i]).collect::<Vec<_>>();
+    let mut playback = if a.json { vec![(0.0, thin(sim.backbone()))] } else { Vec::new() };
+    let mut next_frame = 1;
     let mut failure = None;
     while !sim.is_done() {
         match sim.step() {
@@ -66,6 +74,10 @@ pub fn simulate(a: &SimulateArgs) -> Result<i32, CliError> {
         bar.set_message(format!("{:.3}", states[k].t));
         if k > 0 && instants[1..].contains(&k) {
             shapes.push((states[k].t, sim.backbone()));
+        }
+        if a.json && frames.get(next_frame) == Some(&k) {
+            playback.push((states[k].t, thin(sim.backbone())));
+            next_frame += 1;
         }
     }
     bar.finish_and_clear();
@@ -96,9 +108,11 @@ pub fn simulate(a: &SimulateArgs) -> Result<i32, CliError> {
             "strain": states.iter().map(|s| s.energy.strain).collect::<Vec<f64>>(),
             "gravity": states.iter().map(|s| s.energy.gravity).collect::<Vec<f64>>(),
         });
+        let (frame_t, backbones): (Vec<f64>, Vec<Vec<[f64; 3]>>) = playback.into_iter().unzip();
         let mut out = json!({
             "converged": converged, "t": t, "stations": stations, "tip": tip, "tensions": tensions,
             "energy": energy, "steps": states.len() - 1, "wall_time_s": seconds,
+            "playback": {"t": frame_t, "backbone": backbones},
         });
         if factor.is_finite() {
             out["real_time_factor"] = json!(factor);

@@ -12,6 +12,7 @@
 //! ```
 
 mod plan;
+mod simulation;
 
 use cc_robot::codegen::{backbone_function, fk_function, frames_function, jacobian_function, tendons_function};
 use cc_robot::{BackbonePoint, Chain, CoordinateRole, Coordinates, Kinematics, Obstacle, Scene};
@@ -19,6 +20,7 @@ use dq_core::symbolic::Function;
 use serde_json::{Value, json};
 
 pub use plan::PlanData;
+pub use simulation::{MAX_FRAMES, MAX_POINTS, SimulationData, thinned};
 
 use crate::AppError;
 
@@ -52,7 +54,32 @@ pub fn page(chain: &Chain, scene: Option<&Scene>, plan: Option<&PlanData>) -> Re
     if let Some(p) = plan {
         p.check(chain).map_err(AppError::Input)?;
     }
-    let data = data(chain, scene, plan)?;
+    render(chain, scene, plan.map(PlanData::to_json), None)
+}
+
+/// The page for `chain` playing back a simulation (`ccrobot simulate --json`): the backbone
+/// of each frame drawn as it was computed, a slider and a plot of the tip against time; the
+/// sliders and the IK of the constant-curvature model are hidden.
+///
+/// ```
+/// let text = r#"{"playback": {"t": [0.0, 0.1], "backbone": [[[0, 0, 0], [0, 0, 600]], [[0, 0, 0], [50, 0, 598]]]}}"#;
+/// let sim = ccrobot::view::SimulationData::from_json(text).unwrap();
+/// let rod = cc_robot::Chain::from_toml(include_str!("../../../../cc-robot/robots/sorosim_steel.toml")).unwrap();
+/// let page = ccrobot::view::simulation_page(&rod, None, &sim).unwrap();
+/// assert!(page.contains(r#""simulation":{"#));
+/// ```
+pub fn simulation_page(chain: &Chain, scene: Option<&Scene>, simulation: &SimulationData) -> Result<String, AppError> {
+    render(chain, scene, None, Some(simulation.to_json()))
+}
+
+fn render(
+    chain: &Chain,
+    scene: Option<&Scene>,
+    plan: Option<Value>,
+    simulation: Option<Value>,
+) -> Result<String, AppError> {
+    let mut data = data(chain, scene, plan)?;
+    data["simulation"] = simulation.unwrap_or(Value::Null);
     // a JSON text inside a <script> element must not close it
     let data = data.to_string().replace("</", "<\\/");
     let title = escape_html(chain.name());
@@ -113,7 +140,7 @@ fn escape_html(text: &str) -> String {
 }
 
 /// Everything the page's script reads, as JSON.
-fn data(chain: &Chain, scene: Option<&Scene>, plan: Option<&PlanData>) -> Result<Value, AppError> {
+fn data(chain: &Chain, scene: Option<&Scene>, plan: Option<Value>) -> Result<Value, AppError> {
     let space = chain.space();
     let straight = space.straight();
     let layout = chain.backbone_layout(INTERVALS_PER_SECTION)?;
@@ -202,7 +229,7 @@ fn data(chain: &Chain, scene: Option<&Scene>, plan: Option<&PlanData>) -> Result
         "layout": layout_json,
         "disks": disk_json,
         "obstacles": scene.map_or_else(Vec::new, |s| s.obstacles().iter().map(obstacle_json).collect()),
-        "plan": plan.map(PlanData::to_json),
+        "plan": plan,
         "center": center,
         "extent": extent,
         "tube": (extent * 0.006).max(0.5),

@@ -1,7 +1,8 @@
 // The page of `ccrobot view`: a canvas drawing of the robot, sliders, a draggable IK target
 // and plan playback. Every kinematic number comes from the generated functions (robot_fk,
 // robot_ik_jacobian, robot_tendons, robot_backbone, robot_disks); this file only projects,
-// draws and keeps the limits.
+// draws and keeps the limits. A simulation (`ccrobot simulate --json`) is played back from
+// the backbones it computed: nothing of the constant-curvature model is drawn then.
 "use strict";
 
 (function () {
@@ -105,6 +106,8 @@
   }
 
   // ---------- state ----------
+  const sim = R.simulation; // a simulation's frames, or null
+  let simFrame = 0;
   let q = R.straight.slice();
   let target = null; // [x, y, z] mm
   let ik = { running: false, reached: false, error: NaN, iterations: 0, best: Infinity, stall: 0, lambda: 1 };
@@ -172,52 +175,63 @@
       line([v, -g, 0], [v, g, 0], "#d0d4da", 1, 1);
       line([-g, v, 0], [g, v, 0], "#d0d4da", 1, 1);
     }
-    // backbone as a tube: segments coloured by section
-    const n = R.layout.length;
-    const frames = [];
-    for (let k = 0; k < n; k++) frames.push(frameOf(E.backbone, k));
-    for (let k = 1; k < n; k++) {
-      const L = R.layout[k];
-      const colour = L.kind === "section" ? sectionColour(L.section) : "#7f7f7f";
-      line(frames[k - 1].p, frames[k].p, colour, R.tube, 1, true);
-    }
-    // tool: from the last backbone frame to the tip
-    const tip = E.tip;
-    line(frames[n - 1].p, tip.p, "#7f7f7f", R.tube * 0.6, 1, true);
-    // disks
-    for (let k = 0; k < R.disks.length; k++) {
-      const f = frameOf(E.disks, k);
-      const r = R.disks[k].radius;
-      const pts = [];
-      for (let a = 0; a < 24; a++) pts.push(apply(f, [r * Math.cos((a * TAU) / 24), r * Math.sin((a * TAU) / 24), 0]));
-      ring(pts, "#555", 1.2, "rgba(120,120,120,0.18)");
-    }
-    // tendons: through the section frames they pass (the disks when the section has them)
-    for (const t of R.tendons) {
-      let prev = null;
-      for (const seg of t.route) {
-        for (const k of seg.frames) {
-          const f = k.disk ? frameOf(E.disks, k.index) : frames[k.index];
-          const p = apply(f, [seg.x, seg.y, 0]);
-          if (prev) line(prev, p, t.colour, 1.6, 0.9);
-          prev = p;
+    if (sim) {
+      // the simulated backbone, as computed (base to tip), the base's axes, the tip
+      const pts = sim.backbone[simFrame];
+      for (let k = 1; k < pts.length; k++) line(pts[k - 1], pts[k], sectionColour(0), R.tube, 1, true);
+      const len = R.extent * 0.1;
+      line([0, 0, 0], [len, 0, 0], "#e41a1c", 2, 1);
+      line([0, 0, 0], [0, len, 0], "#4daf4a", 2, 1);
+      line([0, 0, 0], [0, 0, len], "#377eb8", 2, 1);
+      ball(pts[pts.length - 1], R.tube * 0.9, "#222", 1);
+    } else {
+      // backbone as a tube: segments coloured by section
+      const n = R.layout.length;
+      const frames = [];
+      for (let k = 0; k < n; k++) frames.push(frameOf(E.backbone, k));
+      for (let k = 1; k < n; k++) {
+        const L = R.layout[k];
+        const colour = L.kind === "section" ? sectionColour(L.section) : "#7f7f7f";
+        line(frames[k - 1].p, frames[k].p, colour, R.tube, 1, true);
+      }
+      // tool: from the last backbone frame to the tip
+      const tip = E.tip;
+      line(frames[n - 1].p, tip.p, "#7f7f7f", R.tube * 0.6, 1, true);
+      // disks
+      for (let k = 0; k < R.disks.length; k++) {
+        const f = frameOf(E.disks, k);
+        const r = R.disks[k].radius;
+        const pts = [];
+        for (let a = 0; a < 24; a++) pts.push(apply(f, [r * Math.cos((a * TAU) / 24), r * Math.sin((a * TAU) / 24), 0]));
+        ring(pts, "#555", 1.2, "rgba(120,120,120,0.18)");
+      }
+      // tendons: through the section frames they pass (the disks when the section has them)
+      for (const t of R.tendons) {
+        let prev = null;
+        for (const seg of t.route) {
+          for (const k of seg.frames) {
+            const f = k.disk ? frameOf(E.disks, k.index) : frames[k.index];
+            const p = apply(f, [seg.x, seg.y, 0]);
+            if (prev) line(prev, p, t.colour, 1.6, 0.9);
+            prev = p;
+          }
         }
       }
+      // frames as small axes: base, offsets, joints, section ends, tool
+      const axis = R.extent * 0.06;
+      const axes = (f, len) => {
+        line(f.p, apply(f, [len, 0, 0]), "#e41a1c", 2, 1);
+        line(f.p, apply(f, [0, len, 0]), "#4daf4a", 2, 1);
+        line(f.p, apply(f, [0, 0, len]), "#377eb8", 2, 1);
+      };
+      for (let k = 0; k < n; k++) {
+        const L = R.layout[k];
+        if (L.kind !== "section" || L.s === 1) axes(frames[k], axis * (k === 0 ? 1.6 : 1));
+      }
+      axes(tip, axis * 1.3);
+      for (let k = 0; k < n; k++) if (R.layout[k].kind === "joint") ball(frames[k].p, R.tube * 1.4, "#888", 1);
+      ball(tip.p, R.tube * 0.9, "#222", 1);
     }
-    // frames as small axes: base, offsets, joints, section ends, tool
-    const axis = R.extent * 0.06;
-    const axes = (f, len) => {
-      line(f.p, apply(f, [len, 0, 0]), "#e41a1c", 2, 1);
-      line(f.p, apply(f, [0, len, 0]), "#4daf4a", 2, 1);
-      line(f.p, apply(f, [0, 0, len]), "#377eb8", 2, 1);
-    };
-    for (let k = 0; k < n; k++) {
-      const L = R.layout[k];
-      if (L.kind !== "section" || L.s === 1) axes(frames[k], axis * (k === 0 ? 1.6 : 1));
-    }
-    axes(tip, axis * 1.3);
-    for (let k = 0; k < n; k++) if (R.layout[k].kind === "joint") ball(frames[k].p, R.tube * 1.4, "#888", 1);
-    ball(tip.p, R.tube * 0.9, "#222", 1);
     // obstacles
     for (const o of R.obstacles) {
       if (o.kind === "sphere") ball(o.center, o.radius, "#e6a23c", 0.55);
@@ -242,7 +256,7 @@
       }
     }
     // the IK target
-    if (target) ball(target, R.tube * 2.4, ik.reached ? "#2ca02c" : "#ff7f0e", 0.6);
+    if (target && !sim) ball(target, R.tube * 2.4, ik.reached ? "#2ca02c" : "#ff7f0e", 0.6);
 
     // depth of each item, far first
     for (const it of items) {
@@ -309,8 +323,10 @@
   }
 
   // ---------- legend: what the colours are ----------
-  document.getElementById("legend").innerHTML =
-    R.sections.map((s, k) => `<span style="color:${sectionColour(k)}">&#9632;</span> ${s.name.replace(/[<>&]/g, "")}`).join(" &nbsp; ") +
+  const frameLegend = 'frames: <span style="color:#e41a1c">x</span> <span style="color:#4daf4a">y</span> <span style="color:#377eb8">z</span>';
+  document.getElementById("legend").innerHTML = sim
+    ? `<span style="color:${sectionColour(0)}">&#9632;</span> the simulated backbone &nbsp; base ${frameLegend}`
+    : R.sections.map((s, k) => `<span style="color:${sectionColour(k)}">&#9632;</span> ${s.name.replace(/[<>&]/g, "")}`).join(" &nbsp; ") +
     ' &nbsp; <span style="color:#7f7f7f">&#9632;</span> offsets, joints, tool &nbsp; frames: <span style="color:#e41a1c">x</span> <span style="color:#4daf4a">y</span> <span style="color:#377eb8">z</span>' +
     (R.tendons.length ? " &nbsp; thin lines: tendons" : "");
 
@@ -508,9 +524,17 @@
     scheduleDraw();
   }, { passive: false });
 
-  // ---------- plan playback ----------
+  // ---------- plan and simulation playback ----------
   const plan = R.plan;
+  const track = plan || sim;
   let playing = false, planTime = 0, lastFrame = null;
+  // the last simulation frame at or before `t`
+  function simAt(t) {
+    let k = 0;
+    while (k < sim.t.length - 1 && sim.t[k + 1] <= t) k++;
+    return k;
+  }
+  const TIP_COLOURS = ["#e41a1c", "#4daf4a", "#377eb8"];
   function planAt(t) {
     const ts = plan.t;
     let k = 0;
@@ -527,9 +551,12 @@
     [c.width, c.height] = [Math.round(c.clientWidth * dpr), Math.round(c.clientHeight * dpr)];
     const [W, H] = [c.width, c.height];
     const pad = { l: 48 * dpr, r: 8 * dpr, t: 8 * dpr, b: 26 * dpr };
-    const T = plan.t[plan.t.length - 1] || 1;
+    const T = track.t[track.t.length - 1] || 1;
+    // a plan's tendon shortenings, or a simulation's tip x, y, z (mm)
+    const rows = plan ? plan.tendons : sim.tip;
+    const series = plan ? R.tendons.map((t) => t.colour) : TIP_COLOURS;
     let lo = Infinity, hi = -Infinity;
-    for (const row of plan.tendons) for (const v of row) [lo, hi] = [Math.min(lo, v), Math.max(hi, v)];
+    for (const row of rows) for (const v of row) [lo, hi] = [Math.min(lo, v), Math.max(hi, v)];
     if (!(hi > lo)) [lo, hi] = [lo - 1, hi + 1];
     const X = (t) => pad.l + ((W - pad.l - pad.r) * t) / T;
     const Y = (v) => H - pad.b - ((H - pad.t - pad.b) * (v - lo)) / (hi - lo);
@@ -543,12 +570,12 @@
     g.fillText(`${fmt(lo, 2)} mm`, 2, H - pad.b);
     g.fillText("0 s", pad.l, H - 8 * dpr);
     g.fillText(`time (s): ${fmt(T, 2)}`, W - pad.r - 90 * dpr, H - 8 * dpr);
-    R.tendons.forEach((tendon, k) => {
-      g.strokeStyle = tendon.colour;
+    series.forEach((colour, k) => {
+      g.strokeStyle = colour;
       g.lineWidth = 1.5 * dpr;
       g.setLineDash(k % 2 ? [5 * dpr, 3 * dpr] : []);
       g.beginPath();
-      plan.t.forEach((t, i) => (i ? g.lineTo(X(t), Y(plan.tendons[i][k])) : g.moveTo(X(t), Y(plan.tendons[i][k]))));
+      track.t.forEach((t, i) => (i ? g.lineTo(X(t), Y(rows[i][k])) : g.moveTo(X(t), Y(rows[i][k]))));
       g.stroke();
     });
     g.setLineDash([]);
@@ -558,18 +585,34 @@
     g.lineTo(X(planTime), H - pad.b);
     g.stroke();
   }
-  if (plan) {
+  if (sim) {
+    // the sliders, the tendons and the IK belong to the constant-curvature model: hidden
+    document.querySelector("aside").hidden = true;
+    document.body.classList.add("simulation");
+    document.getElementById("hint").firstElementChild.nextSibling.textContent =
+      "a simulation, played back from the backbones it computed \u00b7 drag: orbit \u00b7 shift-drag: pan \u00b7 wheel: zoom";
+    document.getElementById("plot").setAttribute("aria-label", "tip position over time");
+  }
+  if (track) {
     document.getElementById("playback").hidden = false;
     const slider = document.getElementById("time");
-    slider.max = plan.t[plan.t.length - 1];
+    slider.max = track.t[track.t.length - 1];
     slider.step = slider.max / 1000 || 1e-3;
     const legend = document.getElementById("plot-legend");
-    legend.innerHTML = R.tendons.map((t) => `<span style="color:${t.colour}">&#9632; ${t.label}</span>`).join(" ");
+    legend.innerHTML = plan
+      ? R.tendons.map((t) => `<span style="color:${t.colour}">&#9632; ${t.label}</span>`).join(" ")
+      : ["x", "y", "z"].map((c, k) => `<span style="color:${TIP_COLOURS[k]}">&#9632; tip ${c} (mm)</span>`).join(" ");
     const show = (t) => {
       planTime = t;
       slider.value = t;
-      document.getElementById("time-value").textContent = `${fmt(t, 3)} s`;
-      setQ(planAt(t));
+      let readout = `${fmt(t, 3)} s`;
+      if (plan) setQ(planAt(t));
+      else {
+        simFrame = simAt(t);
+        readout += ` \u00b7 tip ${sim.tip[simFrame].map((v) => fmt(v, 1)).join(", ")} mm`;
+        scheduleDraw();
+      }
+      document.getElementById("time-value").textContent = readout;
       drawPlot();
     };
     slider.addEventListener("input", () => {
@@ -601,10 +644,10 @@
       for (let k = 0; k < 8 && ik.running; k++) ikStep();
       setQ(q);
     }
-    if (playing && plan) {
+    if (playing && track) {
       const dt = lastFrame === null ? 0 : (now - lastFrame) / 1000;
       lastFrame = now;
-      const T = plan.t[plan.t.length - 1];
+      const T = track.t[track.t.length - 1];
       const t = Math.min(planTime + dt, T);
       if (t >= T) playing = false;
       window.__showPlan(t);
@@ -642,6 +685,8 @@
     moving: () => ik.running,
     playing: () => playing,
     time: () => planTime,
+    simulation: Boolean(sim),
+    simulationTip: () => (sim ? sim.tip[simFrame].slice() : null),
     withinLimits: () => withinLimits(q),
     screenPosition(p) {
       const s = screen(p), dpr = window.devicePixelRatio || 1;
@@ -652,5 +697,5 @@
   };
   setQ(q);
   // without a plan, the target starts at the tip, ready to be dragged
-  if (!plan) setTarget(evaluate().tip.p);
+  if (!track) setTarget(evaluate().tip.p);
 })();

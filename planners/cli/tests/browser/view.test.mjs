@@ -2,8 +2,9 @@
 // playwright-core (which never downloads a browser). For three layouts (the paper robot,
 // the Snake, the LWR4 arm carrying a TDCR) it checks the page's generated kinematics against
 // the library (`ccrobot fk`, `jacobian`, `tendons`, `frames` at random configurations, 1e-9
-// mm), moves a slider, drags the IK target to a reachable point, plays a plan, and saves a
-// screenshot that must not be blank; the page must log no error.
+// mm), moves a slider, drags the IK target to a reachable point, plays a plan and a
+// simulation (`ccrobot simulate --json`, its tips frame by frame), and saves a screenshot
+// that must not be blank; the page must log no error.
 //
 // Run: CCROBOT=target/debug/ccrobot node --test planners/cli/tests/browser/view.test.mjs
 import { test, before, after } from "node:test";
@@ -229,6 +230,52 @@ test("plan playback, with a scene", async () => {
   assert.equal(await page.evaluate(() => ccrobot.time()), T, "playing stopped before the end");
   close(await page.evaluate(() => ccrobot.configuration()), plan.q[plan.q.length - 1], 1e-9, "the configuration after playing");
   await page.screenshot({ path: join(out, "paper-plan.png") });
+  assert.deepEqual(errors, [], "the page logged errors");
+  await page.close();
+});
+
+test("simulation playback", async () => {
+  // the steel rod bent by a tip force and let go: 0.3 s in steps of 5 ms, 61 frames
+  const dir = join(out, "simulation");
+  mkdirSync(dir, { recursive: true });
+  const robot = join(root, "cc-robot/robots/sorosim_steel.toml");
+  const scenario = join(dir, "scenario.toml");
+  writeFileSync(
+    scenario,
+    `robot = ${JSON.stringify(robot)}\nduration = 0.3\ndt = 0.005\nnodes = 11\ngravity = [-9.81, 0, 0]\n` +
+      "damping = { ratio = 0.004 }\n[[loads]]\nat = 600\nforce = [0.1, 0, 0]\nuntil = 0.0\n",
+  );
+  const sim = json(["simulate", scenario, "--out", dir]);
+  assert.equal(sim.converged, true);
+  const simFile = join(dir, "simulation.json");
+  writeFileSync(simFile, JSON.stringify(sim));
+  const file = join(dir, "rod-simulation.html");
+  run(["view", "--robot", robot, "--simulation", simFile, "--out", file]);
+  const { page, errors } = await open(file);
+  assert.ok(await page.locator("#playback").isVisible(), "the playback controls are hidden");
+  assert.ok(await page.evaluate(() => ccrobot.simulation), "the page is not in simulation mode");
+  assert.ok(!(await page.locator("aside").isVisible()), "the constant-curvature panel is shown");
+  const frames = sim.playback.t.length;
+  assert.equal(frames, 61);
+  // the frame shown is the last at or before the slider's time (the slider rounds to its
+  // step), its tip the simulation's own tip at that frame's time
+  for (const k of [0, 17, frames - 1]) {
+    await page.locator("#time").fill(String(sim.playback.t[k]));
+    const t = await page.evaluate(() => ccrobot.time());
+    const shown = sim.playback.t.findLastIndex((f) => f <= t);
+    assert.ok(Math.abs(shown - k) <= 1, `time ${t}: frame ${shown} shown for frame ${k}`);
+    const tip = sim.tip[sim.t.indexOf(sim.playback.t[shown])];
+    close(await page.evaluate(() => ccrobot.simulationTip()), tip, 1e-12, `the tip at frame ${shown}`);
+  }
+  await page.locator("#time").fill("0");
+  await page.click("#play");
+  await page.waitForFunction(() => ccrobot.time() > 0, null, { timeout: 5000 });
+  const plot = await canvasInk(page, "plot");
+  assert.ok(plot.fraction > 0.005, `the tip plot looks blank (${JSON.stringify(plot)})`);
+  await page.waitForFunction(() => !ccrobot.playing(), null, { timeout: 10000 });
+  const shot = join(dir, "rod-simulation.png");
+  await page.screenshot({ path: shot });
+  assert.ok(statSync(shot).size > 20000, "the screenshot is too small to show a rod");
   assert.deepEqual(errors, [], "the page logged errors");
   await page.close();
 });

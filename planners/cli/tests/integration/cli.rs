@@ -801,3 +801,32 @@ fn a_step_that_does_not_converge_exits_3_and_says_what_may_help() {
     assert_eq!(v["converged"], false);
     assert!(!out.contains("null"), "{out}");
 }
+
+#[test]
+fn view_plays_back_a_simulation_and_refuses_what_is_not_one() {
+    let body = "duration = 0.02\ndt = 0.005\nnodes = 11\ngravity = [-9.81, 0, 0]\n";
+    let path = scenario_file("view", body);
+    let dir = path.parent().unwrap().to_path_buf();
+    let (code, out, err) = ccrobot(&["simulate", path.to_str().unwrap(), "--out", dir.to_str().unwrap(), "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let sim = dir.join("simulation.json");
+    std::fs::write(&sim, &out).unwrap();
+    let robot = concat!(env!("CARGO_MANIFEST_DIR"), "/../../cc-robot/robots/sorosim_steel.toml");
+    let page = dir.join("page.html");
+    let (code, _, err) =
+        ccrobot(&["view", "--robot", robot, "--simulation", sim.to_str().unwrap(), "--out", page.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let html = std::fs::read_to_string(&page).unwrap();
+    assert!(html.contains(r#""simulation":{"backbone":"#), "the page carries no simulation");
+    // a plan is not a simulation; both at once is refused by the options
+    let not_one = dir.join("plan.json");
+    std::fs::write(&not_one, r#"{"labels": [], "t": [0.0]}"#).unwrap();
+    let (code, _, err) = ccrobot(&["view", "--robot", robot, "--simulation", not_one.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("no `playback` (write it with `ccrobot simulate --json`)") && err.trim().lines().count() == 1,
+        "{err}"
+    );
+    let (code, _, err) = ccrobot(&["view", "--plan", "a.json", "--simulation", "b.json"]);
+    assert_eq!(code, 2, "{err}");
+}
