@@ -2,7 +2,8 @@
 //! 25 s at his settings (Euler, 200 nodes, 50 ms: 500 steps, the initial equilibrium
 //! included), and one time step of it during the swing. His C++ (g++ -O2) takes about 3.2 s
 //! for the 25 s on one core of this machine; `ccrobot bench` prints the same case as
-//! `dynamics/till-25s` and the ratio to real time.
+//! `dynamics/till-25s` and the ratio to real time. And SoRoSim's steel rod (run 1 of its
+//! tip releases) let go: 10 s at 1 ms, 21 nodes (`dynamics/sorosim-10s`).
 
 use std::hint::black_box;
 
@@ -25,6 +26,11 @@ fn benches(c: &mut Criterion) {
     }
     g.bench_function("till-step", |b| {
         b.iter_batched(|| swinging.clone(), |mut s| black_box(s.step().unwrap().t), criterion::BatchSize::SmallInput)
+    });
+    let rod = Chain::from_toml(include_str!("../robots/sorosim_steel.toml")).unwrap();
+    let release = ScenarioFile::from_toml(include_str!("../scenarios/sorosim_release_1.toml")).unwrap().scenario;
+    g.bench_function("sorosim-10s", |b| {
+        b.iter(|| black_box(Simulation::new(&rod, &release).unwrap().run().unwrap().len()))
     });
     g.finish();
 }

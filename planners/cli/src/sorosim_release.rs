@@ -336,8 +336,10 @@ fn plot(path: &Path, runs: &[ReleaseComparison], releases: &[Release]) -> Result
     use crate::plot::{Marker, Panel, Series, Stroke, line_charts};
     let worst = (0..runs.len()).max_by(|&a, &b| runs[a].tip_rms.total_cmp(&runs[b].tip_rms)).unwrap_or(0);
     let (run, reference) = (&runs[worst], &releases[worst]);
-    // the first second, where the swing is largest (it has decayed to a few mm by 6 s)
-    let shown = |t: f64| t <= 1.0 + 1e-9;
+    // the first second (or less, as simulated), where the swing is largest (it has decayed
+    // to a few mm by 6 s)
+    let span = run.simulated.min(1.0);
+    let shown = |t: f64| t <= span + 1e-9;
     let mut tip = Vec::new();
     for (axis, name) in [(0, "x"), (1, "y")] {
         tip.push(
@@ -372,12 +374,12 @@ fn plot(path: &Path, runs: &[ReleaseComparison], releases: &[Release]) -> Result
     ];
     let panels = [
         Panel::new(
-            format!("run {} (the largest error), first second: tip, base frame", worst + 1),
+            format!("run {} (the largest error), first {span} s: tip, base frame", worst + 1),
             "t [s]",
             "tip [mm]",
             tip,
         )
-        .note(format!("over 10 s: tip RMS {:.2} mm, largest {:.2} mm", run.tip_rms, run.worst.1)),
+        .note(format!("over {} s: tip RMS {:.2} mm, largest {:.2} mm", run.simulated, run.tip_rms, run.worst.1)),
         Panel::new(
             format!("RMS distance from SoRoSim over {} s, each run (1 ms, 21 nodes)", runs[0].simulated),
             "damping d [ms]",

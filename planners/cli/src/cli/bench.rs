@@ -260,6 +260,17 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
             drop(black_box(run));
         }),
     ));
+    // SoRoSim's tip release 1 (the steel rod let go), 10 s at 1 ms and 21 nodes: 10 000 steps
+    let release = crate::sorosim_release::read(crate::sorosim_release::RUNS[0])?;
+    let release = crate::sorosim_release::scenario(&release, &crate::sorosim_release::Settings::default());
+    let rod = crate::sorosim_release::rod()?;
+    results.push((
+        "dynamics/sorosim-10s",
+        median_ns(n.min(3), || {
+            let run = cc_robot::dynamics::Simulation::new(&rod, &release).and_then(|mut s| s.run());
+            drop(black_box(run));
+        }),
+    ));
     results.push((
         "plan/50",
         median_ns(n.min(11), || drop(black_box(plan_task_space(&robot, None, &target, &PlanOptions::default())))),
@@ -278,6 +289,7 @@ pub fn bench(a: &BenchArgs) -> Result<i32, CliError> {
         ("fk/batch / fk/dq", get("fk/batch") / get("fk/dq")),
         ("fk/batch / fk/batch-parallel", get("fk/batch") / get("fk/batch-parallel")),
         ("real time / dynamics/till-25s", 25e9 / get("dynamics/till-25s")),
+        ("real time / dynamics/sorosim-10s", 10e9 / get("dynamics/sorosim-10s")),
     ];
     if a.json {
         let list: Vec<_> = results.iter().map(|(k, v)| json!({"name": k, "median_ns": v})).collect();

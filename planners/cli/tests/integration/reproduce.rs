@@ -115,11 +115,27 @@ fn reproduce_writes_all_files() {
     assert_eq!(rows.len(), 500);
     assert!(rows.iter().all(|r| ((r[1] - r[2]).powi(2) + (r[3] - r[4]).powi(2)).sqrt() < 2.0));
     assert!(stdout.contains("dynamics (Till's tendon robot, 25 s)"), "{stdout}");
+    // SoRoSim's ten releases, their first 0.25 s (--quick): the tip within 1.5 mm RMS (0.41
+    // mm median, 0.65 mm largest when this was written)
+    let release = std::fs::read_to_string(dir.join("sorosim_release.csv")).unwrap();
+    let rows: Vec<Vec<f64>> =
+        release.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    assert_eq!(rows.len(), 10);
+    assert!(rows.iter().all(|r| r[3] < 1.5 && (r[7] - 0.25).abs() < 1e-12), "{release}");
+    assert!(stdout.contains("dynamics (SoRoSim's 10 tip releases, 0.25 s each"), "{stdout}");
     // the book shows these very figures
-    // (till.png as --quick draws it: his settings only)
-    for f in
-        ["figure5.png", "figure6.png", "statics.png", "obstacles.png", "sorosim.png", "calibration.png", "till.png"]
-    {
+    // (till.png and sorosim_release.png as --quick draws them: his settings only, the
+    // releases' first 0.25 s)
+    for f in [
+        "figure5.png",
+        "figure6.png",
+        "statics.png",
+        "obstacles.png",
+        "sorosim.png",
+        "calibration.png",
+        "till.png",
+        "sorosim_release.png",
+    ] {
         check_book_figure(&dir.join(f), f);
     }
     let _ = std::fs::remove_dir_all(dir);
