@@ -61,7 +61,7 @@ pub use cc_description::{Mechanics, Routing, TendonLayout};
 pub use baselines::reference;
 pub use baselines::{DEFAULT_TAYLOR_ORDER, DhModel, DhVariant, HomogeneousMatrix};
 pub use batch::{Parallelism, jacobians_batch, poses_batch, positions_batch};
-pub use chain::{BackboneFrame, BackbonePoint, Chain, ChainBuilder, Link, MAX_BACKBONE_POINTS};
+pub use chain::{BackboneFrame, BackbonePoint, Chain, ChainBuilder, Link, LinkFrame, LinkKind, MAX_BACKBONE_POINTS};
 pub use dq_core;
 pub use dq_macros::continuum_robot;
 pub use error::{LimitViolation, RobotError};

@@ -20,10 +20,12 @@ mod backbone;
 mod builder;
 mod compose;
 mod frames;
+mod link_frames;
 
 pub use backbone::{BackbonePoint, MAX_BACKBONE_POINTS};
 pub use builder::ChainBuilder;
 pub use frames::BackboneFrame;
+pub use link_frames::{LinkFrame, LinkKind};
 
 /// One element of a chain.
 ///

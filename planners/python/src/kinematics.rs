@@ -15,9 +15,43 @@ type Vector<'py> = Bound<'py, PyArray1<f64>>;
 
 #[pymethods]
 impl Robot {
-    /// The tip pose at ``q`` as a unit dual quaternion (DQ Robotics' ``fkm``).
-    fn fkm(&self, q: &Bound<'_, PyAny>) -> Outcome<Dq> {
-        Ok(Dq(self.chain.pose(&self.configuration(q)?)?))
+    /// The tip pose at ``q`` as a unit dual quaternion (DQ Robotics' ``fkm``); with
+    /// ``to_ith_link``, the frame after that link (from 0, counting joints and sections in
+    /// their order: DQ Robotics' ``fkm(q, i)``, without the tool also for the last).
+    #[pyo3(signature = (q, to_ith_link = None))]
+    fn fkm(&self, q: &Bound<'_, PyAny>, to_ith_link: Option<i64>) -> Outcome<Dq> {
+        let q = self.configuration(q)?;
+        let Some(i) = to_ith_link else {
+            return Ok(Dq(self.chain.pose(&q)?));
+        };
+        let frames = self.chain.link_frames(&q)?;
+        let frame = usize::try_from(i).ok().and_then(|i| frames.get(i)).ok_or_else(|| {
+            Failure::input(
+                "to_ith_link",
+                format!("must be a link from 0 to {} (joints and sections), got {i}", frames.len() as i64 - 1),
+            )
+        })?;
+        Ok(Dq(frame.pose))
+    }
+
+    /// The frame after every joint and every section, in the order of the links: their
+    /// names (a joint's coordinate label, or ``"section K"`` from 1) and their poses as
+    /// ``vec8`` rows, shape (m, 8).
+    fn link_frames<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> Outcome<(Vec<String>, Matrix<'py>)> {
+        let frames = self.chain.link_frames(&self.configuration(q)?)?;
+        let space = self.chain.space();
+        let labels = space.labels();
+        let names = frames
+            .iter()
+            .map(|f| match f.kind {
+                cc_robot::LinkKind::Joint(j) => {
+                    space.joints().get(j).and_then(|(c, _)| labels.get(*c)).cloned().unwrap_or_default()
+                }
+                cc_robot::LinkKind::Section(k) => format!("section {}", k + 1),
+            })
+            .collect();
+        let poses: Vec<[f64; 8]> = frames.iter().map(|f| f.pose.to_array()).collect();
+        Ok((names, array2(py, &poses)))
     }
 
     /// The tip position at ``q`` (mm), shape (3,).

@@ -149,3 +149,22 @@ def test_description_round_trip(paper: cdq.Robot) -> None:
     assert np.array_equal(again.limits, paper.limits)
     assert paper.units == ["rad"] * 4 and paper.section_count == 2 and paper.name == "paper"
     assert paper.within_limits([0.5, 0.0, 0.5, 0.0]) and not paper.within_limits([2.0, 0.0, 0.0, 0.0])
+
+
+def test_the_frame_after_every_link_of_an_arm_and_a_hybrid() -> None:
+    arm = cdq.presets.lwr4()
+    q = np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7])
+    names, poses = arm.link_frames(q)
+    assert names == ["a1", "a2", "a3", "a4", "a5", "a6", "a7"] and poses.shape == (7, 8)
+    # DQ Robotics' fkm(q, i); the LWR4 has no tool, so the last is the tip
+    for i in range(7):
+        assert np.allclose(arm.fkm(q, i).vec8(), poses[i], atol=1e-12)
+    assert np.allclose(arm.fkm(q, 6).vec8(), arm.fkm(q).vec8(), atol=1e-12)
+    # the first joint's frame: 310 mm up the base
+    assert np.allclose(arm.fkm(q, 0).translation(), [0.0, 0.0, 310.0], atol=1e-9)
+    for bad in (-1, 7):
+        with pytest.raises(cdq.InputError, match="to_ith_link: must be a link from 0 to 6"):
+            arm.fkm(q, bad)
+    hybrid = cdq.presets.lwr4_tdcr()
+    names, poses = hybrid.link_frames(np.full(11, 0.1))
+    assert names[:2] == ["a1", "a2"] and names[7:] == ["section 1", "section 2"]

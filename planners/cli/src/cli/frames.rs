@@ -1,7 +1,9 @@
-//! `ccrobot frames`: frames evenly spaced along the backbone, with their position Jacobians.
+//! `ccrobot frames`: the frame after every joint and frames evenly spaced along the
+//! backbone, with their position Jacobians.
 
-use cc_robot::Kinematics;
+use cc_robot::{Chain, Kinematics, LinkKind};
 use clap::Args;
+use dq_core::DualVec;
 use serde_json::{Value, json};
 
 use super::CliError;
@@ -70,6 +72,12 @@ pub fn frames(a: &FramesArgs) -> Result<i32, CliError> {
         chain.frames_at(&q, &at)?.into_iter().map(|f| (f, None)).collect()
     };
     let mut out = Vec::with_capacity(frames.len());
+    let jacobian_rows = |j: &nalgebra::Matrix3xX<f64>| -> Result<Vec<Vec<f64>>, CliError> {
+        if j.iter().any(|v| !v.is_finite()) {
+            return Err(CliError::Input("the point Jacobians are not finite at this configuration".into()));
+        }
+        Ok(j.row_iter().map(|r| r.iter().copied().collect()).collect())
+    };
     for (f, j) in &frames {
         let (p, r) = (f.pose.translation(), f.pose.real.to_array());
         if p.iter().chain(&r).any(|v| !v.is_finite()) {
@@ -77,13 +85,37 @@ pub fn frames(a: &FramesArgs) -> Result<i32, CliError> {
         }
         let mut entry = json!({"section": f.section, "s": f.s, "position": p, "rotation": r});
         if let Some(j) = j {
-            if j.iter().any(|v| !v.is_finite()) {
-                return Err(CliError::Input("the point Jacobians are not finite at this configuration".into()));
-            }
-            let rows: Vec<Vec<f64>> = j.row_iter().map(|r| r.iter().copied().collect()).collect();
-            entry["jacobian"] = json!(rows);
+            entry["jacobian"] = json!(jacobian_rows(j)?);
         }
         out.push(entry);
+    }
+    // every joint's frame too, in the order of the links, unless only sections were asked for
+    let joints = chain.space().joints();
+    if a.section.is_none() && a.s.is_none() && !joints.is_empty() {
+        let links = chain.link_frames(&q)?;
+        let jacobians = if a.jacobian { Some(joint_jacobians(chain, &q)?) } else { None };
+        let labels = chain.space().labels();
+        let joint_labels: Vec<&String> = joints.iter().filter_map(|(c, _)| labels.get(*c)).collect();
+        let mut sections = out.into_iter().peekable();
+        let mut merged = Vec::new();
+        for link in &links {
+            match link.kind {
+                LinkKind::Joint(i) => {
+                    let (p, r) = (link.pose.translation(), link.pose.real.to_array());
+                    let mut entry = json!({"joint": i, "label": joint_labels.get(i), "position": p, "rotation": r});
+                    if let Some(j) = jacobians.as_ref().and_then(|js| js.get(i)) {
+                        entry["jacobian"] = json!(jacobian_rows(j)?);
+                    }
+                    merged.push(entry);
+                }
+                LinkKind::Section(i) => {
+                    while let Some(e) = sections.next_if(|e| e["section"].as_u64() == Some(i as u64)) {
+                        merged.push(e);
+                    }
+                }
+            }
+        }
+        out = merged;
     }
     let tool = chain.pose(&q)?;
     let tool = json!({"position": tool.translation(), "rotation": tool.real.to_array()});
@@ -95,11 +127,36 @@ pub fn frames(a: &FramesArgs) -> Result<i32, CliError> {
     Ok(0)
 }
 
+/// The 3 x n position Jacobian of every joint's frame, column by column with one dual
+/// number (exact; `n` walks along the chain).
+fn joint_jacobians(chain: &Chain, q: &[f64]) -> Result<Vec<nalgebra::Matrix3xX<f64>>, CliError> {
+    let mut out = Vec::new();
+    for c in 0..q.len() {
+        let seeded: Vec<DualVec<f64, 1>> =
+            q.iter().enumerate().map(|(i, &v)| DualVec::seeded(v, usize::from(i != c))).collect();
+        let joints = chain.link_frames(&seeded)?.into_iter().filter(|f| matches!(f.kind, LinkKind::Joint(_)));
+        for (k, f) in joints.enumerate() {
+            if out.len() <= k {
+                out.push(nalgebra::Matrix3xX::zeros(q.len()));
+            }
+            let p = f.pose.translation();
+            for (r, v) in p.iter().enumerate() {
+                out[k][(r, c)] = v.tangent();
+            }
+        }
+    }
+    Ok(out)
+}
+
 fn print_table(frames: &[Value], tool: &Value) {
     let num = |v: &Value| v.as_f64().unwrap_or(f64::NAN);
     println!("section      s     x [mm]       y [mm]       z [mm]   rotation [w x y z]");
     for f in frames {
-        println!("{:>7} {:>6.3} {}", f["section"].as_u64().unwrap_or(0) + 1, num(&f["s"]), pose_columns(f));
+        if let Some(label) = f["label"].as_str() {
+            println!("{:>14} {}", format!("joint {label}"), pose_columns(f));
+        } else {
+            println!("{:>7} {:>6.3} {}", f["section"].as_u64().unwrap_or(0) + 1, num(&f["s"]), pose_columns(f));
+        }
         if let Some(rows) = f["jacobian"].as_array() {
             for (axis, row) in ["x", "y", "z"].iter().zip(rows) {
                 let values: Vec<String> =

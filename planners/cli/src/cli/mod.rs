@@ -41,8 +41,9 @@ enum Command {
     Jacobian(commands::FkArgs),
     /// Tendon shortening from a configuration, or a configuration from tendon shortenings.
     Tendons(commands::TendonArgs),
-    /// Frames evenly spaced along the backbone (section, arc fraction s, position,
-    /// rotation), optionally with each point's position Jacobian.
+    /// The frame after every joint (joint, label) and frames evenly spaced along the
+    /// backbone (section, arc fraction s), in the order of the links: position, rotation,
+    /// optionally each frame's position Jacobian.
     Frames(frames::FramesArgs),
     /// Inverse kinematics (exit status 3 when not converged).
     Ik(commands::IkArgs),

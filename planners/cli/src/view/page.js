@@ -192,7 +192,8 @@
       for (let k = 1; k < n; k++) {
         const L = R.layout[k];
         const colour = L.kind === "section" ? sectionColour(L.section) : "#7f7f7f";
-        line(frames[k - 1].p, frames[k].p, colour, R.tube, 1, true);
+        // a rigid link (an arm's, between its joint frames) as a thicker tube than a section
+        line(frames[k - 1].p, frames[k].p, colour, L.kind === "section" ? R.tube : 2.5 * R.tube, 1, true);
       }
       // tool: from the last backbone frame to the tip
       const tip = E.tip;
@@ -229,7 +230,7 @@
         if (L.kind !== "section" || L.s === 1) axes(frames[k], axis * (k === 0 ? 1.6 : 1));
       }
       axes(tip, axis * 1.3);
-      for (let k = 0; k < n; k++) if (R.layout[k].kind === "joint") ball(frames[k].p, R.tube * 1.4, "#888", 1);
+      for (let k = 0; k < n; k++) if (R.layout[k].kind === "joint") ball(frames[k].p, R.tube * 3.2, "#888", 1);
       ball(tip.p, R.tube * 0.9, "#222", 1);
     }
     // obstacles

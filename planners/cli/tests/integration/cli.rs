@@ -830,3 +830,51 @@ fn view_plays_back_a_simulation_and_refuses_what_is_not_one() {
     let (code, _, err) = ccrobot(&["view", "--plan", "a.json", "--simulation", "b.json"]);
     assert_eq!(code, 2, "{err}");
 }
+
+/// An arm's frames: one after every joint (DQ Robotics' `fkm(q, i)`), the last the tool's
+/// (the LWR4 has none); a hybrid's joints then its sections' points, in the order of the
+/// links; the joints' position Jacobians against central differences.
+#[test]
+fn frames_of_arms_and_hybrids_list_every_joint() {
+    let q = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7];
+    let csv = |q: &[f64]| format!("--q={}", q.iter().map(f64::to_string).collect::<Vec<_>>().join(","));
+    let frames = |q: &[f64]| {
+        let (code, out, err) = ccrobot(&["frames", "--robot", "lwr4", &csv(q), "--json", "--jacobian"]);
+        assert_eq!(code, 0, "{err}");
+        json(&out)
+    };
+    let v = frames(&q);
+    let list = v["frames"].as_array().unwrap();
+    assert_eq!(list.len(), 7, "{v}");
+    assert_eq!((list[0]["joint"].as_u64(), list[0]["label"].as_str()), (Some(0), Some("a1")));
+    let position = |v: &serde_json::Value, k: usize, r: usize| v["frames"][k]["position"][r].as_f64().unwrap();
+    let near = |a: &serde_json::Value, b: [f64; 3]| (0..3).all(|r| (a[r].as_f64().unwrap() - b[r]).abs() < 1e-9);
+    assert!(near(&list[0]["position"], [0.0, 0.0, 310.0]), "{}", list[0]);
+    assert_eq!(list[6]["position"], v["tool"]["position"]);
+    assert!(!v.to_string().contains("null"));
+    let h = 1e-6;
+    for c in 0..7 {
+        let (mut plus, mut minus) = (q, q);
+        plus[c] += h;
+        minus[c] -= h;
+        let (vp, vm) = (frames(&plus), frames(&minus));
+        for k in [2, 4, 6] {
+            for r in 0..3 {
+                let fd = (position(&vp, k, r) - position(&vm, k, r)) / (2.0 * h);
+                let ad = v["frames"][k]["jacobian"][r][c].as_f64().unwrap();
+                assert!((fd - ad).abs() < 1e-5 * (1.0 + ad.abs()), "joint {k} row {r} column {c}: {ad} against {fd}");
+            }
+        }
+    }
+    // the hybrid: seven joints, then the TDCR's two sections at both ends
+    let (code, out, err) =
+        ccrobot(&["frames", "--robot", "lwr4_tdcr", "--q=0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.3,0.1,0.2,0.4", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v = json(&out);
+    let list = v["frames"].as_array().unwrap();
+    assert_eq!(list.len(), 11);
+    assert!(list[..7].iter().all(|f| f["joint"].is_u64()) && list[7..].iter().all(|f| f["section"].is_u64()));
+    let flange: Vec<f64> = (0..3).map(|r| list[6]["position"][r].as_f64().unwrap()).collect();
+    assert!(near(&list[7]["position"], [flange[0], flange[1], flange[2]]), "the TDCR starts at the flange");
+    assert_eq!(list[10]["position"], v["tool"]["position"]);
+}

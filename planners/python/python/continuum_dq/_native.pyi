@@ -79,8 +79,10 @@ class Robot:
     def __reduce__(self) -> Tuple[object, Tuple[str]]: ...
 
     # kinematics of one configuration
-    def fkm(self, q: _Vector) -> DQ:
-        """The tip pose (DQ Robotics' ``fkm``)."""
+    def fkm(self, q: _Vector, to_ith_link: Optional[int] = None) -> DQ:
+        """The tip pose (DQ Robotics' ``fkm``), or the frame after link ``to_ith_link``."""
+    def link_frames(self, q: _Vector) -> Tuple[List[str], _FloatArray]:
+        """The frame after every joint and section: names and vec8 rows (m, 8)."""
     def position(self, q: _Vector) -> _FloatArray:
         """The tip position (mm), shape (3,)."""
     def pose_jacobian(self, q: _Vector) -> _FloatArray:
