@@ -222,6 +222,44 @@ impl<S: Scalar> DualQuaternion<S> {
         Self::new(self.real.scale(k), self.dual.scale(k))
     }
 
+    /// The same rotation with the translation scaled by `k`: the dual part times `k` (it is
+    /// `t r / 2`). A change of length unit: `k = 1e-3` from millimetres to metres.
+    ///
+    /// ```
+    /// use dq_core::{DualQuaternion, Quaternion};
+    /// let x = DualQuaternion::from_rotation_translation(Quaternion::from_axis_angle([0.0, 0.0, 1.0], 0.5), [100.0, 0.0, 250.0]);
+    /// let y = x.scale_translation(1e-3);
+    /// assert!((y.translation()[2] - 0.25).abs() < 1e-15 && y.real == x.real);
+    /// ```
+    #[must_use]
+    pub fn scale_translation(self, k: S) -> Self {
+        Self::new(self.real, self.dual.scale(k))
+    }
+
+    /// The pose with its translation from millimetres (this library's unit) to metres (DQ
+    /// Robotics', Pinocchio's, URDF's): [`scale_translation`](Self::scale_translation)`(1e-3)`.
+    ///
+    /// ```
+    /// let x = dq_core::DualQuaternion::from_translation([0.0, 0.0, 960.0]);
+    /// assert!((x.to_metres().translation()[2] - 0.96).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn to_metres(self) -> Self {
+        self.scale_translation(S::from_f64(1e-3))
+    }
+
+    /// The pose with its translation from metres back to millimetres:
+    /// [`scale_translation`](Self::scale_translation)`(1e3)`.
+    ///
+    /// ```
+    /// let x = dq_core::DualQuaternion::from_translation([0.0, 0.0, 0.96]);
+    /// assert!((x.to_millimetres().translation()[2] - 960.0).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    pub fn to_millimetres(self) -> Self {
+        self.scale_translation(S::from_f64(1e3))
+    }
+
     /// The unit dual quaternion `q / |q|` (dual-number division), or [`DqError::ZeroNorm`].
     ///
     /// ```

@@ -54,6 +54,19 @@ impl Dq {
         self.0.right_matrix().to_pyarray(py)
     }
 
+    /// The same pose with its translation in metres (DQ Robotics' and Pinocchio's unit; this
+    /// package works in mm): the dual part times 1e-3.
+    #[allow(clippy::wrong_self_convention)] // a Python method takes `&self`
+    fn to_metres(&self) -> Self {
+        Self(self.0.to_metres())
+    }
+
+    /// The same pose with its translation from metres to millimetres: the dual part times 1e3.
+    #[allow(clippy::wrong_self_convention)] // a Python method takes `&self`
+    fn to_millimetres(&self) -> Self {
+        Self(self.0.to_millimetres())
+    }
+
     /// The quaternion conjugate ``r* + eps d*`` (the inverse of a unit dual quaternion).
     fn conj(&self) -> Self {
         Self(self.0.conj())

@@ -168,3 +168,12 @@ def test_the_frame_after_every_link_of_an_arm_and_a_hybrid() -> None:
     hybrid = cdq.presets.lwr4_tdcr()
     names, poses = hybrid.link_frames(np.full(11, 0.1))
     assert names[:2] == ["a1", "a2"] and names[7:] == ["section 1", "section 2"]
+
+
+def test_poses_convert_to_the_metres_of_dq_robotics(paper: cdq.Robot) -> None:
+    q = [0.5, 0.8, 1.0, -0.6]
+    x = paper.fkm(q)
+    m = x.to_metres()
+    assert np.allclose(m.translation(), paper.position(q) * 1e-3, atol=1e-15)
+    assert np.array_equal(m.rotation(), x.rotation())
+    assert np.allclose(m.to_millimetres().vec8(), x.vec8(), atol=1e-12)

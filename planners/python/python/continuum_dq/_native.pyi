@@ -35,6 +35,10 @@ class DQ:
         """H+(x), 8 x 8: vec8(x * y) = H+(x) @ vec8(y)."""
     def haminus8(self) -> _FloatArray:
         """H-(x), 8 x 8: vec8(y * x) = H-(x) @ vec8(y)."""
+    def to_metres(self) -> "DQ":
+        """The translation in metres (the dual part times 1e-3)."""
+    def to_millimetres(self) -> "DQ":
+        """The translation from metres to millimetres (the dual part times 1e3)."""
     def conj(self) -> "DQ":
         """The quaternion conjugate (the inverse of a unit dual quaternion)."""
     def __mul__(self, value: "DQ", /) -> "DQ": ...
