@@ -63,12 +63,17 @@ pub(super) fn check_points<K: Kinematics>(
     Ok(None)
 }
 
-/// A natural cubic spline through `(x_i, y_i)` (x increasing): value, slope and curvature.
+/// A cubic spline through `(x_i, y_i)` (x increasing): value, slope and curvature. Natural
+/// (C2) by default; monotone (Fritsch-Carlson, C1) for a coordinate that reaches one of its
+/// limits, since a monotone cubic never leaves the range of the data on each interval and so
+/// never crosses a limit that the waypoints keep.
 struct Spline {
     x: Vec<f64>,
     y: Vec<f64>,
-    /// Second derivatives at the knots.
+    /// Second derivatives at the knots (natural spline).
     m: Vec<f64>,
+    /// Slopes at the knots (monotone spline), or `None`.
+    slopes: Option<Vec<f64>>,
 }
 
 impl Spline {
@@ -90,13 +95,51 @@ impl Spline {
                 m[i] = d[i] - c[i] * m[i + 1];
             }
         }
-        Self { x, y, m }
+        Self { x, y, m, slopes: None }
+    }
+
+    /// The monotone cubic Hermite spline: at each knot the weighted harmonic mean of the
+    /// neighbouring secants (Fritsch and Butland), 0 where they differ in sign or one is 0;
+    /// at the ends the end secants.
+    fn monotone(x: Vec<f64>, y: Vec<f64>) -> Self {
+        let n = x.len();
+        let secant = |i: usize| (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
+        let mut slopes = vec![0.0; n];
+        if n >= 2 {
+            slopes[0] = secant(0);
+            slopes[n - 1] = secant(n - 2);
+        }
+        for i in 1..n.saturating_sub(1) {
+            let (d0, d1) = (secant(i - 1), secant(i));
+            let (h0, h1) = (x[i] - x[i - 1], x[i + 1] - x[i]);
+            slopes[i] =
+                if d0 * d1 > 0.0 { 3.0 * (h0 + h1) / ((2.0 * h1 + h0) / d0 + (h1 + 2.0 * h0) / d1) } else { 0.0 };
+        }
+        Self { m: vec![0.0; n], x, y, slopes: Some(slopes) }
     }
 
     fn eval(&self, t: f64) -> (f64, f64, f64) {
         let n = self.x.len();
         let i = self.x.partition_point(|&v| v <= t).clamp(1, n - 1) - 1;
         let h = self.x[i + 1] - self.x[i];
+        if let Some(d) = &self.slopes {
+            // cubic Hermite on the interval, u in [0, 1]
+            let u = (t - self.x[i]) / h;
+            let (y0, y1, d0, d1) = (self.y[i], self.y[i + 1], d[i] * h, d[i + 1] * h);
+            let (u2, u3) = (u * u, u * u * u);
+            let value = (2.0 * u3 - 3.0 * u2 + 1.0) * y0
+                + (u3 - 2.0 * u2 + u) * d0
+                + (-2.0 * u3 + 3.0 * u2) * y1
+                + (u3 - u2) * d1;
+            let slope = ((6.0 * u2 - 6.0 * u) * y0
+                + (3.0 * u2 - 4.0 * u + 1.0) * d0
+                + (-6.0 * u2 + 6.0 * u) * y1
+                + (3.0 * u2 - 2.0 * u) * d1)
+                / h;
+            let curvature =
+                ((12.0 * u - 6.0) * y0 + (6.0 * u - 4.0) * d0 + (6.0 - 12.0 * u) * y1 + (6.0 * u - 2.0) * d1) / (h * h);
+            return (value, slope, curvature);
+        }
         let (a, b) = ((self.x[i + 1] - t) / h, (t - self.x[i]) / h);
         let (m0, m1, y0, y1) = (self.m[i], self.m[i + 1], self.y[i], self.y[i + 1]);
         let value = a * y0 + b * y1 + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * h * h / 6.0;
@@ -213,8 +256,17 @@ fn spline_points(
         picks = vec![0, path.len() - 1];
     }
     let x: Vec<f64> = picks.iter().map(|&i| length[i] / total).collect();
-    let splines: Vec<Spline> =
-        (0..n).map(|j| Spline::new(x.clone(), picks.iter().map(|&i| path[i][j]).collect())).collect();
+    // a coordinate whose waypoints reach one of its limits is interpolated monotonically, so
+    // that it stays inside between them (a natural spline rings past the limit)
+    let splines: Vec<Spline> = (0..n)
+        .map(|j| {
+            let y: Vec<f64> = picks.iter().map(|&i| path[i][j]).collect();
+            let [lo, hi] = space.limits()[j];
+            let reach = 1e-9 * (hi - lo).abs().max(1.0);
+            let on_limit = y.iter().any(|&v| v <= lo + reach || v >= hi - reach);
+            if on_limit { Spline::monotone(x.clone(), y) } else { Spline::new(x.clone(), y) }
+        })
+        .collect();
     let t_total = options.duration;
     let mut points = Vec::with_capacity(options.steps);
     for k in 0..options.steps {

@@ -98,6 +98,29 @@ fn the_tip_approaches_a_wall_to_one_millimetre_with_no_point_across() {
     println!("wall: the controller stops {} at x = {:.2} mm (target {:.2})", run.stop.name(), end[0], x - 1.0);
 }
 
+/// The catheter planned through the port from its insertion's lower limit (0 mm) and from
+/// 10 mm: the detour's spline keeps the insertion inside its limits between the waypoints
+/// (a natural spline rang to -2.2e-9 mm from 0 mm, and the plan failed on it).
+#[test]
+fn a_plan_that_starts_on_a_limit_keeps_it() {
+    let robot = presets::catheter();
+    let port = Scene::new(vec![Obstacle::port([0.0, 0.0, 300.0], [0.0, 0.0, 1.0], 15.0).unwrap()], 2.0)
+        .unwrap()
+        .with_points_per_section(120)
+        .unwrap();
+    let target = IkTarget::position([250.0, 100.0, 900.0]);
+    let options = PlanOptions { scene: Some(port), ..PlanOptions::default() };
+    for insertion in [0.0, 10.0] {
+        let mut start = robot.space().straight();
+        start[0] = insertion;
+        let plan = plan_task_space(&robot, Some(&start), &target, &options).unwrap();
+        assert!(plan.converged, "from insertion {insertion} mm: {:?}", plan.failure);
+        let [lo, hi] = robot.space().limits()[0];
+        assert!(plan.points.iter().all(|p| (lo..=hi).contains(&p.q[0])), "from {insertion} mm");
+        assert!(plan.points.iter().all(|p| robot.space().violation(&p.q).is_none()));
+    }
+}
+
 /// Scenario (d): the catheter on its insertion stage reaches past a port 15 mm wide at
 /// z = 300 mm; without the scene its proximal bend crosses the wall outside the hole.
 #[test]
