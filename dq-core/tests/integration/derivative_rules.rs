@@ -10,6 +10,18 @@ fn central(f: impl Fn(f64) -> f64, x: f64, h: f64) -> f64 {
     (f(x + h) - f(x - h)) / (2.0 * h)
 }
 
+/// The derivative of `sin x / x`: the closed form away from 0, and its series below
+/// |x| = 0.1, where `x cos x - sin x` cancels (at x = 3e-6 the closed form is off by 1e-5
+/// relative, which once failed this test's 1e-12).
+fn sinc_derivative(x: f64) -> f64 {
+    if x.abs() < 0.1 {
+        let x2 = x * x;
+        x * (-1.0 / 3.0 + x2 * (1.0 / 30.0 + x2 * (-1.0 / 840.0 + x2 * (1.0 / 45360.0 - x2 / 3991680.0))))
+    } else {
+        (x * x.cos() - x.sin()) / (x * x)
+    }
+}
+
 /// (name, AD function, f64 function, analytic derivative)
 #[allow(clippy::type_complexity)]
 fn rules() -> Vec<(&'static str, fn(D) -> D, fn(f64) -> f64, fn(f64) -> f64)> {
@@ -43,25 +55,13 @@ fn rules() -> Vec<(&'static str, fn(D) -> D, fn(f64) -> f64, fn(f64) -> f64)> {
             |x| x.sin() / (x * x + 2.0),
             |x| (x.cos() * (x * x + 2.0) - 2.0 * x * x.sin()) / (x * x + 2.0).powi(2),
         ),
-        (
-            "sinc",
-            |x| x.sinc(),
-            |x| if x == 0.0 { 1.0 } else { x.sin() / x },
-            |x| if x == 0.0 { 0.0 } else { (x * x.cos() - x.sin()) / (x * x) },
-        ),
+        ("sinc", |x| x.sinc(), |x| if x == 0.0 { 1.0 } else { x.sin() / x }, sinc_derivative),
         ("cos_sqrt", |x| (x * x).cos_sqrt(), |x| x.abs().cos(), |x| -x.abs().sin() * x.signum()),
         (
             "sinc_sqrt of a quarter square",
             |x| (x * x * D::from_f64(0.25)).sinc_sqrt(),
             |x| if x == 0.0 { 1.0 } else { (x / 2.0).sin() / (x / 2.0) },
-            |x| {
-                if x == 0.0 {
-                    0.0
-                } else {
-                    let y = x / 2.0;
-                    0.5 * (y * y.cos() - y.sin()) / (y * y)
-                }
-            },
+            |x| 0.5 * sinc_derivative(x / 2.0),
         ),
     ]
 }
@@ -206,4 +206,15 @@ fn nested_norms_are_differentiable_where_only_inner_components_vanish() {
     assert_eq!((n.re, n.eps), (2.0, [0.0, 0.0, 1.0]));
     let m = dq_core::vec3::norm(dq_core::variables([0.0, 0.0, -3.0]));
     assert_eq!(m.eps, [0.0, 0.0, -1.0]);
+}
+
+/// The rules at fixed points near 0, the failing input of a past run among them.
+#[test]
+fn every_rule_matches_its_derivative_near_zero() {
+    for x in [-2.928_256_230_820_933_6e-6, 1e-9, 0.0, 0.099_999, 0.100_001] {
+        for (name, ad, _, df) in rules() {
+            let (got, exact) = (ad(D::variable(x)).eps[0], df(x));
+            assert!((got - exact).abs() < 1e-12 * (1.0 + exact.abs()), "{name}' at {x}: {got} vs {exact}");
+        }
+    }
 }
