@@ -154,6 +154,10 @@ fn joint_spec(j: &JointSpec) -> TokenStream {
             let r = row(r);
             quote!(::cc_robot::macro_support::JointPlacement::ModifiedDh(#r))
         }
+        JointPlacement::Origin { origin, axis } => {
+            let (origin, axis) = (pose_spec(origin), lits(axis));
+            quote!(::cc_robot::macro_support::JointPlacement::Origin { origin: #origin, axis: #axis })
+        }
     };
     quote! {
         ::cc_robot::macro_support::LinkSpec::Joint(::cc_robot::macro_support::JointSpec {

@@ -416,11 +416,19 @@ impl<L: Clone> Context<L> {
             }
         };
         let axis = get("axis").map(|v| self.list::<3>(v, &format!("{path}.axis"), "axis"));
+        let origin = get("origin").map(|v| self.origin(v, &format!("{path}.origin")));
         let dh_keys = ["theta", "d", "a", "alpha"];
         let given: Vec<&str> = dh_keys.iter().copied().filter(|k| get(k).is_some()).collect();
         let conventions = ["dh", "mdh"];
         let convention =
             get("convention").map(|v| self.word(v, &format!("{path}.convention"), "convention", &conventions));
+        if let (Some(_), Some(_)) = (&origin, &convention) {
+            self.error(
+                format!("{path}.origin"),
+                "`origin` belongs to an axis joint: a DH row places its joint with `theta`, `d`, `a`, `alpha`",
+            );
+            return None;
+        }
         let placement = match (axis, convention) {
             (Some(_), Some(_)) => {
                 self.error(
@@ -468,7 +476,32 @@ impl<L: Clone> Context<L> {
             }
             (None, None) => Some(JointPlacement::Axis([0.0, 0.0, 1.0])),
         };
+        // an `origin` moves the axis joint's frame first (URDF's joint)
+        let placement = match (origin, placement) {
+            (None, p) => p,
+            (Some(origin), Some(JointPlacement::Axis(axis))) => Some(JointPlacement::Origin { origin: origin?, axis }),
+            (Some(_), _) => None,
+        };
         Some(JointSpec { name: name?, motion: motion?, placement: placement?, limits: limits? })
+    }
+
+    /// A joint's `origin`: a table of the pose keys (`translation`, `rotation` or `axis` +
+    /// `angle`).
+    fn origin(&mut self, v: &RawValue<L>, path: &str) -> Option<PoseSpec> {
+        match v {
+            RawValue::Table(entries, at) => {
+                let item = RawItem::new("origin", at.clone(), entries.clone());
+                self.pose(&item, path)
+            }
+            _ => {
+                self.error(
+                    path,
+                    "`origin` takes a table of a pose: `{ translation = [x, y, z] }` (mm) with `rotation = [w, x, y, \
+                     z]` or `axis` + `angle` (rad)",
+                );
+                None
+            }
+        }
     }
 
     /// A section's mechanics: none of its keys, or a complete set (`Some(None)`: none given).

@@ -101,6 +101,8 @@ pub struct DhRow {
 ///   Tx(a) Rx(alpha)`, the joint along z at the start of the row.
 /// - `ModifiedDh(row)`: modified DH (Craig; DQ Robotics' `DQ_SerialManipulatorMDH`):
 ///   `Rx(alpha) Tx(a) Rz(theta) Tz(d)`, the joint along the z reached after `Rx Tx`.
+/// - `Origin { origin, axis }`: URDF's joint, a fixed `origin` pose of the link frame (its
+///   `<origin xyz rpy>`) then the motion along the unit vector `axis` of the moved frame.
 ///
 /// ```
 /// use cc_description::{DhRow, JointPlacement};
@@ -115,6 +117,13 @@ pub enum JointPlacement {
     Dh(DhRow),
     /// A row of a modified (Craig) DH table.
     ModifiedDh(DhRow),
+    /// A fixed pose, then an axis through its origin (URDF's `<origin>` and `<axis>`).
+    Origin {
+        /// The pose of the joint's frame in the link frame before it (mm).
+        origin: PoseSpec,
+        /// The unit axis of the motion, in the joint's frame.
+        axis: [f64; 3],
+    },
 }
 
 impl JointPlacement {
@@ -126,7 +135,7 @@ impl JointPlacement {
     #[must_use]
     pub fn convention(&self) -> Option<&'static str> {
         match self {
-            Self::Axis(_) => None,
+            Self::Axis(_) | Self::Origin { .. } => None,
             Self::Dh(_) => Some("dh"),
             Self::ModifiedDh(_) => Some("mdh"),
         }
@@ -166,7 +175,7 @@ impl JointSpec {
 
     /// The joint's axis in its own frame and the fixed poses before and after its motion
     /// (`None` for the identity): `x(q) = before exp(q s / 2) after`. An axis joint moves
-    /// about `axis` with no fixed parts; a standard DH row is `Rz(q) [Rz(theta) Tz(d) Tx(a)
+    /// about `axis` with no fixed parts, an origin joint after its `origin`; a standard DH row is `Rz(q) [Rz(theta) Tz(d) Tx(a)
     /// Rx(alpha)]` (`Tz(q)` first when prismatic), a modified one `[Rx(alpha) Tx(a)] Rz(q)
     /// [Rz(theta) Tz(d)]`: the motion commutes with the turn and shift along its own axis.
     ///
@@ -186,6 +195,7 @@ impl JointSpec {
         let half = |a: f64| (a / 2.0).sin_cos();
         match self.placement {
             JointPlacement::Axis(axis) => (axis, None, None),
+            JointPlacement::Origin { origin, axis } => (axis, some(origin), None),
             JointPlacement::Dh(DhRow { theta, d, a, alpha }) => {
                 // Rz(theta) Tz(d) Tx(a) Rx(alpha)
                 let ((st, ct), (sa, ca)) = (half(theta), half(alpha));

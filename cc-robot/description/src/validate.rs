@@ -216,16 +216,21 @@ pub(crate) fn joint(j: &JointSpec, path: &str) -> Vec<DescriptionError> {
             _ => {}
         }
     }
+    let unit_axis = |out: &mut Vec<DescriptionError>, a: [f64; 3]| {
+        let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+        if (n - 1.0).abs() > 1e-9 || n.is_nan() {
+            err(
+                out,
+                format!("{path}.axis"),
+                format!("must be a finite unit vector [x, y, z] (norm 1 to 1e-9), got {a:?}"),
+            );
+        }
+    };
     match j.placement {
-        JointPlacement::Axis(a) => {
-            let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-            if (n - 1.0).abs() > 1e-9 || n.is_nan() {
-                err(
-                    &mut out,
-                    format!("{path}.axis"),
-                    format!("must be a finite unit vector [x, y, z] (norm 1 to 1e-9), got {a:?}"),
-                );
-            }
+        JointPlacement::Axis(a) => unit_axis(&mut out, a),
+        JointPlacement::Origin { origin, axis } => {
+            unit_axis(&mut out, axis);
+            out.extend(pose(&origin, &format!("{path}.origin")));
         }
         JointPlacement::Dh(row) | JointPlacement::ModifiedDh(row) => {
             for (key, v) in [("theta", row.theta), ("d", row.d), ("a", row.a), ("alpha", row.alpha)] {

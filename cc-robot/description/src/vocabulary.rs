@@ -67,9 +67,11 @@ const fn join<const A: usize, const B: usize, const C: usize>(
     out
 }
 
-/// The keys of a joint: an `axis` (default `[0, 0, 1]`) or a DH row (`convention` = `dh` or
-/// `mdh`, with `theta`, `d`, `a`, `alpha`, each 0 when not given).
-pub const JOINT_KEYS: [&str; 9] = ["name", "motion", "limits", "axis", "convention", "theta", "d", "a", "alpha"];
+/// The keys of a joint: an `axis` (default `[0, 0, 1]`), after an optional `origin` pose (a
+/// table of the pose keys, URDF's joint origin), or a DH row (`convention` = `dh` or `mdh`,
+/// with `theta`, `d`, `a`, `alpha`, each 0 when not given).
+pub const JOINT_KEYS: [&str; 10] =
+    ["name", "motion", "limits", "axis", "origin", "convention", "theta", "d", "a", "alpha"];
 /// The keys of a pose (`offset`, `base`, `tool`).
 pub const POSE_KEYS: [&str; 4] = ["translation", "rotation", "axis", "angle"];
 /// Keys whose values are angles, and so may use `deg`.

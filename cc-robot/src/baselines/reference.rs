@@ -68,6 +68,14 @@ pub fn joint_matrix(spec: &JointSpec, q: f64) -> Matrix4<f64> {
             let a = Vector3::from(a);
             if revolute { rotation(a, q) } else { translation(a * q) }
         }
+        JointPlacement::Origin { origin, axis } => {
+            // the origin's translation, then its rotation (a unit quaternion [w, x, y, z])
+            let [w, i, j, k] = origin.rotation;
+            let turn = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(w, i, j, k));
+            let fixed = translation(Vector3::from(origin.translation)) * turn.to_homogeneous();
+            let a = Vector3::from(axis);
+            fixed * if revolute { rotation(a, q) } else { translation(a * q) }
+        }
         JointPlacement::Dh(row) | JointPlacement::ModifiedDh(row) => {
             let (theta, d) = if revolute { (row.theta + q, row.d) } else { (row.theta, row.d + q) };
             let (rz, tz, tx, rx) =
