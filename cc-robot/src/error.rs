@@ -116,6 +116,16 @@ pub enum RobotError {
         #[source]
         error: DescriptionError,
     },
+    /// A URDF file that cannot be imported, at a line.
+    #[error("{file}:{line}: {message}")]
+    Urdf {
+        /// The file (or `<text>` for a string).
+        file: String,
+        /// The line (from 1) of the offending element.
+        line: usize,
+        /// What is wrong, and what is allowed.
+        message: String,
+    },
     /// A robot file that is not valid TOML.
     #[error("{file}: {source}")]
     Toml {

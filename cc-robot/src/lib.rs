@@ -65,7 +65,7 @@ pub use chain::{BackboneFrame, BackbonePoint, Chain, ChainBuilder, Link, LinkFra
 pub use dq_core;
 pub use dq_macros::continuum_robot;
 pub use error::{LimitViolation, RobotError};
-pub use files::{examples, macro_support, presets, robot_file};
+pub use files::{examples, macro_support, presets, robot_file, urdf};
 pub use jacobians::{Jacobians, Matrix8xX};
 pub use kinematics::long_chain::PointJacobian;
 pub use kinematics::{InBendingVector, Kinematics};

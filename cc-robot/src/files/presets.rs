@@ -155,21 +155,26 @@ pub fn kuka_lwr4() -> Chain {
 /// The Franka Emika Panda (7 revolute joints, modified DH), as DQ Robotics'
 /// `FrankaEmikaPandaRobot`: `d = [333, 0, 316, 0, 384, 0, 0]` mm, `a = [0, 0, 0, 82.5,
 /// -82.5, 0, 88]` mm, `alpha = [0, -pi/2, pi/2, pi/2, -pi/2, pi/2, pi/2]`, the base 41.3 mm
-/// along x, the flange 107 mm along z, and the manufacturer's joint limits. Coordinates
-/// `a1 ... a7` (rad).
+/// along x, the flange 107 mm along z. Coordinates `a1 ... a7` (rad).
+///
+/// The joint limits are the manufacturer's (Franka's datasheet, and the `<limit>`s of the
+/// Panda's URDF in `cc-robot/robots/urdf/panda.urdf`), not DQ Robotics' narrower values
+/// (`[-2.3093, 2.3093]`, ...) that this preset had until the URDF import checked them. The
+/// flange is the URDF's `panda_link8`, the base 41.3 mm along x from its `panda_link0`: this
+/// preset's pose is `Tx(41.3) x` the URDF chain's, to 1e-9 mm (tested at 100 configurations).
 ///
 /// ```
 /// use cc_robot::{Kinematics, presets};
 /// let arm = presets::franka_panda();
-/// assert_eq!(arm.space().limits()[3], [-2.7478, -0.4461]);
+/// assert_eq!(arm.space().limits()[3], [-3.0718, -0.0698]);
 /// ```
 #[must_use]
 pub fn franka_panda() -> Chain {
     const D: [f64; 7] = [333.0, 0.0, 316.0, 0.0, 384.0, 0.0, 0.0];
     const A: [f64; 7] = [0.0, 0.0, 0.0, 82.5, -82.5, 0.0, 88.0];
     const ALPHA: [f64; 7] = [0.0, -FRAC_PI_2, FRAC_PI_2, FRAC_PI_2, -FRAC_PI_2, FRAC_PI_2, FRAC_PI_2];
-    const MIN: [f64; 7] = [-2.3093, -1.5133, -2.4937, -2.7478, -2.4800, 0.8521, -2.6895];
-    const MAX: [f64; 7] = [2.3093, 1.5133, 2.4937, -0.4461, 2.4800, 4.2094, 2.6895];
+    const MIN: [f64; 7] = [-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973];
+    const MAX: [f64; 7] = [2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973];
     let links =
         (0..7).map(|i| dh_joint(&format!("a{}", i + 1), true, [D[i], A[i], ALPHA[i]], [MIN[i], MAX[i]])).collect();
     Chain::from_valid_spec(RobotSpec {

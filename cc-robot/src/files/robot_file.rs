@@ -32,6 +32,12 @@
 //! max_travel = 15.0                  # mm, for constrained IK
 //! ```
 //!
+//! A link `kind = "urdf"` (keys `file`, relative to the robot file's folder, or to the
+//! working directory for text; `base_link`, optional; `tip_link`) stands for the joints of a
+//! URDF file on the path between the two links (see [`urdf`](crate::urdf)); sections may
+//! follow. A joint may carry an `origin = { translation = [...], rotation = [...] }` (or
+//! `axis` + `angle`), the fixed pose before its motion, as the expanded URDF joints do.
+//!
 //! Every rule is the description's ([`cc_description`]); an error names the field and the
 //! line of the offending value.
 
@@ -86,7 +92,86 @@ fn item(kind: &str, v: &DeValue<'_>, at: Loc) -> RawItem<Loc> {
     }
 }
 
-fn raw_robot(top: &DeTable<'_>) -> RawRobot<Loc> {
+/// Where a robot file's text came from: its name in errors, and the folder its URDF links'
+/// paths are relative to.
+struct Source<'a> {
+    text: &'a str,
+    file: &'a str,
+    dir: &'a Path,
+}
+
+impl Source<'_> {
+    fn error(&self, at: &Loc, path: String, message: String) -> RobotError {
+        let error = cc_description::DescriptionError::new(path, message);
+        RobotError::RobotFile { file: self.file.to_owned(), line: line_of(self.text, at.start), error }
+    }
+}
+
+/// The raw items of a description link (a URDF joint), located at the `urdf` link.
+fn raw_link(link: &LinkSpec, at: &Loc) -> RawItem<Loc> {
+    let n = |x: f64| RawValue::Number(x, at.clone());
+    let list = |xs: &[f64]| RawValue::List(xs.iter().map(|x| n(*x)).collect(), at.clone());
+    let pose = |p: &PoseSpec| {
+        vec![RawEntry::new("translation", list(&p.translation)), RawEntry::new("rotation", list(&p.rotation))]
+    };
+    match link {
+        LinkSpec::Joint(j) => {
+            let mut entries = vec![
+                RawEntry::new("name", RawValue::Text(j.name.clone(), at.clone())),
+                RawEntry::new("motion", RawValue::Text(j.motion.word().to_owned(), at.clone())),
+                RawEntry::new("limits", list(&j.limits)),
+            ];
+            if let cc_description::JointPlacement::Origin { origin, axis } = &j.placement {
+                entries.push(RawEntry::new("axis", list(axis)));
+                entries.push(RawEntry::new("origin", RawValue::Table(pose(origin), at.clone())));
+            }
+            RawItem::new("joint", at.clone(), entries)
+        }
+        LinkSpec::Offset(p) => RawItem::new("offset", at.clone(), pose(p)),
+        // the URDF reader makes joints and offsets only
+        LinkSpec::Section(_) => RawItem::new("offset", at.clone(), Vec::new()),
+    }
+}
+
+/// A `kind = "urdf"` link: the joints of `file` (relative to the robot file's folder) from
+/// `base_link` (its root when not given) to `tip_link`.
+fn urdf_items(t: &DeTable<'_>, at: &Loc, index: usize, src: &Source<'_>) -> Result<Vec<RawItem<Loc>>, RobotError> {
+    let path = format!("links[{index}]");
+    let (mut file, mut base, mut tip) = (None, None, None);
+    for (key, value) in t {
+        let (v, span) = (value.get_ref(), value.span());
+        let slot = match key.get_ref().as_ref() {
+            "kind" => continue,
+            "file" => &mut file,
+            "base_link" => &mut base,
+            "tip_link" => &mut tip,
+            other => {
+                return Err(src.error(
+                    &key.span(),
+                    format!("{path}.{other}"),
+                    format!("unknown key `{other}` in `urdf`; allowed: file, base_link, tip_link"),
+                ));
+            }
+        };
+        match v.as_str() {
+            Some(text) => *slot = Some(text.to_owned()),
+            None => {
+                return Err(src.error(&span, format!("{path}.{}", key.get_ref()), "must be text".to_owned()));
+            }
+        }
+    }
+    let need = |v: Option<String>, key: &str, what: &str| {
+        v.ok_or_else(|| src.error(at, format!("{path}.{key}"), format!("a `urdf` link needs `{key}` ({what})")))
+    };
+    let file = need(file, "file", "the URDF file's path, relative to this robot file")?;
+    let tip = need(tip, "tip_link", "the URDF link where the chain ends")?;
+    let urdf = src.dir.join(&file);
+    let text = read_limited(&urdf)?;
+    let chain = super::urdf::UrdfChain::parse(&text, &urdf.display().to_string(), base.as_deref(), &tip)?;
+    Ok(chain.links.iter().map(|l| raw_link(l, at)).collect())
+}
+
+fn raw_robot(top: &DeTable<'_>, src: &Source<'_>) -> Result<RawRobot<Loc>, RobotError> {
     let mut raw = RawRobot { name: None, items: Vec::new(), extra: Vec::new() };
     let (mut base, mut links, mut tool) = (None, Vec::new(), None);
     for (key, value) in top {
@@ -103,6 +188,10 @@ fn raw_robot(top: &DeTable<'_>) -> RawRobot<Loc> {
                     for l in a.iter() {
                         let kind_value = l.get_ref().get("kind");
                         let kind = kind_value.and_then(|k| k.get_ref().as_str()).unwrap_or("(no `kind`)");
+                        if let (Some(t), Some(k)) = (l.get_ref().as_table(), kind_value.filter(|_| kind == "urdf")) {
+                            links.extend(urdf_items(t, &k.span(), links.len(), src)?);
+                            continue;
+                        }
                         let mut it = item(kind, l.get_ref(), kind_value.map_or(l.span(), |k| k.span()));
                         it.entries.retain(|e| e.key != "kind");
                         links.push(it);
@@ -116,17 +205,17 @@ fn raw_robot(top: &DeTable<'_>) -> RawRobot<Loc> {
     raw.items.extend(base);
     raw.items.extend(links);
     raw.items.extend(tool);
-    raw
+    Ok(raw)
 }
 
 fn line_of(text: &str, offset: usize) -> usize {
     text.as_bytes()[..offset.min(text.len())].iter().filter(|b| **b == b'\n').count() + 1
 }
 
-/// Reads robot-file text; `file` names it in errors.
-fn load(text: &str, file: &str) -> Result<Chain, RobotError> {
+/// Reads robot-file text; `file` names it in errors, `dir` is the folder of its URDF paths.
+fn load(text: &str, file: &str, dir: &Path) -> Result<Chain, RobotError> {
     let table = DeTable::parse(text).map_err(|e| RobotError::Toml { file: file.to_owned(), source: e })?;
-    let raw = raw_robot(table.get_ref());
+    let raw = raw_robot(table.get_ref(), &Source { text, file, dir })?;
     let (spec, locations) = interpret(&raw);
     match spec {
         Ok(spec) => Ok(Chain::from_valid_spec(spec)),
@@ -183,6 +272,15 @@ fn write(spec: &RobotSpec) -> String {
                 match &j.placement {
                     cc_description::JointPlacement::Axis(a) => {
                         let _ = writeln!(out, "axis = {}", numbers(a));
+                    }
+                    cc_description::JointPlacement::Origin { origin, axis } => {
+                        let _ = writeln!(out, "axis = {}", numbers(axis));
+                        let _ = writeln!(
+                            out,
+                            "origin = {{ translation = {}, rotation = {} }}",
+                            numbers(&origin.translation),
+                            numbers(&origin.rotation)
+                        );
                     }
                     cc_description::JointPlacement::Dh(row) | cc_description::JointPlacement::ModifiedDh(row) => {
                         let convention = j.placement.convention().unwrap_or("dh");
@@ -244,27 +342,8 @@ fn write(spec: &RobotSpec) -> String {
     out
 }
 
-/// The largest robot file [`Chain::from_file`] reads (bytes): 1 MiB.
-pub const MAX_FILE_BYTES: u64 = 1 << 20;
-
-/// The text of the file at `path`, refused beyond [`MAX_FILE_BYTES`] (read no further).
-fn read_limited(path: &Path) -> Result<String, RobotError> {
-    use std::io::Read as _;
-    let io = |source| RobotError::Io { path: path.display().to_string(), source };
-    let file = std::fs::File::open(path).map_err(io)?;
-    let mut bytes = Vec::new();
-    file.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes).map_err(io)?;
-    if bytes.len() as u64 > MAX_FILE_BYTES {
-        return Err(RobotError::Io {
-            path: path.display().to_string(),
-            source: std::io::Error::new(
-                std::io::ErrorKind::InvalidData,
-                format!("larger than {MAX_FILE_BYTES} bytes, the most a robot file may have"),
-            ),
-        });
-    }
-    String::from_utf8(bytes).map_err(|e| io(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))
-}
+pub use super::limited_read::MAX_FILE_BYTES;
+use super::limited_read::read_limited;
 
 impl Chain {
     /// Loads a chain from robot-file text (see [`robot_file`](crate::robot_file)).
@@ -274,7 +353,7 @@ impl Chain {
     /// assert_eq!(e.to_string(), "<text>:5: links[0].length: must be a positive number of mm, got -5");
     /// ```
     pub fn from_toml(text: &str) -> Result<Self, RobotError> {
-        load(text, "<text>")
+        load(text, "<text>", Path::new("."))
     }
 
     /// Loads a chain from a robot file on disk, of at most [`MAX_FILE_BYTES`] (a larger
@@ -289,7 +368,7 @@ impl Chain {
     pub fn from_file(path: impl AsRef<Path>) -> Result<Self, RobotError> {
         let path = path.as_ref();
         let text = read_limited(path)?;
-        load(&text, &path.display().to_string())
+        load(&text, &path.display().to_string(), path.parent().unwrap_or(Path::new(".")))
     }
 
     /// The robot file of this chain; [`from_toml`](Self::from_toml) reads it back exactly.

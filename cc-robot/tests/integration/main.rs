@@ -13,3 +13,4 @@ mod scene;
 mod statics;
 mod task_jacobians;
 mod tendon_maps;
+mod urdf;

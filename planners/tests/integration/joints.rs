@@ -30,7 +30,7 @@ fn the_catheter_reaches_beyond_its_sections_with_the_insertion_in_its_limits() {
 
 #[test]
 fn the_qp_keeps_an_arms_joint_limits() {
-    // the Panda's fourth joint must stay in [-2.7478, -0.4461]: straight up is outside it
+    // the Panda's fourth joint must stay in [-3.0718, -0.0698]: straight up is outside it
     let panda = presets::franka_panda();
     let start = panda.straight_configuration();
     panda.check_limits(&start).unwrap();
