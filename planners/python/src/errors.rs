@@ -112,7 +112,9 @@ impl From<RobotError> for Failure {
             | RobotError::TendonSections { .. }
             | RobotError::TendonCount { .. } => Self::new(Kind::Shape, message),
             RobotError::OutsideLimits(v) => Self::limit(message, v),
-            RobotError::RobotFile { file, line, .. } => Self::place(Kind::Description, message, file, Some(line)),
+            RobotError::RobotFile { file, line, .. } | RobotError::Urdf { file, line, .. } => {
+                Self::place(Kind::Description, message, file, Some(line))
+            }
             RobotError::Toml { file, .. } => {
                 let line = toml_line(&message);
                 Self::place(Kind::Description, message, file, line)

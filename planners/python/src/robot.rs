@@ -43,6 +43,15 @@ impl Robot {
         Ok(Self { chain: Chain::from_file(path)? })
     }
 
+    /// A robot of the rigid joints of a URDF file, from ``base_link`` (the tree's root when
+    /// ``None``) to ``tip_link``: revolute, continuous, prismatic and fixed joints, lengths
+    /// converted from metres to mm. Errors (``DescriptionError``) name the element's line.
+    #[staticmethod]
+    #[pyo3(signature = (path, tip_link, base_link = None))]
+    fn from_urdf(path: PathBuf, tip_link: &str, base_link: Option<&str>) -> Outcome<Self> {
+        Ok(Self { chain: Chain::from_urdf(path, base_link, tip_link)? })
+    }
+
     /// A robot from the text of a TOML robot file.
     #[staticmethod]
     fn from_toml(text: &str) -> Outcome<Self> {

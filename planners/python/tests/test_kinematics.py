@@ -3,6 +3,8 @@ differences."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -177,3 +179,19 @@ def test_poses_convert_to_the_metres_of_dq_robotics(paper: cdq.Robot) -> None:
     assert np.allclose(m.translation(), paper.position(q) * 1e-3, atol=1e-15)
     assert np.array_equal(m.rotation(), x.rotation())
     assert np.allclose(m.to_millimetres().vec8(), x.vec8(), atol=1e-12)
+
+
+URDF = Path(__file__).resolve().parents[3] / "cc-robot" / "robots" / "urdf" / "panda.urdf"
+
+
+def test_a_urdf_arm_is_the_panda_preset_moved_by_its_base() -> None:
+    arm = cdq.Robot.from_urdf(URDF, "panda_link8")
+    preset = cdq.Robot.preset("panda")
+    assert arm.labels[0] == "panda_joint1" and arm.dof == 7
+    for q in random_configurations(preset, 20):
+        assert np.allclose(arm.position(q) + [41.3, 0.0, 0.0], preset.position(q), atol=1e-9)
+    labels, frames = arm.link_frames(q)
+    assert labels == [f"panda_joint{i}" for i in range(1, 8)] and len(frames) == 7  # after each joint
+    with pytest.raises(cdq.DescriptionError, match="no link `hand`") as e:
+        cdq.Robot.from_urdf(URDF, "hand", base_link="panda_link0")
+    assert e.value.line == 6

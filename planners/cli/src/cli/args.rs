@@ -11,10 +11,18 @@ use planners::{AnyModel, ModelKind};
 /// The robot and its coordinates.
 #[derive(Debug, Clone, Args)]
 pub struct RobotArgs {
-    /// A TOML robot file, or a built-in robot by name: paper, paper_through, peer, lwr4,
-    /// panda, catheter, lwr4_tdcr (default: paper, the paper's two-section robot).
+    /// A TOML robot file, a URDF file (`.urdf`, with --tip-link), or a built-in robot by
+    /// name: paper, paper_through, peer, lwr4, panda, catheter, lwr4_tdcr (default: paper, the
+    /// paper's two-section robot).
     #[arg(long, value_name = "FILE")]
     pub robot: Option<PathBuf>,
+    /// With a URDF --robot: the link where the chain ends (its joints from the base link to
+    /// this one are the coordinates; lengths in the file's metres become mm).
+    #[arg(long, value_name = "LINK")]
+    pub tip_link: Option<String>,
+    /// With a URDF --robot: the link where the chain starts (default: the tree's root).
+    #[arg(long, value_name = "LINK")]
+    pub base_link: Option<String>,
     /// Coordinates of --q and of the output, for every section: phi-delta or uv (default: the
     /// robot file's, per section; phi-delta for the built-in robot).
     #[arg(long, value_name = "phi-delta|uv")]
@@ -31,9 +39,22 @@ impl RobotArgs {
             Some("uv") => Some(Coordinates::BendingVector),
             Some(other) => return Err(CliError::Input(format!("--coords must be phi-delta or uv, got {other:?}"))),
         };
-        let chain = match &self.robot {
-            Some(path) => robot(path)?,
-            None => presets::paper_robot(),
+        let urdf = self.robot.as_deref().is_some_and(is_urdf);
+        let chain = match (&self.robot, self.tip_link.as_deref()) {
+            (Some(path), Some(tip)) if urdf => Chain::from_urdf(path, self.base_link.as_deref(), tip)?,
+            (Some(path), None) if urdf => {
+                return Err(CliError::Input(format!(
+                    "{}: a URDF robot needs --tip-link LINK, the link where the chain ends",
+                    path.display()
+                )));
+            }
+            _ if self.tip_link.is_some() || self.base_link.is_some() => {
+                return Err(CliError::Input(
+                    "--tip-link and --base-link go with a URDF --robot (a file ending in .urdf)".into(),
+                ));
+            }
+            (Some(path), _) => robot(path)?,
+            (None, _) => presets::paper_robot(),
         };
         Ok(match coords {
             Some(c) => chain.with_coordinates(c),
@@ -84,9 +105,22 @@ impl Common {
     }
 }
 
+/// Whether `path` names a URDF file (it ends in `.urdf`, any case).
+fn is_urdf(path: &std::path::Path) -> bool {
+    path.extension().is_some_and(|e| e.eq_ignore_ascii_case("urdf"))
+}
+
 /// The robot of `--robot`: a built-in one by name (a name without a path or extension),
-/// else the robot file at `path`.
+/// else the robot file at `path` (a URDF needs its tip link: [`RobotArgs`] takes one, a
+/// command without `--tip-link` says to write a robot file with a `urdf` link).
 pub fn robot(path: &std::path::Path) -> Result<Chain, CliError> {
+    if is_urdf(path) {
+        return Err(CliError::Input(format!(
+            "{}: this command reads a URDF through a robot file: write one with a link `kind = \"urdf\"`, `file`, \
+             `tip_link`",
+            path.display()
+        )));
+    }
     let name = path.to_str().filter(|p| !p.contains(['/', '.']));
     match name.and_then(presets::by_name) {
         Some(chain) => Ok(chain),

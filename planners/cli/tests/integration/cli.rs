@@ -878,3 +878,51 @@ fn frames_of_arms_and_hybrids_list_every_joint() {
     assert!(near(&list[7]["position"], [flange[0], flange[1], flange[2]]), "the TDCR starts at the flange");
     assert_eq!(list[10]["position"], v["tool"]["position"]);
 }
+
+const PANDA_URDF: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../cc-robot/robots/urdf/panda.urdf");
+
+#[test]
+fn every_command_takes_a_urdf_arm() {
+    let urdf = ["--robot", PANDA_URDF, "--tip-link", "panda_link8"];
+    let with = |args: &[&str]| {
+        let mut all: Vec<&str> = args.to_vec();
+        all.extend(urdf);
+        ccrobot(&all)
+    };
+    // the preset's tip minus its 41.3 mm base: the same arm
+    let q = "--q=0.3,0.2,-0.1,-1.5,0.2,1.7,0.4";
+    let (code, out, err) = with(&["fk", q, "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let (_, preset, _) = ccrobot(&["fk", q, "--json", "--robot", "panda"]);
+    let p = json(&out)["position"].clone();
+    let expected = json(&preset)["position"].clone();
+    assert!((p[0].as_f64().unwrap() + 41.3 - expected[0].as_f64().unwrap()).abs() < 1e-9, "{p} {expected}");
+    let target = "--target=564.469643,147.736658,553.709622";
+    let dir = std::env::temp_dir().join("ccrobot-urdf");
+    std::fs::create_dir_all(&dir).unwrap();
+    let page = dir.join("panda.html");
+    let page = page.to_str().unwrap();
+    for args in [
+        vec!["jacobian", q],
+        vec!["frames", q, "--json"],
+        vec!["ik", target, "--solver", "qp"],
+        vec!["control", target],
+        vec!["codegen", "--lang", "rust", "--what", "all"],
+        vec!["view", "--out", page],
+    ] {
+        let (code, out, err) = with(&args);
+        assert_eq!(code, 0, "{args:?}: {err}");
+        assert!(!out.is_empty(), "{args:?}");
+    }
+    // bad input: one line, exit 2
+    for (args, says) in [
+        (vec!["fk", "--robot", PANDA_URDF, q], "a URDF robot needs --tip-link LINK"),
+        (vec!["fk", "--robot", PANDA_URDF, "--tip-link", "hand", q], "panda.urdf:6: no link `hand` (tip_link)"),
+        (vec!["fk", "--tip-link", "panda_link8", "--q=0,0,0,0"], "--tip-link and --base-link go with a URDF --robot"),
+        (vec!["statics", "--robot", PANDA_URDF, "--tensions=1"], "this command reads a URDF through a robot file"),
+    ] {
+        let (code, _, err) = ccrobot(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(says) && err.lines().count() == 1, "{args:?}: {err}");
+    }
+}

@@ -54,6 +54,9 @@ class Robot:
     def from_file(path: _PathLike) -> "Robot":
         """A robot from a TOML robot file."""
     @staticmethod
+    def from_urdf(path: _PathLike, tip_link: str, base_link: Optional[str] = None) -> "Robot":
+        """A robot of a URDF file's joints from ``base_link`` (the root) to ``tip_link`` (mm)."""
+    @staticmethod
     def from_toml(text: str) -> "Robot":
         """A robot from the text of a TOML robot file."""
     @staticmethod
