@@ -177,7 +177,7 @@ pub struct TargetArgs {
     #[arg(long, allow_hyphen_values = true, value_name = "dx,dy,dz")]
     direction: Option<String>,
     /// Weight of the orientation or direction error (mm per rad).
-    #[arg(long, default_value_t = 100.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 100.0)]
     orientation_weight: f64,
 }
 
@@ -195,7 +195,7 @@ pub struct IkArgs {
     #[arg(long, allow_hyphen_values = true, value_name = "v1,v2,...")]
     q0: Option<String>,
     /// Position tolerance (mm); default 1e-9 (gradient solvers) or 1e-2 (metaheuristics).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     tol: Option<f64>,
     /// Iteration limit.
     #[arg(long)]
@@ -317,13 +317,13 @@ pub struct PlanArgs {
     #[arg(long, default_value_t = 50)]
     steps: usize,
     /// Duration of the motion (s).
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 1.0)]
     duration: f64,
     /// Start configuration (default: straight).
     #[arg(long, allow_hyphen_values = true, value_name = "v1,v2,...")]
     q0: Option<String>,
     /// How far the tip may be from the path at a point (mm); the integration refines until it is.
-    #[arg(long, default_value_t = PlanOptions::default().tolerance)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = PlanOptions::default().tolerance)]
     tolerance: f64,
     /// Output folder for trajectory.csv and trajectory.png.
     #[arg(long, default_value = "results")]

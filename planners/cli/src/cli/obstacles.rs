@@ -101,10 +101,10 @@ pub struct ControlArgs {
     #[arg(long, default_value_t = 500)]
     steps: usize,
     /// The control period (s).
-    #[arg(long, default_value_t = ControlOptions::default().dt)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = ControlOptions::default().dt)]
     dt: f64,
     /// The feedback gain (1/s).
-    #[arg(long, default_value_t = ControlOptions::default().gain)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = ControlOptions::default().gain)]
     gain: f64,
 }
 

@@ -335,11 +335,15 @@
   const fmt = (v, d) => (Math.abs(v) < 0.5 * Math.pow(10, -d) ? 0 : v).toFixed(d);
   const sliders = [];
   const panel = document.getElementById("sliders");
+  // the names' column as wide as the longest name (a URDF's `panda_joint1`), within reason
+  const longest = Math.max(...R.labels.map((l) => l.length));
+  panel.style.setProperty("--label-width", `${Math.min(140, Math.max(62, 8 + 7.3 * longest))}px`);
   R.labels.forEach((label, i) => {
     const row = document.createElement("label");
     row.className = "slider";
     const name = document.createElement("span");
     name.textContent = label;
+    name.title = label;
     const input = document.createElement("input");
     input.type = "range";
     input.min = limits[i][0];

@@ -926,3 +926,20 @@ fn every_command_takes_a_urdf_arm() {
         assert!(err.contains(says) && err.lines().count() == 1, "{args:?}: {err}");
     }
 }
+
+#[test]
+fn a_negative_number_gets_the_options_range_not_a_parser_error() {
+    let out = std::env::temp_dir().join("ccrobot-negative");
+    let out = out.to_str().unwrap();
+    for (args, says) in [
+        (
+            vec!["plan", "--target=100,50,900", "--duration", "-1", "--out", out],
+            "duration: must be 1e-6 to 1e9 s, got -1",
+        ),
+        (vec!["plan", "--target=100,50,900", "--tolerance", "-1e-3", "--out", out], "tolerance"),
+    ] {
+        let (code, _, err) = ccrobot(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(says) && !err.contains("unexpected argument"), "{args:?}: {err}");
+    }
+}
