@@ -316,7 +316,7 @@ impl Scene {
             .iter()
             .copied()
             .reduce(|a, b| if b.distance < a.distance { b } else { a })
-            .ok_or_else(|| RobotError::InvalidArgument { name: "scene", message: "has no obstacle".into() })?;
+            .ok_or_else(|| self.nothing_to_check())?;
         Ok(Clearance { pairs, nearest })
     }
 
@@ -402,7 +402,19 @@ impl Scene {
                 best = Some(pair);
             }
         });
-        best.ok_or_else(|| RobotError::InvalidArgument { name: "scene", message: "has no obstacle".into() })
+        best.ok_or_else(|| self.nothing_to_check())
+    }
+
+    /// Why a clearance has no pair: no obstacle, or a robot without a backbone to sample.
+    fn nothing_to_check(&self) -> RobotError {
+        let message = if self.obstacles().is_empty() {
+            "has no obstacle".into()
+        } else {
+            "the robot has no section: a scene is checked against the backbone's sample points, and the rigid \
+             links of joints are not checked against obstacles"
+                .into()
+        };
+        RobotError::InvalidArgument { name: "scene", message }
     }
 
     fn rows(&self, chain: &Chain, q: &[f64], within: f64, minima: bool) -> Result<Vec<DistanceRow>, RobotError> {

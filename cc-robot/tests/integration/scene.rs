@@ -326,3 +326,22 @@ fn points_at_are_the_translations_of_frames_at() {
         }
     }
 }
+
+#[test]
+fn a_scene_on_a_robot_without_sections_says_the_real_cause() {
+    let scene = Scene::new(vec![Obstacle::sphere([0.0, 0.0, 500.0], 30.0).unwrap()], 2.0).unwrap();
+    let arm = cc_robot::presets::kuka_lwr4();
+    for e in [scene.clearance(&arm, &[0.0; 7]).unwrap_err(), scene.nearest(&arm, &[0.0; 7]).unwrap_err()] {
+        assert!(e.to_string().contains("the robot has no section"), "{e}");
+    }
+    let empty = Scene::new(vec![], 2.0);
+    if let Ok(empty) = empty {
+        assert!(
+            empty
+                .clearance(&cc_robot::presets::paper_robot(), &[0.0; 4])
+                .unwrap_err()
+                .to_string()
+                .contains("has no obstacle")
+        );
+    }
+}
