@@ -243,12 +243,29 @@ fn solver(name: &str) -> Result<Solver, CliError> {
         .ok_or_else(|| CliError::Input(format!("--solver must be pinv, dls, qp, ga, sa or pso, got {name:?}")))
 }
 
+/// A solve's start where the model is defined: the exact DH model is 0/0 at a straight
+/// section, so a start there is refused with that cause (not a NaN further on).
+fn defined_start(model: &planners::AnyModel, q0: Option<&[f64]>) -> Result<(), CliError> {
+    let q = q0.map_or_else(|| model.straight_configuration(), <[f64]>::to_vec);
+    let finite = model.pose(&q).is_ok_and(|x| x.to_array().iter().all(|v| v.is_finite()));
+    if finite {
+        return Ok(());
+    }
+    let start = if q0.is_some() { "--q0" } else { "the straight start" };
+    Err(CliError::Input(format!(
+        "--model {} is undefined at {start} {q:?}: the paper's DH table has rho = L / phi, 0/0 at phi = 0; start \
+         bent with --q0, or use --model dq (exact everywhere) or dh-taylor",
+        model.model_name()
+    )))
+}
+
 /// `ccrobot ik`.
 pub fn ik(a: &IkArgs) -> Result<i32, CliError> {
     let model = a.common.model()?;
     let t = target(&a.goal)?;
     let s = solver(&a.solver)?;
     let q0 = a.q0.as_ref().map(|q| exactly(q, model.dof(), "--q0")).transpose()?;
+    defined_start(&model, q0.as_deref())?;
     let scene = a.scene.as_deref().map(super::obstacles::scene).transpose()?;
     let options = IkOptions {
         tolerance: a.tol,
@@ -340,6 +357,7 @@ pub fn plan(a: &PlanArgs) -> Result<i32, CliError> {
     let model = a.common.model_of(&chain)?;
     let t = target(&a.goal)?;
     let q0 = a.q0.as_ref().map(|q| exactly(q, model.dof(), "--q0")).transpose()?;
+    defined_start(&model, q0.as_deref())?;
     let scene = a.scene.as_deref().map(super::obstacles::scene).transpose()?;
     let options = PlanOptions {
         steps: a.steps,

@@ -943,3 +943,21 @@ fn a_negative_number_gets_the_options_range_not_a_parser_error() {
         assert!(err.contains(says) && !err.contains("unexpected argument"), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn the_exact_dh_model_says_it_is_undefined_at_the_straight_start() {
+    let out = std::env::temp_dir().join("ccrobot-dh-start");
+    let out = out.to_str().unwrap();
+    for args in [
+        vec!["plan", "--model", "dh", "--target=100,50,900", "--out", out],
+        vec!["ik", "--model", "dh", "--target=100,50,900"],
+        vec!["ik", "--model", "dh", "--target=100,50,900", "--q0=0,0,0.1,0"],
+    ] {
+        let (code, _, err) = ccrobot(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains("0/0 at phi = 0") && !err.contains("NaN") && !err.contains("too far"), "{args:?}: {err}");
+    }
+    // bent, it is defined and solves
+    let (code, _, err) = ccrobot(&["ik", "--model", "dh", "--target=100,50,900", "--q0=0.1,0,0.1,0"]);
+    assert!(code == 0 || code == 3, "{err}"); // converged or not: a solve, not an input error
+}
