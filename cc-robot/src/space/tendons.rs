@@ -121,10 +121,14 @@ pub(crate) fn rows(sections: &[(usize, Section)], turns: &[f64]) -> Vec<TendonRo
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct TendonSolution {
-    /// The least-squares configuration (twists read 0).
+    /// The least-squares configuration, one value per coordinate of the robot; the
+    /// coordinates the tendons do not determine ([`undetermined`](Self::undetermined)) read
+    /// their straight value (a joint 0 or its limit nearer 0, a twist 0).
     pub q: Vec<f64>,
     /// Euclidean norm of the misfit (mm): 0 for consistent input.
     pub residual: f64,
+    /// The indices of the coordinates the tendons do not determine: joints and twists.
+    pub undetermined: Vec<usize>,
 }
 
 impl ConfigurationSpace {
@@ -400,16 +404,36 @@ impl ConfigurationSpace {
                 });
             }
         }
-        Ok(match self.sectionwise_from_tendons(shortening) {
+        let (sections_q, residual) = match self.sectionwise_from_tendons(shortening) {
             Some(solution) => solution,
             None => self.whole_from_tendons(shortening),
-        })
+        };
+        Ok(self.whole_configuration(&sections_q, residual))
+    }
+
+    /// Every coordinate: the sections' solved ones (each section's in order, as
+    /// `push_from_bending_vector` writes them) at their places, the rest straight.
+    fn whole_configuration(&self, sections_q: &[f64], residual: f64) -> TendonSolution {
+        let mut q = self.straight();
+        let mut solved = vec![false; q.len()];
+        let mut next = 0;
+        for (start, s) in self.sections() {
+            let n = s.dof();
+            q[*start..start + n].copy_from_slice(&sections_q[next..next + n]);
+            solved[*start..start + n].fill(true);
+            if let Some(i) = s.layout().twist_index() {
+                solved[start + i] = false;
+            }
+            next += n;
+        }
+        let undetermined = solved.iter().enumerate().filter(|(_, s)| !**s).map(|(i, _)| i).collect();
+        TendonSolution { q, residual, undetermined }
     }
 
     /// The inverse map as one dense least-squares problem over all sections (faer,
     /// column-pivoted QR): for robots whose structure `sectionwise_from_tendons` does not
     /// cover. Input checked by the caller.
-    fn whole_from_tendons(&self, shortening: &[Vec<f64>]) -> TendonSolution {
+    fn whole_from_tendons(&self, shortening: &[Vec<f64>]) -> (Vec<f64>, f64) {
         let sections = self.sections();
         let rows = self.tendon_rows();
         // unknowns: (u, v) of every section, then L of every extensible section
@@ -442,7 +466,7 @@ impl ConfigurationSpace {
             let length = column_of_length[k].map_or(s.length, |c| x[(c, 0)]);
             s.push_from_bending_vector(x[(2 * k, 0)], x[(2 * k + 1, 0)], length, 0.0, &mut q);
         }
-        TendonSolution { q, residual }
+        (q, residual)
     }
 
     /// The inverse map by independent least squares per section, `O(n)`, where the
@@ -454,7 +478,7 @@ impl ConfigurationSpace {
     /// The change of unknowns is invertible, so the least-squares solution and residual are
     /// those of the whole system. `None` for other robots (mixed routing, or some but not all
     /// sections extensible with through routing): the caller solves the whole system.
-    fn sectionwise_from_tendons(&self, shortening: &[Vec<f64>]) -> Option<TendonSolution> {
+    fn sectionwise_from_tendons(&self, shortening: &[Vec<f64>]) -> Option<(Vec<f64>, f64)> {
         let sections = self.sections();
         let through = sections.iter().skip(1).all(|(_, s)| s.tendons.routing == Routing::Through);
         let per_section = sections.iter().all(|(_, s)| s.tendons.routing == Routing::PerSection);
@@ -508,7 +532,7 @@ impl ConfigurationSpace {
             let (u, v) = (bend[0] * cs + bend[1] * sn, -bend[0] * sn + bend[1] * cs);
             s.push_from_bending_vector(u, v, s.length + ext, 0.0, &mut q);
         }
-        Some(TendonSolution { q, residual: residual2.sqrt() })
+        Some((q, residual2.sqrt()))
     }
 }
 

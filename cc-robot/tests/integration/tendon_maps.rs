@@ -281,3 +281,22 @@ fn a_short_section_bent_far_round_trips() {
     let e = robot.space().configuration_from_tendons(&[vec![-4.0, 1.0, 1.0]]).unwrap_err();
     assert!(e.to_string().contains("more than any bend within the limits allows"), "{e}");
 }
+
+#[test]
+fn the_inverse_map_returns_every_coordinate_and_names_the_ones_tendons_do_not_set() {
+    let catheter = cc_robot::presets::catheter();
+    let q = [120.0, 0.7, 0.4, 0.3, 0.2, -1.1];
+    let back = catheter.configuration_from_tendons(&catheter.tendon_shortening(&q).unwrap()).unwrap();
+    assert_eq!(back.q.len(), catheter.dof());
+    assert_eq!(back.undetermined, [0, 1]); // insertion and roll
+    assert_eq!(back.q[..2], catheter.straight_configuration()[..2]);
+    assert!(back.q[2..].iter().zip(&q[2..]).all(|(a, b)| (a - b).abs() < 1e-9), "{:?}", back.q);
+    let paper = cc_robot::presets::paper_robot();
+    assert!(
+        paper
+            .configuration_from_tendons(&paper.tendon_shortening(&[0.3, 0.2, 0.1, -1.0]).unwrap())
+            .unwrap()
+            .undetermined
+            .is_empty()
+    );
+}

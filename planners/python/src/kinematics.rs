@@ -164,7 +164,8 @@ impl Robot {
 
     /// The configuration whose tendons shorten by ``shortening`` (mm, shape (m,), the order
     /// of ``tendon_labels``), by least squares, and the residual (mm; 0 for consistent
-    /// input). Joints and twists read 0.
+    /// input). ``q`` has every coordinate; joints and twists, which the tendons do not
+    /// determine, read their straight value (0, or a joint's limit nearer 0).
     #[pyo3(name = "from_shortening")]
     fn configuration_from_shortening<'py>(
         &self,

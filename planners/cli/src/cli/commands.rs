@@ -146,12 +146,15 @@ pub fn tendons(a: &TendonArgs) -> Result<i32, CliError> {
         (None, Some(text)) => {
             let groups: Result<Vec<Vec<f64>>, CliError> = text.split(';').map(|g| numbers(g, "--shortening")).collect();
             let sol = chain.configuration_from_tendons(&groups?)?;
+            let labels = chain.space().labels().to_vec();
             if a.common.json {
-                println!("{}", json!({"q": sol.q, "residual": sol.residual}));
+                let undetermined: Vec<&String> = sol.undetermined.iter().map(|&i| &labels[i]).collect();
+                println!("{}", json!({"q": sol.q, "residual": sol.residual, "undetermined": undetermined}));
             } else {
-                let labels = chain.space().labels().to_vec();
-                for (l, v) in labels.iter().zip(&sol.q) {
-                    println!("{l:>8} = {v:.9}");
+                for (i, (l, v)) in labels.iter().zip(&sol.q).enumerate() {
+                    let note =
+                        if sol.undetermined.contains(&i) { "  (not set by the tendons: straight value)" } else { "" };
+                    println!("{l:>8} = {v:.9}{note}");
                 }
                 println!("residual = {:.3e} mm", sol.residual);
             }

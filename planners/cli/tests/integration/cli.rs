@@ -47,6 +47,15 @@ fn tendons_both_ways() {
     let v = json(&out);
     assert!((v["q"][0].as_f64().unwrap() - 0.5).abs() < 1e-12);
     assert!(v["residual"].as_f64().unwrap() < 1e-12);
+    // a robot with joints: every coordinate, labelled, and the ones the tendons do not set
+    let (code, out, _) = ccrobot(&["tendons", "--robot", "catheter", "--shortening=1,0,-1,0;0.5,0,-0.5,0", "--json"]);
+    assert_eq!(code, 0);
+    let v = json(&out);
+    assert_eq!(v["q"].as_array().unwrap().len(), 6);
+    assert_eq!(v["undetermined"], serde_json::json!(["insertion", "roll"]));
+    assert!((v["q"][2].as_f64().unwrap() - 0.1).abs() < 1e-12);
+    let (_, table, _) = ccrobot(&["tendons", "--robot", "catheter", "--shortening=1,0,-1,0;0.5,0,-0.5,0"]);
+    assert!(table.contains("phi1 = 0.100000000") && table.contains("insertion = 0.000000000  (not set by the tendons"));
 }
 
 #[test]

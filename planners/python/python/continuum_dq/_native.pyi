@@ -115,7 +115,7 @@ class Robot:
     def tendon_jacobian(self, q: _Vector) -> _FloatArray:
         """d l / d q, shape (m, n)."""
     def from_shortening(self, shortening: _Vector) -> Tuple[_FloatArray, float]:
-        """The configuration for the shortenings (m,) and the residual (mm)."""
+        """The configuration (n,) for the shortenings (m,) and the residual (mm); joints straight."""
 
     # batches: Q of shape (N, n), float64, C-contiguous
     def fkm_batch(self, Q: _FloatArray) -> _FloatArray:
