@@ -60,7 +60,17 @@ pub enum Link {
 ///     .unwrap();
 /// assert_eq!(robot.position(&[0.0; 4]).unwrap(), [0.0, 0.0, 960.0]);
 /// ```
-#[derive(Debug, Clone, PartialEq)]
+///
+/// Two chains are equal (`==`) when they are the same robot: the same base, links (with
+/// their coordinates' and sections' names) and tool. The robot's own [`name`](Self::name) is
+/// a label and is not compared, so a macro robot `Catheter` equals the preset `catheter`:
+///
+/// ```
+/// use cc_robot::{examples::Catheter, presets};
+/// assert_eq!(Catheter.to_chain(), presets::catheter());
+/// assert_ne!(Catheter.to_chain().name(), presets::catheter().name());
+/// ```
+#[derive(Debug, Clone)]
 pub struct Chain {
     spec: RobotSpec,
     base: DualQuaternion<f64>,
@@ -79,6 +89,14 @@ pub struct Chain {
     two_sections: Option<TwoSections>,
     base_is_identity: bool,
     tool_is_identity: bool,
+}
+
+impl PartialEq for Chain {
+    fn eq(&self, other: &Self) -> bool {
+        // everything else is built from the description
+        let (a, b) = (&self.spec, &other.spec);
+        a.base == b.base && a.links == b.links && a.tool == b.tool
+    }
 }
 
 /// See [`Chain::two_sections`]: the two sections' shared coordinates and rest lengths.

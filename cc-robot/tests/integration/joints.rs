@@ -217,6 +217,9 @@ fn the_macro_robots_with_joints_are_the_presets_and_their_fields_are_the_joints(
     };
     same(Catheter::spec(), cc_robot::presets::catheter());
     same(Lwr4Tdcr::spec(), cc_robot::presets::lwr4_tdcr());
+    // and `==` says so (the robots' names, a label, differ in case)
+    assert_eq!(Catheter.to_chain(), cc_robot::presets::catheter());
+    assert_eq!(Lwr4Tdcr.to_chain(), cc_robot::presets::lwr4_tdcr());
     assert_eq!(
         Catheter::COORDINATES,
         ["insertion", "roll", "proximal_phi", "proximal_delta", "distal_phi", "distal_delta"]

@@ -151,6 +151,12 @@ impl Robot {
         Ok((py.get_type::<Self>().getattr("from_toml")?, (self.chain.to_toml(),)))
     }
 
+    /// The same robot: the same base, links (names of coordinates and sections included) and
+    /// tool; the robot's own name is a label and is not compared.
+    fn __eq__(&self, other: &Self) -> bool {
+        self.chain == other.chain
+    }
+
     fn __repr__(&self) -> String {
         format!("Robot({:?}, dof={}, labels={:?})", self.chain.name(), self.chain.dof(), self.chain.space().labels())
     }

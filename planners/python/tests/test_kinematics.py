@@ -195,3 +195,12 @@ def test_a_urdf_arm_is_the_panda_preset_moved_by_its_base() -> None:
     with pytest.raises(cdq.DescriptionError, match="no link `hand`") as e:
         cdq.Robot.from_urdf(URDF, "hand", base_link="panda_link0")
     assert e.value.line == 6
+
+
+def test_robots_compare_by_their_description() -> None:
+    catheter = cdq.Robot.preset("catheter")
+    assert catheter == cdq.Robot.from_toml(catheter.to_toml())
+    assert catheter == cdq.Robot.from_toml(catheter.to_toml().replace('name = "catheter"', 'name = "Catheter"'))
+    assert catheter != cdq.Robot.preset("paper")
+    assert catheter.with_coordinates("uv") != catheter
+    assert (catheter == "catheter") is False

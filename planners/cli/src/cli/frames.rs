@@ -155,7 +155,7 @@ fn print_table(frames: &[Value], tool: &Value) {
         if let Some(label) = f["label"].as_str() {
             println!("{:>14} {}", format!("joint {label}"), pose_columns(f));
         } else {
-            println!("{:>7} {:>6.3} {}", f["section"].as_u64().unwrap_or(0) + 1, num(&f["s"]), pose_columns(f));
+            println!("{:>7} {:>6.3} {}", f["section"].as_u64().unwrap_or(0), num(&f["s"]), pose_columns(f));
         }
         if let Some(rows) = f["jacobian"].as_array() {
             for (axis, row) in ["x", "y", "z"].iter().zip(rows) {

@@ -970,3 +970,13 @@ fn the_exact_dh_model_says_it_is_undefined_at_the_straight_start() {
     let (code, _, err) = ccrobot(&["ik", "--model", "dh", "--target=100,50,900", "--q0=0.1,0,0.1,0"]);
     assert!(code == 0 || code == 3, "{err}"); // converged or not: a solve, not an input error
 }
+
+#[test]
+fn frames_numbers_sections_from_0_in_the_table_as_in_json_and_section() {
+    let (code, table, _) = ccrobot(&["frames", "--q=0.5,0,0.3,1", "--points", "2"]);
+    assert_eq!(code, 0);
+    let firsts: Vec<&str> = table.lines().skip(1).filter_map(|l| l.split_whitespace().next()).collect();
+    assert_eq!(firsts, ["0", "0", "1", "1", "tool"], "{table}");
+    let (_, one, _) = ccrobot(&["frames", "--q=0.5,0,0.3,1", "--section", "1", "--s=1"]);
+    assert!(one.lines().nth(1).unwrap().trim_start().starts_with("1  1.000"), "{one}");
+}
