@@ -4,7 +4,6 @@
 use std::path::PathBuf;
 
 use cc_robot::{DEFAULT_TAYLOR_ORDER, Kinematics, Scene, codegen};
-use dq_core::Quaternion;
 use dq_core::symbolic::Language;
 use numpy::{PyArray1, PyArray2};
 use planners::trajectory::{PlanOptions, Trajectory, plan_task_space};
@@ -36,8 +35,7 @@ impl Goal<'_, '_> {
             (None, None) => return Err(Failure::input("target", "needed: a position (x, y, z) in mm, or pose=DQ")),
         };
         if let Some(o) = self.orientation {
-            let [w, x, y, z] = fixed::<4>(o, "orientation")?;
-            t.orientation = Some(Quaternion::new(w, x, y, z));
+            t.orientation = Some(crate::dq::unit_quaternion(o, "orientation")?);
         }
         if let Some(d) = self.direction {
             if t.orientation.is_some() {

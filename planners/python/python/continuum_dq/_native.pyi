@@ -5,7 +5,7 @@ angles in rad. Every array returned is a new float64 array.
 """
 
 import os
-from typing import Dict, List, Optional, Sequence, Tuple, Union, final
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
@@ -22,7 +22,32 @@ _PathLike = Union[str, "os.PathLike[str]"]
 class DQ:
     """A dual quaternion ``r + eps d`` (a unit one is a rigid pose)."""
 
-    def __new__(cls, vec8: _Vector) -> "DQ": ...
+    def __new__(cls, vec8: Union[_Vector, "DQ", Any]) -> "DQ":
+        """From (rw, rx, ry, rz, dw, dx, dy, dz), or anything with ``vec8()`` (a dqrobotics DQ)."""
+    @staticmethod
+    def from_rotation(rotation: Union[_Vector, Any], translation: Optional[_Vector] = None) -> "DQ":
+        """Rotation (w, x, y, z), scalar first, or a scipy Rotation (its as_quat() is x, y, z, w), then translation (mm)."""
+    def P(self) -> "DQ":
+        """The primary part as a DQ (DQ Robotics' ``P``)."""
+    def D(self) -> "DQ":
+        """The dual part as a DQ (DQ Robotics' ``D``)."""
+    def inv(self) -> "DQ": ...
+    def norm(self) -> "DQ":
+        """The dual-number norm as a DQ (1 for a rigid pose)."""
+    def normalize(self) -> "DQ": ...
+    def log(self) -> "DQ": ...
+    def exp(self) -> "DQ": ...
+    def isclose(self, other: Union[_Vector, "DQ", Any], tol: float = 1e-12) -> bool:
+        """Every number within ``tol``."""
+    def __array__(self, dtype: Any = None, copy: Optional[bool] = None) -> _FloatArray: ...
+    def __add__(self, value: "DQ", /) -> "DQ": ...
+    def __sub__(self, value: "DQ", /) -> "DQ": ...
+    def __neg__(self) -> "DQ": ...
+    def __truediv__(self, value: float, /) -> "DQ": ...
+    # pyo3's number slots: the reflected forms exist and defer to the ones above
+    def __radd__(self, value: "DQ", /) -> "DQ": ...
+    def __rsub__(self, value: "DQ", /) -> "DQ": ...
+    def __rtruediv__(self, value: "DQ", /) -> "DQ": ...
     def translation(self) -> _FloatArray:
         """The translation (x, y, z) in mm, shape (3,)."""
     def rotation(self) -> _FloatArray:
@@ -41,8 +66,8 @@ class DQ:
         """The translation from metres to millimetres (the dual part times 1e3)."""
     def conj(self) -> "DQ":
         """The quaternion conjugate (the inverse of a unit dual quaternion)."""
-    def __mul__(self, value: "DQ", /) -> "DQ": ...
-    def __rmul__(self, value: "DQ", /) -> "DQ": ...
+    def __mul__(self, value: Union["DQ", float], /) -> "DQ": ...
+    def __rmul__(self, value: float, /) -> "DQ": ...
     def __eq__(self, value: object, /) -> bool: ...
     def __reduce__(self) -> Tuple[type, Tuple[List[float]]]: ...
 
@@ -132,7 +157,7 @@ class Robot:
         self,
         target: Optional[_Vector] = None,
         *,
-        orientation: Optional[_Vector] = None,
+        orientation: Optional[Union[_Vector, Any]] = None,
         direction: Optional[_Vector] = None,
         pose: Optional[DQ] = None,
         solver: str = "qp",
@@ -148,7 +173,7 @@ class Robot:
         self,
         target: Optional[_Vector] = None,
         *,
-        orientation: Optional[_Vector] = None,
+        orientation: Optional[Union[_Vector, Any]] = None,
         direction: Optional[_Vector] = None,
         pose: Optional[DQ] = None,
         q0: Optional[_Vector] = None,
