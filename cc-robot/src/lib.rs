@@ -60,7 +60,9 @@ pub use cc_description::{Mechanics, Routing, TendonLayout};
 
 pub use baselines::reference;
 pub use baselines::{DEFAULT_TAYLOR_ORDER, DhModel, DhVariant, HomogeneousMatrix};
-pub use batch::{Parallelism, jacobians_batch, poses_batch, positions_batch};
+pub use batch::{
+    Parallelism, jacobians_batch, pose_jacobians_batch, poses_batch, positions_batch, tendon_jacobians_batch,
+};
 pub use chain::{BackboneFrame, BackbonePoint, Chain, ChainBuilder, Link, LinkFrame, LinkKind, MAX_BACKBONE_POINTS};
 pub use dq_core;
 pub use dq_macros::continuum_robot;

@@ -164,6 +164,72 @@ pub fn positions_batch<K: Kinematics + Sync>(
     })
 }
 
+/// The pose Jacobian `d vec8(x) / d q` (8 rows `rw ... dz`, DQ Robotics' `pose_jacobian`)
+/// of every configuration of `qs`, columns in order, `dof` columns per configuration in `out`
+/// (flat); see [`poses_batch`].
+///
+/// ```
+/// use cc_robot::{Parallelism, pose_jacobians_batch, presets};
+/// let mut cols = vec![[0.0; 8]; 8];
+/// pose_jacobians_batch(&presets::paper_robot(), &[0.0; 8], &mut cols, Parallelism::AllCores).unwrap();
+/// assert_eq!(cols[4][2], 0.5); // d r_y / d phi_1 at straight, second configuration
+/// ```
+pub fn pose_jacobians_batch<K: Kinematics + Sync>(
+    model: &K,
+    qs: &[f64],
+    out: &mut [[f64; 8]],
+    parallelism: Parallelism,
+) -> Result<(), RobotError> {
+    let dof = model.dof();
+    if dof == 0 || !out.len().is_multiple_of(dof) {
+        return Err(RobotError::OutputSize { expected: qs.len(), got: out.len() });
+    }
+    let mut grouped: Vec<&mut [[f64; 8]]> = out.chunks_mut(dof).collect();
+    dispatch(dof, qs, &mut grouped, parallelism, |q, o| {
+        for (qi, cols) in q.chunks_exact(dof).zip(o.iter_mut()) {
+            model.dual_quaternion_jacobian_into(qi, cols)?;
+        }
+        Ok(())
+    })
+}
+
+/// The tendon Jacobian `d l / d q` (one row per tendon, in the order of
+/// [`ConfigurationSpace::tendon_rows`](crate::space::ConfigurationSpace::tendon_rows); mm
+/// per coordinate unit) of every configuration of `qs`, each an `m x dof` row-major block
+/// of `out` (flat); see [`poses_batch`].
+///
+/// ```
+/// use cc_robot::{Parallelism, tendon_jacobians_batch, presets};
+/// let robot = presets::paper_robot(); // 8 tendons, 4 coordinates
+/// let mut out = vec![0.0; 2 * 8 * 4];
+/// tendon_jacobians_batch(&robot, &[0.0; 8], &mut out, Parallelism::OneCore).unwrap();
+/// assert_eq!(out[0], 10.0); // tendon l1.1 on +x: R per unit of u_1
+/// ```
+pub fn tendon_jacobians_batch<K: Kinematics + Sync>(
+    model: &K,
+    qs: &[f64],
+    out: &mut [f64],
+    parallelism: Parallelism,
+) -> Result<(), RobotError> {
+    let dof = model.dof();
+    let block = model.space().tendon_rows().len() * dof;
+    if block == 0 || !out.len().is_multiple_of(block) {
+        return Err(RobotError::OutputSize { expected: qs.len() / dof.max(1) * block, got: out.len() });
+    }
+    let mut grouped: Vec<&mut [f64]> = out.chunks_mut(block).collect();
+    dispatch(dof, qs, &mut grouped, parallelism, |q, o| {
+        for (qi, matrix) in q.chunks_exact(dof).zip(o.iter_mut()) {
+            matrix.fill(0.0);
+            for (i, row) in model.space().tendon_jacobian_rows(qi)?.iter().enumerate() {
+                for &(c, v) in row {
+                    matrix[i * dof + c] = v;
+                }
+            }
+        }
+        Ok(())
+    })
+}
+
 /// The geometric Jacobian `[J_v; J_w]` of every configuration of `qs`, columns in order,
 /// `dof` columns per configuration in `out` (flat); see [`poses_batch`].
 ///

@@ -564,11 +564,11 @@ mod tests {
             let space = b.build().unwrap().space().clone();
             let noisy: Vec<Vec<f64>> =
                 (0..5).map(|i| (0..5).map(|j| ((i * 5 + j) as f64 * 0.77).sin() * 3.0).collect()).collect();
-            let a = space.sectionwise_from_tendons(&noisy).expect("a structured robot");
-            let w = space.whole_from_tendons(&noisy);
-            assert!((a.residual - w.residual).abs() < 1e-9 * (1.0 + w.residual), "{} vs {}", a.residual, w.residual);
-            for (x, y) in a.q.iter().zip(&w.q) {
-                assert!((x - y).abs() < 1e-9 * (1.0 + y.abs()), "{routing:?}: {:?} vs {:?}", a.q, w.q);
+            let (aq, ar) = space.sectionwise_from_tendons(&noisy).expect("a structured robot");
+            let (wq, wr) = space.whole_from_tendons(&noisy);
+            assert!((ar - wr).abs() < 1e-9 * (1.0 + wr), "{ar} vs {wr}");
+            for (x, y) in aq.iter().zip(&wq) {
+                assert!((x - y).abs() < 1e-9 * (1.0 + y.abs()), "{routing:?}: {aq:?} vs {wq:?}");
             }
         }
     }

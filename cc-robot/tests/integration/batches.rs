@@ -110,3 +110,25 @@ fn lanes_follow_every_lanes_own_branch_of_the_special_functions() {
     assert_eq!(x.sinc().to_array()[0], 1.0);
     assert_eq!((2.0 * x - 1.0).to_array(), [-1.0, -0.998, -0.19999999999999996, 4.0]);
 }
+
+#[test]
+fn pose_and_tendon_jacobian_batches_are_the_single_calls() {
+    use cc_robot::{Jacobians, Parallelism, pose_jacobians_batch, tendon_jacobians_batch};
+    for robot in [cc_robot::presets::paper_robot(), cc_robot::presets::catheter()] {
+        let n = robot.dof();
+        let qs: Vec<f64> = (0..5 * n).map(|i| 0.3 * ((i as f64) * 0.71).sin()).map(|v| v.abs()).collect();
+        let m = robot.space().tendon_rows().len();
+        let (mut poses, mut tendons) = (vec![[0.0; 8]; 5 * n], vec![0.0; 5 * m * n]);
+        pose_jacobians_batch(&robot, &qs, &mut poses, Parallelism::AllCores).unwrap();
+        tendon_jacobians_batch(&robot, &qs, &mut tendons, Parallelism::OneCore).unwrap();
+        for (k, q) in qs.chunks(n).enumerate() {
+            let (_, pj) = robot.pose_jacobian(q).unwrap();
+            let tj = robot.tendon_jacobian(q).unwrap();
+            for c in 0..n {
+                assert!((0..8).all(|r| poses[k * n + c][r] == pj[(r, c)]));
+                assert!((0..m).all(|r| tendons[k * m * n + r * n + c] == tj[(r, c)]));
+            }
+        }
+        assert!(pose_jacobians_batch(&robot, &qs, &mut poses[..n + 1], Parallelism::OneCore).is_err());
+    }
+}

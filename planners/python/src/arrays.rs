@@ -1,5 +1,6 @@
 //! numpy in and out: vectors and batches checked for dtype, shape, layout and finiteness
-//! (never converted in a way that could change a value), and results as float64 arrays.
+//! (converted only where float64 holds every value exactly: integers up to 2^53, float16 and
+//! float32, lists of rows), and results as float64 arrays.
 
 use numpy::{
     PyArray1, PyArray2, PyArrayDescrMethods, PyArrayMethods, PyReadonlyArray2, PyUntypedArray, PyUntypedArrayMethods,
@@ -8,15 +9,43 @@ use pyo3::prelude::*;
 
 use crate::errors::{Failure, Outcome};
 
-/// `value`'s numpy dtype when it is an array that is not float64 (`None` for float64 arrays
-/// and for anything that is not an array).
-fn foreign_dtype(value: &Bound<'_, PyAny>) -> Option<String> {
-    let array = value.cast::<PyUntypedArray>().ok()?;
+/// The largest integer magnitude whose conversion to float64 is exact for every smaller one.
+const EXACT_INTEGERS: f64 = 9_007_199_254_740_992.0; // 2^53
+
+/// `value` as a C-contiguous float64 numpy array when it is an array of another dtype whose
+/// values float64 holds exactly (integers up to 2^53 in magnitude, float16 and float32);
+/// `None` for a float64 array and for anything that is not an array; an error naming the fix
+/// for the others (complex, bool, object, integers beyond 2^53, extended floats).
+fn exact_float64<'py>(value: &Bound<'py, PyAny>, what: &str) -> Outcome<Option<Bound<'py, PyAny>>> {
+    let Ok(array) = value.cast::<PyUntypedArray>() else { return Ok(None) };
     let dtype = array.dtype();
     if dtype.is_equiv_to(&numpy::dtype::<f64>(value.py())) {
-        return None;
+        return Ok(None);
     }
-    Some(dtype.to_string())
+    let (kind, size) = (dtype.kind(), dtype.itemsize());
+    let refuse =
+        |fix: &str| Err(Failure::shape(what, format!("needs float64 values, got an array of {dtype} ({fix})")));
+    match kind {
+        b'i' | b'u' => {}
+        b'f' if size < 8 => {}
+        b'c' => return refuse("complex: pass x.real if the imaginary parts are 0"),
+        b'b' => return refuse("bool: a configuration is numbers"),
+        _ => return refuse("convert it with np.asarray(x, dtype=np.float64)"),
+    }
+    let python = |e: PyErr| Failure::shape(what, e);
+    let numpy = value.py().import("numpy").map_err(python)?;
+    let converted = numpy.call_method1("ascontiguousarray", (value, "float64")).map_err(python)?;
+    if matches!(kind, b'i' | b'u') {
+        let largest: f64 = numpy
+            .call_method1("abs", (&converted,))
+            .and_then(|a| a.call_method0("max"))
+            .and_then(|m| m.extract())
+            .unwrap_or(0.0);
+        if largest > EXACT_INTEGERS {
+            return refuse("integers beyond 2^53 do not convert to float64 exactly");
+        }
+    }
+    Ok(Some(converted))
 }
 
 /// The Python type's name of `value`, for messages.
@@ -24,23 +53,20 @@ fn type_name(value: &Bound<'_, PyAny>) -> String {
     value.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into())
 }
 
-fn dtype_failure(what: &str, dtype: &str) -> Failure {
-    Failure::shape(
-        what,
-        format!("needs float64 values, got an array of {dtype} (convert it with np.asarray(x, dtype=np.float64))"),
-    )
-}
-
 /// The values of `value`: a 1-D float64 numpy array or a sequence of numbers (Python
 /// floats or ints), checked finite.
 pub fn vector(value: &Bound<'_, PyAny>, what: &str) -> Outcome<Vec<f64>> {
-    if let Some(dtype) = foreign_dtype(value) {
-        return Err(dtype_failure(what, &dtype));
-    }
+    let converted = exact_float64(value, what)?;
+    let value = converted.as_ref().unwrap_or(value);
     let values: Vec<f64> = if let Ok(array) = value.cast::<PyArray1<f64>>() {
         array.readonly().as_array().to_vec()
     } else if let Ok(array) = value.cast::<PyUntypedArray>() {
-        return Err(Failure::shape(what, format!("needs a 1-D array, got shape {:?}", array.shape())));
+        let hint = if array.ndim() == 2 {
+            " (a batch of configurations, one per row, goes to the *_batch methods, e.g. positions_batch)"
+        } else {
+            ""
+        };
+        return Err(Failure::shape(what, format!("needs a 1-D array, got shape {:?}{hint}", array.shape())));
     } else if value.is_instance_of::<pyo3::types::PyString>() {
         return Err(Failure::shape(what, "needs numbers, got a str"));
     } else {
@@ -69,9 +95,19 @@ pub fn finite(values: &[f64], what: &str) -> Outcome<()> {
 /// A batch of `columns` values per row: a C-contiguous float64 array of shape
 /// `(N, columns)`, borrowed without a copy.
 pub fn batch<'py>(value: &Bound<'py, PyAny>, what: &str, columns: usize) -> Outcome<PyReadonlyArray2<'py, f64>> {
-    if let Some(dtype) = foreign_dtype(value) {
-        return Err(dtype_failure(what, &dtype));
-    }
+    let converted = match exact_float64(value, what)? {
+        Some(array) => Some(array),
+        // a list of lists (of Python floats or ints): one float64 array, copied once
+        None if value.cast::<PyUntypedArray>().is_err() && value.is_instance_of::<pyo3::types::PyList>() => Some(
+            value
+                .py()
+                .import("numpy")
+                .and_then(|np| np.call_method1("ascontiguousarray", (value, "float64")))
+                .map_err(|e| Failure::shape(what, format!("a list that is not rows of numbers: {e}")))?,
+        ),
+        None => None,
+    };
+    let value = converted.as_ref().unwrap_or(value);
     let shape_needed = format!("(N, {columns})");
     let array = match value.cast::<PyArray2<f64>>() {
         Ok(array) => array,

@@ -60,6 +60,59 @@ impl Robot {
         Ok(out)
     }
 
+    /// The pose Jacobian ``d vec8(x) / d q`` (DQ Robotics' ``pose_jacobian``) of every row of
+    /// ``Q`` (shape (N, n)), shape (N, 8, n).
+    #[allow(non_snake_case)]
+    fn pose_jacobians_batch<'py>(&self, py: Python<'py>, Q: &Bound<'py, PyAny>) -> Outcome<Bound<'py, PyArray3<f64>>> {
+        let dof = self.chain.dof();
+        let qs = batch(Q, "Q", dof)?;
+        let flat = self.rows(&qs)?;
+        let n = qs.shape()[0];
+        let out = PyArray3::<f64>::zeros(py, [n, 8, dof], false);
+        let mut writer = out.readwrite();
+        let values = writer.as_slice_mut().map_err(|e| Failure::shape("output", e))?;
+        let chain = &self.chain;
+        py.detach(|| {
+            let mut columns = vec![[0.0; 8]; n * dof];
+            cc_robot::pose_jacobians_batch(chain, flat, &mut columns, Parallelism::AllCores)?;
+            for (matrix, cols) in values.chunks_exact_mut(8 * dof).zip(columns.chunks_exact(dof)) {
+                for (j, col) in cols.iter().enumerate() {
+                    for (i, v) in col.iter().enumerate() {
+                        matrix[i * dof + j] = *v;
+                    }
+                }
+            }
+            Ok::<_, Failure>(())
+        })?;
+        drop(writer);
+        Ok(out)
+    }
+
+    /// The tendon Jacobian ``d l / d q`` (mm per coordinate unit, rows in the order of
+    /// ``tendon_labels``) of every row of ``Q`` (shape (N, n)), shape (N, m, n).
+    #[allow(non_snake_case)]
+    fn tendon_jacobians_batch<'py>(
+        &self,
+        py: Python<'py>,
+        Q: &Bound<'py, PyAny>,
+    ) -> Outcome<Bound<'py, PyArray3<f64>>> {
+        let dof = self.chain.dof();
+        let tendons = self.chain.space().tendon_rows().len();
+        if tendons == 0 {
+            return Err(Failure::input("tendon_jacobians_batch", "the robot has no tendons"));
+        }
+        let qs = batch(Q, "Q", dof)?;
+        let flat = self.rows(&qs)?;
+        let n = qs.shape()[0];
+        let out = PyArray3::<f64>::zeros(py, [n, tendons, dof], false);
+        let mut writer = out.readwrite();
+        let values = writer.as_slice_mut().map_err(|e| Failure::shape("output", e))?;
+        let chain = &self.chain;
+        py.detach(|| cc_robot::tendon_jacobians_batch(chain, flat, values, Parallelism::AllCores))?;
+        drop(writer);
+        Ok(out)
+    }
+
     /// The geometric Jacobian ``[J_v; J_w]`` of every row of ``Q`` (shape (N, n)), shape
     /// (N, 6, n).
     #[allow(non_snake_case)]

@@ -127,8 +127,10 @@ impl Robot {
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
-        points: usize,
+        points: i64,
     ) -> Outcome<(Vec<usize>, Vector<'py>, Matrix<'py>)> {
+        let points = usize::try_from(points)
+            .map_err(|_| Failure::input("points", format!("must be a count of frames per section, got {points}")))?;
         let frames = self.chain.backbone_frames(&self.configuration(q)?, points)?;
         let sections = frames.iter().map(|f| f.section).collect();
         let s: Vec<f64> = frames.iter().map(|f| f.s).collect();
@@ -142,10 +144,14 @@ impl Robot {
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
-        section: usize,
+        section: i64,
         s: f64,
     ) -> Outcome<(Vector<'py>, Matrix<'py>)> {
         finite(&[s], "s")?;
+        let count = self.chain.section_count();
+        let section = usize::try_from(section).map_err(|_| {
+            Failure::input("section", format!("must be a section from 0 to {}, got {section}", count as i64 - 1))
+        })?;
         let (p, j) = self.chain.point_jacobian(&self.configuration(q)?, section, s)?;
         Ok((array1(py, &p), j.to_pyarray(py)))
     }

@@ -30,11 +30,20 @@ def test_empty_batch(paper: cdq.Robot) -> None:
     assert paper.positions_batch(np.zeros((0, 4))).shape == (0, 3)
 
 
-def test_batch_rejects_what_it_would_have_to_convert(paper: cdq.Robot) -> None:
-    with pytest.raises(cdq.ShapeError, match="float64"):
-        paper.positions_batch(np.zeros((3, 4), dtype=np.int64))
-    with pytest.raises(cdq.ShapeError, match="float64"):
-        paper.positions_batch(np.zeros((3, 4), dtype=np.float32))
+def test_batch_converts_only_what_converts_exactly(paper: cdq.Robot) -> None:
+    qs = random_configurations(paper, 6)
+    expected = paper.positions_batch(qs)
+    halves = np.round(qs * 2) / 2  # exact in float32 and, times 2, in ints
+    assert np.array_equal(paper.positions_batch(halves.astype(np.float32)), paper.positions_batch(halves))
+    ints = np.array([[1, 0, 0, 2], [0, 1, 1, 0]], dtype=np.int32)
+    assert np.array_equal(paper.positions_batch(ints), paper.positions_batch(ints.astype(np.float64)))
+    assert np.array_equal(paper.positions_batch(qs.tolist()), expected)  # a list of rows
+    with pytest.raises(cdq.ShapeError, match="complex"):
+        paper.positions_batch(np.zeros((3, 4), dtype=complex))
+    with pytest.raises(cdq.ShapeError, match="bool"):
+        paper.positions_batch(np.zeros((3, 4), dtype=bool))
+    with pytest.raises(cdq.ShapeError, match="2\\^53"):
+        paper.positions_batch(np.full((1, 4), 2**60, dtype=np.int64))
     with pytest.raises(cdq.ShapeError, match=r"shape \(N, 4\)"):
         paper.positions_batch(np.zeros((3, 5)))
     with pytest.raises(cdq.ShapeError, match=r"shape \(N, 4\)"):
@@ -43,8 +52,8 @@ def test_batch_rejects_what_it_would_have_to_convert(paper: cdq.Robot) -> None:
         paper.positions_batch(np.zeros((4, 8))[:, ::2])
     with pytest.raises(cdq.ShapeError, match="C-contiguous"):
         paper.jacobians_batch(np.asfortranarray(np.zeros((5, 4))))
-    with pytest.raises(cdq.ShapeError, match="numpy array"):
-        paper.fkm_batch([[0.0, 0.0, 0.0, 0.0]])  # type: ignore[arg-type]
+    with pytest.raises(cdq.ShapeError, match="rows of numbers"):
+        paper.fkm_batch([[0.0, 0.0], [0.0]])
     bad = np.zeros((3, 4))
     bad[2, 1] = np.nan
     with pytest.raises(cdq.InputError, match="NaN"):
@@ -85,3 +94,12 @@ def test_the_gil_is_released_during_a_batch(paper: cdq.Robot) -> None:
     longest_pause = float(np.max(np.diff(steps)))
     assert alone > 0.02, f"the batch took {alone:.4f} s: too short to tell"
     assert longest_pause < alone / 2, f"the other thread stood still {longest_pause:.4f} s of a {alone:.4f} s batch"
+
+
+def test_pose_and_tendon_jacobian_batches_are_the_single_calls(paper: cdq.Robot) -> None:
+    qs = random_configurations(paper, 7)
+    poses, tendons = paper.pose_jacobians_batch(qs), paper.tendon_jacobians_batch(qs)
+    assert poses.shape == (7, 8, 4) and tendons.shape == (7, 8, 4)
+    for k, q in enumerate(qs):
+        assert np.array_equal(poses[k], paper.pose_jacobian(q))
+        assert np.array_equal(tendons[k], paper.tendon_jacobian(q))

@@ -20,10 +20,17 @@ def test_hierarchy() -> None:
 def test_wrong_length_and_types(paper: cdq.Robot) -> None:
     with pytest.raises(cdq.ShapeError, match="expected 4 coordinates, got 2"):
         paper.fkm([0.0, 0.0])
-    with pytest.raises(cdq.ShapeError, match="int64"):
-        paper.fkm(np.zeros(4, dtype=np.int64))
+    assert paper.fkm(np.zeros(4, dtype=np.int64)) == paper.fkm([0.0] * 4)  # exact: converted
+    with pytest.raises(cdq.ShapeError, match="object"):
+        paper.fkm(np.zeros(4, dtype=object))
     with pytest.raises(cdq.ShapeError, match="1-D"):
         paper.position(np.zeros((2, 2)))
+    with pytest.raises(cdq.ShapeError, match="positions_batch"):
+        paper.position(np.zeros((3, 4)))
+    with pytest.raises(cdq.InputError, match="points"):
+        paper.frames([0.1, 0.0, 0.2, 0.0], -1)
+    with pytest.raises(cdq.InputError, match="section"):
+        paper.point_jacobian([0.1, 0.0, 0.2, 0.0], -1, 0.5)
     with pytest.raises(cdq.ShapeError, match="str"):
         paper.position("0000")  # type: ignore[arg-type]
     with pytest.raises(cdq.ShapeError, match="sequence of numbers"):

@@ -15,7 +15,9 @@ __version__: str
 
 _FloatArray = npt.NDArray[np.float64]
 #: A vector: a 1-D float64 array or a sequence of numbers (checked finite).
-_Vector = Union[_FloatArray, Sequence[float]]
+_Vector = Union[_FloatArray, npt.NDArray[np.integer[Any]], npt.NDArray[np.float32], Sequence[float]]
+#: A batch: an (N, n) array (float64 without a copy; ints up to 2^53 and float32 converted) or a list of rows.
+_Batch = Union[_FloatArray, npt.NDArray[np.integer[Any]], npt.NDArray[np.float32], Sequence[Sequence[float]]]
 _PathLike = Union[str, "os.PathLike[str]"]
 
 @final
@@ -145,11 +147,15 @@ class Robot:
         """The configuration (n,) for the shortenings (m,) and the residual (mm); joints straight."""
 
     # batches: Q of shape (N, n), float64, C-contiguous
-    def fkm_batch(self, Q: _FloatArray) -> _FloatArray:
+    def fkm_batch(self, Q: _Batch) -> _FloatArray:
         """Shape (N, 8)."""
-    def positions_batch(self, Q: _FloatArray) -> _FloatArray:
+    def positions_batch(self, Q: _Batch) -> _FloatArray:
         """Shape (N, 3)."""
-    def jacobians_batch(self, Q: _FloatArray) -> _FloatArray:
+    def pose_jacobians_batch(self, Q: _Batch) -> _FloatArray:
+        """Pose Jacobians (N, 8, n)."""
+    def tendon_jacobians_batch(self, Q: _Batch) -> _FloatArray:
+        """Tendon Jacobians (N, m, n)."""
+    def jacobians_batch(self, Q: _Batch) -> _FloatArray:
         """Shape (N, 6, n)."""
 
     # solvers
