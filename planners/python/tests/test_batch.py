@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import struct
 import threading
 import time
+from typing import List
 
 import numpy as np
 import pytest
@@ -103,3 +105,25 @@ def test_pose_and_tendon_jacobian_batches_are_the_single_calls(paper: cdq.Robot)
     for k, q in enumerate(qs):
         assert np.array_equal(poses[k], paper.pose_jacobian(q))
         assert np.array_equal(tendons[k], paper.tendon_jacobian(q))
+
+
+def elf_section_names(path: str) -> List[str]:
+    """The section names of a 64-bit little-endian ELF file (the header fields by offset)."""
+    data = open(path, "rb").read()
+    shoff = struct.unpack_from("<Q", data, 0x28)[0]
+    shentsize, shnum, shstrndx = struct.unpack_from("<HHH", data, 0x3A)
+    strtab = struct.unpack_from("<Q", data, shoff + shstrndx * shentsize + 0x18)[0]
+    names = []
+    for i in range(shnum):
+        start = strtab + struct.unpack_from("<I", data, shoff + i * shentsize)[0]
+        names.append(data[start : data.index(b"\0", start)].decode())
+    return names
+
+
+def test_the_installed_extension_carries_no_debug_information() -> None:
+    path = cdq._native.__file__
+    if not path.endswith(".so") or open(path, "rb").read(5) != b"\x7fELF\x02":
+        pytest.skip("a 64-bit ELF extension only")
+    names = elf_section_names(path)
+    assert ".text" in names
+    assert not [n for n in names if n.startswith(".debug") or n == ".symtab"], names
