@@ -34,8 +34,9 @@ pub struct Equilibrium {
     pub stations: Vec<(f64, [f64; 3])>,
 }
 
-/// A file vector `(x, y, z)` in the robot's base frame: `(y, z, x)`.
-fn to_base(v: [f64; 3]) -> [f64; 3] {
+/// A file vector `(x, y, z)` in the robot's base frame: `(y, z, x)` (SoRoSim's rod lies
+/// along its x; the robot's backbone along z). The release runs read theirs the same way.
+pub(crate) fn to_base(v: [f64; 3]) -> [f64; 3] {
     [v[1], v[2], v[0]]
 }
 

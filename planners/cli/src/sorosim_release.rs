@@ -19,6 +19,7 @@ use cc_robot::statics::PointLoad;
 use dq_core::vec3;
 
 use crate::AppError;
+use crate::sorosim::to_base;
 
 /// The ten runs, compiled in (1.9 MB) so that `ccrobot reproduce` needs no files.
 pub const RUNS: [&str; 10] = [
@@ -50,11 +51,6 @@ pub struct Release {
     pub tip: ([f64; 3], [f64; 3]),
     /// The samples: time (s), the middle's and the tip's position (mm, base frame).
     pub samples: Vec<(f64, [f64; 3], [f64; 3])>,
-}
-
-/// A file vector `(x, y, z)` in the robot's base frame: `(y, z, x)`.
-fn to_base(v: [f64; 3]) -> [f64; 3] {
-    [v[1], v[2], v[0]]
 }
 
 /// Reads one run.

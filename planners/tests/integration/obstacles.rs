@@ -98,16 +98,22 @@ fn the_tip_approaches_a_wall_to_one_millimetre_with_no_point_across() {
     println!("wall: the controller stops {} at x = {:.2} mm (target {:.2})", run.stop.name(), end[0], x - 1.0);
 }
 
+/// A port 15 mm wide at z = 300 mm across the catheter's straight path, margin 2 mm,
+/// sampled at 120 points per section.
+fn catheter_port() -> Scene {
+    Scene::new(vec![Obstacle::port([0.0, 0.0, 300.0], [0.0, 0.0, 1.0], 15.0).unwrap()], 2.0)
+        .unwrap()
+        .with_points_per_section(120)
+        .unwrap()
+}
+
 /// The catheter planned through the port from its insertion's lower limit (0 mm) and from
 /// 10 mm: the detour's spline keeps the insertion inside its limits between the waypoints
 /// (a natural spline rang to -2.2e-9 mm from 0 mm, and the plan failed on it).
 #[test]
 fn a_plan_that_starts_on_a_limit_keeps_it() {
     let robot = presets::catheter();
-    let port = Scene::new(vec![Obstacle::port([0.0, 0.0, 300.0], [0.0, 0.0, 1.0], 15.0).unwrap()], 2.0)
-        .unwrap()
-        .with_points_per_section(120)
-        .unwrap();
+    let port = catheter_port();
     let target = IkTarget::position([250.0, 100.0, 900.0]);
     let options = PlanOptions { scene: Some(port), ..PlanOptions::default() };
     for insertion in [0.0, 10.0] {
@@ -126,10 +132,7 @@ fn a_plan_that_starts_on_a_limit_keeps_it() {
 #[test]
 fn the_catheter_reaches_through_a_port() {
     let robot = presets::catheter();
-    let port = Scene::new(vec![Obstacle::port([0.0, 0.0, 300.0], [0.0, 0.0, 1.0], 15.0).unwrap()], 2.0)
-        .unwrap()
-        .with_points_per_section(120)
-        .unwrap();
+    let port = catheter_port();
     let target = IkTarget::position([250.0, 100.0, 900.0]);
     let free = solve(&robot, &target, None, Solver::Qp, &ik(None)).unwrap();
     assert!(free.converged);
