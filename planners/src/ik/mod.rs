@@ -230,10 +230,11 @@ impl IkWorkspace {
             (false, None, _) if blocked => StopReason::Obstructed,
             (true, Some(_), _) => StopReason::LimitsActive,
             (false, _, StopReason::MaxIterations) => StopReason::MaxIterations,
-            (false, _, _) if violation.is_some() || space.on_limit(&outcome.q, ACTIVE_MARGIN) => {
-                StopReason::LimitsActive
-            }
-            (false, _, _) => StopReason::Stalled,
+            // an unconstrained solver (pinv, dls) that ended outside the limits short of the
+            // target was not stopped by them: it stalled, and `violation` says where it is
+            (false, Some(_), _) => StopReason::Stalled,
+            (false, None, _) if space.on_limit(&outcome.q, ACTIVE_MARGIN) => StopReason::LimitsActive,
+            (false, None, _) => StopReason::Stalled,
         };
         let converged = stop == StopReason::Converged;
         Ok(IkResult {

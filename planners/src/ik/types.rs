@@ -350,13 +350,14 @@ pub enum StopReason {
     /// Every tolerance met, inside every limit.
     Converged,
     /// No more progress (the error stopped decreasing: a local minimum, or an unreachable
-    /// target) with no limit active.
+    /// target) with no limit holding the solve. An unconstrained solver (pinv, dls) may stall
+    /// outside the limits, which it does not know: [`IkResult::violation`] then says where.
     Stalled,
     /// The iteration limit was reached while the error was still decreasing.
     MaxIterations,
-    /// The limits stop the solve: it stalled with a limit active (on its boundary), or an
-    /// unconstrained solver (pinv, dls) met the tolerances only outside the limits (see
-    /// [`IkResult::violation`]).
+    /// The limits stop the solve: it stalled inside every limit with one active (on its
+    /// boundary), or an unconstrained solver (pinv, dls) met the tolerances only outside the
+    /// limits (see [`IkResult::violation`]).
     LimitsActive,
     /// An obstacle of the scene stops the solve: it ended short of the target with a sample
     /// point on the margin ([`IkResult::nearest`] names the obstacle and the point).

@@ -110,6 +110,12 @@ fn every_solve_says_why_it_stopped() {
     let pinv = solve(&tight, &target, None, Solver::Pinv, &o).unwrap();
     assert_eq!(pinv.stop, StopReason::LimitsActive, "reached, but outside: {pinv:?}");
     assert!(pinv.violation.is_some() && pinv.position_error < 1e-9);
+    // short of the target and outside the limits, which pinv does not know: it stalled (the
+    // snake's pinv drove its extensible section to 0 mm, 347 mm off, and said limits_active)
+    let snake = Chain::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../cc-robot/robots/snake.toml")).unwrap();
+    let far = solve(&snake, &IkTarget::position([400.0, 0.0, 100.0]), None, Solver::Pinv, &o).unwrap();
+    assert_eq!(far.stop, StopReason::Stalled, "{far:?}");
+    assert!(far.violation.is_some() && far.position_error > 100.0, "{far:?}");
     // converged exactly when the stop says so
     let r = solve(&robot, &IkTarget::position(presets::PAPER_P2), None, Solver::Pinv, &o).unwrap();
     assert!(r.converged && r.stop == StopReason::Converged);
