@@ -191,14 +191,34 @@ impl IkWorkspace {
             None => None,
         };
         // (the bending-vector space is built only when wanted: it allocates)
-        let mut outcome = match wanted.then(|| InBendingVector::new(model)).flatten() {
-            Some(uv) => {
-                let mut out = run(self, &uv, target, &uv.from_model(&start)?, solver, options, scene.as_ref())?;
-                out.q = uv.to_model(&out.q)?;
-                out
-            }
-            None => run(self, model, target, &start, solver, options, scene.as_ref())?,
+        let attempt = |ws: &mut Self, start: &[f64]| -> Result<Outcome, PlanError> {
+            Ok(match wanted.then(|| InBendingVector::new(model)).flatten() {
+                Some(uv) => {
+                    let mut out = run(ws, &uv, target, &uv.from_model(start)?, solver, options, scene.as_ref())?;
+                    out.q = uv.to_model(&out.q)?;
+                    out
+                }
+                None => run(ws, model, target, start, solver, options, scene.as_ref())?,
+            })
         };
+        let mut outcome = attempt(self, &start)?;
+        // from the default straight start, a target on the backbone's axis has no gradient
+        // (the tip's motion along the backbone is second order in the bending): a solve that
+        // stalled there starts again a hair off straight, and the better end is kept
+        if q0.is_none() && outcome.stop == StopReason::Stalled {
+            let off = off_straight(space);
+            let clear = match &options.scene {
+                Some(scene) => check_start_clear(model, scene, &off).is_ok(),
+                None => true,
+            };
+            if space.check(&off).is_ok() && clear {
+                let retry = attempt(self, &off)?;
+                let error = |q: &[f64]| model.pose(q).map(|x| target.errors(&x).0).unwrap_or(f64::INFINITY);
+                if error(&retry.q) < error(&outcome.q) {
+                    outcome = Outcome { iterations: outcome.iterations + retry.iterations, ..retry };
+                }
+            }
+        }
         space.canonicalize(&mut outcome.q);
         // report the pose as the model itself computes it
         let pose = model.pose(&outcome.q)?;
@@ -339,6 +359,21 @@ pub(crate) struct Outcome {
     pub q: Vec<f64>,
     pub iterations: usize,
     pub stop: StopReason,
+}
+
+/// A start a hair off the straight configuration: every section bent by 1e-3 rad (half its
+/// largest bend if that is smaller) in the middle of its bending planes, the rest straight.
+fn off_straight(space: &cc_robot::ConfigurationSpace) -> Vec<f64> {
+    let mut q = space.straight();
+    let mut local = Vec::with_capacity(4);
+    for (start, s) in space.sections() {
+        let bend = 1e-3_f64.min(0.5 * s.max_bending);
+        let plane = 0.5 * (s.delta[0] + s.delta[1]);
+        local.clear();
+        s.push_from_bending_vector(bend * plane.cos(), bend * plane.sin(), s.length, 0.0, &mut local);
+        q[*start..start + 2].copy_from_slice(&local[..2]);
+    }
+    q
 }
 
 fn run<K: Kinematics>(

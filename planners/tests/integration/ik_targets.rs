@@ -144,3 +144,17 @@ fn weights_and_targets_are_validated() {
     assert!(b.position_error < a.position_error, "{} vs {}", b.position_error, a.position_error);
     assert!(b.orientation_error > a.orientation_error);
 }
+
+/// A target on the backbone's axis has no gradient at the straight start (the tip's motion
+/// along the backbone is second order in the bending): the solvers stalled at once there.
+#[test]
+fn a_target_on_the_axis_converges_from_the_straight_start() {
+    let robot = presets::paper_robot();
+    for solver in [Solver::Qp, Solver::Dls, Solver::Pinv] {
+        let r = solve(&robot, &IkTarget::position([0.0, 0.0, 900.0]), None, solver, &IkOptions::default()).unwrap();
+        assert!(r.converged && r.within_limits(), "{solver:?}: {r:?}");
+    }
+    // out of reach along the axis it still stalls, and says so
+    let far = solve(&robot, &IkTarget::position([0.0, 0.0, 961.0]), None, Solver::Qp, &IkOptions::default()).unwrap();
+    assert_eq!(far.stop, StopReason::Stalled);
+}
