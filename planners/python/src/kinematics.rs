@@ -199,3 +199,15 @@ impl Robot {
         Ok((array1(py, &solution.q), solution.residual))
     }
 }
+
+#[pymethods]
+impl Robot {
+    /// The backbone point of ``q`` nearest to an obstacle of ``scene`` (a ``Scene`` or the
+    /// path of a scene file): its signed distance (mm), the obstacle and where the point is.
+    fn clearance(&self, q: &Bound<'_, PyAny>, scene: &Bound<'_, PyAny>) -> Outcome<crate::scene::Nearest> {
+        let q = self.configuration(q)?;
+        let scene = crate::scene::scene_argument(Some(scene))?.ok_or_else(|| Failure::input("scene", "is missing"))?;
+        let nearest = scene.nearest(&self.chain, &q)?;
+        Ok(crate::scene::Nearest::new(nearest, scene.margin()))
+    }
+}

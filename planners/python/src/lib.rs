@@ -8,6 +8,7 @@
 //! - `kinematics`: pose, Jacobians, frames, tendons; `batch`: many configurations at once;
 //! - `solve`: IK, plans, statics and generated code, and their result classes;
 //!   `simulate`: dynamics in time;
+//! - `scene`: obstacles, scenes and the nearest pair;
 //! - `arrays`: numpy in and out, checked; `errors`: Rust errors as Python exceptions.
 
 mod arrays;
@@ -17,6 +18,7 @@ mod dq;
 mod errors;
 mod kinematics;
 mod robot;
+mod scene;
 mod simulate;
 mod solve;
 mod statics;
@@ -28,6 +30,9 @@ use pyo3::prelude::*;
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<dq::Dq>()?;
     m.add_class::<robot::Robot>()?;
+    m.add_class::<scene::PyObstacle>()?;
+    m.add_class::<scene::PyScene>()?;
+    m.add_class::<scene::Nearest>()?;
     m.add_class::<solve::IkOutcome>()?;
     m.add_class::<solve::Plan>()?;
     m.add_class::<statics::StaticsResult>()?;

@@ -1,8 +1,6 @@
 //! What users solve for: IK, plans and generated code, with their results as
 //! Python objects of numpy arrays.
 
-use std::path::PathBuf;
-
 use cc_robot::{DEFAULT_TAYLOR_ORDER, Kinematics, Scene, codegen};
 use dq_core::symbolic::Language;
 use numpy::{PyArray1, PyArray2};
@@ -14,6 +12,7 @@ use crate::arrays::{array1, fixed};
 use crate::dq::Dq;
 use crate::errors::{Failure, Outcome};
 use crate::robot::Robot;
+use crate::scene::{Nearest, scene_argument};
 
 /// The target of `ik` and `plan` from their keyword arguments.
 struct Goal<'a, 'py> {
@@ -55,15 +54,13 @@ fn model(chain: &cc_robot::Chain, name: &str) -> Outcome<AnyModel> {
     Ok(AnyModel::new(chain, kind, DEFAULT_TAYLOR_ORDER)?)
 }
 
-fn scene(path: Option<PathBuf>) -> Outcome<Option<Scene>> {
-    Ok(path.map(Scene::from_file).transpose()?)
-}
-
 /// The outcome of an IK solve (``Robot.ik``).
 #[pyclass(frozen, module = "continuum_dq", name = "IkResult")]
 #[derive(Debug, Clone)]
 pub struct IkOutcome {
     result: IkResult,
+    /// The scene's margin (mm; 0 without a scene), for `nearest`.
+    margin: f64,
 }
 
 #[pymethods]
@@ -72,6 +69,12 @@ impl IkOutcome {
     #[getter]
     fn q<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         array1(py, &self.result.q)
+    }
+
+    /// With a scene: the backbone point nearest to an obstacle at ``q`` (``None`` without).
+    #[getter]
+    fn nearest(&self) -> Option<Nearest> {
+        self.result.nearest.map(|n| Nearest::new(n, self.margin))
     }
     /// Whether every tolerance is met and ``q`` is inside every limit.
     #[getter]
@@ -282,7 +285,7 @@ impl Robot {
         max_iterations: Option<usize>,
         seed: u64,
         orientation_weight: f64,
-        scene: Option<PathBuf>,
+        scene: Option<&Bound<'_, PyAny>>,
     ) -> Outcome<IkOutcome> {
         let goal = Goal { target, orientation, direction, pose: pose.as_deref(), orientation_weight };
         let t = goal.target()?;
@@ -290,9 +293,11 @@ impl Robot {
             Solver::parse(solver).ok_or_else(|| Failure::unknown("solver", solver, "pinv, dls, qp, ga, sa or pso"))?;
         let m = self::model(&self.chain, model)?;
         let q0 = q0.map(|q| self.sized(q, "q0")).transpose()?;
-        let options = IkOptions { tolerance, max_iterations, seed, scene: self::scene(scene)?, ..IkOptions::default() };
+        let scene = scene_argument(scene)?;
+        let margin = scene.as_ref().map_or(0.0, Scene::margin);
+        let options = IkOptions { tolerance, max_iterations, seed, scene, ..IkOptions::default() };
         let result = py.detach(|| solve(&m, &t, q0.as_deref(), s, &options))?;
-        Ok(IkOutcome { result })
+        Ok(IkOutcome { result, margin })
     }
 
     /// A quintic trajectory of ``steps`` points over ``duration`` s from ``q0`` (default:
@@ -314,13 +319,14 @@ impl Robot {
         tolerance: f64,
         model: &str,
         orientation_weight: f64,
-        scene: Option<PathBuf>,
+        scene: Option<&Bound<'_, PyAny>>,
     ) -> Outcome<Plan> {
         let goal = Goal { target, orientation, direction, pose: pose.as_deref(), orientation_weight };
         let t = goal.target()?;
         let m = self::model(&self.chain, model)?;
         let q0 = q0.map(|q| self.sized(q, "q0")).transpose()?;
-        let options = PlanOptions { steps, duration, tolerance, scene: self::scene(scene)?, ..PlanOptions::default() };
+        let options =
+            PlanOptions { steps, duration, tolerance, scene: scene_argument(scene)?, ..PlanOptions::default() };
         let trajectory = py.detach(|| plan_task_space(&m, q0.as_deref(), &t, &options))?;
         Ok(Plan { trajectory })
     }

@@ -4,6 +4,7 @@ inputs (``rust_results.json``, written by the Rust test ``tests/tests/integratio
 from __future__ import annotations
 
 import json
+import pickle
 from pathlib import Path
 from typing import Any, Dict
 
@@ -103,6 +104,34 @@ def test_ik_and_plan_keep_a_scene_clear(tmp_path: Path) -> None:
     with pytest.raises(cdq.DescriptionError) as e:
         robot.plan(target, scene=bad)
     assert e.value.file == str(bad) and e.value.line == 5
+
+
+def test_scenes_built_in_python_are_the_files() -> None:
+    robot = cdq.presets.paper()
+    target = RUST["ik"][0]["target"]
+    ball = cdq.Obstacle.sphere([191.7373, 165.6157, 831.4509], 60.0)
+    scene = cdq.Scene([ball], margin=2.0)
+    from_file = cdq.Scene.from_file(SCENES / "ball.toml")
+    assert scene.obstacles == from_file.obstacles and scene.margin == from_file.margin == 2.0
+    assert len(scene) == 1 and ball.kind == "sphere"
+    assert abs(ball.signed_distance([191.7373, 165.6157, 831.4509]) + 60.0) < 1e-12
+    by_object, by_path = robot.ik(target, scene=scene), robot.ik(target, scene=SCENES / "ball.toml")
+    assert by_object.converged and np.array_equal(by_object.q, by_path.q)
+    nearest = by_object.nearest
+    assert nearest is not None and nearest.keeps_margin and nearest.distance >= 2.0 and nearest.obstacle == 0
+    assert robot.ik(target).nearest is None
+    # the clearance of a configuration, and at the solution the IK's nearest pair
+    c = robot.clearance(robot.straight(), scene)
+    assert c.distance > 2.0 and c.point in ("backbone", "tool", "crossing") and 0 <= c.section <= 1
+    assert abs(robot.clearance(by_object.q, SCENES / "ball.toml").distance - nearest.distance) < 1e-9
+    # every class pickles (a multiprocessing pool returns them)
+    for value in (ball, scene, cdq.Obstacle.port([0, 0, 300], [0, 0, 1], 15.0), cdq.Obstacle.capsule([0, 0, 0], [1, 0, 0], 2.0)):
+        back = pickle.loads(pickle.dumps(value))
+        assert repr(back) == repr(value)
+    with pytest.raises(cdq.InputError, match="radius"):
+        cdq.Obstacle.sphere([0.0, 0.0, 0.0], -1.0)
+    with pytest.raises(cdq.InputError, match="scene"):
+        robot.ik(target, scene=3)  # type: ignore[arg-type]
 
 
 ROBOTS_DIR = Path(__file__).resolve().parents[3] / "cc-robot" / "robots"

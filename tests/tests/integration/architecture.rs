@@ -64,6 +64,7 @@ const CRATES: [Layers; 4] = [
             ("errors", 0),
             ("arrays", 1),
             ("dq", 2),
+            ("scene", 2),
             ("robot", 3),
             ("kinematics", 4),
             ("batch", 4),

@@ -16,7 +16,19 @@ array([  0.,   0., 960.])
 from __future__ import annotations
 
 from . import errors, presets
-from ._native import DQ, CalibrationReport, IkResult, Plan, Robot, SimulationResult, StaticsResult, __version__
+from ._native import (
+    DQ,
+    CalibrationReport,
+    IkResult,
+    Nearest,
+    Obstacle,
+    Plan,
+    Robot,
+    Scene,
+    SimulationResult,
+    StaticsResult,
+    __version__,
+)
 from .errors import (
     ConvergenceError,
     DescriptionError,
@@ -30,6 +42,9 @@ from .errors import (
 __all__ = [
     "DQ",
     "Robot",
+    "Obstacle",
+    "Scene",
+    "Nearest",
     "IkResult",
     "Plan",
     "StaticsResult",

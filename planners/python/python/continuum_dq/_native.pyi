@@ -10,7 +10,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple, Union, final
 import numpy as np
 import numpy.typing as npt
 
-__all__ = ["DQ", "Robot", "IkResult", "Plan", "StaticsResult", "SimulationResult", "CalibrationReport", "__version__"]
+__all__ = ["DQ", "Robot", "Obstacle", "Scene", "Nearest", "IkResult", "Plan", "StaticsResult", "SimulationResult", "CalibrationReport", "__version__"]
 __version__: str
 
 _FloatArray = npt.NDArray[np.float64]
@@ -139,6 +139,8 @@ class Robot:
         """(section of each frame, arc fraction (m,), poses as vec8 rows (m, 8))."""
     def point_jacobian(self, q: _Vector, section: int, s: float) -> Tuple[_FloatArray, _FloatArray]:
         """A backbone point (3,) and its Jacobian (3, n)."""
+    def clearance(self, q: _Vector, scene: Union[Scene, _PathLike]) -> Nearest:
+        """The backbone point of q nearest to an obstacle of scene."""
     def tendon_shortening(self, q: _Vector) -> _FloatArray:
         """Every tendon's shortening (mm), shape (m,)."""
     def tendon_jacobian(self, q: _Vector) -> _FloatArray:
@@ -173,7 +175,7 @@ class Robot:
         max_iterations: Optional[int] = None,
         seed: int = 1,
         orientation_weight: float = 100.0,
-        scene: Optional[_PathLike] = None,
+        scene: Optional[Union["Scene", _PathLike]] = None,
     ) -> "IkResult": ...
     def plan(
         self,
@@ -188,7 +190,7 @@ class Robot:
         tolerance: float = 1e-6,
         model: str = "dq",
         orientation_weight: float = 100.0,
-        scene: Optional[_PathLike] = None,
+        scene: Optional[Union["Scene", _PathLike]] = None,
     ) -> "Plan": ...
     def statics(
         self,
@@ -220,11 +222,70 @@ class Robot:
     ) -> Tuple["Robot", "CalibrationReport"]: ...
 
 @final
+class Obstacle:
+    """A sphere, half-space, capsule or port (mm)."""
+
+    @staticmethod
+    def sphere(center: _Vector, radius: float) -> "Obstacle": ...
+    @staticmethod
+    def half_space(point: _Vector, normal: _Vector) -> "Obstacle": ...
+    @staticmethod
+    def capsule(start: _Vector, end: _Vector, radius: float) -> "Obstacle": ...
+    @staticmethod
+    def port(center: _Vector, normal: _Vector, radius: float) -> "Obstacle": ...
+    @property
+    def kind(self) -> str: ...
+    def signed_distance(self, point: _Vector) -> float:
+        """Negative inside (mm)."""
+    def __eq__(self, value: object, /) -> bool: ...
+    def __reduce__(self) -> Tuple[object, Tuple[object, ...]]: ...
+
+@final
+class Scene:
+    """Obstacles and the margin (mm) every backbone point keeps."""
+
+    def __new__(
+        cls, obstacles: Sequence[Obstacle], margin: float = 0.0, points_per_section: Optional[int] = None
+    ) -> "Scene": ...
+    @staticmethod
+    def from_file(path: _PathLike) -> "Scene": ...
+    @staticmethod
+    def from_toml(text: str) -> "Scene": ...
+    @property
+    def margin(self) -> float: ...
+    @property
+    def obstacles(self) -> List[Obstacle]: ...
+    @property
+    def points_per_section(self) -> Optional[int]: ...
+    def __len__(self) -> int: ...
+    def __reduce__(self) -> Tuple[type, Tuple[List[Obstacle], float, Optional[int]]]: ...
+
+@final
+class Nearest:
+    """The backbone point nearest to an obstacle."""
+
+    @property
+    def distance(self) -> float: ...
+    @property
+    def obstacle(self) -> int: ...
+    @property
+    def point(self) -> str: ...
+    @property
+    def section(self) -> int: ...
+    @property
+    def s(self) -> float: ...
+    @property
+    def keeps_margin(self) -> bool: ...
+
+@final
 class IkResult:
     """The outcome of ``Robot.ik``."""
 
     @property
     def q(self) -> _FloatArray: ...
+    @property
+    def nearest(self) -> Optional["Nearest"]:
+        """With a scene: the backbone point nearest to an obstacle."""
     @property
     def converged(self) -> bool: ...
     @property
