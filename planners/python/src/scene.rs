@@ -144,10 +144,13 @@ impl PyScene {
         format!("Scene({} obstacles, margin={} mm)", self.0.obstacles().len(), self.0.margin())
     }
 
-    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Vec<PyObstacle>, f64, Option<usize>))> {
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, SceneArguments)> {
         Ok((py.get_type::<Self>().into_any(), (self.obstacles(), self.0.margin(), self.0.points_per_section())))
     }
 }
+
+/// `Scene(obstacles, margin, points_per_section)`'s arguments, for pickling.
+type SceneArguments = (Vec<PyObstacle>, f64, Option<usize>);
 
 /// `scene=` of a solve: a ``Scene``, or the path of a scene file.
 pub fn scene_argument(value: Option<&Bound<'_, PyAny>>) -> Outcome<Option<Scene>> {
