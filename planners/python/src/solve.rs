@@ -262,9 +262,18 @@ impl Plan {
 #[pymethods]
 impl Robot {
     /// Inverse kinematics to a position ``target`` (x, y, z in mm), optionally with an
-    /// ``orientation`` (unit quaternion w, x, y, z) or a pointing ``direction`` of the tool's
-    /// z axis, or to a ``pose`` (a unit ``DQ``). ``solver``: ``qp`` (limits kept; default),
-    /// ``pinv``, ``dls``, ``ga``, ``sa``, ``pso``; ``model``: ``dq``, ``dh``, ``dh-taylor``.
+    /// ``orientation`` (unit quaternion w, x, y, z, scalar first, or a scipy ``Rotation``) or a
+    /// pointing ``direction`` of the tool's z axis, or to a ``pose`` (a unit ``DQ``).
+    ///
+    /// - ``solver``: ``qp`` (limits and a scene kept; default), ``pinv``, ``dls`` (neither
+    ///   knows the limits), ``ga``, ``sa``, ``pso`` (seeded by ``seed``);
+    /// - ``model``: ``dq`` (exact everywhere), ``dh``, ``dh-taylor`` (the paper's baselines);
+    /// - ``q0``: the start (default: straight); ``tolerance`` (mm) and ``max_iterations``
+    ///   override the solver's defaults; ``orientation_weight`` (mm per rad) prices the
+    ///   orientation error against the position's;
+    /// - ``scene``: a ``Scene`` or a scene file's path, whose margin the ``qp`` solver keeps
+    ///   (``IkResult.nearest`` then names the nearest obstacle).
+    ///
     /// A target that is not reached is a result with ``converged`` false and the reason in
     /// ``stop``, not an exception.
     #[pyo3(signature = (target = None, *, orientation = None, direction = None, pose = None, solver = "qp",
@@ -302,7 +311,10 @@ impl Robot {
 
     /// A quintic trajectory of ``steps`` points over ``duration`` s from ``q0`` (default:
     /// straight) to a target (the arguments of ``ik``), the tip on the straight line (or
-    /// screw) between them to ``tolerance`` mm.
+    /// screw) between them to ``tolerance`` mm; with a ``scene`` (a ``Scene`` or a path) a
+    /// blocked line is replaced by a detour that keeps the margin. In (phi, delta)
+    /// coordinates a section passing through straight has delta jump by pi (the motion is
+    /// smooth in (u, v)); from the straight start the rates grow like t^(1/2).
     #[pyo3(signature = (target = None, *, orientation = None, direction = None, pose = None, q0 = None,
         steps = 50, duration = 1.0, tolerance = 1e-6, model = "dq", orientation_weight = 100.0, scene = None))]
     #[allow(clippy::too_many_arguments)]
