@@ -1,16 +1,23 @@
-"""Timings of the Python package beside a numpy implementation of the same FK.
+"""Timings of the Python package beside a numpy implementation of the same FK, and beside
+Pinocchio on the same arm when ``pin`` is installed.
 
-Run: ``python -m continuum_dq.bench`` (after ``pip install ./planners/python``). It prints the
-median of several repeats of: one ``fkm`` call, one ``geometric_jacobian`` call, one
-``position`` call, ``positions_batch`` of 10^6 configurations, and the paper robot's FK in
+Run: ``python -m continuum_dq.bench [URDF]`` (after ``pip install ./planners/python``). It
+prints the median of several repeats of: one ``fkm`` call, one ``geometric_jacobian`` call,
+one ``position`` call, ``positions_batch`` of 10^6 configurations, and the paper robot's FK in
 numpy (one configuration at a time, as a script would write it, and vectorised over a batch).
+With Pinocchio (``pip install pin``), the Franka Panda's URDF (the repository's
+``cc-robot/robots/urdf/panda.urdf`` by default, or the path given) loaded by both, to
+``panda_link8``: ``fkm`` against ``forwardKinematics`` + ``updateFramePlacement`` + reading the
+placement, and ``geometric_jacobian`` against ``computeFrameJacobian`` (LOCAL_WORLD_ALIGNED).
 """
 
 from __future__ import annotations
 
 import statistics
+import sys
 import time
-from typing import Callable
+from pathlib import Path
+from typing import Callable, List, Tuple
 
 import numpy as np
 import numpy.typing as npt
@@ -90,5 +97,52 @@ def main() -> None:
     print(f"{'positions_batch of 10^6 [s]':48} {batch * 1e6:10.4f} s")
 
 
+PANDA = Path(__file__).resolve().parents[3] / "cc-robot" / "robots" / "urdf" / "panda.urdf"
+
+
+def beside_pinocchio(urdf: Path) -> List[Tuple[str, float, float]]:
+    """(call, continuum_dq seconds, Pinocchio seconds) on the same URDF arm, one process."""
+    import pinocchio as pin  # type: ignore[import-not-found, import-untyped, unused-ignore]
+
+    model = pin.buildModelFromUrdf(str(urdf))
+    data = model.createData()
+    frame = model.getFrameId("panda_link8")
+    robot = cdq.Robot.from_urdf(urdf, "panda_link8")
+    q = np.array([0.3, -0.2, 0.5, -1.4, 0.1, 1.9, -0.6])
+    q_pin = np.concatenate([q, np.zeros(model.nq - 7)])  # the fingers, if the model has them
+
+    def pin_fk() -> object:
+        pin.forwardKinematics(model, data, q_pin)
+        pin.updateFramePlacement(model, data, frame)
+        return data.oMf[frame].translation.copy()
+
+    def pin_jacobian() -> object:
+        return pin.computeFrameJacobian(model, data, q_pin, frame, pin.LOCAL_WORLD_ALIGNED)
+
+    gap = np.abs(np.asarray(pin_fk()) * 1000.0 - robot.position(q)).max()
+    assert gap < 1e-9, f"the two models of {urdf} differ by {gap} mm"
+    return [
+        ("fkm / forwardKinematics + placement", median_time(lambda: robot.fkm(q), 15, 20_000), median_time(pin_fk, 15, 20_000)),
+        ("position / the same", median_time(lambda: robot.position(q), 15, 20_000), median_time(pin_fk, 15, 20_000)),
+        (
+            "geometric_jacobian / computeFrameJacobian",
+            median_time(lambda: robot.geometric_jacobian(q), 15, 20_000),
+            median_time(pin_jacobian, 15, 20_000),
+        ),
+    ]
+
+
 if __name__ == "__main__":
     main()
+    urdf = Path(sys.argv[1]) if len(sys.argv) > 1 else PANDA
+    try:
+        import pinocchio  # type: ignore[import-not-found, import-untyped, unused-ignore] # noqa: F401
+    except ImportError:
+        print("Pinocchio: not installed (pip install pin), skipped")
+    else:
+        if not urdf.exists():
+            print(f"Pinocchio: no URDF at {urdf} (give its path), skipped")
+        else:
+            print(f"beside Pinocchio {pinocchio.__version__}, the Panda of {urdf.name} (us per call):")
+            for name, ours, theirs in beside_pinocchio(urdf):
+                print(f"{name:48} {ours * 1e6:8.3f} {theirs * 1e6:8.3f}  ratio {ours / theirs:5.2f}")
