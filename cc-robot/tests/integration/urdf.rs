@@ -39,6 +39,7 @@ fn the_panda_urdf_is_the_preset_with_its_base_41_3_mm_along_x() {
         assert!((m - urdf.pose(&q).unwrap().to_matrix4()).abs().max() < 1e-9, "{q:?}");
     }
     assert!(worst < 1e-9, "worst {worst:e} mm");
+    println!("the Panda's URDF against the preset at 100 configurations: worst {worst:e} mm");
 }
 
 #[test]
