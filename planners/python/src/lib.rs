@@ -7,13 +7,14 @@
 //! - `dq`: the `DQ` class; `robot`: `Robot`, its description, coordinates and limits;
 //! - `kinematics`: pose, Jacobians, frames, tendons; `batch`: many configurations at once;
 //! - `solve`: IK, plans, statics and generated code, and their result classes;
-//!   `simulate`: dynamics in time;
+//!   `simulate`: dynamics in time; `control`: the closed-loop controller;
 //! - `scene`: obstacles, scenes and the nearest pair;
 //! - `arrays`: numpy in and out, checked; `errors`: Rust errors as Python exceptions.
 
 mod arrays;
 mod batch;
 mod calibrate;
+mod control;
 mod dq;
 mod errors;
 mod kinematics;
@@ -34,6 +35,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<scene::PyScene>()?;
     m.add_class::<scene::Nearest>()?;
     m.add_class::<solve::IkOutcome>()?;
+    m.add_class::<control::Controller>()?;
+    m.add_class::<control::ControlRun>()?;
     m.add_class::<solve::Plan>()?;
     m.add_class::<statics::StaticsResult>()?;
     m.add_class::<simulate::SimulationResult>()?;

@@ -15,16 +15,16 @@ use crate::robot::Robot;
 use crate::scene::{Nearest, scene_argument};
 
 /// The target of `ik` and `plan` from their keyword arguments.
-struct Goal<'a, 'py> {
-    target: Option<&'a Bound<'py, PyAny>>,
-    orientation: Option<&'a Bound<'py, PyAny>>,
-    direction: Option<&'a Bound<'py, PyAny>>,
-    pose: Option<&'a Dq>,
-    orientation_weight: f64,
+pub(crate) struct Goal<'a, 'py> {
+    pub target: Option<&'a Bound<'py, PyAny>>,
+    pub orientation: Option<&'a Bound<'py, PyAny>>,
+    pub direction: Option<&'a Bound<'py, PyAny>>,
+    pub pose: Option<&'a Dq>,
+    pub orientation_weight: f64,
 }
 
 impl Goal<'_, '_> {
-    fn target(&self) -> Outcome<IkTarget> {
+    pub(crate) fn target(&self) -> Outcome<IkTarget> {
         let mut t = match (self.target, self.pose) {
             (Some(_), Some(_)) => {
                 return Err(Failure::input("target", "give a position target or a pose, not both"));

@@ -134,6 +134,27 @@ def test_scenes_built_in_python_are_the_files() -> None:
         robot.ik(target, scene=3)  # type: ignore[arg-type]
 
 
+def test_the_controller_reaches_the_target_and_keeps_the_scene() -> None:
+    robot = cdq.presets.paper()
+    target = RUST["ik"][0]["target"]
+    controller = cdq.Controller(robot, target)
+    run = controller.run(steps=400)
+    assert run.converged and run.stop == "converged" and len(run) == run.q.shape[0] == run.positions.shape[0]
+    assert np.linalg.norm(run.positions[-1] - target) <= 1e-3 and run.min_clearance is None and run.nearest is None
+    assert np.allclose(run.t[1] - run.t[0], 0.01)
+    nxt, rate = controller.step(robot.straight())
+    assert np.allclose(nxt, robot.straight() + 0.01 * rate)
+    # among obstacles: the ball of ball.toml, the margin kept at every state
+    scene = cdq.Scene.from_file(SCENES / "ball.toml")
+    kept = cdq.Controller(robot, target, scene=scene).run(steps=600)
+    assert kept.min_clearance is not None and kept.min_clearance.min() >= scene.margin - 1e-9
+    assert kept.nearest is not None
+    with pytest.raises(cdq.InputError, match="dt"):
+        cdq.Controller(robot, target, dt=0.0)
+    with pytest.raises(cdq.InputError, match="steps"):
+        controller.run(steps=-1)
+
+
 ROBOTS_DIR = Path(__file__).resolve().parents[3] / "cc-robot" / "robots"
 
 

@@ -72,6 +72,7 @@ const CRATES: [Layers; 4] = [
             ("statics", 4),
             ("simulate", 4),
             ("calibrate", 4),
+            ("control", 5),
         ],
         external: &[],
     },

@@ -19,6 +19,8 @@ from . import errors, presets
 from ._native import (
     DQ,
     CalibrationReport,
+    ControlRun,
+    Controller,
     IkResult,
     Nearest,
     Obstacle,
@@ -45,6 +47,8 @@ __all__ = [
     "Obstacle",
     "Scene",
     "Nearest",
+    "Controller",
+    "ControlRun",
     "IkResult",
     "Plan",
     "StaticsResult",

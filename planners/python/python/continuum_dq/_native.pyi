@@ -10,7 +10,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple, Union, final
 import numpy as np
 import numpy.typing as npt
 
-__all__ = ["DQ", "Robot", "Obstacle", "Scene", "Nearest", "IkResult", "Plan", "StaticsResult", "SimulationResult", "CalibrationReport", "__version__"]
+__all__ = ["DQ", "Robot", "Obstacle", "Scene", "Nearest", "Controller", "ControlRun", "IkResult", "Plan", "StaticsResult", "SimulationResult", "CalibrationReport", "__version__"]
 __version__: str
 
 _FloatArray = npt.NDArray[np.float64]
@@ -276,6 +276,48 @@ class Nearest:
     def s(self) -> float: ...
     @property
     def keeps_margin(self) -> bool: ...
+
+@final
+class Controller:
+    """The closed-loop QP controller of a robot towards a target (limits and a scene kept)."""
+
+    def __new__(
+        cls,
+        robot: Robot,
+        target: Optional[_Vector] = None,
+        *,
+        orientation: Optional[Union[_Vector, Any]] = None,
+        direction: Optional[_Vector] = None,
+        pose: Optional[DQ] = None,
+        gain: float = 20.0,
+        dt: float = 0.01,
+        tolerance: float = 1e-3,
+        orientation_weight: float = 100.0,
+        scene: Optional[Union[Scene, _PathLike]] = None,
+    ) -> "Controller": ...
+    def step(self, q: _Vector) -> Tuple[_FloatArray, _FloatArray]:
+        """One period: the next configuration and its rate, shape (n,) each."""
+    def run(self, q0: Optional[_Vector] = None, steps: int = 500) -> "ControlRun": ...
+
+@final
+class ControlRun:
+    """Every state of a closed-loop run, and why it stopped."""
+
+    @property
+    def q(self) -> _FloatArray: ...
+    @property
+    def positions(self) -> _FloatArray: ...
+    @property
+    def t(self) -> _FloatArray: ...
+    @property
+    def min_clearance(self) -> Optional[_FloatArray]: ...
+    @property
+    def stop(self) -> str: ...
+    @property
+    def converged(self) -> bool: ...
+    @property
+    def nearest(self) -> Optional[Nearest]: ...
+    def __len__(self) -> int: ...
 
 @final
 class IkResult:

@@ -132,9 +132,8 @@ def beside_pinocchio(urdf: Path) -> List[Tuple[str, float, float]]:
     ]
 
 
-if __name__ == "__main__":
-    main()
-    urdf = Path(sys.argv[1]) if len(sys.argv) > 1 else PANDA
+def main_beside_pinocchio(urdf: Path) -> None:
+    """Prints the table beside Pinocchio, or why it is skipped."""
     try:
         import pinocchio  # type: ignore[import-not-found, import-untyped, unused-ignore] # noqa: F401
     except ImportError:
@@ -146,3 +145,8 @@ if __name__ == "__main__":
             print(f"beside Pinocchio {pinocchio.__version__}, the Panda of {urdf.name} (us per call):")
             for name, ours, theirs in beside_pinocchio(urdf):
                 print(f"{name:48} {ours * 1e6:8.3f} {theirs * 1e6:8.3f}  ratio {ours / theirs:5.2f}")
+
+
+if __name__ == "__main__":
+    main()
+    main_beside_pinocchio(Path(sys.argv[1]) if len(sys.argv) > 1 else PANDA)
