@@ -180,17 +180,7 @@ pub fn pose_jacobians_batch<K: Kinematics + Sync>(
     out: &mut [[f64; 8]],
     parallelism: Parallelism,
 ) -> Result<(), RobotError> {
-    let dof = model.dof();
-    if dof == 0 || !out.len().is_multiple_of(dof) {
-        return Err(RobotError::OutputSize { expected: qs.len(), got: out.len() });
-    }
-    let mut grouped: Vec<&mut [[f64; 8]]> = out.chunks_mut(dof).collect();
-    dispatch(dof, qs, &mut grouped, parallelism, |q, o| {
-        for (qi, cols) in q.chunks_exact(dof).zip(o.iter_mut()) {
-            model.dual_quaternion_jacobian_into(qi, cols)?;
-        }
-        Ok(())
-    })
+    column_batch(model, qs, out, parallelism, |q, cols| model.dual_quaternion_jacobian_into(q, cols).map(drop))
 }
 
 /// The tendon Jacobian `d l / d q` (one row per tendon, in the order of
@@ -245,15 +235,27 @@ pub fn jacobians_batch<K: Kinematics + Sync>(
     out: &mut [[f64; 6]],
     parallelism: Parallelism,
 ) -> Result<(), RobotError> {
+    column_batch(model, qs, out, parallelism, |q, cols| model.geometric_jacobian_into(q, cols).map(drop))
+}
+
+/// A Jacobian batch of `R` rows: `columns(q, cols)` writes the `dof` columns of one
+/// configuration, `out` holds `dof` columns per configuration.
+fn column_batch<K: Kinematics + Sync, const R: usize>(
+    model: &K,
+    qs: &[f64],
+    out: &mut [[f64; R]],
+    parallelism: Parallelism,
+    columns: impl Fn(&[f64], &mut [[f64; R]]) -> Result<(), RobotError> + Sync,
+) -> Result<(), RobotError> {
     let dof = model.dof();
     if dof == 0 || !out.len().is_multiple_of(dof) {
         return Err(RobotError::OutputSize { expected: qs.len(), got: out.len() });
     }
     // one "entry" per configuration: its dof columns
-    let mut grouped: Vec<&mut [[f64; 6]]> = out.chunks_mut(dof).collect();
+    let mut grouped: Vec<&mut [[f64; R]]> = out.chunks_mut(dof).collect();
     dispatch(dof, qs, &mut grouped, parallelism, |q, o| {
         for (qi, cols) in q.chunks_exact(dof).zip(o.iter_mut()) {
-            model.geometric_jacobian_into(qi, cols)?;
+            columns(qi, cols)?;
         }
         Ok(())
     })

@@ -317,6 +317,18 @@ impl UrdfChain {
     }
 }
 
+impl UrdfChain {
+    /// The chain of these joints alone (identity base and tool).
+    fn into_chain(self) -> Result<Chain, RobotError> {
+        Chain::from_spec(RobotSpec {
+            name: self.name,
+            base: PoseSpec::IDENTITY,
+            links: self.links,
+            tool: PoseSpec::IDENTITY,
+        })
+    }
+}
+
 impl Chain {
     /// A chain of the joints of URDF text from `base_link` (the root when `None`) to
     /// `tip_link` (see [`urdf`](crate::urdf)); errors name `<text>` and the line.
@@ -326,13 +338,7 @@ impl Chain {
     /// assert!(e.to_string().starts_with("<text>:1: not valid XML"));
     /// ```
     pub fn from_urdf_str(text: &str, base_link: Option<&str>, tip_link: &str) -> Result<Self, RobotError> {
-        let path = UrdfChain::parse(text, "<text>", base_link, tip_link)?;
-        Self::from_spec(RobotSpec {
-            name: path.name,
-            base: PoseSpec::IDENTITY,
-            links: path.links,
-            tool: PoseSpec::IDENTITY,
-        })
+        UrdfChain::parse(text, "<text>", base_link, tip_link)?.into_chain()
     }
 
     /// A chain of the joints of the URDF file at `path` from `base_link` (the root when
@@ -346,13 +352,7 @@ impl Chain {
     pub fn from_urdf(path: impl AsRef<Path>, base_link: Option<&str>, tip_link: &str) -> Result<Self, RobotError> {
         let path = path.as_ref();
         let text = super::limited_read::read_limited(path)?;
-        let links = UrdfChain::parse(&text, &path.display().to_string(), base_link, tip_link)?;
-        Self::from_spec(RobotSpec {
-            name: links.name,
-            base: PoseSpec::IDENTITY,
-            links: links.links,
-            tool: PoseSpec::IDENTITY,
-        })
+        UrdfChain::parse(&text, &path.display().to_string(), base_link, tip_link)?.into_chain()
     }
 }
 

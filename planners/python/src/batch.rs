@@ -1,7 +1,7 @@
 //! Batches: many configurations in one call, read from the caller's array without a copy,
 //! computed with the GIL released on every core (SIMD lanes where the robot has them).
 
-use cc_robot::{Kinematics, Parallelism};
+use cc_robot::{Chain, Kinematics, Parallelism, RobotError};
 use dq_core::DualQuaternion;
 use numpy::{PyArray2, PyArray3, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
@@ -10,7 +10,43 @@ use crate::arrays::{batch, finite};
 use crate::errors::{Failure, Outcome};
 use crate::robot::Robot;
 
+/// A batch of the library that writes `dof` columns of `R` rows per configuration.
+type ColumnBatch<const R: usize> = fn(&Chain, &[f64], &mut [[f64; R]], Parallelism) -> Result<(), RobotError>;
+
 impl Robot {
+    /// The `(N, R, n)` array of `columns` over the rows of `Q`, computed with the GIL released
+    /// (the library writes columns; numpy's layout is row-major).
+    #[allow(non_snake_case)]
+    fn column_batch<'py, const R: usize>(
+        &self,
+        py: Python<'py>,
+        Q: &Bound<'py, PyAny>,
+        columns: ColumnBatch<R>,
+    ) -> Outcome<Bound<'py, PyArray3<f64>>> {
+        let dof = self.chain.dof();
+        let qs = batch(Q, "Q", dof)?;
+        let flat = self.rows(&qs)?;
+        let n = qs.shape()[0];
+        let out = PyArray3::<f64>::zeros(py, [n, R, dof], false);
+        let mut writer = out.readwrite();
+        let values = writer.as_slice_mut().map_err(|e| Failure::shape("output", e))?;
+        let chain = &self.chain;
+        py.detach(|| {
+            let mut cols = vec![[0.0; R]; n * dof];
+            columns(chain, flat, &mut cols, Parallelism::AllCores)?;
+            for (matrix, cols) in values.chunks_exact_mut(R * dof).zip(cols.chunks_exact(dof)) {
+                for (j, col) in cols.iter().enumerate() {
+                    for (i, v) in col.iter().enumerate() {
+                        matrix[i * dof + j] = *v;
+                    }
+                }
+            }
+            Ok::<_, Failure>(())
+        })?;
+        drop(writer);
+        Ok(out)
+    }
+
     /// The configurations of `qs` as one flat slice, every value finite.
     fn rows<'a>(&self, qs: &'a numpy::PyReadonlyArray2<'_, f64>) -> Outcome<&'a [f64]> {
         let flat = qs.as_slice().map_err(|e| Failure::shape("Q", e))?;
@@ -64,28 +100,7 @@ impl Robot {
     /// ``Q`` (shape (N, n)), shape (N, 8, n).
     #[allow(non_snake_case)]
     fn pose_jacobians_batch<'py>(&self, py: Python<'py>, Q: &Bound<'py, PyAny>) -> Outcome<Bound<'py, PyArray3<f64>>> {
-        let dof = self.chain.dof();
-        let qs = batch(Q, "Q", dof)?;
-        let flat = self.rows(&qs)?;
-        let n = qs.shape()[0];
-        let out = PyArray3::<f64>::zeros(py, [n, 8, dof], false);
-        let mut writer = out.readwrite();
-        let values = writer.as_slice_mut().map_err(|e| Failure::shape("output", e))?;
-        let chain = &self.chain;
-        py.detach(|| {
-            let mut columns = vec![[0.0; 8]; n * dof];
-            cc_robot::pose_jacobians_batch(chain, flat, &mut columns, Parallelism::AllCores)?;
-            for (matrix, cols) in values.chunks_exact_mut(8 * dof).zip(columns.chunks_exact(dof)) {
-                for (j, col) in cols.iter().enumerate() {
-                    for (i, v) in col.iter().enumerate() {
-                        matrix[i * dof + j] = *v;
-                    }
-                }
-            }
-            Ok::<_, Failure>(())
-        })?;
-        drop(writer);
-        Ok(out)
+        self.column_batch::<8>(py, Q, cc_robot::pose_jacobians_batch)
     }
 
     /// The tendon Jacobian ``d l / d q`` (mm per coordinate unit, rows in the order of
@@ -117,28 +132,6 @@ impl Robot {
     /// (N, 6, n).
     #[allow(non_snake_case)]
     fn jacobians_batch<'py>(&self, py: Python<'py>, Q: &Bound<'py, PyAny>) -> Outcome<Bound<'py, PyArray3<f64>>> {
-        let dof = self.chain.dof();
-        let qs = batch(Q, "Q", dof)?;
-        let flat = self.rows(&qs)?;
-        let n = qs.shape()[0];
-        let out = PyArray3::<f64>::zeros(py, [n, 6, dof], false);
-        let mut writer = out.readwrite();
-        let values = writer.as_slice_mut().map_err(|e| Failure::shape("output", e))?;
-        let chain = &self.chain;
-        py.detach(|| {
-            let mut columns = vec![[0.0; 6]; n * dof];
-            cc_robot::jacobians_batch(chain, flat, &mut columns, Parallelism::AllCores)?;
-            // the library writes columns; numpy's (N, 6, n) is row-major
-            for (matrix, cols) in values.chunks_exact_mut(6 * dof).zip(columns.chunks_exact(dof)) {
-                for (j, col) in cols.iter().enumerate() {
-                    for (i, v) in col.iter().enumerate() {
-                        matrix[i * dof + j] = *v;
-                    }
-                }
-            }
-            Ok::<_, Failure>(())
-        })?;
-        drop(writer);
-        Ok(out)
+        self.column_batch::<6>(py, Q, cc_robot::jacobians_batch)
     }
 }
